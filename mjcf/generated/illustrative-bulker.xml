@@ -1,0 +1,450 @@
+<mujoco model="virtualrig_illustrative-bulker">
+  <!-- Radians everywhere: MuJoCo 4 reads angles as degrees unless told otherwise. -->
+  <compiler angle="radian"/>
+
+  <option timestep="0.0005" gravity="0 0 -9.80665" integrator="RK4">
+    <flag contact="disable"/>
+  </option>
+
+  <statistic extent="200" center="100 0 0"/>
+
+  <visual>
+    <global azimuth="120" elevation="-20"/>
+    <headlight ambient="0.4 0.4 0.4" diffuse="0.6 0.6 0.6"/>
+    <rgba haze="0.15 0.25 0.35 1"/>
+  </visual>
+
+  <default>
+    <default class="visual">
+      <geom type="box" contype="0" conaffinity="0" group="1" density="0" material="hull"/>
+    </default>
+    <default class="bend">
+      <joint axis="0 1 0"/>
+    </default>
+    <default class="shear">
+      <joint type="slide"/>
+    </default>
+    <default class="instrument">
+      <site size="0.5 0 0" group="2" rgba="1 0.8 0 1"/>
+    </default>
+    <default class="spring_site">
+      <site size="0.5 0 0" group="3" rgba="0.2 0.8 0.3 1"/>
+    </default>
+  </default>
+
+  <asset>
+    <texture type="2d" colorspace="auto" name="grid" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3" markrgb="0.3 0.4 0.5" width="512" height="512"/>
+    <material name="floor" texture="grid" texrepeat="8 8" reflectance="0.05"/>
+    <material name="water" rgba="0.2 0.45 0.75 0.25"/>
+    <material name="hull" rgba="0.55 0.25 0.2 1"/>
+    <material name="weight" rgba="0.35 0.35 0.38 1"/>
+  </asset>
+
+  <worldbody>
+    <geom name="water_surface" size="150 150 1.5" pos="100 0 0" type="plane" contype="0" conaffinity="0" material="water"/>
+    <geom name="floor" size="150 150 1.5" pos="100 0 -36" type="plane" contype="0" conaffinity="0" material="floor"/>
+    <site name="buoyancy_0_aft_ground" class="spring_site" pos="2.51423 0 0"/>
+    <site name="buoyancy_0_fwd_ground" class="spring_site" pos="8.23846 0 0"/>
+    <site name="buoyancy_1_aft_ground" class="spring_site" pos="12.3842 0 0"/>
+    <site name="buoyancy_1_fwd_ground" class="spring_site" pos="18.1343 0 0"/>
+    <site name="buoyancy_2_aft_ground" class="spring_site" pos="22.1907 0 0"/>
+    <site name="buoyancy_2_fwd_ground" class="spring_site" pos="27.9622 0 0"/>
+    <site name="buoyancy_3_aft_ground" class="spring_site" pos="32.1841 0 0"/>
+    <site name="buoyancy_3_fwd_ground" class="spring_site" pos="37.9559 0 0"/>
+    <site name="buoyancy_4_aft_ground" class="spring_site" pos="42.1266 0 0"/>
+    <site name="buoyancy_4_fwd_ground" class="spring_site" pos="47.9001 0 0"/>
+    <site name="buoyancy_5_aft_ground" class="spring_site" pos="52.1264 0 0"/>
+    <site name="buoyancy_5_fwd_ground" class="spring_site" pos="57.8998 0 0"/>
+    <site name="buoyancy_6_aft_ground" class="spring_site" pos="62.1132 0 0"/>
+    <site name="buoyancy_6_fwd_ground" class="spring_site" pos="67.8868 0 0"/>
+    <site name="buoyancy_7_aft_ground" class="spring_site" pos="72.1132 0 0"/>
+    <site name="buoyancy_7_fwd_ground" class="spring_site" pos="77.8868 0 0"/>
+    <site name="buoyancy_8_aft_ground" class="spring_site" pos="82.1132 0 0"/>
+    <site name="buoyancy_8_fwd_ground" class="spring_site" pos="87.8868 0 0"/>
+    <site name="buoyancy_9_aft_ground" class="spring_site" pos="92.1132 0 0"/>
+    <site name="buoyancy_9_fwd_ground" class="spring_site" pos="97.8868 0 0"/>
+    <site name="buoyancy_10_aft_ground" class="spring_site" pos="102.113 0 0"/>
+    <site name="buoyancy_10_fwd_ground" class="spring_site" pos="107.887 0 0"/>
+    <site name="buoyancy_11_aft_ground" class="spring_site" pos="112.113 0 0"/>
+    <site name="buoyancy_11_fwd_ground" class="spring_site" pos="117.887 0 0"/>
+    <site name="buoyancy_12_aft_ground" class="spring_site" pos="122.113 0 0"/>
+    <site name="buoyancy_12_fwd_ground" class="spring_site" pos="127.887 0 0"/>
+    <site name="buoyancy_13_aft_ground" class="spring_site" pos="132.113 0 0"/>
+    <site name="buoyancy_13_fwd_ground" class="spring_site" pos="137.887 0 0"/>
+    <site name="buoyancy_14_aft_ground" class="spring_site" pos="142.087 0 0"/>
+    <site name="buoyancy_14_fwd_ground" class="spring_site" pos="147.86 0 0"/>
+    <site name="buoyancy_15_aft_ground" class="spring_site" pos="152.086 0 0"/>
+    <site name="buoyancy_15_fwd_ground" class="spring_site" pos="157.859 0 0"/>
+    <site name="buoyancy_16_aft_ground" class="spring_site" pos="161.997 0 0"/>
+    <site name="buoyancy_16_fwd_ground" class="spring_site" pos="167.765 0 0"/>
+    <site name="buoyancy_17_aft_ground" class="spring_site" pos="171.978 0 0"/>
+    <site name="buoyancy_17_fwd_ground" class="spring_site" pos="177.745 0 0"/>
+    <site name="buoyancy_18_aft_ground" class="spring_site" pos="181.717 0 0"/>
+    <site name="buoyancy_18_fwd_ground" class="spring_site" pos="187.426 0 0"/>
+    <site name="buoyancy_19_aft_ground" class="spring_site" pos="191.369 0 0"/>
+    <site name="buoyancy_19_fwd_ground" class="spring_site" pos="196.866 0 0"/>
+    <site name="hydrodynamic_viscous_0_aft_ground" class="spring_site" pos="4.30964 0 0"/>
+    <site name="hydrodynamic_viscous_0_fwd_ground" class="spring_site" pos="9.02369 0 0"/>
+    <site name="hydrodynamic_viscous_1_aft_ground" class="spring_site" pos="12.7228 0 0"/>
+    <site name="hydrodynamic_viscous_1_fwd_ground" class="spring_site" pos="18.3883 0 0"/>
+    <site name="hydrodynamic_viscous_2_aft_ground" class="spring_site" pos="22.3044 0 0"/>
+    <site name="hydrodynamic_viscous_2_fwd_ground" class="spring_site" pos="28.066 0 0"/>
+    <site name="hydrodynamic_viscous_3_aft_ground" class="spring_site" pos="32.2687 0 0"/>
+    <site name="hydrodynamic_viscous_3_fwd_ground" class="spring_site" pos="38.0343 0 0"/>
+    <site name="hydrodynamic_viscous_4_aft_ground" class="spring_site" pos="42.1132 0 0"/>
+    <site name="hydrodynamic_viscous_4_fwd_ground" class="spring_site" pos="47.8868 0 0"/>
+    <site name="hydrodynamic_viscous_5_aft_ground" class="spring_site" pos="52.1132 0 0"/>
+    <site name="hydrodynamic_viscous_5_fwd_ground" class="spring_site" pos="57.8868 0 0"/>
+    <site name="hydrodynamic_viscous_6_aft_ground" class="spring_site" pos="62.1132 0 0"/>
+    <site name="hydrodynamic_viscous_6_fwd_ground" class="spring_site" pos="67.8868 0 0"/>
+    <site name="hydrodynamic_viscous_7_aft_ground" class="spring_site" pos="72.1132 0 0"/>
+    <site name="hydrodynamic_viscous_7_fwd_ground" class="spring_site" pos="77.8868 0 0"/>
+    <site name="hydrodynamic_viscous_8_aft_ground" class="spring_site" pos="82.1132 0 0"/>
+    <site name="hydrodynamic_viscous_8_fwd_ground" class="spring_site" pos="87.8868 0 0"/>
+    <site name="hydrodynamic_viscous_9_aft_ground" class="spring_site" pos="92.1132 0 0"/>
+    <site name="hydrodynamic_viscous_9_fwd_ground" class="spring_site" pos="97.8868 0 0"/>
+    <site name="hydrodynamic_viscous_10_aft_ground" class="spring_site" pos="102.113 0 0"/>
+    <site name="hydrodynamic_viscous_10_fwd_ground" class="spring_site" pos="107.887 0 0"/>
+    <site name="hydrodynamic_viscous_11_aft_ground" class="spring_site" pos="112.113 0 0"/>
+    <site name="hydrodynamic_viscous_11_fwd_ground" class="spring_site" pos="117.887 0 0"/>
+    <site name="hydrodynamic_viscous_12_aft_ground" class="spring_site" pos="122.113 0 0"/>
+    <site name="hydrodynamic_viscous_12_fwd_ground" class="spring_site" pos="127.887 0 0"/>
+    <site name="hydrodynamic_viscous_13_aft_ground" class="spring_site" pos="132.113 0 0"/>
+    <site name="hydrodynamic_viscous_13_fwd_ground" class="spring_site" pos="137.887 0 0"/>
+    <site name="hydrodynamic_viscous_14_aft_ground" class="spring_site" pos="142.113 0 0"/>
+    <site name="hydrodynamic_viscous_14_fwd_ground" class="spring_site" pos="147.887 0 0"/>
+    <site name="hydrodynamic_viscous_15_aft_ground" class="spring_site" pos="152.113 0 0"/>
+    <site name="hydrodynamic_viscous_15_fwd_ground" class="spring_site" pos="157.887 0 0"/>
+    <site name="hydrodynamic_viscous_16_aft_ground" class="spring_site" pos="161.966 0 0"/>
+    <site name="hydrodynamic_viscous_16_fwd_ground" class="spring_site" pos="167.731 0 0"/>
+    <site name="hydrodynamic_viscous_17_aft_ground" class="spring_site" pos="171.934 0 0"/>
+    <site name="hydrodynamic_viscous_17_fwd_ground" class="spring_site" pos="177.696 0 0"/>
+    <site name="hydrodynamic_viscous_18_aft_ground" class="spring_site" pos="181.612 0 0"/>
+    <site name="hydrodynamic_viscous_18_fwd_ground" class="spring_site" pos="187.277 0 0"/>
+    <site name="hydrodynamic_viscous_19_aft_ground" class="spring_site" pos="190.976 0 0"/>
+    <site name="hydrodynamic_viscous_19_fwd_ground" class="spring_site" pos="195.69 0 0"/>
+    <light name="sun" pos="0 0 50" type="directional"/>
+    <body name="segment_0" pos="5 0 0">
+      <inertial pos="0.691057 0 0" mass="1025000" diaginertia="1.52991e+07 8.05217e+06 8.05217e+06"/>
+      <joint name="root_heave" type="slide"/>
+      <joint name="root_pitch" pos="95 0 0" axis="0 1 0"/>
+      <geom name="segment_0_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+      <site name="segment_0_centre" class="instrument"/>
+      <site name="buoyancy_0_aft_site" class="spring_site" pos="-2.48577 0 0"/>
+      <site name="buoyancy_0_fwd_site" class="spring_site" pos="3.23846 0 0"/>
+      <site name="hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-0.690356 0 0"/>
+      <site name="hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="4.02369 0 0"/>
+      <body name="segment_1" pos="10 0 0">
+        <inertial pos="0.377778 0 0" mass="1875000" diaginertia="2.91791e+07 1.53574e+07 1.53574e+07"/>
+        <joint name="shear_0" class="shear" stiffness="9.96658e+09" pos="-5 0 0"/>
+        <joint name="bend_0" class="bend" stiffness="7.19544e+11" damping="2.87818e+09" pos="-5 0 0"/>
+        <geom name="segment_1_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+        <site name="segment_1_centre" class="instrument"/>
+        <site name="joint_0" class="instrument" pos="-5 0 0"/>
+        <site name="buoyancy_1_aft_site" class="spring_site" pos="-2.61583 0 0"/>
+        <site name="buoyancy_1_fwd_site" class="spring_site" pos="3.13434 0 0"/>
+        <site name="hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-2.27723 0 0"/>
+        <site name="hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="3.38834 0 0"/>
+        <body name="segment_2" pos="10 0 0">
+          <inertial pos="0.192308 0 0" mass="2600000" diaginertia="4.0984e+07 2.15705e+07 2.15705e+07"/>
+          <joint name="shear_1" class="shear" stiffness="1.19158e+10" pos="-5 0 0"/>
+          <joint name="bend_1" class="bend" stiffness="9.33166e+11" damping="3.73266e+09" pos="-5 0 0"/>
+          <geom name="segment_2_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+          <site name="segment_2_centre" class="instrument"/>
+          <site name="joint_1" class="instrument" pos="-5 0 0"/>
+          <site name="buoyancy_2_aft_site" class="spring_site" pos="-2.80929 0 0"/>
+          <site name="buoyancy_2_fwd_site" class="spring_site" pos="2.96219 0 0"/>
+          <site name="hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-2.69562 0 0"/>
+          <site name="hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="3.06599 0 0"/>
+          <body name="segment_3" pos="10 0 0">
+            <inertial pos="0.15625 0 0" mass="3200000" diaginertia="5.05182e+07 2.65885e+07 2.65885e+07"/>
+            <joint name="shear_2" class="shear" stiffness="1.34861e+10" pos="-5 0 0"/>
+            <joint name="bend_2" class="bend" stiffness="1.18555e+12" damping="4.74219e+09" pos="-5 0 0"/>
+            <geom name="segment_3_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+            <site name="segment_3_centre" class="instrument"/>
+            <site name="joint_2" class="instrument" pos="-5 0 0"/>
+            <site name="buoyancy_3_aft_site" class="spring_site" pos="-2.81587 0 0"/>
+            <site name="buoyancy_3_fwd_site" class="spring_site" pos="2.95593 0 0"/>
+            <site name="hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-2.73126 0 0"/>
+            <site name="hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="3.03429 0 0"/>
+            <body name="segment_4" pos="10 0 0">
+              <inertial pos="0.0118203 0 0" mass="3525000" diaginertia="5.58116e+07 2.93745e+07 2.93745e+07"/>
+              <joint name="shear_3" class="shear" stiffness="1.4869e+10" pos="-5 0 0"/>
+              <joint name="bend_3" class="bend" stiffness="1.4335e+12" damping="5.734e+09" pos="-5 0 0"/>
+              <geom name="segment_4_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+              <site name="segment_4_centre" class="instrument"/>
+              <site name="joint_3" class="instrument" pos="-5 0 0"/>
+              <site name="buoyancy_4_aft_site" class="spring_site" pos="-2.87339 0 0"/>
+              <site name="buoyancy_4_fwd_site" class="spring_site" pos="2.90005 0 0"/>
+              <site name="hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+              <site name="hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+              <body name="segment_5" pos="10 0 0">
+                <inertial pos="0.011655 0 0" mass="3575000" diaginertia="5.66032e+07 2.97912e+07 2.97912e+07"/>
+                <joint name="shear_4" class="shear" stiffness="1.54987e+10" pos="-5 0 0"/>
+                <joint name="bend_4" class="bend" stiffness="1.603e+12" damping="6.41199e+09" pos="-5 0 0"/>
+                <geom name="segment_5_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                <site name="segment_5_centre" class="instrument"/>
+                <site name="joint_4" class="instrument" pos="-5 0 0"/>
+                <site name="buoyancy_5_aft_site" class="spring_site" pos="-2.8736 0 0"/>
+                <site name="buoyancy_5_fwd_site" class="spring_site" pos="2.89984 0 0"/>
+                <site name="hydrodynamic_viscous_5_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                <site name="hydrodynamic_viscous_5_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                <body name="segment_6" pos="10 0 0">
+                  <inertial pos="0.0114943 0 0" mass="3625000" diaginertia="5.73949e+07 3.02079e+07 3.02079e+07"/>
+                  <joint name="shear_5" class="shear" stiffness="1.59371e+10" pos="-5 0 0"/>
+                  <joint name="bend_5" class="bend" stiffness="1.74601e+12" damping="6.98405e+09" pos="-5 0 0"/>
+                  <geom name="segment_6_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                  <site name="segment_6_centre" class="instrument"/>
+                  <site name="joint_5" class="instrument" pos="-5 0 0"/>
+                  <site name="buoyancy_6_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                  <site name="buoyancy_6_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                  <site name="hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                  <site name="hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                  <body name="segment_7" pos="10 0 0">
+                    <inertial pos="0.0113379 0 0" mass="3675000" diaginertia="5.81866e+07 3.06245e+07 3.06245e+07"/>
+                    <joint name="shear_6" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
+                    <joint name="bend_6" class="bend" stiffness="1.81113e+12" damping="7.24451e+09" pos="-5 0 0"/>
+                    <geom name="segment_7_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                    <site name="segment_7_centre" class="instrument"/>
+                    <site name="joint_6" class="instrument" pos="-5 0 0"/>
+                    <site name="buoyancy_7_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                    <site name="buoyancy_7_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                    <site name="hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                    <site name="hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                    <body name="segment_8" pos="10 0 0">
+                      <inertial pos="0 0 0" mass="3700000" diaginertia="5.85833e+07 3.08333e+07 3.08333e+07"/>
+                      <joint name="shear_7" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
+                      <joint name="bend_7" class="bend" stiffness="1.85649e+12" damping="7.42597e+09" pos="-5 0 0"/>
+                      <geom name="segment_8_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                      <site name="segment_8_centre" class="instrument"/>
+                      <site name="joint_7" class="instrument" pos="-5 0 0"/>
+                      <site name="buoyancy_8_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                      <site name="buoyancy_8_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                      <site name="hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                      <site name="hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                      <body name="segment_9" pos="10 0 0">
+                        <inertial pos="0 0 0" mass="3700000" diaginertia="5.85833e+07 3.08333e+07 3.08333e+07"/>
+                        <joint name="shear_8" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
+                        <joint name="bend_8" class="bend" stiffness="1.863e+12" damping="7.452e+09" pos="-5 0 0"/>
+                        <geom name="segment_9_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                        <site name="segment_9_centre" class="instrument"/>
+                        <site name="joint_8" class="instrument" pos="-5 0 0"/>
+                        <site name="buoyancy_9_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                        <site name="buoyancy_9_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                        <site name="hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                        <site name="hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                        <body name="segment_10" pos="10 0 0">
+                          <inertial pos="0 0 0" mass="3700000" diaginertia="5.85833e+07 3.08333e+07 3.08333e+07"/>
+                          <joint name="shear_9" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
+                          <joint name="bend_9" class="bend" stiffness="1.863e+12" damping="7.452e+09" pos="-5 0 0"/>
+                          <geom name="segment_10_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                          <site name="segment_10_centre" class="instrument"/>
+                          <site name="joint_9" class="instrument" pos="-5 0 0"/>
+                          <site name="buoyancy_10_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                          <site name="buoyancy_10_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                          <site name="hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                          <site name="hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                          <body name="segment_11" pos="10 0 0">
+                            <inertial pos="0 0 0" mass="3700000" diaginertia="5.85833e+07 3.08333e+07 3.08333e+07"/>
+                            <joint name="shear_10" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
+                            <joint name="bend_10" class="bend" stiffness="1.863e+12" damping="7.452e+09" pos="-5 0 0"/>
+                            <geom name="segment_11_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                            <site name="segment_11_centre" class="instrument"/>
+                            <site name="joint_10" class="instrument" pos="-5 0 0"/>
+                            <site name="buoyancy_11_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                            <site name="buoyancy_11_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                            <site name="hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                            <site name="hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                            <body name="segment_12" pos="10 0 0">
+                              <inertial pos="-0.0113379 0 0" mass="3675000" diaginertia="5.81866e+07 3.06245e+07 3.06245e+07"/>
+                              <joint name="shear_11" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
+                              <joint name="bend_11" class="bend" stiffness="1.85649e+12" damping="7.42597e+09" pos="-5 0 0"/>
+                              <geom name="segment_12_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                              <site name="segment_12_centre" class="instrument"/>
+                              <site name="joint_11" class="instrument" pos="-5 0 0"/>
+                              <site name="buoyancy_12_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                              <site name="buoyancy_12_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                              <site name="hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                              <site name="hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                              <body name="segment_13" pos="10 0 0">
+                                <inertial pos="-0.0114943 0 0" mass="3625000" diaginertia="5.73949e+07 3.02079e+07 3.02079e+07"/>
+                                <joint name="shear_12" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
+                                <joint name="bend_12" class="bend" stiffness="1.81113e+12" damping="7.24451e+09" pos="-5 0 0"/>
+                                <geom name="segment_13_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                                <site name="segment_13_centre" class="instrument"/>
+                                <site name="joint_12" class="instrument" pos="-5 0 0"/>
+                                <site name="buoyancy_13_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                                <site name="buoyancy_13_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                                <site name="hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                                <site name="hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                                <body name="segment_14" pos="10 0 0">
+                                  <inertial pos="-0.059952 0 0" mass="3475000" diaginertia="5.49971e+07 2.89458e+07 2.89458e+07"/>
+                                  <joint name="shear_13" class="shear" stiffness="1.58733e+10" pos="-5 0 0"/>
+                                  <joint name="bend_13" class="bend" stiffness="1.73921e+12" damping="6.95682e+09" pos="-5 0 0"/>
+                                  <geom name="segment_14_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                                  <site name="segment_14_centre" class="instrument"/>
+                                  <site name="joint_13" class="instrument" pos="-5 0 0"/>
+                                  <site name="buoyancy_14_aft_site" class="spring_site" pos="-2.91309 0 0"/>
+                                  <site name="buoyancy_14_fwd_site" class="spring_site" pos="2.86018 0 0"/>
+                                  <site name="hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                                  <site name="hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                                  <body name="segment_15" pos="10 0 0">
+                                    <inertial pos="-0.0645995 0 0" mass="3225000" diaginertia="5.10369e+07 2.68615e+07 2.68615e+07"/>
+                                    <joint name="shear_14" class="shear" stiffness="1.49944e+10" pos="-5 0 0"/>
+                                    <joint name="bend_14" class="bend" stiffness="1.5502e+12" damping="6.20079e+09" pos="-5 0 0"/>
+                                    <geom name="segment_15_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                                    <site name="segment_15_centre" class="instrument"/>
+                                    <site name="joint_14" class="instrument" pos="-5 0 0"/>
+                                    <site name="buoyancy_15_aft_site" class="spring_site" pos="-2.91394 0 0"/>
+                                    <site name="buoyancy_15_fwd_site" class="spring_site" pos="2.8593 0 0"/>
+                                    <site name="hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                                    <site name="hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                                    <body name="segment_16" pos="10 0 0">
+                                      <inertial pos="-0.212121 0 0" mass="2750000" diaginertia="4.33066e+07 2.27929e+07 2.27929e+07"/>
+                                      <joint name="shear_15" class="shear" stiffness="1.38609e+10" pos="-5 0 0"/>
+                                      <joint name="bend_15" class="bend" stiffness="1.33561e+12" damping="5.34246e+09" pos="-5 0 0"/>
+                                      <geom name="segment_16_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                                      <site name="segment_16_centre" class="instrument"/>
+                                      <site name="joint_15" class="instrument" pos="-5 0 0"/>
+                                      <site name="buoyancy_16_aft_site" class="spring_site" pos="-3.00334 0 0"/>
+                                      <site name="buoyancy_16_fwd_site" class="spring_site" pos="2.76525 0 0"/>
+                                      <site name="hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-3.03429 0 0"/>
+                                      <site name="hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="2.73126 0 0"/>
+                                      <body name="segment_17" pos="10 0 0">
+                                        <inertial pos="-0.284553 0 0" mass="2050000" diaginertia="3.2143e+07 1.69173e+07 1.69173e+07"/>
+                                        <joint name="shear_16" class="shear" stiffness="1.19722e+10" pos="-5 0 0"/>
+                                        <joint name="bend_16" class="bend" stiffness="1.0816e+12" damping="4.32639e+09" pos="-5 0 0"/>
+                                        <geom name="segment_17_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                                        <site name="segment_17_centre" class="instrument"/>
+                                        <site name="joint_16" class="instrument" pos="-5 0 0"/>
+                                        <site name="buoyancy_17_aft_site" class="spring_site" pos="-3.0223 0 0"/>
+                                        <site name="buoyancy_17_fwd_site" class="spring_site" pos="2.74452 0 0"/>
+                                        <site name="hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-3.06599 0 0"/>
+                                        <site name="hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="2.69562 0 0"/>
+                                        <body name="segment_18" pos="10 0 0">
+                                          <inertial pos="-0.393939 0 0" mass="1375000" diaginertia="2.13654e+07 1.12449e+07 1.12449e+07"/>
+                                          <joint name="shear_17" class="shear" stiffness="9.96658e+09" pos="-5 0 0"/>
+                                          <joint name="bend_17" class="bend" stiffness="8.29071e+11" damping="3.31628e+09" pos="-5 0 0"/>
+                                          <geom name="segment_18_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                                          <site name="segment_18_centre" class="instrument"/>
+                                          <site name="joint_17" class="instrument" pos="-5 0 0"/>
+                                          <site name="buoyancy_18_aft_site" class="spring_site" pos="-3.28333 0 0"/>
+                                          <site name="buoyancy_18_fwd_site" class="spring_site" pos="2.42619 0 0"/>
+                                          <site name="hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-3.38834 0 0"/>
+                                          <site name="hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="2.27723 0 0"/>
+                                          <body name="segment_19" pos="10 0 0">
+                                            <inertial pos="-0.747126 0 0" mass="725000" diaginertia="1.07102e+07 5.63697e+06 5.63697e+06"/>
+                                            <joint name="shear_18" class="shear" stiffness="7.95816e+09" pos="-5 0 0"/>
+                                            <joint name="bend_18" class="bend" stiffness="6.15207e+11" damping="2.46083e+09" pos="-5 0 0"/>
+                                            <geom name="segment_19_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
+                                            <site name="segment_19_centre" class="instrument"/>
+                                            <site name="joint_18" class="instrument" pos="-5 0 0"/>
+                                            <site name="buoyancy_19_aft_site" class="spring_site" pos="-3.63095 0 0"/>
+                                            <site name="buoyancy_19_fwd_site" class="spring_site" pos="1.86624 0 0"/>
+                                            <site name="hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-4.02369 0 0"/>
+                                            <site name="hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="0.690356 0 0"/>
+                                          </body>
+                                        </body>
+                                      </body>
+                                    </body>
+                                  </body>
+                                </body>
+                              </body>
+                            </body>
+                          </body>
+                        </body>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+
+  <actuator>
+    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="buoyancy_0_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.47327e+06 -779016"/>
+    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="5.57855e+06 -779016"/>
+    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.81474e+06 -1.13083e+06"/>
+    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.57272e+06 -1.13083e+06"/>
+    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.22368e+07 -1.36956e+06"/>
+    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.32605e+07 -1.36956e+06"/>
+    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.52219e+07 -1.49521e+06"/>
+    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.61594e+07 -1.49521e+06"/>
+    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="buoyancy_4_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72933e+07 -1.5706e+06"/>
+    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="buoyancy_4_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72752e+07 -1.5706e+06"/>
+    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="buoyancy_5_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.75383e+07 -1.59573e+06"/>
+    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="buoyancy_5_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.75205e+07 -1.59573e+06"/>
+    <general name="buoyancy_6_aft" site="buoyancy_6_aft_site" refsite="buoyancy_6_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.77038e+07 -1.60829e+06"/>
+    <general name="buoyancy_6_fwd" site="buoyancy_6_fwd_site" refsite="buoyancy_6_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.78453e+07 -1.60829e+06"/>
+    <general name="buoyancy_7_aft" site="buoyancy_7_aft_site" refsite="buoyancy_7_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.79489e+07 -1.60829e+06"/>
+    <general name="buoyancy_7_fwd" site="buoyancy_7_fwd_site" refsite="buoyancy_7_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.80905e+07 -1.60829e+06"/>
+    <general name="buoyancy_8_aft" site="buoyancy_8_aft_site" refsite="buoyancy_8_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
+    <general name="buoyancy_8_fwd" site="buoyancy_8_fwd_site" refsite="buoyancy_8_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
+    <general name="buoyancy_9_aft" site="buoyancy_9_aft_site" refsite="buoyancy_9_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
+    <general name="buoyancy_9_fwd" site="buoyancy_9_fwd_site" refsite="buoyancy_9_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
+    <general name="buoyancy_10_aft" site="buoyancy_10_aft_site" refsite="buoyancy_10_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
+    <general name="buoyancy_10_fwd" site="buoyancy_10_fwd_site" refsite="buoyancy_10_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
+    <general name="buoyancy_11_aft" site="buoyancy_11_aft_site" refsite="buoyancy_11_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
+    <general name="buoyancy_11_fwd" site="buoyancy_11_fwd_site" refsite="buoyancy_11_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
+    <general name="buoyancy_12_aft" site="buoyancy_12_aft_site" refsite="buoyancy_12_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.80905e+07 -1.60829e+06"/>
+    <general name="buoyancy_12_fwd" site="buoyancy_12_fwd_site" refsite="buoyancy_12_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.79489e+07 -1.60829e+06"/>
+    <general name="buoyancy_13_aft" site="buoyancy_13_aft_site" refsite="buoyancy_13_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.78453e+07 -1.60829e+06"/>
+    <general name="buoyancy_13_fwd" site="buoyancy_13_fwd_site" refsite="buoyancy_13_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.77038e+07 -1.60829e+06"/>
+    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="buoyancy_14_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72368e+07 -1.58316e+06"/>
+    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="buoyancy_14_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.68413e+07 -1.58316e+06"/>
+    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="buoyancy_15_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.60174e+07 -1.5329e+06"/>
+    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="buoyancy_15_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.5609e+07 -1.5329e+06"/>
+    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.39193e+07 -1.40725e+06"/>
+    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.3049e+07 -1.40725e+06"/>
+    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.05596e+07 -1.20622e+06"/>
+    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.54402e+06 -1.20622e+06"/>
+    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.66028e+06 -879534"/>
+    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.82386e+06 -879534"/>
+    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.38001e+06 -427202"/>
+    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.72981e+06 -427202"/>
+    <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="hydrodynamic_viscous_0_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
+    <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="hydrodynamic_viscous_0_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
+    <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="hydrodynamic_viscous_1_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
+    <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="hydrodynamic_viscous_1_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
+    <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="hydrodynamic_viscous_2_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
+    <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="hydrodynamic_viscous_2_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
+    <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="hydrodynamic_viscous_3_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
+    <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="hydrodynamic_viscous_3_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
+    <general name="hydrodynamic_viscous_4_aft" site="hydrodynamic_viscous_4_aft_site" refsite="hydrodynamic_viscous_4_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_4_fwd" site="hydrodynamic_viscous_4_fwd_site" refsite="hydrodynamic_viscous_4_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_5_aft" site="hydrodynamic_viscous_5_aft_site" refsite="hydrodynamic_viscous_5_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_5_fwd" site="hydrodynamic_viscous_5_fwd_site" refsite="hydrodynamic_viscous_5_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_6_aft" site="hydrodynamic_viscous_6_aft_site" refsite="hydrodynamic_viscous_6_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_6_fwd" site="hydrodynamic_viscous_6_fwd_site" refsite="hydrodynamic_viscous_6_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_7_aft" site="hydrodynamic_viscous_7_aft_site" refsite="hydrodynamic_viscous_7_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_7_fwd" site="hydrodynamic_viscous_7_fwd_site" refsite="hydrodynamic_viscous_7_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_8_aft" site="hydrodynamic_viscous_8_aft_site" refsite="hydrodynamic_viscous_8_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_8_fwd" site="hydrodynamic_viscous_8_fwd_site" refsite="hydrodynamic_viscous_8_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_9_aft" site="hydrodynamic_viscous_9_aft_site" refsite="hydrodynamic_viscous_9_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_9_fwd" site="hydrodynamic_viscous_9_fwd_site" refsite="hydrodynamic_viscous_9_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_10_aft" site="hydrodynamic_viscous_10_aft_site" refsite="hydrodynamic_viscous_10_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_10_fwd" site="hydrodynamic_viscous_10_fwd_site" refsite="hydrodynamic_viscous_10_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_11_aft" site="hydrodynamic_viscous_11_aft_site" refsite="hydrodynamic_viscous_11_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_11_fwd" site="hydrodynamic_viscous_11_fwd_site" refsite="hydrodynamic_viscous_11_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_12_aft" site="hydrodynamic_viscous_12_aft_site" refsite="hydrodynamic_viscous_12_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_12_fwd" site="hydrodynamic_viscous_12_fwd_site" refsite="hydrodynamic_viscous_12_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_13_aft" site="hydrodynamic_viscous_13_aft_site" refsite="hydrodynamic_viscous_13_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_13_fwd" site="hydrodynamic_viscous_13_fwd_site" refsite="hydrodynamic_viscous_13_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_14_aft" site="hydrodynamic_viscous_14_aft_site" refsite="hydrodynamic_viscous_14_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_14_fwd" site="hydrodynamic_viscous_14_fwd_site" refsite="hydrodynamic_viscous_14_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_15_aft" site="hydrodynamic_viscous_15_aft_site" refsite="hydrodynamic_viscous_15_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_15_fwd" site="hydrodynamic_viscous_15_fwd_site" refsite="hydrodynamic_viscous_15_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="hydrodynamic_viscous_16_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
+    <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="hydrodynamic_viscous_16_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
+    <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="hydrodynamic_viscous_17_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
+    <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="hydrodynamic_viscous_17_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
+    <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="hydrodynamic_viscous_18_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
+    <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="hydrodynamic_viscous_18_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
+    <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="hydrodynamic_viscous_19_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
+    <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="hydrodynamic_viscous_19_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
+  </actuator>
+</mujoco>

@@ -1,0 +1,304 @@
+"""Modal model of a built hull: linearise the compiled MuJoCo model and solve K φ = ω² M φ.
+
+The mass matrix comes from MuJoCo (``mj_fullM``); stiffness and damping are central differences of the
+generalised force ``qfrc_passive + qfrc_actuator − qfrc_bias`` in position and velocity about the rest
+state (TOOLCHAIN.md: this matches ``mjd_transitionFD`` and an FFT of free vibration).  Modes are reported
+with their kind, node count, shape along the hull, bending moment per unit modal amplitude, the modal mass
+N_nn of SSC-306 eq. 2-9, and the true damping of the linear model, both as the diagonal (uncoupled)
+modal value ζ_n = φₙᵀCφₙ/(2ωₙ) that SSC-306 eq. 2-19 assumes and as the exact complex-mode value.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+import scipy.linalg
+
+from . import names
+from .build import HullModel
+from .errors import ModelError
+
+DEFAULT_MODES = 12
+_FD_STEP = 1e-6
+
+
+@dataclass(frozen=True, eq=False)
+class Linearisation:
+    """The linear model M q̈ + C q̇ + K q = f about the rest state, in generalised coordinates (SI)."""
+
+    mass: np.ndarray
+    stiffness: np.ndarray
+    damping: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class ModalModel:
+    """Natural modes of a hull model, ascending in frequency.
+
+    Parameters
+    ----------
+    omega
+        Undamped natural circular frequencies ωₙ, in rad/s.
+    shapes
+        Mass-normalised mode vectors in generalised coordinates (nv × n): φᵀMφ = I.
+    kinds
+        ``"heave"``, ``"pitch"`` or ``"bending"`` per mode.
+    nodes
+        Number of nodes of the deflection (None for heave and pitch).
+    stations_x
+        Positions along the hull of the shape samples: segment centres and joints, sorted, in m.
+    deflection
+        Vertical deflection w at ``stations_x`` per unit modal coordinate (mass-normalised), in m.
+    slope
+        Slope dw/dx at ``stations_x`` per unit modal coordinate, in rad.
+    joints_x
+        Joint positions, in m.
+    bending_moment
+        Bending moment at each joint per unit modal coordinate, sagging positive, in N·m.
+    modal_mass
+        N_nn of eq. 2-9 for the shape scaled to unit peak deflection, in kg.
+    zeta_modal
+        φₙᵀCφₙ/(2ωₙ): the damping ratio if the damping matrix were diagonal in the modes.
+    zeta
+        Exact damping ratio of the damped (complex) mode that corresponds to each mode.
+    damped_omega
+        |λ| of that complex mode, in rad/s.
+    linear
+        The linearisation it came from.
+    """
+
+    omega: np.ndarray
+    shapes: np.ndarray
+    kinds: tuple[str, ...]
+    nodes: tuple[int | None, ...]
+    stations_x: np.ndarray
+    deflection: np.ndarray
+    slope: np.ndarray
+    joints_x: np.ndarray
+    bending_moment: np.ndarray
+    modal_mass: np.ndarray
+    zeta_modal: np.ndarray
+    zeta: np.ndarray
+    damped_omega: np.ndarray
+    linear: Linearisation
+
+    @property
+    def frequency_hz(self) -> np.ndarray:
+        """Natural frequencies ωₙ/2π, in Hz."""
+        return self.omega / (2 * np.pi)
+
+    def __len__(self) -> int:
+        return len(self.omega)
+
+    def label(self, n: int) -> str:
+        """A readable name of mode n: 'heave', 'pitch' or 'k-node'."""
+        return self.kinds[n] if self.nodes[n] is None else f"{self.nodes[n]}-node"
+
+
+def rest_data(hull_model: HullModel) -> mujoco.MjData:
+    """A fresh MjData at the rest state, forward dynamics evaluated."""
+    data = mujoco.MjData(hull_model.model)
+    mujoco.mj_forward(hull_model.model, data)
+    return data
+
+
+def generalised_force(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+    """qfrc_passive + qfrc_actuator − qfrc_bias at the current state, in N or N·m per DOF."""
+    mujoco.mj_forward(model, data)
+    return data.qfrc_passive + data.qfrc_actuator - data.qfrc_bias
+
+
+def linearise(hull_model: HullModel) -> Linearisation:
+    """Mass, stiffness and damping matrices about the rest state (central differences)."""
+    model = hull_model.model
+    nv = model.nv
+    data = rest_data(hull_model)
+    mass = np.zeros((nv, nv))
+    mujoco.mj_fullM(model, data, mass)
+    qpos0 = data.qpos.copy()
+    stiffness = np.zeros((nv, nv))
+    damping = np.zeros((nv, nv))
+    for k in range(nv):
+        cols = []
+        for sign in (1.0, -1.0):
+            dq = np.zeros(nv)
+            dq[k] = sign * _FD_STEP
+            data.qpos[:] = qpos0
+            mujoco.mj_integratePos(model, data.qpos, dq, 1.0)
+            data.qvel[:] = 0
+            cols.append(generalised_force(model, data))
+        stiffness[:, k] = -(cols[0] - cols[1]) / (2 * _FD_STEP)
+        cols = []
+        for sign in (1.0, -1.0):
+            data.qpos[:] = qpos0
+            data.qvel[:] = 0
+            data.qvel[k] = sign * _FD_STEP
+            cols.append(generalised_force(model, data))
+        damping[:, k] = -(cols[0] - cols[1]) / (2 * _FD_STEP)
+    data.qpos[:] = qpos0
+    data.qvel[:] = 0
+    return Linearisation(mass=0.5 * (mass + mass.T), stiffness=0.5 * (stiffness + stiffness.T),
+                         damping=0.5 * (damping + damping.T))
+
+
+def station_jacobians(hull_model: HullModel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Deflection and slope Jacobians at the shape stations (segment centres and joints).
+
+    Returns
+    -------
+    x, jac_w, jac_slope
+        Station positions (m, sorted), ∂w/∂q (m per unit q) and ∂(dw/dx)/∂q (rad per unit q).
+    """
+    model = hull_model.model
+    data = rest_data(hull_model)
+    n = hull_model.n_segments
+    site_names = [names.centre_site(i) for i in range(n)] + [names.joint_site(j) for j in range(n - 1)]
+    xs, rows_w, rows_s = [], [], []
+    jacp = np.zeros((3, model.nv))
+    jacr = np.zeros((3, model.nv))
+    for name in site_names:
+        sid = hull_model.site(name)
+        mujoco.mj_jacSite(model, data, jacp, jacr, sid)
+        xs.append(float(data.site_xpos[sid, 0]))
+        rows_w.append(jacp[2].copy())
+        rows_s.append(-jacr[1].copy())  # rotation about +y turns +x towards −z
+    order = np.argsort(xs, kind="stable")
+    return np.array(xs)[order], np.array(rows_w)[order], np.array(rows_s)[order]
+
+
+def modal_analysis(hull_model: HullModel, n_modes: int = DEFAULT_MODES) -> ModalModel:
+    """Natural modes of a built hull model.
+
+    Parameters
+    ----------
+    hull_model
+        The built model.
+    n_modes
+        How many modes to report (at most the number of DOFs).
+    """
+    lin = linearise(hull_model)
+    nv = lin.mass.shape[0]
+    n_modes = min(n_modes, nv)
+    try:
+        omega_sq, vectors = scipy.linalg.eigh(lin.stiffness, lin.mass)
+    except np.linalg.LinAlgError as exc:
+        raise ModelError(f"modal analysis failed: {exc}") from exc
+    if omega_sq[0] <= 0:
+        raise ModelError(f"the hull model has a non-positive eigenvalue ω² = {omega_sq[0]:.3g} rad²/s²: "
+                         "it is not restrained (check the buoyancy springs)")
+    x, jac_w, jac_s = station_jacobians(hull_model)
+    _separate_rigid_pair(omega_sq, vectors, lin.mass, jac_w)
+    vectors = vectors[:, :n_modes]
+    omega = np.sqrt(omega_sq[:n_modes])
+    deflection = jac_w @ vectors
+    # Sign: positive deflection at the forward end.
+    signs = np.where(deflection[-1] < 0, -1.0, 1.0)
+    vectors = vectors * signs
+    deflection = deflection * signs
+    slope = jac_s @ vectors
+
+    bend = hull_model.bend_dofs()
+    joint_k = hull_model.segmented.joint_stiffness
+    moment = -(joint_k[:, None] * vectors[bend]) if bend.size else np.zeros((0, n_modes))
+
+    kinds, nodes = [], []
+    for n in range(n_modes):
+        count = _count_nodes(_hull_ends_deflection(x, deflection[:, n], slope[:, n], hull_model))
+        if n < 2 and count <= 1:
+            kinds.append("heave" if count == 0 else "pitch")
+            nodes.append(None)
+        else:
+            kinds.append("bending")
+            nodes.append(count)
+    peak = np.max(np.abs(deflection), axis=0)
+    modal_mass = 1.0 / peak**2
+
+    zeta_modal = np.einsum("in,ij,jn->n", vectors, lin.damping, vectors) / (2 * omega)
+    zeta, damped = _complex_mode_damping(lin, vectors)
+    return ModalModel(omega=omega, shapes=vectors, kinds=tuple(kinds), nodes=tuple(nodes), stations_x=x,
+                      deflection=deflection, slope=slope, joints_x=hull_model.segmented.joints.copy(),
+                      bending_moment=moment, modal_mass=modal_mass, zeta_modal=zeta_modal, zeta=zeta,
+                      damped_omega=damped, linear=lin)
+
+
+def _separate_rigid_pair(omega_sq: np.ndarray, vectors: np.ndarray, mass: np.ndarray,
+                         jac_w: np.ndarray) -> None:
+    """Within a degenerate heave–pitch pair (uniform hulls), rotate to pure heave and pure pitch.
+
+    The heave vector is the combination whose deflection is most nearly uniform along the hull; pitch is its
+    mass-orthogonal complement.  Works in place.
+    """
+    if len(omega_sq) < 2 or not np.isclose(omega_sq[0], omega_sq[1], rtol=1e-7):
+        return
+    basis = vectors[:, :2]
+    w = jac_w @ basis
+    centred = w - w.mean(axis=0)
+    # Minimise the deflection's variance relative to its size: smallest generalised eigenvector.
+    _, coeff = scipy.linalg.eigh(centred.T @ centred, w.T @ w)
+    heave = basis @ coeff[:, 0]
+    heave /= np.sqrt(heave @ mass @ heave)
+    pitch = basis @ coeff[:, 1]
+    pitch -= (heave @ mass @ pitch) * heave
+    pitch /= np.sqrt(pitch @ mass @ pitch)
+    vectors[:, 0] = heave
+    vectors[:, 1] = pitch
+
+
+def _hull_ends_deflection(x, w, slope, hull_model: HullModel) -> np.ndarray:
+    """Deflection at the stations with the two hull ends added (rigid end halves)."""
+    length = hull_model.hull.length
+    w_aft = w[0] + slope[0] * (0.0 - x[0])
+    w_fwd = w[-1] + slope[-1] * (length - x[-1])
+    return np.concatenate(([w_aft], w, [w_fwd]))
+
+
+def _count_nodes(w: np.ndarray) -> int:
+    """Sign changes of a deflection curve, ignoring values below 10⁻⁶ of its peak."""
+    tol = 1e-6 * np.max(np.abs(w))
+    signs = np.sign(w[np.abs(w) > tol])
+    return int(np.sum(signs[1:] != signs[:-1]))
+
+
+def _complex_mode_damping(lin: Linearisation, vectors: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Exact damping ratio of the complex mode that best matches each undamped mode (by MAC)."""
+    nv = lin.mass.shape[0]
+    n_modes = vectors.shape[1]
+    if not np.any(lin.damping):
+        omega = np.sqrt(np.maximum(np.diag(vectors.T @ lin.stiffness @ vectors), 0.0))
+        return np.zeros(n_modes), omega
+    minv = np.linalg.inv(lin.mass)
+    a = np.block([[np.zeros((nv, nv)), np.eye(nv)], [-minv @ lin.stiffness, -minv @ lin.damping]])
+    eigvals, eigvecs = np.linalg.eig(a)
+    keep = eigvals.imag > 0
+    poles, psi = eigvals[keep], eigvecs[:nv, keep]
+    zeta = np.full(n_modes, np.nan)
+    damped = np.full(n_modes, np.nan)
+    weighted = lin.mass @ vectors
+    for n in range(n_modes):
+        mac = np.abs(weighted[:, n].conj() @ psi) ** 2 / (
+            np.real(np.einsum("ik,ij,jk->k", psi.conj(), lin.mass, psi)) * (vectors[:, n] @ weighted[:, n]))
+        best = int(np.argmax(mac))
+        damped[n] = abs(poles[best])
+        zeta[n] = -poles[best].real / abs(poles[best])
+    return zeta, damped
+
+
+def recommended_timestep(hull_model: HullModel, kept_modes: int = 10) -> float:
+    """A time step for RK4 from the model's own frequencies, in s.
+
+    It keeps ωₘₐₓ·dt ≤ 0.5 for the highest mode of the model (well inside RK4's stability limit of about 2.8)
+    and ω₁₀·dt ≤ 0.05 for the highest mode kept (RK4's amplitude error per step is about (ω dt)⁶/144, so
+    10⁶ steps lose under 10⁻⁴ of that mode's energy).  The result is rounded down to 1, 2 or 5 × 10ᵏ.
+    """
+    lin = linearise(hull_model)
+    omega_sq = scipy.linalg.eigh(lin.stiffness, lin.mass, eigvals_only=True)
+    omega = np.sqrt(np.maximum(omega_sq, 0.0))
+    kept = omega[min(kept_modes, len(omega)) - 1]
+    dt = min(0.5 / omega[-1], 0.05 / kept)
+    exponent = np.floor(np.log10(dt))
+    for mantissa in (5.0, 2.0, 1.0):
+        if mantissa * 10**exponent <= dt:
+            return float(mantissa * 10**exponent)
+    return float(10**exponent)

@@ -1,0 +1,71 @@
+"""Every MJCF name the rig uses, in one place, readable by pattern.
+
+Names carry indices counted from aft (segment 0 at x = 0) to forward.  Use the patterns to select groups
+(``re.fullmatch(SEGMENT_PATTERN, name)``) and read elements by name, never by index.
+"""
+
+from __future__ import annotations
+
+HEAVE_JOINT = "root_heave"
+PITCH_JOINT = "root_pitch"
+WATER_GEOM = "water_surface"
+FLOOR_GEOM = "floor"
+
+SEGMENT_PATTERN = r"segment_(\d+)"
+BEND_PATTERN = r"bend_(\d+)"
+SHEAR_PATTERN = r"shear_(\d+)"
+CENTRE_SITE_PATTERN = r"segment_(\d+)_centre"
+JOINT_SITE_PATTERN = r"joint_(\d+)"
+#: Ground elements: buoyancy springs and viscous dampers, two per segment (aft and forward point).
+GROUND_PATTERN = r"(buoyancy|structural_viscous|hydrodynamic_viscous)_(\d+)_(aft|fwd)"
+GROUND_KINDS = ("buoyancy", "structural_viscous", "hydrodynamic_viscous")
+
+
+def segment(i: int) -> str:
+    """Body of rigid segment i."""
+    return f"segment_{i}"
+
+
+def segment_visual(i: int) -> str:
+    """Visual box of segment i."""
+    return f"segment_{i}_visual"
+
+
+def centre_site(i: int) -> str:
+    """Instrument site at the geometric centre of segment i, on the neutral axis."""
+    return f"segment_{i}_centre"
+
+
+def joint_site(j: int) -> str:
+    """Instrument site at joint j (between segments j and j+1), on the forward segment."""
+    return f"joint_{j}"
+
+
+def bend_joint(j: int) -> str:
+    """Bending hinge at joint j."""
+    return f"bend_{j}"
+
+
+def shear_joint(j: int) -> str:
+    """Shear slide at joint j."""
+    return f"shear_{j}"
+
+
+def weight_body(i: int) -> str:
+    """Added-mass weight body bolted to segment i (in-air test, SSC-306 section 3.5.5.1)."""
+    return f"weight_{i}"
+
+
+def ground_element(kind: str, i: int, side: str) -> str:
+    """Ground spring or damper actuator of ``kind`` (see :data:`GROUND_KINDS`) on segment i, side aft/fwd."""
+    return f"{kind}_{i}_{side}"
+
+
+def ground_site(kind: str, i: int, side: str) -> str:
+    """Hull-side site of a ground element."""
+    return f"{ground_element(kind, i, side)}_site"
+
+
+def ground_reference(kind: str, i: int, side: str) -> str:
+    """World-fixed reference site of a ground element."""
+    return f"{ground_element(kind, i, side)}_ground"

@@ -1,0 +1,129 @@
+"""Units at the edges: parse values with pint, hand SI floats to the rest of the package.
+
+Every physical value in an input file may be a plain number (read as SI) or a string with a unit, such as
+``"988.5 ft"``, ``"74000 long_ton"`` or ``"1.9286e6 long_ton/ft**2"``.
+
+Gravitational (engineering) units
+---------------------------------
+SSC-306 writes forces in tons and pounds, as naval architects of its time did: its Table 3-2 gives
+``E = 1.9286e6 ton/ft²`` and ``ρ = 6.22 ton·s²/ft²``.  Pint reads ``long_ton`` as a mass.  Where a value's
+dimension is that of the expected quantity with force replaced by mass (that is, the expected dimension times
+s²/m), the mass unit is read as its weight under standard gravity g₀ = 9.80665 m/s², exactly as
+``long_ton_force`` would be.  Any other mismatch is an error.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+import pint
+
+from .errors import InputError
+
+STANDARD_GRAVITY = 9.80665
+"""Standard acceleration of gravity g₀, in m/s²."""
+
+#: Named physical dimensions used by hull and scenario files, with their SI unit.
+DIMENSIONS: dict[str, str] = {
+    "dimensionless": "dimensionless",
+    "length": "m",
+    "area": "m**2",
+    "mass": "kg",
+    "time": "s",
+    "frequency": "Hz",
+    "angular_frequency": "rad/s",
+    "force": "N",
+    "pressure": "Pa",
+    "density": "kg/m**3",
+    "mass_per_length": "kg/m",
+    "rotary_inertia_per_length": "kg*m",
+    "second_moment_of_area": "m**4",
+    "bending_stiffness": "N*m**2",
+    "shear_stiffness": "N",
+    "spring_per_length": "N/m**2",
+    "damping_per_length": "N*s/m**2",
+    "rotational_damping_per_length": "N*s",
+    "stiffness": "N/m",
+    "damping": "N*s/m",
+    "acceleration": "m/s**2",
+    "velocity": "m/s",
+    "flow": "m**3/s",
+    "power": "W",
+}
+
+
+@lru_cache(maxsize=1)
+def registry() -> pint.UnitRegistry:
+    """Return the package's one pint registry."""
+    return pint.UnitRegistry()
+
+
+def to_si(value: object, dimension: str, *, source: str | None = None, key: str | None = None) -> float:
+    """Convert one input value to a float in the SI unit of ``dimension``.
+
+    Parameters
+    ----------
+    value
+        A number (already SI) or a string with a unit.
+    dimension
+        A key of :data:`DIMENSIONS`.
+    source, key
+        Where the value came from, for error messages.
+
+    Returns
+    -------
+    float
+        The value in the SI unit ``DIMENSIONS[dimension]``.
+    """
+    if isinstance(value, bool):
+        raise InputError(f"must be a number or a quantity string in {DIMENSIONS[dimension]}, got {value!r}",
+                         source=source, key=key)
+    if isinstance(value, int | float):
+        result = float(value)
+    elif isinstance(value, str):
+        result = _parse_quantity(value, dimension, source=source, key=key)
+    else:
+        raise InputError(
+            f"must be a number or a quantity string such as '1.5 {DIMENSIONS[dimension]}', got {value!r}",
+            source=source, key=key)
+    if not np.isfinite(result):
+        raise InputError(f"must be finite, got {value!r}", source=source, key=key)
+    return result
+
+
+def _parse_quantity(text: str, dimension: str, *, source: str | None, key: str | None) -> float:
+    ureg = registry()
+    target = ureg.Unit(DIMENSIONS[dimension])
+    try:
+        quantity = ureg.Quantity(text)
+    except Exception as exc:  # pint raises several unrelated types for unparsable text
+        raise InputError(f"must be a quantity in {target:~} such as '1.5 {target:~}', got {text!r} ({exc})",
+                         source=source, key=key) from None
+    if not isinstance(quantity, pint.Quantity):
+        quantity = ureg.Quantity(float(quantity), "dimensionless")
+    if quantity.check(target.dimensionality):
+        return float(quantity.to(target).magnitude)
+    weight = quantity * ureg.Quantity(STANDARD_GRAVITY, "m/s**2")
+    if weight.check(target.dimensionality):
+        return float(weight.to(target).magnitude)
+    raise InputError(
+        f"must have the dimension of {dimension.replace('_', ' ')} ({target:~}), "
+        f"got {text!r} with dimension {quantity.dimensionality}",
+        source=source, key=key)
+
+
+def from_si(value: float, unit: str) -> float:
+    """Express an SI value in another unit, for reports in the seed's units.
+
+    Parameters
+    ----------
+    value
+        The SI value.
+    unit
+        The unit to express it in; its SI base is inferred by pint.
+    """
+    ureg = registry()
+    target = ureg.Unit(unit)
+    base = ureg.Quantity(1.0, target).to_base_units()
+    return float(value / base.magnitude)

@@ -1,0 +1,31 @@
+"""Shared fixtures: the shipped hulls and small builders."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from virtualrig.hull import load_hull
+from virtualrig.paths import scenarios_dir
+
+HULLS_DIR = scenarios_dir() / "hulls"
+SHIPPED_HULLS = sorted(p.stem for p in HULLS_DIR.glob("*.toml"))
+
+
+@pytest.fixture(scope="session")
+def cort():
+    """The uniform CORT hull of SSC-306 Table 3-2."""
+    return load_hull(HULLS_DIR / "cort.toml")
+
+
+@pytest.fixture()
+def write_toml(tmp_path: Path):
+    """Write a TOML text to a temporary file and return its path."""
+
+    def _write(text: str, name: str = "hull.toml") -> Path:
+        path = tmp_path / name
+        path.write_text(text, encoding="utf-8")
+        return path
+
+    return _write

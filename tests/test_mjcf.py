@@ -1,0 +1,53 @@
+"""The MJCF builder: golden files in mjcf/generated, naming, and MuJoCo warnings."""
+
+import re
+
+import mujoco
+import pytest
+
+from conftest import HULLS_DIR, SHIPPED_HULLS
+from virtualrig import names
+from virtualrig.build import build
+from virtualrig.hull import load_hull
+from virtualrig.paths import mjcf_dir
+
+
+@pytest.mark.parametrize("name", SHIPPED_HULLS)
+def test_generated_models_are_in_sync_with_the_builder(name):
+    golden = mjcf_dir() / "generated" / f"{name}.xml"
+    assert golden.exists(), f"missing {golden}: run `virtualrig build {HULLS_DIR / name}.toml -o {golden}`"
+    built = build(load_hull(HULLS_DIR / f"{name}.toml")).xml()
+    assert built == golden.read_text(encoding="utf-8"), (
+        f"{golden} is stale: regenerate it with `virtualrig build scenarios/hulls/{name}.toml -o {golden}`")
+
+
+@pytest.mark.parametrize("name", SHIPPED_HULLS)
+def test_generated_models_load_in_mujoco_and_step_without_warnings(name):
+    model = mujoco.MjModel.from_xml_path(str(mjcf_dir() / "generated" / f"{name}.xml"))
+    data = mujoco.MjData(model)
+    mujoco.mj_step(model, data, 500)
+    assert not any(w.number for w in data.warning)
+
+
+def test_every_element_is_named_by_pattern(cort):
+    model = build(cort, 12).model
+    for obj, count in ((mujoco.mjtObj.mjOBJ_BODY, model.nbody), (mujoco.mjtObj.mjOBJ_JOINT, model.njnt),
+                       (mujoco.mjtObj.mjOBJ_SITE, model.nsite), (mujoco.mjtObj.mjOBJ_ACTUATOR, model.nu)):
+        for i in range(1 if obj == mujoco.mjtObj.mjOBJ_BODY else 0, count):
+            assert mujoco.mj_id2name(model, obj, i), f"unnamed {obj} {i}"
+    bodies = [model.body(i).name for i in range(1, model.nbody)]
+    assert all(re.fullmatch(names.SEGMENT_PATTERN, b) for b in bodies)
+    actuators = [model.actuator(i).name for i in range(model.nu)]
+    assert all(re.fullmatch(names.GROUND_PATTERN, a) for a in actuators)
+    assert len([j for j in range(model.njnt) if re.fullmatch(names.BEND_PATTERN, model.joint(j).name)]) == 11
+
+
+def test_hinge_spring_reads_the_bending_moment_alone(cort):
+    """Buoyancy springs are actuators, so a hinge's qfrc_spring is its bending moment (TOOLCHAIN.md)."""
+    hull_model = build(cort, 12)
+    data = mujoco.MjData(hull_model.model)
+    dof = hull_model.dof(names.bend_joint(5))
+    data.qpos[hull_model.model.jnt_qposadr[hull_model.model.joint(names.bend_joint(5)).id]] = 1e-4
+    data.qpos[0] = 0.2  # heave loads every buoyancy spring
+    mujoco.mj_forward(hull_model.model, data)
+    assert data.qfrc_spring[dof] == pytest.approx(-hull_model.segmented.joint_stiffness[5] * 1e-4, rel=1e-12)

@@ -1,0 +1,45 @@
+"""Units at the edges: pint strings, gravitational units, and dimension errors."""
+
+import pytest
+
+from virtualrig.errors import InputError
+from virtualrig.units import to_si
+
+FT = 0.3048
+LONG_TON_KG = 1016.0469088
+G0 = 9.80665
+
+
+def test_plain_numbers_are_si():
+    assert to_si(3.5, "length") == 3.5
+
+
+@pytest.mark.parametrize(("text", "dimension", "expected"), [
+    ("988.5 ft", "length", 988.5 * FT),
+    ("74000 long_ton", "mass", 74000 * LONG_TON_KG),
+    ("1/3 Hz", "frequency", 1 / 3),
+    ("500000 psi", "pressure", 500000 * 4.4482216152605 / 0.0254**2),
+])
+def test_units_convert(text, dimension, expected):
+    assert to_si(text, dimension) == pytest.approx(expected, rel=1e-9)
+
+
+def test_gravitational_ton_reads_as_its_weight():
+    # SSC-306 Table 3-2 gives E = 1.9286e6 ton/ft^2 with tons of force: that is steel's modulus.
+    e = to_si("1.9286e6 long_ton/ft**2", "pressure")
+    assert e == pytest.approx(1.9286e6 * LONG_TON_KG * G0 / FT**2, rel=1e-9)
+    assert 2.0e11 < e < 2.1e11
+    rho = to_si("6.22 long_ton*s**2/ft**2", "mass_per_length")
+    assert rho == pytest.approx(6.22 * LONG_TON_KG * G0 / FT**2, rel=1e-9)
+
+
+def test_wrong_dimension_is_an_error_naming_the_key():
+    with pytest.raises(InputError, match=r"hull.toml, key 'stiffness.bending'.*must have the dimension of "
+                                         r"bending stiffness.*'3 m'"):
+        to_si("3 m", "bending_stiffness", source="hull.toml", key="stiffness.bending")
+
+
+@pytest.mark.parametrize("bad", ["three metres", True, [1, 2], "nan m"])
+def test_unparsable_values_are_errors(bad):
+    with pytest.raises(InputError):
+        to_si(bad, "length")
