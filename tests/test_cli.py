@@ -3,6 +3,7 @@
 import json
 
 import mujoco
+import pytest
 
 from virtualrig.cli import main
 
@@ -40,3 +41,36 @@ def test_build_writes_loadable_mjcf(tmp_path, capsys):
     model = mujoco.MjModel.from_xml_path(str(out))
     assert model.nbody == 11 and model.nv == 11
     assert not list(tmp_path.glob("sub/.*tmp"))
+
+
+def test_size_exciter_json_keys_and_values(capsys):
+    assert main(["size-exciter", "--force", "20 kip", "--frequency", "1/3 Hz", "--stroke", "24 in",
+                 "--pressure", "3000 psi", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert set(doc) >= {"g_max", "moving_weight_N", "piston_area_m2", "servo_flow_m3_s", "rated_flow_m3_s",
+                        "supply_flow_m3_s"}
+    assert doc["moving_weight_N"] / 4448.2216 == pytest.approx(143, rel=0.02)
+    assert main(["size-exciter", "--force", "20 kip", "--frequency", "1/3 Hz", "--stroke", "24 in"]) == 0
+    assert "gpm" in capsys.readouterr().out
+
+
+def test_size_exciter_rejects_wrong_units(capsys):
+    assert main(["size-exciter", "--force", "20 m", "--frequency", "1 Hz", "--stroke", "24 in"]) == 2
+    assert "--force" in capsys.readouterr().err
+
+
+def test_plan_json_document(capsys):
+    assert main(["plan", "--mode", "1", "--exciters", "3", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["mode"] == 1 and doc["mode_label"] == "2-node"
+    assert len(doc["exciters"]) == 3
+    for e in doc["exciters"]:
+        assert {"x_m", "force_amplitude_N", "stroke_m", "force_limit_exceeded", "stroke_limit_exceeded"} <= set(e)
+    assert 0.95 <= doc["modal_purity"] <= 1.0
+    assert [m["label"] for m in doc["suppressed_modes"]] == ["pitch", "heave"]
+
+
+def test_plan_over_the_stroke_warns_on_stderr(capsys):
+    assert main(["plan", "--mode", "1", "--stroke", "10 in", "--amplitude", "30 mm"]) == 0
+    captured = capsys.readouterr()
+    assert "OVER LIMIT" in captured.out and "warning: exciter" in captured.err

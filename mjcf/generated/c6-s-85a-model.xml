@@ -94,7 +94,7 @@
       <site name="buoyancy_0_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
       <body name="segment_1" pos="0.09525 0 0">
         <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-        <joint name="bend_0" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+        <joint name="bend_0" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
         <geom name="segment_1_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
         <site name="segment_1_centre" class="instrument"/>
         <site name="joint_0" class="instrument" pos="-0.047625 0 0"/>
@@ -102,7 +102,7 @@
         <site name="buoyancy_1_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
         <body name="segment_2" pos="0.09525 0 0">
           <inertial pos="5.55112e-17 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-          <joint name="bend_1" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+          <joint name="bend_1" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
           <geom name="segment_2_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
           <site name="segment_2_centre" class="instrument"/>
           <site name="joint_1" class="instrument" pos="-0.047625 0 0"/>
@@ -110,7 +110,7 @@
           <site name="buoyancy_2_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
           <body name="segment_3" pos="0.09525 0 0">
             <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-            <joint name="bend_2" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+            <joint name="bend_2" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
             <geom name="segment_3_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
             <site name="segment_3_centre" class="instrument"/>
             <site name="joint_2" class="instrument" pos="-0.047625 0 0"/>
@@ -118,7 +118,7 @@
             <site name="buoyancy_3_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
             <body name="segment_4" pos="0.09525 0 0">
               <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-              <joint name="bend_3" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+              <joint name="bend_3" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
               <geom name="segment_4_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
               <site name="segment_4_centre" class="instrument"/>
               <site name="joint_3" class="instrument" pos="-0.047625 0 0"/>
@@ -126,7 +126,7 @@
               <site name="buoyancy_4_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
               <body name="segment_5" pos="0.09525 0 0">
                 <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                <joint name="bend_4" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                <joint name="bend_4" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                 <geom name="segment_5_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                 <site name="segment_5_centre" class="instrument"/>
                 <site name="joint_4" class="instrument" pos="-0.047625 0 0"/>
@@ -134,7 +134,7 @@
                 <site name="buoyancy_5_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                 <body name="segment_6" pos="0.09525 0 0">
                   <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                  <joint name="bend_5" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                  <joint name="bend_5" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                   <geom name="segment_6_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                   <site name="segment_6_centre" class="instrument"/>
                   <site name="joint_5" class="instrument" pos="-0.047625 0 0"/>
@@ -142,7 +142,7 @@
                   <site name="buoyancy_6_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                   <body name="segment_7" pos="0.09525 0 0">
                     <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                    <joint name="bend_6" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                    <joint name="bend_6" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                     <geom name="segment_7_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                     <site name="segment_7_centre" class="instrument"/>
                     <site name="joint_6" class="instrument" pos="-0.047625 0 0"/>
@@ -150,7 +150,7 @@
                     <site name="buoyancy_7_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                     <body name="segment_8" pos="0.09525 0 0">
                       <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                      <joint name="bend_7" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                      <joint name="bend_7" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                       <geom name="segment_8_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                       <site name="segment_8_centre" class="instrument"/>
                       <site name="joint_7" class="instrument" pos="-0.047625 0 0"/>
@@ -158,7 +158,7 @@
                       <site name="buoyancy_8_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                       <body name="segment_9" pos="0.09525 0 0">
                         <inertial pos="1.11022e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                        <joint name="bend_8" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                        <joint name="bend_8" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                         <geom name="segment_9_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                         <site name="segment_9_centre" class="instrument"/>
                         <site name="joint_8" class="instrument" pos="-0.047625 0 0"/>
@@ -166,7 +166,7 @@
                         <site name="buoyancy_9_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                         <body name="segment_10" pos="0.09525 0 0">
                           <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                          <joint name="bend_9" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                          <joint name="bend_9" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                           <geom name="segment_10_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                           <site name="segment_10_centre" class="instrument"/>
                           <site name="joint_9" class="instrument" pos="-0.047625 0 0"/>
@@ -174,7 +174,7 @@
                           <site name="buoyancy_10_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                           <body name="segment_11" pos="0.09525 0 0">
                             <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                            <joint name="bend_10" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                            <joint name="bend_10" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                             <geom name="segment_11_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                             <site name="segment_11_centre" class="instrument"/>
                             <site name="joint_10" class="instrument" pos="-0.047625 0 0"/>
@@ -182,7 +182,7 @@
                             <site name="buoyancy_11_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                             <body name="segment_12" pos="0.09525 0 0">
                               <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                              <joint name="bend_11" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                              <joint name="bend_11" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                               <geom name="segment_12_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                               <site name="segment_12_centre" class="instrument"/>
                               <site name="joint_11" class="instrument" pos="-0.047625 0 0"/>
@@ -190,7 +190,7 @@
                               <site name="buoyancy_12_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                               <body name="segment_13" pos="0.09525 0 0">
                                 <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                <joint name="bend_12" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                                <joint name="bend_12" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                                 <geom name="segment_13_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                 <site name="segment_13_centre" class="instrument"/>
                                 <site name="joint_12" class="instrument" pos="-0.047625 0 0"/>
@@ -198,7 +198,7 @@
                                 <site name="buoyancy_13_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                 <body name="segment_14" pos="0.09525 0 0">
                                   <inertial pos="-2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                  <joint name="bend_13" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                                  <joint name="bend_13" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                                   <geom name="segment_14_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                   <site name="segment_14_centre" class="instrument"/>
                                   <site name="joint_13" class="instrument" pos="-0.047625 0 0"/>
@@ -206,7 +206,7 @@
                                   <site name="buoyancy_14_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                   <body name="segment_15" pos="0.09525 0 0">
                                     <inertial pos="2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                    <joint name="bend_14" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                                    <joint name="bend_14" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                                     <geom name="segment_15_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                     <site name="segment_15_centre" class="instrument"/>
                                     <site name="joint_14" class="instrument" pos="-0.047625 0 0"/>
@@ -214,7 +214,7 @@
                                     <site name="buoyancy_15_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                     <body name="segment_16" pos="0.09525 0 0">
                                       <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                      <joint name="bend_15" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                                      <joint name="bend_15" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                                       <geom name="segment_16_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                       <site name="segment_16_centre" class="instrument"/>
                                       <site name="joint_15" class="instrument" pos="-0.047625 0 0"/>
@@ -222,7 +222,7 @@
                                       <site name="buoyancy_16_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                       <body name="segment_17" pos="0.09525 0 0">
                                         <inertial pos="-2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                        <joint name="bend_16" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                                        <joint name="bend_16" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                                         <geom name="segment_17_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                         <site name="segment_17_centre" class="instrument"/>
                                         <site name="joint_16" class="instrument" pos="-0.047625 0 0"/>
@@ -230,7 +230,7 @@
                                         <site name="buoyancy_17_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                         <body name="segment_18" pos="0.09525 0 0">
                                           <inertial pos="-2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                          <joint name="bend_17" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                                          <joint name="bend_17" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                                           <geom name="segment_18_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                           <site name="segment_18_centre" class="instrument"/>
                                           <site name="joint_17" class="instrument" pos="-0.047625 0 0"/>
@@ -238,7 +238,7 @@
                                           <site name="buoyancy_18_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                           <body name="segment_19" pos="0.09525 0 0">
                                             <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                            <joint name="bend_18" class="bend" stiffness="42952.3" pos="-0.047625 0 0"/>
+                                            <joint name="bend_18" class="bend" stiffness="42952.3" damping="16.1071" pos="-0.047625 0 0"/>
                                             <geom name="segment_19_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                             <site name="segment_19_centre" class="instrument"/>
                                             <site name="joint_18" class="instrument" pos="-0.047625 0 0"/>

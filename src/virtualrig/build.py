@@ -25,11 +25,57 @@ import numpy as np
 
 from . import names
 from .errors import InputError, ModelError
+from .exciters import MovingMassExciter, RotatingExciter
 from .hull import DEFAULT_SEGMENTS, Hull, SegmentedHull, segment
 from .paths import mjcf_dir
 
 ADDED_MASS_MODES = ("inertia", "weights")
+EXCITER_STATES = ("driven", "held")
 _SIDES = ("aft", "fwd")
+HOLD_STIFFNESS_FACTOR = 0.5
+"""A held moving mass is locked by a stiff servo of natural frequency HOLD_STIFFNESS_FACTOR / dt."""
+
+
+@dataclass
+class InstalledExciter:
+    """An exciter as built into a model.
+
+    Parameters
+    ----------
+    spec
+        Its description.
+    index
+        k in its MJCF names (``exciter_k``).
+    segment
+        The segment it stands on.
+    actuator
+        Actuator id.
+    stroke_dof, stroke_qpos
+        DOF and qpos addresses of its stroke slide (None for a rotating exciter).
+    mount_dof
+        DOF address of its mount slide, or None.
+    centering_stiffness, centering_damping
+        The slow centring loop while driven, in N/m and N·s/m.
+    hold_stiffness, hold_damping
+        The stiff servo that holds the mass after the stop, in N/m and N·s/m.
+    """
+
+    spec: MovingMassExciter | RotatingExciter
+    index: int
+    segment: int
+    actuator: int = -1
+    stroke_dof: int | None = None
+    stroke_qpos: int | None = None
+    mount_dof: int | None = None
+    centering_stiffness: float = 0.0
+    centering_damping: float = 0.0
+    hold_stiffness: float = 0.0
+    hold_damping: float = 0.0
+
+    @property
+    def is_moving_mass(self) -> bool:
+        """True for an electrohydraulic moving-mass exciter."""
+        return isinstance(self.spec, MovingMassExciter)
 
 
 @dataclass
@@ -60,6 +106,8 @@ class HullModel:
     rigid: bool
     added_mass_as: str
     ground_elements: dict[str, list[tuple[str, float, float, float]]] = field(default_factory=dict)
+    exciters: list[InstalledExciter] = field(default_factory=list)
+    exciter_state: str = "driven"
 
     @property
     def hull(self) -> Hull:
@@ -101,9 +149,38 @@ class HullModel:
         """The model as MJCF text (6 significant digits)."""
         return self.spec.to_xml()
 
+    def exciter_dofs(self) -> np.ndarray:
+        """DOF addresses of every exciter stroke and mount slide."""
+        dofs = [d for e in self.exciters for d in (e.stroke_dof, e.mount_dof) if d is not None]
+        return np.array(sorted(dofs), dtype=int)
+
+    def set_exciter_state(self, state: str, hold_positions: np.ndarray | None = None) -> None:
+        """Switch the moving masses between driven (force control, slow centring) and held (locked).
+
+        Parameters
+        ----------
+        state
+            ``"driven"`` or ``"held"``.
+        hold_positions
+            Stroke positions (m) at which to hold each moving-mass exciter; default 0.
+        """
+        if state not in EXCITER_STATES:
+            raise InputError(f"exciter state must be one of {list(EXCITER_STATES)}, got {state!r}")
+        movers = [e for e in self.exciters if e.is_moving_mass]
+        held = np.zeros(len(movers)) if hold_positions is None else np.asarray(hold_positions, dtype=float)
+        for e, x_hold in zip(movers, held, strict=True):
+            weight = e.spec.moving_mass * -float(self.model.opt.gravity[2])
+            if state == "driven":
+                bias = [weight, -e.centering_stiffness, -e.centering_damping]
+            else:
+                bias = [weight + e.hold_stiffness * x_hold, -e.hold_stiffness, -e.hold_damping]
+            self.model.actuator_biasprm[e.actuator, :3] = bias
+        self.exciter_state = state
+
 
 def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False,
-          added_mass_as: str = "inertia", timestep: float | None = None) -> HullModel:
+          added_mass_as: str = "inertia", timestep: float | None = None,
+          exciters: tuple[MovingMassExciter | RotatingExciter, ...] | list = ()) -> HullModel:
     """Build the MuJoCo model of a hull.
 
     Parameters
@@ -121,6 +198,9 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
     timestep
         Integration step, in s.  Default: chosen from the model's highest natural frequency and its tenth
         mode (:func:`virtualrig.modal.recommended_timestep`).
+    exciters
+        Exciters to mount on the hull.  Their masses, and their frames', are part of the model and its
+        modes (SSC-306 section 3.6.3).  The physics sits on the neutral axis; only the looks stand on deck.
     """
     if added_mass_as not in ADDED_MASS_MODES:
         raise InputError(f"added_mass_as must be one of {list(ADDED_MASS_MODES)}, got {added_mass_as!r}")
@@ -184,8 +264,12 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
 
     hull_model = HullModel(spec=spec, model=None, segmented=seg, rigid=rigid,  # type: ignore[arg-type]
                            added_mass_as=added_mass_as)
+    for k, exciter in enumerate(exciters):
+        hull_model.exciters.append(_add_exciter(spec, seg, k, exciter, carried, depth - draught))
     _add_ground_elements(spec, hull_model, carried)
     hull_model.model = _compile(spec)
+    _record_addresses(hull_model)
+    _tune_centring(hull_model)
     if timestep is None:
         from .modal import recommended_timestep
 
@@ -194,7 +278,103 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
         raise InputError(f"timestep must be positive, got {timestep!r}")
     spec.option.timestep = timestep
     hull_model.model = _compile(spec)
+    _finish_exciters(hull_model)
     return hull_model
+
+
+def _add_exciter(spec: mujoco.MjSpec, seg: SegmentedHull, k: int, exciter, carried, deck: float
+                 ) -> InstalledExciter:
+    """Mount one exciter: frame (optionally on a sprung mount), guided moving mass, actuator."""
+    length = seg.hull.length
+    if not 0.0 <= exciter.x <= length:
+        raise InputError(f"exciter {k} station must lie on the hull, 0 to {length:g} m, got {exciter.x:g} m")
+    i = min(int(exciter.x / length * seg.n_segments), seg.n_segments - 1)
+    host = spec.body(names.segment(i))
+    offset = exciter.x - seg.centres[i]
+    visual = spec.find_default("visual")
+    frame = host.add_body(name=names.exciter_frame(k), pos=[offset, 0, 0])
+    frame_mass = exciter.frame_mass if isinstance(exciter, MovingMassExciter) else exciter.unit_mass
+    side = max((max(exciter.total_mass, 1e-9) / 7850.0) ** (1 / 3), length / 500)
+    _set_inertia(frame, max(frame_mass, 1e-6 * exciter.total_mass), 0.0,
+                 max(frame_mass, 1e-6 * exciter.total_mass) * side**2 / 6, side, side)
+    frame.add_geom(name=f"{names.exciter_frame(k)}_visual", default=visual, material="weight",
+                   size=[0.6 * side, 0.6 * side, 0.05 * side], pos=[0, 0, deck + 0.05 * side])
+    frame.add_site(name=names.exciter_site(k), default=spec.find_default("instrument"))
+    installed = InstalledExciter(spec=exciter, index=k, segment=i)
+    carried[i].append((exciter.total_mass, exciter.x))
+    if isinstance(exciter, RotatingExciter):
+        act = spec.add_actuator(name=names.exciter_actuator(k), trntype=mujoco.mjtTrn.mjTRN_SITE,
+                                target=names.exciter_site(k))
+        act.gear = [0, 0, 1, 0, 0, 0]
+        act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+        act.gainprm[0] = 1.0
+        act.biastype = mujoco.mjtBias.mjBIAS_NONE
+        return installed
+    if exciter.mount_stiffness is not None:
+        mount = frame.add_joint(name=names.exciter_mount(k), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
+        mount.stiffness[0] = exciter.mount_stiffness
+        mount.damping[0] = exciter.mount_damping
+    mass_side = (exciter.moving_mass / 7850.0) ** (1 / 3)
+    mover = frame.add_body(name=names.exciter_mass(k), pos=[0, 0, 0])
+    _set_inertia(mover, exciter.moving_mass, 0.0, exciter.moving_mass * mass_side**2 / 6, mass_side, mass_side)
+    mover.add_geom(name=f"{names.exciter_mass(k)}_visual", default=visual, material="weight",
+                   size=[0.5 * mass_side] * 3, pos=[0, 0, deck + 0.1 * side + 0.5 * mass_side + 0.5 * exciter.stroke])
+    stroke = mover.add_joint(name=names.exciter_stroke(k), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
+                             range=[-0.5 * exciter.stroke, 0.5 * exciter.stroke])
+    stroke.limited = mujoco.mjtLimited.mjLIMITED_TRUE
+    # End stops: stiff (time constant 2 ms) so that a hit shows, and is reported, rather than being cushioned.
+    stroke.solref_limit = [0.002, 1.0]
+    act = spec.add_actuator(name=names.exciter_actuator(k), trntype=mujoco.mjtTrn.mjTRN_JOINT,
+                            target=names.exciter_stroke(k))
+    act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+    act.gainprm[0] = 1.0
+    act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+    return installed
+
+
+def _tune_centring(hull_model: HullModel) -> None:
+    """Centring loop of each moving mass: a tenth of the hull's lowest frequency unless given."""
+    movers = [e for e in hull_model.exciters if e.is_moving_mass]
+    if not movers:
+        return
+    from .modal import lowest_hull_omega
+
+    omega_low = lowest_hull_omega(hull_model)
+    for e in movers:
+        omega_c = e.spec.centering_frequency or 0.1 * omega_low
+        m = e.spec.moving_mass
+        e.centering_stiffness = m * omega_c**2
+        e.centering_damping = 2 * e.spec.centering_damping_ratio * m * omega_c
+        act = hull_model.spec.actuator(names.exciter_actuator(e.index))
+        weight = m * -float(hull_model.spec.option.gravity[2])
+        act.biasprm[:3] = [weight, -e.centering_stiffness, -e.centering_damping]
+    hull_model.model = _compile(hull_model.spec)
+
+
+def _record_addresses(hull_model: HullModel) -> None:
+    """Actuator ids and joint addresses of the exciters in the compiled model."""
+    model = hull_model.model
+    for e in hull_model.exciters:
+        e.actuator = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, names.exciter_actuator(e.index))
+        if e.actuator < 0:
+            raise ModelError(f"exciter {e.index} actuator missing after compile")
+        if e.is_moving_mass:
+            joint = model.joint(names.exciter_stroke(e.index))
+            e.stroke_dof = int(model.jnt_dofadr[joint.id])
+            e.stroke_qpos = int(model.jnt_qposadr[joint.id])
+            if e.spec.mount_stiffness is not None:
+                e.mount_dof = int(model.jnt_dofadr[model.joint(names.exciter_mount(e.index)).id])
+
+
+def _finish_exciters(hull_model: HullModel) -> None:
+    """Size the holding servo from the time step; the model starts driven."""
+    _record_addresses(hull_model)
+    omega_hold = HOLD_STIFFNESS_FACTOR / hull_model.model.opt.timestep
+    for e in hull_model.exciters:
+        if e.is_moving_mass:
+            e.hold_stiffness = e.spec.moving_mass * omega_hold**2
+            e.hold_damping = 2 * 0.7 * e.spec.moving_mass * omega_hold
+    hull_model.exciter_state = "driven"
 
 
 def _compile(spec: mujoco.MjSpec) -> mujoco.MjModel:

@@ -48,6 +48,42 @@ def _parser() -> argparse.ArgumentParser:
     _hull_argument(p)
     p.add_argument("--modes", type=int, default=12, metavar="K", help="how many modes (default 12)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+
+    p = sub.add_parser("size-exciter", help="size an electrohydraulic exciter (eqs. 3-8 to 3-11)",
+                       description="Size an electrohydraulic moving-mass exciter by SSC-306 section 3.7.3.2: "
+                                   "moving weight, piston area, servo-valve and supply flows. Values take units.",
+                       epilog='Example (the seed\'s CORT case): virtualrig size-exciter --force "20 kip" '
+                              '--frequency "1/3 Hz" --stroke "24 in" --pressure "3000 psi"')
+    p.add_argument("--force", required=True, help="required peak force, e.g. '20 kip'")
+    p.add_argument("--frequency", required=True, help="excitation frequency, e.g. '1/3 Hz'")
+    p.add_argument("--stroke", required=True, help="double-amplitude stroke X_DA, e.g. '24 in'")
+    p.add_argument("--pressure", default="3000 psi", help="hydraulic pressure (default 3000 psi)")
+    p.add_argument("--json", action="store_true", help="print JSON (SI units) instead of a table")
+
+    p = sub.add_parser("plan", help="mode-tuned exciter forces for one mode (eq. 3-6)",
+                       description="Place and phase exciters so that only one mode responds (SSC-306 section "
+                                   "3.4.4): the target mode gets the modal force, the K-1 nearest modes none. "
+                                   "Reports forces, strokes, limits and the modal purity.",
+                       epilog="Example: virtualrig plan --mode 1 --exciters 3;  "
+                              "virtualrig plan --mode 3 --exciters 5 --optimise --allowed '10:120,180:290'")
+    _hull_argument(p)
+    p.add_argument("--mode", type=int, required=True, metavar="N", help="flexible mode number (1 = 2-node)")
+    p.add_argument("--exciters", type=int, default=3, metavar="K", help="number of exciters (default 3)")
+    p.add_argument("--stations", help="exciter stations from aft, comma-separated, m or with units "
+                                      "(default: our reading of Fig. 3-11)")
+    p.add_argument("--optimise", action="store_true", help="choose the stations for purity and low force")
+    p.add_argument("--allowed", help="ranges where exciters may stand, 'a:b,c:d' in m (with --optimise)")
+    p.add_argument("--amplitude", help="peak deflection of the target mode, e.g. '10 mm' "
+                                       "(default: the most the exciters allow, at 95 %% of their limits)")
+    p.add_argument("--force", help="largest exciter force, e.g. '20 kip' (instead of --amplitude)")
+    p.add_argument("--moving-mass", help="moving mass of each exciter (default: the seed's 143 kip weight, "
+                                         "scaled with the ship's mass)")
+    p.add_argument("--stroke", help="double-amplitude stroke (default: 24 in, scaled with length)")
+    p.add_argument("--force-rating", help="force rating of each exciter (default: 20 kip, scaled)")
+    p.add_argument("--rotating", metavar="NAME", help="use a rotating-mass generator from Appendix A instead: "
+                                                      "TMB-40000, TMB-5000, LAB-RVCG, LAB-A, LAB-AA, LAB-B, LAB-C")
+    p.add_argument("--growth", action="store_true", help="also report optimised purity for 1 to 5 exciters")
+    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     return parser
 
 
@@ -79,7 +115,102 @@ def _cmd_modes(args) -> int:
     return 0
 
 
-_COMMANDS = {"build": _cmd_build, "modes": _cmd_modes}
+def _quantity(text: str, dimension: str, option: str) -> float:
+    from .units import to_si
+
+    return to_si(text, dimension, source="command line", key=option)
+
+
+def _cmd_size_exciter(args) -> int:
+    from .exciters import size_electrohydraulic
+
+    sizing = size_electrohydraulic(_quantity(args.force, "force", "--force"),
+                                   _quantity(args.frequency, "frequency", "--frequency"),
+                                   _quantity(args.stroke, "length", "--stroke"),
+                                   _quantity(args.pressure, "pressure", "--pressure"))
+    if args.json:
+        print(json.dumps(sizing.as_dict(), indent=2))
+        return 0
+    seed = sizing.in_seed_units()
+    print("Electrohydraulic exciter, SSC-306 eqs. 3-8 to 3-11")
+    print(f"  moving-mass acceleration  g_max = {seed['g_max']:.4g} g (exact (2 pi f)^2 X/2g: "
+          f"{sizing.g_max_exact:.4g} g)")
+    print(f"  moving weight             {seed['moving_weight_kip']:.4g} kip   ({sizing.moving_weight_N:.4g} N)")
+    print(f"  piston area               {seed['piston_area_in2']:.4g} in^2  ({sizing.piston_area_m2:.4g} m^2)")
+    print(f"  servo-valve flow          {seed['servo_flow_gpm']:.4g} gpm   ({sizing.servo_flow_m3_s:.4g} m^3/s)")
+    print(f"  rated flow (+30 %)        {seed['rated_flow_gpm']:.4g} gpm   ({sizing.rated_flow_m3_s:.4g} m^3/s)")
+    print(f"  power-supply flow (63.7%) {seed['supply_flow_gpm']:.4g} gpm   ({sizing.supply_flow_m3_s:.4g} m^3/s)")
+    return 0
+
+
+def _split(text: str, option: str) -> list[str]:
+    items = [t.strip() for t in text.split(",") if t.strip()]
+    if not items:
+        raise VirtualrigError(f"command line, {option}: must list values separated by commas, got {text!r}")
+    return items
+
+
+def _cmd_plan(args) -> int:
+    from dataclasses import replace
+
+    from .exciters import catalogue_exciter, seed_exciter
+    from .hull import load_hull
+    from .plan import plan_on_hull
+
+    hull = load_hull(args.hull if args.hull is not None else hull_file(DEFAULT_HULL))
+    if args.rotating:
+        template = catalogue_exciter(args.rotating, 0.0)
+    else:
+        template = seed_exciter(0.0, ship_mass=hull.structural_mass.moments(0.0, hull.length)[0],
+                                ship_length=hull.length)
+        overrides = {}
+        if args.moving_mass:
+            overrides["moving_mass"] = _quantity(args.moving_mass, "mass", "--moving-mass")
+        if args.stroke:
+            overrides["stroke"] = _quantity(args.stroke, "length", "--stroke")
+        if args.force_rating:
+            overrides["force_rating"] = _quantity(args.force_rating, "force", "--force-rating")
+        template = replace(template, **overrides)
+    stations = None
+    if args.stations:
+        stations = [_quantity(t, "length", "--stations") for t in _split(args.stations, "--stations")]
+    allowed = None
+    if args.allowed:
+        allowed = []
+        for item in _split(args.allowed, "--allowed"):
+            a, sep, b = item.partition(":")
+            if not sep:
+                raise VirtualrigError(f"command line, --allowed: each range must be 'start:end', got {item!r}")
+            allowed.append((_quantity(a, "length", "--allowed"), _quantity(b, "length", "--allowed")))
+    report = plan_on_hull(
+        hull, args.mode, template, n_exciters=args.exciters, n_segments=args.segments, stations=stations,
+        optimise=args.optimise, allowed=allowed, growth=args.growth,
+        amplitude=_quantity(args.amplitude, "length", "--amplitude") if args.amplitude else None,
+        force=_quantity(args.force, "force", "--force") if args.force else None)
+    doc = report.as_dict()
+    for line in doc["warnings"]:
+        print(f"warning: {line}", file=sys.stderr)
+    if args.json:
+        print(json.dumps(doc, indent=2))
+        return 0
+    print(f"{hull.title}: mode {doc['mode']} ({doc['mode_label']}) at {doc['frequency_hz']:.5g} Hz, "
+          f"{len(doc['exciters'])} exciters")
+    print(f"  modal purity {doc['modal_purity']:.5f}; suppressed: "
+          + ", ".join(f"{m['label']} ({m['frequency_hz']:.4g} Hz)" for m in doc["suppressed_modes"]))
+    print(f"  target-mode peak deflection {1000 * doc['response_amplitude_m']:.4g} mm")
+    print(f"  {'x (m)':>9} {'force (N)':>12} {'stroke DA (m)':>14} {'force use':>10} {'stroke use':>11}")
+    for e in doc["exciters"]:
+        use_s = "" if e["stroke_margin"] is None else f"{100 * (1 - e['stroke_margin']):.1f}%"
+        flag = "  OVER LIMIT" if e["force_limit_exceeded"] or e["stroke_limit_exceeded"] else ""
+        print(f"  {e['x_m']:9.4g} {e['force_amplitude_N']:12.4g} {e['stroke_m']:14.4g} "
+              f"{100 * (1 - e['force_margin']):9.1f}% {use_s:>11}{flag}")
+    for g in doc["purity_vs_exciters"]:
+        print(f"  optimised with {g['exciters']} exciter(s): purity {g['modal_purity']:.5f} at "
+              + ", ".join(f"{x:.4g}" for x in g["stations_m"]) + " m")
+    return 0
+
+
+_COMMANDS = {"build": _cmd_build, "modes": _cmd_modes, "size-exciter": _cmd_size_exciter, "plan": _cmd_plan}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -44,7 +44,8 @@ class ModalModel:
     shapes
         Mass-normalised mode vectors in generalised coordinates (nv × n): φᵀMφ = I.
     kinds
-        ``"heave"``, ``"pitch"`` or ``"bending"`` per mode.
+        ``"heave"``, ``"pitch"`` or ``"bending"`` per mode, or ``"exciter"`` for a mode of an exciter on
+        its mount or stroke (most of its kinetic energy in exciter freedoms).
     nodes
         Number of nodes of the deflection (None for heave and pitch).
     stations_x
@@ -67,6 +68,11 @@ class ModalModel:
         |λ| of that complex mode, in rad/s.
     linear
         The linearisation it came from.
+    centres_x, centre_jac_w, centre_jac_slope
+        Segment centres (m) and the Jacobians of deflection (m) and slope (rad) there per unit generalised
+        coordinate; with them a point force anywhere on the hull maps to generalised forces.
+    exciter_state
+        ``"held"`` or ``"driven"``: the state of the moving masses the modes were computed in.
     """
 
     omega: np.ndarray
@@ -83,6 +89,10 @@ class ModalModel:
     zeta: np.ndarray
     damped_omega: np.ndarray
     linear: Linearisation
+    centres_x: np.ndarray
+    centre_jac_w: np.ndarray
+    centre_jac_slope: np.ndarray
+    exciter_state: str = "held"
 
     @property
     def frequency_hz(self) -> np.ndarray:
@@ -95,6 +105,33 @@ class ModalModel:
     def label(self, n: int) -> str:
         """A readable name of mode n: 'heave', 'pitch' or 'k-node'."""
         return self.kinds[n] if self.nodes[n] is None else f"{self.nodes[n]}-node"
+
+    @property
+    def hull_modes(self) -> np.ndarray:
+        """Indices of the hull modes (every mode but the exciters' own), ascending."""
+        return np.array([n for n, k in enumerate(self.kinds) if k != "exciter"], dtype=int)
+
+    def flexible_index(self, mode: int) -> int:
+        """Index of SSC-306's flexible mode ``mode`` (1 = 2-node) in this modal model."""
+        for n, nodes in enumerate(self.nodes):
+            if nodes is not None and nodes - 1 == mode:
+                return n
+        raise ModelError(f"flexible mode {mode} ({mode + 1}-node) is not among the {len(self)} modes computed")
+
+    def point_force_matrix(self, x: np.ndarray) -> np.ndarray:
+        """Generalised forces of unit upward point forces at stations x (m): nv × len(x).
+
+        A rigid segment carries the force at x as the force and moment at its centre, so the column is
+        ∂w(x)/∂q = ∂w_c/∂q + (x − x_c) ∂(dw/dx)_c/∂q.
+        """
+        x = np.atleast_1d(np.asarray(x, dtype=float))
+        edges = np.concatenate(([0.0], 0.5 * (self.centres_x[1:] + self.centres_x[:-1]), [np.inf]))
+        seg = np.clip(np.searchsorted(edges, x, side="right") - 1, 0, len(self.centres_x) - 1)
+        return (self.centre_jac_w[seg] + (x - self.centres_x[seg])[:, None] * self.centre_jac_slope[seg]).T
+
+    def deflection_at(self, x: np.ndarray) -> np.ndarray:
+        """Mass-normalised mode deflection at stations x (m): len(x) × modes, in m."""
+        return self.point_force_matrix(x).T @ self.shapes
 
 
 def rest_data(hull_model: HullModel) -> mujoco.MjData:
@@ -143,13 +180,14 @@ def linearise(hull_model: HullModel) -> Linearisation:
                          damping=0.5 * (damping + damping.T))
 
 
-def station_jacobians(hull_model: HullModel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def station_jacobians(hull_model: HullModel) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Deflection and slope Jacobians at the shape stations (segment centres and joints).
 
     Returns
     -------
-    x, jac_w, jac_slope
-        Station positions (m, sorted), ∂w/∂q (m per unit q) and ∂(dw/dx)/∂q (rad per unit q).
+    x, jac_w, jac_slope, is_centre
+        Station positions (m, sorted), ∂w/∂q (m per unit q), ∂(dw/dx)/∂q (rad per unit q), and which
+        stations are segment centres.
     """
     model = hull_model.model
     data = rest_data(hull_model)
@@ -165,10 +203,21 @@ def station_jacobians(hull_model: HullModel) -> tuple[np.ndarray, np.ndarray, np
         rows_w.append(jacp[2].copy())
         rows_s.append(-jacr[1].copy())  # rotation about +y turns +x towards −z
     order = np.argsort(xs, kind="stable")
-    return np.array(xs)[order], np.array(rows_w)[order], np.array(rows_s)[order]
+    is_centre = np.arange(len(site_names)) < n
+    return np.array(xs)[order], np.array(rows_w)[order], np.array(rows_s)[order], is_centre[order]
 
 
-def modal_analysis(hull_model: HullModel, n_modes: int = DEFAULT_MODES) -> ModalModel:
+def lowest_hull_omega(hull_model: HullModel) -> float:
+    """The hull's lowest natural frequency with every exciter freedom locked, in rad/s."""
+    lin = linearise(hull_model)
+    keep = np.setdiff1d(np.arange(lin.mass.shape[0]), hull_model.exciter_dofs())
+    omega_sq = scipy.linalg.eigh(lin.stiffness[np.ix_(keep, keep)], lin.mass[np.ix_(keep, keep)],
+                                 eigvals_only=True)
+    return float(np.sqrt(max(omega_sq[0], 0.0)))
+
+
+def modal_analysis(hull_model: HullModel, n_modes: int = DEFAULT_MODES, *, exciter_state: str = "held"
+                   ) -> ModalModel:
     """Natural modes of a built hull model.
 
     Parameters
@@ -177,8 +226,16 @@ def modal_analysis(hull_model: HullModel, n_modes: int = DEFAULT_MODES) -> Modal
         The built model.
     n_modes
         How many modes to report (at most the number of DOFs).
+    exciter_state
+        ``"held"`` (default): moving masses locked to their frames, as after the stop (the decay's modes);
+        ``"driven"``: force-controlled masses on their slow centring loops, as in the dwell.
     """
-    lin = linearise(hull_model)
+    previous = hull_model.exciter_state
+    hull_model.set_exciter_state(exciter_state)
+    try:
+        lin = linearise(hull_model)
+    finally:
+        hull_model.set_exciter_state(previous)
     nv = lin.mass.shape[0]
     n_modes = min(n_modes, nv)
     try:
@@ -188,7 +245,7 @@ def modal_analysis(hull_model: HullModel, n_modes: int = DEFAULT_MODES) -> Modal
     if omega_sq[0] <= 0:
         raise ModelError(f"the hull model has a non-positive eigenvalue ω² = {omega_sq[0]:.3g} rad²/s²: "
                          "it is not restrained (check the buoyancy springs)")
-    x, jac_w, jac_s = station_jacobians(hull_model)
+    x, jac_w, jac_s, is_centre = station_jacobians(hull_model)
     _separate_rigid_pair(omega_sq, vectors, lin.mass, jac_w)
     vectors = vectors[:, :n_modes]
     omega = np.sqrt(omega_sq[:n_modes])
@@ -204,14 +261,22 @@ def modal_analysis(hull_model: HullModel, n_modes: int = DEFAULT_MODES) -> Modal
     moment = -(joint_k[:, None] * vectors[bend]) if bend.size else np.zeros((0, n_modes))
 
     kinds, nodes = [], []
+    exciter_dofs = hull_model.exciter_dofs()
+    kinetic = vectors * (lin.mass @ vectors)
+    hull_count = 0
     for n in range(n_modes):
+        if exciter_dofs.size and kinetic[exciter_dofs, n].sum() > 0.5:
+            kinds.append("exciter")
+            nodes.append(None)
+            continue
         count = _count_nodes(_hull_ends_deflection(x, deflection[:, n], slope[:, n], hull_model))
-        if n < 2 and count <= 1:
+        if hull_count < 2 and count <= 1:
             kinds.append("heave" if count == 0 else "pitch")
             nodes.append(None)
         else:
             kinds.append("bending")
             nodes.append(count)
+        hull_count += 1
     peak = np.max(np.abs(deflection), axis=0)
     modal_mass = 1.0 / peak**2
 
@@ -220,7 +285,9 @@ def modal_analysis(hull_model: HullModel, n_modes: int = DEFAULT_MODES) -> Modal
     return ModalModel(omega=omega, shapes=vectors, kinds=tuple(kinds), nodes=tuple(nodes), stations_x=x,
                       deflection=deflection, slope=slope, joints_x=hull_model.segmented.joints.copy(),
                       bending_moment=moment, modal_mass=modal_mass, zeta_modal=zeta_modal, zeta=zeta,
-                      damped_omega=damped, linear=lin)
+                      damped_omega=damped, linear=lin, centres_x=hull_model.segmented.centres.copy(),
+                      centre_jac_w=jac_w[is_centre], centre_jac_slope=jac_s[is_centre],
+                      exciter_state=exciter_state)
 
 
 def _separate_rigid_pair(omega_sq: np.ndarray, vectors: np.ndarray, mass: np.ndarray,
@@ -289,14 +356,16 @@ def recommended_timestep(hull_model: HullModel, kept_modes: int = 10) -> float:
     """A time step for RK4 from the model's own frequencies, in s.
 
     It keeps ωₘₐₓ·dt ≤ 0.5 for the highest mode of the model (well inside RK4's stability limit of about 2.8)
-    and ω₁₀·dt ≤ 0.05 for the highest mode kept (RK4's amplitude error per step is about (ω dt)⁶/144, so
-    10⁶ steps lose under 10⁻⁴ of that mode's energy).  The result is rounded down to 1, 2 or 5 × 10ᵏ.
+    and ω₁₀·dt ≤ 0.05 for the highest hull mode kept (RK4's amplitude error per step is about (ω dt)⁶/144,
+    so 10⁶ steps lose under 10⁻⁴ of that mode's energy).  The result is rounded down to 1, 2 or 5 × 10ᵏ.
     """
     lin = linearise(hull_model)
-    omega_sq = scipy.linalg.eigh(lin.stiffness, lin.mass, eigvals_only=True)
-    omega = np.sqrt(np.maximum(omega_sq, 0.0))
-    kept = omega[min(kept_modes, len(omega)) - 1]
-    dt = min(0.5 / omega[-1], 0.05 / kept)
+    omega_max = np.sqrt(max(scipy.linalg.eigh(lin.stiffness, lin.mass, eigvals_only=True)[-1], 0.0))
+    keep = np.setdiff1d(np.arange(lin.mass.shape[0]), hull_model.exciter_dofs())
+    hull_omega = np.sqrt(np.maximum(scipy.linalg.eigh(lin.stiffness[np.ix_(keep, keep)],
+                                                      lin.mass[np.ix_(keep, keep)], eigvals_only=True), 0.0))
+    kept = hull_omega[min(kept_modes, len(hull_omega)) - 1]
+    dt = min(0.5 / omega_max, 0.05 / kept)
     exponent = np.floor(np.log10(dt))
     for mantissa in (5.0, 2.0, 1.0):
         if mantissa * 10**exponent <= dt:

@@ -69,3 +69,36 @@ def ground_site(kind: str, i: int, side: str) -> str:
 def ground_reference(kind: str, i: int, side: str) -> str:
     """World-fixed reference site of a ground element."""
     return f"{ground_element(kind, i, side)}_ground"
+
+
+EXCITER_PATTERN = r"exciter_(\d+)"
+
+
+def exciter_frame(k: int) -> str:
+    """Body of exciter k's load frame (on the hull, or on its mount)."""
+    return f"exciter_{k}_frame"
+
+
+def exciter_mass(k: int) -> str:
+    """Body of exciter k's moving mass."""
+    return f"exciter_{k}_mass"
+
+
+def exciter_stroke(k: int) -> str:
+    """Guided slide joint of exciter k's moving mass (its stroke)."""
+    return f"exciter_{k}_stroke"
+
+
+def exciter_mount(k: int) -> str:
+    """Slide joint of exciter k's mount (foundation stiffness)."""
+    return f"exciter_{k}_mount"
+
+
+def exciter_actuator(k: int) -> str:
+    """Actuator of exciter k."""
+    return f"exciter_{k}"
+
+
+def exciter_site(k: int) -> str:
+    """Site where exciter k's force enters the hull."""
+    return f"exciter_{k}_site"

@@ -82,7 +82,10 @@ def to_si(value: object, dimension: str, *, source: str | None = None, key: str 
     if isinstance(value, int | float):
         result = float(value)
     elif isinstance(value, str):
-        result = _parse_quantity(value, dimension, source=source, key=key)
+        try:
+            result = float(value)  # a bare number in a string is SI too
+        except ValueError:
+            result = _parse_quantity(value, dimension, source=source, key=key)
     else:
         raise InputError(
             f"must be a number or a quantity string such as '1.5 {DIMENSIONS[dimension]}', got {value!r}",

@@ -1,0 +1,74 @@
+"""Exciters: the seed's sizing example, rotating-mass limits, mounts and the local resonance check."""
+
+import math
+
+import pytest
+
+from virtualrig.errors import InputError
+from virtualrig.exciters import (
+    CATALOGUE,
+    GALLON_PER_MINUTE,
+    INCH,
+    KIP,
+    PSI,
+    MovingMassExciter,
+    electrohydraulic_force,
+    local_resonance_warnings,
+    size_electrohydraulic,
+)
+
+
+def test_sizing_reproduces_the_seeds_cort_example():
+    # Section 3.7.3.2: 20 kip at 1/3 Hz, 24 in stroke, 3000 psi → about 143 kip, 48 in², 310/400/256 gpm.
+    s = size_electrohydraulic(20 * KIP, 1 / 3, 24 * INCH, 3000 * PSI)
+    assert s.g_max == pytest.approx(0.14, rel=0.02)
+    assert s.moving_weight_N / KIP == pytest.approx(143, rel=0.02)
+    assert s.piston_area_m2 / INCH**2 == pytest.approx(48, rel=0.02)
+    assert s.servo_flow_m3_s / GALLON_PER_MINUTE == pytest.approx(310, rel=0.02)
+    assert s.rated_flow_m3_s / GALLON_PER_MINUTE == pytest.approx(400, rel=0.02)
+    assert s.supply_flow_m3_s / GALLON_PER_MINUTE == pytest.approx(256, rel=0.02)
+    # The printed constant 0.052 is 1.7 % above the exact (2π)²/(2 g) per inch.
+    assert s.g_max_exact == pytest.approx((2 * math.pi / 3) ** 2 * 12 * INCH / 9.80665, rel=1e-12)
+
+
+def test_inverse_gives_the_force_of_a_given_exciter():
+    # Eq. 3-11 with the seed's other figures: 10 kip moving mass, 10 in stroke, 1 Hz → about 5 kip.
+    assert electrohydraulic_force(10 * KIP, 10 * INCH, 1.0) / KIP == pytest.approx(5.2, rel=1e-9)
+    exciter = MovingMassExciter(0.0, 143 * KIP / 9.80665, 24 * INCH, 20 * KIP)
+    exact = 143 * KIP / 9.80665 * (2 * math.pi / 3) ** 2 * 12 * INCH
+    assert exciter.available_force(1 / 3) == pytest.approx(min(exact, 20 * KIP))
+    assert exciter.available_force(2.0) == 20 * KIP  # capped by the rating
+
+
+@pytest.mark.parametrize("name", sorted(CATALOGUE))
+def test_rotating_force_grows_as_omega_squared_up_to_its_cap(name):
+    device = CATALOGUE[name]
+    f0 = max(device.min_frequency, 0.5)
+    while device.available_force(2 * f0) >= device.max_force:
+        f0 /= 2
+    assert device.available_force(2 * f0) == pytest.approx(4 * device.available_force(f0), rel=1e-12)
+    assert device.available_force(device.max_frequency) == pytest.approx(device.max_force)
+    assert device.available_force(device.max_frequency * 1.01) == 0.0
+
+
+def test_tmb_40000_reaches_its_rating_near_3_5_hz():
+    # 3 × 2000 lb at 6 in (Appendix A); the seed: "not capable of producing 40,000 lbs until about 3.5 Hz".
+    device = CATALOGUE["TMB-40000"]
+    f_full = math.sqrt(device.max_force / device.eccentric_moment) / (2 * math.pi)
+    assert 3.0 < f_full < 3.6
+
+
+def test_local_resonance_is_flagged_only_inside_the_band():
+    mass = 1.0e5
+    within = MovingMassExciter(0.0, mass, 0.6, 1e5, frame_mass=mass, mount_stiffness=2 * mass * (2 * math.pi) ** 2)
+    clear = MovingMassExciter(0.0, mass, 0.6, 1e5, frame_mass=mass, mount_stiffness=2 * mass * (2 * math.pi * 50) ** 2)
+    assert within.mount_frequency_hz() == pytest.approx(1.0)
+    warnings = local_resonance_warnings([within, clear], (0.1, 3.0))
+    assert len(warnings) == 1 and "exciter 0" in warnings[0] and "1 Hz" in warnings[0]
+
+
+@pytest.mark.parametrize("bad", [{"moving_mass": 0.0}, {"stroke": -1.0}, {"force_rating": float("nan")}])
+def test_bad_exciter_values_are_errors(bad):
+    args = {"x": 0.0, "moving_mass": 1.0, "stroke": 1.0, "force_rating": 1.0} | bad
+    with pytest.raises(InputError, match="must be positive"):
+        MovingMassExciter(**args)
