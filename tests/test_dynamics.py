@@ -42,7 +42,7 @@ def test_shipped_hulls_rest_in_equilibrium_without_warnings(name, variant):
 
 
 def test_undamped_free_vibration_keeps_its_energy(cort):
-    hull = cort.with_damping(kelvin_voigt=0.0)
+    hull = cort.with_damping(kelvin_voigt=0.0, hydrodynamic_viscous=0.0)
     hull_model = build(hull, 20)
     modal = modal_analysis(hull_model, 6)
     amplitude = 0.05 / np.abs(modal.deflection[:, 2]).max()  # 5 cm peak deflection, 2-node mode
@@ -67,7 +67,7 @@ def peak_envelope_zeta(times, signal, omega):
 
 
 def test_joint_damped_decay_matches_modal_zeta(cort):
-    hull_model = build(cort.with_damping(kelvin_voigt=0.004), 20)
+    hull_model = build(cort.with_damping(kelvin_voigt=0.004, hydrodynamic_viscous=0.0), 20)
     modal = modal_analysis(hull_model, 4)
     # Independent closed form for stiffness-proportional joint damping: ζ = α φᵀK_bend φ / (2ω).
     phi = modal.shapes[:, 2]

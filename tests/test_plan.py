@@ -113,7 +113,9 @@ def test_purity_grows_with_the_number_of_exciters(cort):
     report = plan_on_hull(cort, 3, seed_exciter(), n_exciters=3, optimise=True, growth=True)
     purities = [p for _, p, _ in report.purity_growth]
     assert len(purities) == 5
-    assert all(b >= a - 1e-4 for a, b in zip(purities, purities[1:], strict=False))
+    # The search also weighs peak force, so purity may dip slightly from one K to the next; overall it grows.
+    assert all(b >= a - 5e-4 for a, b in zip(purities, purities[1:], strict=False))
+    assert purities[-1] > purities[0] and purities[2] > purities[0]
     assert report.plan.modal_purity > purities[0]
 
 
@@ -140,6 +142,6 @@ def test_coincident_stations_cannot_separate_modes(cort3):
 
 
 def test_an_undamped_mode_cannot_be_planned(cort):
-    hull_model, modal, linear, exciters = setup(cort.with_damping(kelvin_voigt=0.0))
+    hull_model, modal, linear, exciters = setup(cort.with_damping(kelvin_voigt=0.0, hydrodynamic_viscous=0.0))
     with pytest.raises(InputError, match="no damping"):
         make_plan(modal, linear, 1, exciters)

@@ -12,7 +12,7 @@ def test_uniform_joint_spring_is_ei_over_segment_length(cort):
     seg = segment(cort, 20)
     ei = cort.bending_stiffness(0.0)
     np.testing.assert_allclose(seg.joint_stiffness, ei / (cort.length / 20), rtol=1e-12)
-    np.testing.assert_allclose(seg.joint_damping, seg.joint_stiffness * 0.0236, rtol=1e-12)
+    np.testing.assert_allclose(seg.joint_damping, seg.joint_stiffness * cort.damping.kelvin_voigt(0.0), rtol=1e-12)
 
 
 def test_masses_integrate_exactly_for_station_tables():

@@ -2,7 +2,7 @@
   <!-- Radians everywhere: MuJoCo 4 reads angles as degrees unless told otherwise. -->
   <compiler angle="radian"/>
 
-  <option timestep="5e-05" gravity="0 0 -9.80665" integrator="RK4">
+  <option timestep="0.00032" gravity="0 0 -9.80665" integrator="RK4">
     <flag contact="disable"/>
   </option>
 
@@ -83,6 +83,46 @@
     <site name="buoyancy_18_fwd_ground" class="spring_site" pos="2.83047 0 0"/>
     <site name="buoyancy_19_aft_ground" class="spring_site" pos="2.89414 0 0"/>
     <site name="buoyancy_19_fwd_ground" class="spring_site" pos="2.98111 0 0"/>
+    <site name="structural_viscous_0_aft_ground" class="spring_site" pos="0.0318355 0 0"/>
+    <site name="structural_viscous_0_fwd_ground" class="spring_site" pos="0.118812 0 0"/>
+    <site name="structural_viscous_1_aft_ground" class="spring_site" pos="0.182483 0 0"/>
+    <site name="structural_viscous_1_fwd_ground" class="spring_site" pos="0.269459 0 0"/>
+    <site name="structural_viscous_2_aft_ground" class="spring_site" pos="0.33313 0 0"/>
+    <site name="structural_viscous_2_fwd_ground" class="spring_site" pos="0.420107 0 0"/>
+    <site name="structural_viscous_3_aft_ground" class="spring_site" pos="0.483778 0 0"/>
+    <site name="structural_viscous_3_fwd_ground" class="spring_site" pos="0.570754 0 0"/>
+    <site name="structural_viscous_4_aft_ground" class="spring_site" pos="0.634425 0 0"/>
+    <site name="structural_viscous_4_fwd_ground" class="spring_site" pos="0.721401 0 0"/>
+    <site name="structural_viscous_5_aft_ground" class="spring_site" pos="0.785073 0 0"/>
+    <site name="structural_viscous_5_fwd_ground" class="spring_site" pos="0.872049 0 0"/>
+    <site name="structural_viscous_6_aft_ground" class="spring_site" pos="0.93572 0 0"/>
+    <site name="structural_viscous_6_fwd_ground" class="spring_site" pos="1.0227 0 0"/>
+    <site name="structural_viscous_7_aft_ground" class="spring_site" pos="1.08637 0 0"/>
+    <site name="structural_viscous_7_fwd_ground" class="spring_site" pos="1.17334 0 0"/>
+    <site name="structural_viscous_8_aft_ground" class="spring_site" pos="1.23701 0 0"/>
+    <site name="structural_viscous_8_fwd_ground" class="spring_site" pos="1.32399 0 0"/>
+    <site name="structural_viscous_9_aft_ground" class="spring_site" pos="1.38766 0 0"/>
+    <site name="structural_viscous_9_fwd_ground" class="spring_site" pos="1.47464 0 0"/>
+    <site name="structural_viscous_10_aft_ground" class="spring_site" pos="1.53831 0 0"/>
+    <site name="structural_viscous_10_fwd_ground" class="spring_site" pos="1.62529 0 0"/>
+    <site name="structural_viscous_11_aft_ground" class="spring_site" pos="1.68896 0 0"/>
+    <site name="structural_viscous_11_fwd_ground" class="spring_site" pos="1.77593 0 0"/>
+    <site name="structural_viscous_12_aft_ground" class="spring_site" pos="1.8396 0 0"/>
+    <site name="structural_viscous_12_fwd_ground" class="spring_site" pos="1.92658 0 0"/>
+    <site name="structural_viscous_13_aft_ground" class="spring_site" pos="1.99025 0 0"/>
+    <site name="structural_viscous_13_fwd_ground" class="spring_site" pos="2.07723 0 0"/>
+    <site name="structural_viscous_14_aft_ground" class="spring_site" pos="2.1409 0 0"/>
+    <site name="structural_viscous_14_fwd_ground" class="spring_site" pos="2.22788 0 0"/>
+    <site name="structural_viscous_15_aft_ground" class="spring_site" pos="2.29155 0 0"/>
+    <site name="structural_viscous_15_fwd_ground" class="spring_site" pos="2.37852 0 0"/>
+    <site name="structural_viscous_16_aft_ground" class="spring_site" pos="2.44219 0 0"/>
+    <site name="structural_viscous_16_fwd_ground" class="spring_site" pos="2.52917 0 0"/>
+    <site name="structural_viscous_17_aft_ground" class="spring_site" pos="2.59284 0 0"/>
+    <site name="structural_viscous_17_fwd_ground" class="spring_site" pos="2.67982 0 0"/>
+    <site name="structural_viscous_18_aft_ground" class="spring_site" pos="2.74349 0 0"/>
+    <site name="structural_viscous_18_fwd_ground" class="spring_site" pos="2.83047 0 0"/>
+    <site name="structural_viscous_19_aft_ground" class="spring_site" pos="2.89414 0 0"/>
+    <site name="structural_viscous_19_fwd_ground" class="spring_site" pos="2.98111 0 0"/>
     <light name="sun" pos="0 0 50" type="directional"/>
     <body name="segment_0" pos="0.0753237 0 0">
       <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
@@ -92,158 +132,198 @@
       <site name="segment_0_centre" class="instrument"/>
       <site name="buoyancy_0_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
       <site name="buoyancy_0_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+      <site name="structural_viscous_0_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+      <site name="structural_viscous_0_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
       <body name="segment_1" pos="0.150647 0 0">
         <inertial pos="-2.77556e-17 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-        <joint name="bend_0" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+        <joint name="bend_0" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
         <geom name="segment_1_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
         <site name="segment_1_centre" class="instrument"/>
         <site name="joint_0" class="instrument" pos="-0.0753237 0 0"/>
         <site name="buoyancy_1_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
         <site name="buoyancy_1_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+        <site name="structural_viscous_1_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+        <site name="structural_viscous_1_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
         <body name="segment_2" pos="0.150647 0 0">
           <inertial pos="-5.55112e-17 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-          <joint name="bend_1" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+          <joint name="bend_1" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
           <geom name="segment_2_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
           <site name="segment_2_centre" class="instrument"/>
           <site name="joint_1" class="instrument" pos="-0.0753237 0 0"/>
           <site name="buoyancy_2_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
           <site name="buoyancy_2_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+          <site name="structural_viscous_2_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+          <site name="structural_viscous_2_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
           <body name="segment_3" pos="0.150647 0 0">
             <inertial pos="-1.11022e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-            <joint name="bend_2" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+            <joint name="bend_2" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
             <geom name="segment_3_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
             <site name="segment_3_centre" class="instrument"/>
             <site name="joint_2" class="instrument" pos="-0.0753237 0 0"/>
             <site name="buoyancy_3_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
             <site name="buoyancy_3_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+            <site name="structural_viscous_3_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+            <site name="structural_viscous_3_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
             <body name="segment_4" pos="0.150647 0 0">
               <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-              <joint name="bend_3" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+              <joint name="bend_3" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
               <geom name="segment_4_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
               <site name="segment_4_centre" class="instrument"/>
               <site name="joint_3" class="instrument" pos="-0.0753237 0 0"/>
               <site name="buoyancy_4_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
               <site name="buoyancy_4_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+              <site name="structural_viscous_4_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+              <site name="structural_viscous_4_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
               <body name="segment_5" pos="0.150647 0 0">
                 <inertial pos="-1.11022e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                <joint name="bend_4" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                <joint name="bend_4" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                 <geom name="segment_5_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                 <site name="segment_5_centre" class="instrument"/>
                 <site name="joint_4" class="instrument" pos="-0.0753237 0 0"/>
                 <site name="buoyancy_5_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                 <site name="buoyancy_5_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                <site name="structural_viscous_5_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                <site name="structural_viscous_5_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                 <body name="segment_6" pos="0.150647 0 0">
                   <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                  <joint name="bend_5" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                  <joint name="bend_5" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                   <geom name="segment_6_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                   <site name="segment_6_centre" class="instrument"/>
                   <site name="joint_5" class="instrument" pos="-0.0753237 0 0"/>
                   <site name="buoyancy_6_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                   <site name="buoyancy_6_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                  <site name="structural_viscous_6_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                  <site name="structural_viscous_6_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                   <body name="segment_7" pos="0.150647 0 0">
                     <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                    <joint name="bend_6" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                    <joint name="bend_6" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                     <geom name="segment_7_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                     <site name="segment_7_centre" class="instrument"/>
                     <site name="joint_6" class="instrument" pos="-0.0753237 0 0"/>
                     <site name="buoyancy_7_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                     <site name="buoyancy_7_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                    <site name="structural_viscous_7_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                    <site name="structural_viscous_7_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                     <body name="segment_8" pos="0.150647 0 0">
                       <inertial pos="-2.22045e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                      <joint name="bend_7" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                      <joint name="bend_7" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                       <geom name="segment_8_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                       <site name="segment_8_centre" class="instrument"/>
                       <site name="joint_7" class="instrument" pos="-0.0753237 0 0"/>
                       <site name="buoyancy_8_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                       <site name="buoyancy_8_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                      <site name="structural_viscous_8_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                      <site name="structural_viscous_8_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                       <body name="segment_9" pos="0.150647 0 0">
                         <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                        <joint name="bend_8" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                        <joint name="bend_8" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                         <geom name="segment_9_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                         <site name="segment_9_centre" class="instrument"/>
                         <site name="joint_8" class="instrument" pos="-0.0753237 0 0"/>
                         <site name="buoyancy_9_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                         <site name="buoyancy_9_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                        <site name="structural_viscous_9_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                        <site name="structural_viscous_9_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                         <body name="segment_10" pos="0.150647 0 0">
                           <inertial pos="-2.22045e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                          <joint name="bend_9" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                          <joint name="bend_9" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                           <geom name="segment_10_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                           <site name="segment_10_centre" class="instrument"/>
                           <site name="joint_9" class="instrument" pos="-0.0753237 0 0"/>
                           <site name="buoyancy_10_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                           <site name="buoyancy_10_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                          <site name="structural_viscous_10_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                          <site name="structural_viscous_10_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                           <body name="segment_11" pos="0.150647 0 0">
                             <inertial pos="-2.22045e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                            <joint name="bend_10" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                            <joint name="bend_10" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                             <geom name="segment_11_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                             <site name="segment_11_centre" class="instrument"/>
                             <site name="joint_10" class="instrument" pos="-0.0753237 0 0"/>
                             <site name="buoyancy_11_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                             <site name="buoyancy_11_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                            <site name="structural_viscous_11_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                            <site name="structural_viscous_11_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                             <body name="segment_12" pos="0.150647 0 0">
                               <inertial pos="-4.44089e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                              <joint name="bend_11" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                              <joint name="bend_11" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                               <geom name="segment_12_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                               <site name="segment_12_centre" class="instrument"/>
                               <site name="joint_11" class="instrument" pos="-0.0753237 0 0"/>
                               <site name="buoyancy_12_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                               <site name="buoyancy_12_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                              <site name="structural_viscous_12_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                              <site name="structural_viscous_12_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                               <body name="segment_13" pos="0.150647 0 0">
                                 <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                <joint name="bend_12" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                                <joint name="bend_12" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                                 <geom name="segment_13_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                                 <site name="segment_13_centre" class="instrument"/>
                                 <site name="joint_12" class="instrument" pos="-0.0753237 0 0"/>
                                 <site name="buoyancy_13_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                 <site name="buoyancy_13_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                <site name="structural_viscous_13_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                <site name="structural_viscous_13_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                 <body name="segment_14" pos="0.150647 0 0">
                                   <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                  <joint name="bend_13" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                                  <joint name="bend_13" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                                   <geom name="segment_14_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                                   <site name="segment_14_centre" class="instrument"/>
                                   <site name="joint_13" class="instrument" pos="-0.0753237 0 0"/>
                                   <site name="buoyancy_14_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                   <site name="buoyancy_14_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                  <site name="structural_viscous_14_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                  <site name="structural_viscous_14_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                   <body name="segment_15" pos="0.150647 0 0">
                                     <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                    <joint name="bend_14" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                                    <joint name="bend_14" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                                     <geom name="segment_15_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                                     <site name="segment_15_centre" class="instrument"/>
                                     <site name="joint_14" class="instrument" pos="-0.0753237 0 0"/>
                                     <site name="buoyancy_15_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                     <site name="buoyancy_15_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                    <site name="structural_viscous_15_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                    <site name="structural_viscous_15_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                     <body name="segment_16" pos="0.150647 0 0">
                                       <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                      <joint name="bend_15" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                                      <joint name="bend_15" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                                       <geom name="segment_16_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                                       <site name="segment_16_centre" class="instrument"/>
                                       <site name="joint_15" class="instrument" pos="-0.0753237 0 0"/>
                                       <site name="buoyancy_16_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                       <site name="buoyancy_16_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                      <site name="structural_viscous_16_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                      <site name="structural_viscous_16_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                       <body name="segment_17" pos="0.150647 0 0">
                                         <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                        <joint name="bend_16" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                                        <joint name="bend_16" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                                         <geom name="segment_17_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                                         <site name="segment_17_centre" class="instrument"/>
                                         <site name="joint_16" class="instrument" pos="-0.0753237 0 0"/>
                                         <site name="buoyancy_17_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                         <site name="buoyancy_17_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                        <site name="structural_viscous_17_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                        <site name="structural_viscous_17_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                         <body name="segment_18" pos="0.150647 0 0">
                                           <inertial pos="-4.44089e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                          <joint name="bend_17" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                                          <joint name="bend_17" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                                           <geom name="segment_18_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                                           <site name="segment_18_centre" class="instrument"/>
                                           <site name="joint_17" class="instrument" pos="-0.0753237 0 0"/>
                                           <site name="buoyancy_18_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                           <site name="buoyancy_18_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                          <site name="structural_viscous_18_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                          <site name="structural_viscous_18_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                           <body name="segment_19" pos="0.150647 0 0">
                                             <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                            <joint name="bend_18" class="bend" stiffness="32944.5" damping="32.5162" pos="-0.0753237 0 0"/>
+                                            <joint name="bend_18" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
                                             <geom name="segment_19_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                                             <site name="segment_19_centre" class="instrument"/>
                                             <site name="joint_18" class="instrument" pos="-0.0753237 0 0"/>
                                             <site name="buoyancy_19_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                             <site name="buoyancy_19_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                            <site name="structural_viscous_19_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                            <site name="structural_viscous_19_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                           </body>
                                         </body>
                                       </body>
@@ -307,5 +387,86 @@
     <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
     <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
     <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="structural_viscous_0_aft" site="structural_viscous_0_aft_site" refsite="structural_viscous_0_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_0_fwd" site="structural_viscous_0_fwd_site" refsite="structural_viscous_0_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_1_aft" site="structural_viscous_1_aft_site" refsite="structural_viscous_1_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_1_fwd" site="structural_viscous_1_fwd_site" refsite="structural_viscous_1_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_2_aft" site="structural_viscous_2_aft_site" refsite="structural_viscous_2_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_2_fwd" site="structural_viscous_2_fwd_site" refsite="structural_viscous_2_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_3_aft" site="structural_viscous_3_aft_site" refsite="structural_viscous_3_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_3_fwd" site="structural_viscous_3_fwd_site" refsite="structural_viscous_3_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_4_aft" site="structural_viscous_4_aft_site" refsite="structural_viscous_4_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_4_fwd" site="structural_viscous_4_fwd_site" refsite="structural_viscous_4_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_5_aft" site="structural_viscous_5_aft_site" refsite="structural_viscous_5_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_5_fwd" site="structural_viscous_5_fwd_site" refsite="structural_viscous_5_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_6_aft" site="structural_viscous_6_aft_site" refsite="structural_viscous_6_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_6_fwd" site="structural_viscous_6_fwd_site" refsite="structural_viscous_6_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_7_aft" site="structural_viscous_7_aft_site" refsite="structural_viscous_7_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_7_fwd" site="structural_viscous_7_fwd_site" refsite="structural_viscous_7_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_8_aft" site="structural_viscous_8_aft_site" refsite="structural_viscous_8_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_8_fwd" site="structural_viscous_8_fwd_site" refsite="structural_viscous_8_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_9_aft" site="structural_viscous_9_aft_site" refsite="structural_viscous_9_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_9_fwd" site="structural_viscous_9_fwd_site" refsite="structural_viscous_9_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_10_aft" site="structural_viscous_10_aft_site" refsite="structural_viscous_10_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_10_fwd" site="structural_viscous_10_fwd_site" refsite="structural_viscous_10_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_11_aft" site="structural_viscous_11_aft_site" refsite="structural_viscous_11_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_11_fwd" site="structural_viscous_11_fwd_site" refsite="structural_viscous_11_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_12_aft" site="structural_viscous_12_aft_site" refsite="structural_viscous_12_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_12_fwd" site="structural_viscous_12_fwd_site" refsite="structural_viscous_12_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_13_aft" site="structural_viscous_13_aft_site" refsite="structural_viscous_13_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_13_fwd" site="structural_viscous_13_fwd_site" refsite="structural_viscous_13_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_14_aft" site="structural_viscous_14_aft_site" refsite="structural_viscous_14_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_14_fwd" site="structural_viscous_14_fwd_site" refsite="structural_viscous_14_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_15_aft" site="structural_viscous_15_aft_site" refsite="structural_viscous_15_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_15_fwd" site="structural_viscous_15_fwd_site" refsite="structural_viscous_15_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_16_aft" site="structural_viscous_16_aft_site" refsite="structural_viscous_16_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_16_fwd" site="structural_viscous_16_fwd_site" refsite="structural_viscous_16_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_17_aft" site="structural_viscous_17_aft_site" refsite="structural_viscous_17_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_17_fwd" site="structural_viscous_17_fwd_site" refsite="structural_viscous_17_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_18_aft" site="structural_viscous_18_aft_site" refsite="structural_viscous_18_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_18_fwd" site="structural_viscous_18_fwd_site" refsite="structural_viscous_18_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_19_aft" site="structural_viscous_19_aft_site" refsite="structural_viscous_19_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_19_fwd" site="structural_viscous_19_fwd_site" refsite="structural_viscous_19_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
   </actuator>
+
+  <sensor>
+    <jointpos joint="bend_0" name="bend_0_angle"/>
+    <jointvel joint="bend_0" name="bend_0_rate"/>
+    <jointpos joint="bend_1" name="bend_1_angle"/>
+    <jointvel joint="bend_1" name="bend_1_rate"/>
+    <jointpos joint="bend_2" name="bend_2_angle"/>
+    <jointvel joint="bend_2" name="bend_2_rate"/>
+    <jointpos joint="bend_3" name="bend_3_angle"/>
+    <jointvel joint="bend_3" name="bend_3_rate"/>
+    <jointpos joint="bend_4" name="bend_4_angle"/>
+    <jointvel joint="bend_4" name="bend_4_rate"/>
+    <jointpos joint="bend_5" name="bend_5_angle"/>
+    <jointvel joint="bend_5" name="bend_5_rate"/>
+    <jointpos joint="bend_6" name="bend_6_angle"/>
+    <jointvel joint="bend_6" name="bend_6_rate"/>
+    <jointpos joint="bend_7" name="bend_7_angle"/>
+    <jointvel joint="bend_7" name="bend_7_rate"/>
+    <jointpos joint="bend_8" name="bend_8_angle"/>
+    <jointvel joint="bend_8" name="bend_8_rate"/>
+    <jointpos joint="bend_9" name="bend_9_angle"/>
+    <jointvel joint="bend_9" name="bend_9_rate"/>
+    <jointpos joint="bend_10" name="bend_10_angle"/>
+    <jointvel joint="bend_10" name="bend_10_rate"/>
+    <jointpos joint="bend_11" name="bend_11_angle"/>
+    <jointvel joint="bend_11" name="bend_11_rate"/>
+    <jointpos joint="bend_12" name="bend_12_angle"/>
+    <jointvel joint="bend_12" name="bend_12_rate"/>
+    <jointpos joint="bend_13" name="bend_13_angle"/>
+    <jointvel joint="bend_13" name="bend_13_rate"/>
+    <jointpos joint="bend_14" name="bend_14_angle"/>
+    <jointvel joint="bend_14" name="bend_14_rate"/>
+    <jointpos joint="bend_15" name="bend_15_angle"/>
+    <jointvel joint="bend_15" name="bend_15_rate"/>
+    <jointpos joint="bend_16" name="bend_16_angle"/>
+    <jointvel joint="bend_16" name="bend_16_rate"/>
+    <jointpos joint="bend_17" name="bend_17_angle"/>
+    <jointvel joint="bend_17" name="bend_17_rate"/>
+    <jointpos joint="bend_18" name="bend_18_angle"/>
+    <jointvel joint="bend_18" name="bend_18_rate"/>
+  </sensor>
 </mujoco>

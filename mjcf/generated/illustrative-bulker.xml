@@ -2,7 +2,7 @@
   <!-- Radians everywhere: MuJoCo 4 reads angles as degrees unless told otherwise. -->
   <compiler angle="radian"/>
 
-  <option timestep="0.0005" gravity="0 0 -9.80665" integrator="RK4">
+  <option gravity="0 0 -9.80665" integrator="RK4">
     <flag contact="disable"/>
   </option>
 
@@ -447,4 +447,45 @@
     <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="hydrodynamic_viscous_19_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
     <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="hydrodynamic_viscous_19_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
   </actuator>
+
+  <sensor>
+    <jointpos joint="bend_0" name="bend_0_angle"/>
+    <jointvel joint="bend_0" name="bend_0_rate"/>
+    <jointpos joint="bend_1" name="bend_1_angle"/>
+    <jointvel joint="bend_1" name="bend_1_rate"/>
+    <jointpos joint="bend_2" name="bend_2_angle"/>
+    <jointvel joint="bend_2" name="bend_2_rate"/>
+    <jointpos joint="bend_3" name="bend_3_angle"/>
+    <jointvel joint="bend_3" name="bend_3_rate"/>
+    <jointpos joint="bend_4" name="bend_4_angle"/>
+    <jointvel joint="bend_4" name="bend_4_rate"/>
+    <jointpos joint="bend_5" name="bend_5_angle"/>
+    <jointvel joint="bend_5" name="bend_5_rate"/>
+    <jointpos joint="bend_6" name="bend_6_angle"/>
+    <jointvel joint="bend_6" name="bend_6_rate"/>
+    <jointpos joint="bend_7" name="bend_7_angle"/>
+    <jointvel joint="bend_7" name="bend_7_rate"/>
+    <jointpos joint="bend_8" name="bend_8_angle"/>
+    <jointvel joint="bend_8" name="bend_8_rate"/>
+    <jointpos joint="bend_9" name="bend_9_angle"/>
+    <jointvel joint="bend_9" name="bend_9_rate"/>
+    <jointpos joint="bend_10" name="bend_10_angle"/>
+    <jointvel joint="bend_10" name="bend_10_rate"/>
+    <jointpos joint="bend_11" name="bend_11_angle"/>
+    <jointvel joint="bend_11" name="bend_11_rate"/>
+    <jointpos joint="bend_12" name="bend_12_angle"/>
+    <jointvel joint="bend_12" name="bend_12_rate"/>
+    <jointpos joint="bend_13" name="bend_13_angle"/>
+    <jointvel joint="bend_13" name="bend_13_rate"/>
+    <jointpos joint="bend_14" name="bend_14_angle"/>
+    <jointvel joint="bend_14" name="bend_14_rate"/>
+    <jointpos joint="bend_15" name="bend_15_angle"/>
+    <jointvel joint="bend_15" name="bend_15_rate"/>
+    <jointpos joint="bend_16" name="bend_16_angle"/>
+    <jointvel joint="bend_16" name="bend_16_rate"/>
+    <jointpos joint="bend_17" name="bend_17_angle"/>
+    <jointvel joint="bend_17" name="bend_17_rate"/>
+    <jointpos joint="bend_18" name="bend_18_angle"/>
+    <jointvel joint="bend_18" name="bend_18_rate"/>
+  </sensor>
 </mujoco>

@@ -32,8 +32,9 @@ from .paths import mjcf_dir
 ADDED_MASS_MODES = ("inertia", "weights")
 EXCITER_STATES = ("driven", "held")
 _SIDES = ("aft", "fwd")
-HOLD_STIFFNESS_FACTOR = 0.5
-"""A held moving mass is locked by a stiff servo of natural frequency HOLD_STIFFNESS_FACTOR / dt."""
+HOLD_STIFFNESS_FACTOR = 1.0
+"""A held moving mass is locked by a stiff servo of natural frequency HOLD_STIFFNESS_FACTOR / dt (at least
+three times the tenth hull mode, see :func:`virtualrig.modal.recommended_timestep`)."""
 
 
 @dataclass
@@ -108,6 +109,7 @@ class HullModel:
     ground_elements: dict[str, list[tuple[str, float, float, float]]] = field(default_factory=dict)
     exciters: list[InstalledExciter] = field(default_factory=list)
     exciter_state: str = "driven"
+    stations: tuple[float, ...] = ()
 
     @property
     def hull(self) -> Hull:
@@ -180,7 +182,8 @@ class HullModel:
 
 def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False,
           added_mass_as: str = "inertia", timestep: float | None = None,
-          exciters: tuple[MovingMassExciter | RotatingExciter, ...] | list = ()) -> HullModel:
+          exciters: tuple[MovingMassExciter | RotatingExciter, ...] | list = (),
+          stations: tuple[float, ...] | list = ()) -> HullModel:
     """Build the MuJoCo model of a hull.
 
     Parameters
@@ -201,6 +204,9 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
     exciters
         Exciters to mount on the hull.  Their masses, and their frames', are part of the model and its
         modes (SSC-306 section 3.6.3).  The physics sits on the neutral axis; only the looks stand on deck.
+    stations
+        Instrument stations (m): each gets a site with an accelerometer and a position sensor.  Every bending
+        hinge gets angle and rate sensors (the dynamometers), every exciter a load cell and a stroke sensor.
     """
     if added_mass_as not in ADDED_MASS_MODES:
         raise InputError(f"added_mass_as must be one of {list(ADDED_MASS_MODES)}, got {added_mass_as!r}")
@@ -267,6 +273,7 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
     for k, exciter in enumerate(exciters):
         hull_model.exciters.append(_add_exciter(spec, seg, k, exciter, carried, depth - draught))
     _add_ground_elements(spec, hull_model, carried)
+    _add_instruments(spec, hull_model, stations)
     hull_model.model = _compile(spec)
     _record_addresses(hull_model)
     _tune_centring(hull_model)
@@ -277,9 +284,43 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
     if not timestep > 0:
         raise InputError(f"timestep must be positive, got {timestep!r}")
     spec.option.timestep = timestep
+    for e in hull_model.exciters:
+        if e.is_moving_mass:
+            # End stops as stiff as the step allows (MuJoCo needs a time constant of at least 2 dt).
+            spec.joint(names.exciter_stroke(e.index)).solref_limit = [max(0.002, 2 * timestep), 1.0]
     hull_model.model = _compile(spec)
     _finish_exciters(hull_model)
     return hull_model
+
+
+def _add_instruments(spec: mujoco.MjSpec, hull_model: HullModel, stations) -> None:
+    """Sites and MuJoCo sensors: the virtual instruments."""
+    seg = hull_model.segmented
+    length = seg.hull.length
+    instrument = spec.find_default("instrument")
+    hull_model.stations = tuple(float(x) for x in stations)
+    for s, x in enumerate(hull_model.stations):
+        if not 0.0 <= x <= length:
+            raise InputError(f"instrument station {s} must lie on the hull, 0 to {length:g} m, got {x:g} m")
+        i = min(int(x / length * seg.n_segments), seg.n_segments - 1)
+        spec.body(names.segment(i)).add_site(name=names.station_site(s), default=instrument,
+                                             pos=[x - seg.centres[i], 0, 0])
+        spec.add_sensor(name=names.accelerometer(s), type=mujoco.mjtSensor.mjSENS_ACCELEROMETER,
+                        objtype=mujoco.mjtObj.mjOBJ_SITE, objname=names.station_site(s))
+        spec.add_sensor(name=names.displacement_gauge(s), type=mujoco.mjtSensor.mjSENS_FRAMEPOS,
+                        objtype=mujoco.mjtObj.mjOBJ_SITE, objname=names.station_site(s))
+    if not hull_model.rigid:
+        for j in range(seg.n_segments - 1):
+            spec.add_sensor(name=names.bend_angle_sensor(j), type=mujoco.mjtSensor.mjSENS_JOINTPOS,
+                            objtype=mujoco.mjtObj.mjOBJ_JOINT, objname=names.bend_joint(j))
+            spec.add_sensor(name=names.bend_rate_sensor(j), type=mujoco.mjtSensor.mjSENS_JOINTVEL,
+                            objtype=mujoco.mjtObj.mjOBJ_JOINT, objname=names.bend_joint(j))
+    for e in hull_model.exciters:
+        spec.add_sensor(name=names.exciter_force_sensor(e.index), type=mujoco.mjtSensor.mjSENS_ACTUATORFRC,
+                        objtype=mujoco.mjtObj.mjOBJ_ACTUATOR, objname=names.exciter_actuator(e.index))
+        if e.is_moving_mass:
+            spec.add_sensor(name=names.exciter_stroke_sensor(e.index), type=mujoco.mjtSensor.mjSENS_JOINTPOS,
+                            objtype=mujoco.mjtObj.mjOBJ_JOINT, objname=names.exciter_stroke(e.index))
 
 
 def _add_exciter(spec: mujoco.MjSpec, seg: SegmentedHull, k: int, exciter, carried, deck: float
@@ -322,8 +363,7 @@ def _add_exciter(spec: mujoco.MjSpec, seg: SegmentedHull, k: int, exciter, carri
     stroke = mover.add_joint(name=names.exciter_stroke(k), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
                              range=[-0.5 * exciter.stroke, 0.5 * exciter.stroke])
     stroke.limited = mujoco.mjtLimited.mjLIMITED_TRUE
-    # End stops: stiff (time constant 2 ms) so that a hit shows, and is reported, rather than being cushioned.
-    stroke.solref_limit = [0.002, 1.0]
+    # End stops: stiff so that a hit shows, and is reported, rather than being cushioned (set with the step).
     act = spec.add_actuator(name=names.exciter_actuator(k), trntype=mujoco.mjtTrn.mjTRN_JOINT,
                             target=names.exciter_stroke(k))
     act.gaintype = mujoco.mjtGain.mjGAIN_FIXED

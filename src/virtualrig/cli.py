@@ -12,6 +12,7 @@ from .hull import DEFAULT_SEGMENTS
 from .paths import hull_file
 
 DEFAULT_HULL = "cort"
+DEFAULT_SCENARIO = "cort-model-air"
 
 
 def _hull_argument(parser: argparse.ArgumentParser) -> None:
@@ -74,7 +75,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--optimise", action="store_true", help="choose the stations for purity and low force")
     p.add_argument("--allowed", help="ranges where exciters may stand, 'a:b,c:d' in m (with --optimise)")
     p.add_argument("--amplitude", help="peak deflection of the target mode, e.g. '10 mm' "
-                                       "(default: the most the exciters allow, at 95 %% of their limits)")
+                                       "(default: the most the exciters allow, at 85 %% of their limits)")
     p.add_argument("--force", help="largest exciter force, e.g. '20 kip' (instead of --amplitude)")
     p.add_argument("--moving-mass", help="moving mass of each exciter (default: the seed's 143 kip weight, "
                                          "scaled with the ship's mass)")
@@ -84,6 +85,20 @@ def _parser() -> argparse.ArgumentParser:
                                                       "TMB-40000, TMB-5000, LAB-RVCG, LAB-A, LAB-AA, LAB-B, LAB-C")
     p.add_argument("--growth", action="store_true", help="also report optimised purity for 1 to 5 exciters")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+
+    p = sub.add_parser("run", help="run a scenario: survey, dwells, decays",
+                       description="Run the SSC-306 measurement sequence of a scenario on the MuJoCo model: "
+                                   "frequency survey, steady-state dwell on each mode, stop and free decay. "
+                                   "Writes results.json, timeseries.npz (measured channels), truth.npz (ground "
+                                   "truth) and figures/ under --out, and optionally a rerun recording.",
+                       epilog="Example: virtualrig run scenarios/cort-full-scale.toml --out out/cort --rrd out/cort.rrd")
+    p.add_argument("scenario", nargs="?", default=None,
+                   help=f"scenario file (TOML); default: the shipped '{DEFAULT_SCENARIO}'")
+    p.add_argument("--out", type=Path, default=None, metavar="DIR", help="output folder (default out/NAME)")
+    group = p.add_mutually_exclusive_group()
+    group.add_argument("--rrd", type=Path, metavar="FILE", help="also write a rerun recording")
+    group.add_argument("--spawn", action="store_true", help="also open the rerun viewer")
+    p.add_argument("--quiet", action="store_true", help="no progress display")
     return parser
 
 
@@ -210,7 +225,71 @@ def _cmd_plan(args) -> int:
     return 0
 
 
-_COMMANDS = {"build": _cmd_build, "modes": _cmd_modes, "size-exciter": _cmd_size_exciter, "plan": _cmd_plan}
+class _Progress:
+    """A progress bar on stderr (a line per 10 % when stderr is not a terminal)."""
+
+    def __init__(self, enabled: bool):
+        self.enabled = enabled
+        self.tty = sys.stderr.isatty()
+        self.last: dict[str, int] = {}
+
+    def __call__(self, label: str, done: int, total: int) -> None:
+        if not self.enabled:
+            return
+        share = done / max(total, 1)
+        if self.tty:
+            bar = "#" * int(30 * share)
+            sys.stderr.write(f"\r{label:>10} [{bar:<30}] {100 * share:5.1f}%")
+            if done >= total:
+                sys.stderr.write("\n")
+            sys.stderr.flush()
+        else:
+            tenth = int(10 * share)
+            if tenth > self.last.get(label, -1):
+                self.last[label] = tenth
+                print(f"{label}: {10 * tenth}%", file=sys.stderr)
+
+
+def _cmd_run(args) -> int:
+    from .experiment import run_experiment
+    from .figures import write_figures
+    from .paths import scenarios_dir
+    from .results import write_run
+    from .scenario import load_scenario
+
+    path = args.scenario if args.scenario is not None else scenarios_dir() / f"{DEFAULT_SCENARIO}.toml"
+    scenario = load_scenario(path)
+    out = args.out or Path("out") / scenario.name
+    progress = _Progress(not args.quiet)
+    exp = run_experiment(scenario, progress)
+    doc = write_run(exp, out)
+    figures = write_figures(exp, out)
+    for line in exp.warnings:
+        print(f"warning: {line}", file=sys.stderr)
+    for event in doc["limits"]:
+        print(f"LIMIT: {event['phase']}: exciter {event['exciter']} {event['kind']} limit reached at "
+              f"t = {event['time_s']:.4g} s (peak {event['peak']:.4g}, limit {event['limit']:.4g}, margin "
+              f"{100 * event['margin']:+.1f} %)", file=sys.stderr)
+    if args.rrd or args.spawn:
+        from .recording import record
+
+        record(exp, args.rrd or out / f"{scenario.name}.rrd", spawn=args.spawn)
+    if not args.quiet:
+        print(f"{scenario.title}")
+        print(f"  survey: {len(doc['survey']['modes'])} peaks")
+        for m in doc["survey"]["modes"]:
+            print(f"    {m['frequency_hz']:10.5g} Hz  {'/'.join(m['kinds']):<12} model {m['model_frequency_hz']:10.5g} Hz "
+                  f"({100 * (m['frequency_hz'] / m['model_frequency_hz'] - 1):+.2f} %)  MAC {m['mac']:.4f}")
+        truth = {t["mode"]: t["purity"] for t in doc["ground_truth"]["dwell"]}
+        for d in doc["dwell"]:
+            steady = d["steady_state_reached_s"]
+            print(f"  dwell mode {d['mode']}: {d['frequency_hz']:.5g} Hz, purity planned {d['modal_purity']:.4f} / "
+                  f"true {truth[d['mode']]:.4f}, steady at {'NOT REACHED' if steady is None else f'{steady:.4g} s'}")
+        print(f"wrote {out}/results.json, timeseries.npz, truth.npz and {len(figures)} figures")
+    return 0
+
+
+_COMMANDS = {"run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes, "size-exciter": _cmd_size_exciter, "plan": _cmd_plan}
 
 
 def main(argv: list[str] | None = None) -> int:

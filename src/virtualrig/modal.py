@@ -21,6 +21,10 @@ from .build import HullModel
 from .errors import ModelError
 
 DEFAULT_MODES = 12
+MAX_OMEGA_STEP = 1.0
+"""ωₘₐₓ·h for the model's highest mode (see :func:`recommended_timestep`)."""
+KEPT_OMEGA_STEP = 0.3
+"""ω₁₀·h for the highest hull mode kept."""
 _FD_STEP = 1e-6
 
 
@@ -355,19 +359,64 @@ def _complex_mode_damping(lin: Linearisation, vectors: np.ndarray) -> tuple[np.n
 def recommended_timestep(hull_model: HullModel, kept_modes: int = 10) -> float:
     """A time step for RK4 from the model's own frequencies, in s.
 
-    It keeps ωₘₐₓ·dt ≤ 0.5 for the highest mode of the model (well inside RK4's stability limit of about 2.8)
-    and ω₁₀·dt ≤ 0.05 for the highest hull mode kept (RK4's amplitude error per step is about (ω dt)⁶/144,
-    so 10⁶ steps lose under 10⁻⁴ of that mode's energy).  The result is rounded down to 1, 2 or 5 × 10ᵏ.
+    RK4 on an undamped mode of frequency ω amplifies each step by |R(iωh)|² = 1 − (ωh)⁶/72 + (ωh)⁸/576, a
+    numerical damping ratio ζ_num ≈ (ωh)⁵/144.  The step keeps ω₁₀·h ≤ 0.3 for the highest hull mode kept
+    (ζ_num ≤ 1.7 × 10⁻⁵: negligible against any structural damping to be identified) and ωₘₐₓ·h ≤ 1 for the
+    model's highest mode (stable, RK4's limit is 2.8, ζ_num ≤ 0.7 % on modes nobody measures).  The result is
+    rounded down to a 1-1.25-1.6-2-2.5-3.2-4-5-6.4-8 series.  ωₘₐₓ is the largest |λ| of the first-order
+    system, so that heavily damped (overdamped) high modes, whose real eigenvalues reach −C_k ω², are stable
+    too.
     """
     lin = linearise(hull_model)
-    omega_max = np.sqrt(max(scipy.linalg.eigh(lin.stiffness, lin.mass, eigvals_only=True)[-1], 0.0))
+    omega_max = _fastest_rate(lin)
     keep = np.setdiff1d(np.arange(lin.mass.shape[0]), hull_model.exciter_dofs())
     hull_omega = np.sqrt(np.maximum(scipy.linalg.eigh(lin.stiffness[np.ix_(keep, keep)],
                                                       lin.mass[np.ix_(keep, keep)], eigvals_only=True), 0.0))
     kept = hull_omega[min(kept_modes, len(hull_omega)) - 1]
-    dt = min(0.5 / omega_max, 0.05 / kept)
+    dt = min(MAX_OMEGA_STEP / omega_max, KEPT_OMEGA_STEP / kept)
     exponent = np.floor(np.log10(dt))
-    for mantissa in (5.0, 2.0, 1.0):
-        if mantissa * 10**exponent <= dt:
+    for mantissa in (8.0, 6.4, 5.0, 4.0, 3.2, 2.5, 2.0, 1.6, 1.25, 1.0):
+        if mantissa * 10**exponent <= dt * (1 + 1e-12):
             return float(mantissa * 10**exponent)
     return float(10**exponent)
+
+
+def _fastest_rate(lin: Linearisation) -> float:
+    """Largest |λ| of the first-order system [[0, I], [−M⁻¹K, −M⁻¹C]], in 1/s."""
+    nv = lin.mass.shape[0]
+    minv = np.linalg.inv(lin.mass)
+    a = np.block([[np.zeros((nv, nv)), np.eye(nv)], [-minv @ lin.stiffness, -minv @ lin.damping]])
+    return float(np.max(np.abs(np.linalg.eigvals(a))))
+
+
+def mechanism_damping_matrices(hull_model: HullModel) -> dict[str, np.ndarray]:
+    """The damping matrix of each mechanism in the model's current exciter state (N·s/m per DOF pair).
+
+    Keys: ``kelvin_voigt`` (joint dampers), ``structural_viscous``, ``hydrodynamic_viscous`` (ground
+    dampers), ``exciters`` (the centring or holding loops of the moving masses).  Their sum is the damping
+    of :func:`linearise`; the power each dissipates is vᵀ C v.
+    """
+    model = hull_model.model
+    nv = model.nv
+    out = {}
+    kv = np.zeros((nv, nv))
+    for dof, c in zip(hull_model.bend_dofs(), hull_model.segmented.joint_damping, strict=False):
+        kv[dof, dof] = c
+    out["kelvin_voigt"] = kv
+    data = rest_data(hull_model)
+    jacp = np.zeros((3, nv))
+    for kind in names.GROUND_KINDS[1:]:
+        c_kind = np.zeros((nv, nv))
+        for act_name, _, c, _ in hull_model.ground_elements.get(kind, []):
+            site = model.actuator(act_name).trnid[0]
+            mujoco.mj_jacSite(model, data, jacp, None, site)
+            c_kind += c * np.outer(jacp[2], jacp[2])
+        out[kind] = c_kind
+    exc = np.zeros((nv, nv))
+    for e in hull_model.exciters:
+        if e.is_moving_mass:
+            exc[e.stroke_dof, e.stroke_dof] = -model.actuator_biasprm[e.actuator, 2]
+        if e.mount_dof is not None:
+            exc[e.mount_dof, e.mount_dof] = e.spec.mount_damping
+    out["exciters"] = exc
+    return out

@@ -102,3 +102,41 @@ def exciter_actuator(k: int) -> str:
 def exciter_site(k: int) -> str:
     """Site where exciter k's force enters the hull."""
     return f"exciter_{k}_site"
+
+
+STATION_PATTERN = r"station_(\d+)"
+
+
+def station_site(s: int) -> str:
+    """Instrument site s (accelerometer and displacement gauge), numbered aft to forward."""
+    return f"station_{s}"
+
+
+def accelerometer(s: int) -> str:
+    """Accelerometer sensor at station s."""
+    return f"station_{s}_acc"
+
+
+def displacement_gauge(s: int) -> str:
+    """Position sensor at station s."""
+    return f"station_{s}_pos"
+
+
+def bend_angle_sensor(j: int) -> str:
+    """Joint-angle sensor of bending hinge j (the dynamometer's deflection)."""
+    return f"bend_{j}_angle"
+
+
+def bend_rate_sensor(j: int) -> str:
+    """Joint-rate sensor of bending hinge j."""
+    return f"bend_{j}_rate"
+
+
+def exciter_force_sensor(k: int) -> str:
+    """Actuator-force sensor (load cell) of exciter k."""
+    return f"exciter_{k}_force"
+
+
+def exciter_stroke_sensor(k: int) -> str:
+    """Stroke sensor (LVDT) of exciter k."""
+    return f"exciter_{k}_stroke_pos"

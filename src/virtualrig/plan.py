@@ -31,8 +31,8 @@ PURITY_DEFINITION = ("share of the time-averaged steady-state response energy, E
 MIN_PURITY_MODES = 10
 MIN_PLAN_ZETA = 1e-4
 """Below this damping ratio a resonance is too sharp to dwell on (an undamped model)."""
-LIMIT_USE = 0.95
-"""By default a plan uses at most 95 % of any exciter's force or stroke, leaving room for transients."""
+LIMIT_USE = 0.85
+"""By default a plan uses at most 85 % of any exciter's force or stroke, leaving room for the start-up."""
 _SINGULAR = 1e10
 
 #: Our reading of Fig. 3-11 (not reproduced in the text): exciters at the ends, which are antinodes of every
@@ -235,7 +235,7 @@ def make_plan(modal: ModalModel, linear: Linearisation, mode: int, exciters: lis
         Peak deflection of the target mode to reach, in m.
     force
         Or the largest exciter force amplitude, in N.  With neither, the plan takes the largest response
-        that keeps every exciter within LIMIT_USE of its force and stroke limits.
+        that keeps every exciter within LIMIT_USE (85 %) of its force and stroke limits.
     """
     if amplitude is not None and force is not None:
         raise InputError("give a response amplitude or a force, not both")

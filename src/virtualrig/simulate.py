@@ -33,7 +33,8 @@ class Trajectory:
     qpos, qvel
         Generalised positions (m, rad) and velocities (m/s, rad/s) at those times.
     ctrl
-        The control applied during the step that ends at each record (N for exciters).
+        The control at each record's time (N for exciters): the mean of the steps either side, since each
+        step holds its control (sampled at the step's midpoint) constant.
     """
 
     times: np.ndarray
@@ -104,7 +105,7 @@ def initial_state(hull_model: HullModel, qpos: np.ndarray | None = None, qvel: n
 
 
 def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None = None, record_every: int = 1,
-        progress=None) -> tuple[Trajectory, np.ndarray]:
+        progress=None, sensor_sink=None) -> tuple[Trajectory, np.ndarray]:
     """Step the model open-loop.
 
     Parameters
@@ -121,6 +122,10 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
         Keep every k-th state.
     progress
         Optional callable ``progress(done_steps, nstep)``.
+    sensor_sink
+        Optional callable ``sensor_sink(times, sensordata, ctrl)`` that receives every step's sensor readings
+        and controls, chunk by chunk; the readings of step k describe the state at the start of that step
+        (time t₀ + k·dt), with that step's control.
 
     Returns
     -------
@@ -138,8 +143,12 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
         n = min(CHUNK_STEPS, nstep - done)
         steps = np.arange(done, done + n)
         ctrl = np.asarray(control(steps), dtype=float).reshape(n, model.nu)
-        out, _ = rollout.rollout(model, data, state[None, :], ctrl[None, :, :], nstep=n)
+        following = np.asarray(control(np.array([done + n])), dtype=float).reshape(1, model.nu)
+        ctrl_at_state = 0.5 * (ctrl + np.concatenate((ctrl[1:], following)))
+        out, sensors = rollout.rollout(model, data, state[None, :], ctrl[None, :, :], nstep=n)
         out = out[0]
+        if sensor_sink is not None:
+            sensor_sink(np.concatenate(([state[0]], out[:-1, 0])), sensors[0], ctrl)
         if not np.all(np.isfinite(out[-1])) or not np.all(np.isfinite(out[:, qs])):
             bad = int(np.argmax(~np.all(np.isfinite(out), axis=1)))
             when = t0 + (done + bad + 1) * model.opt.timestep
@@ -151,7 +160,7 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
         times.append(out[keep, 0])
         qpos.append(out[keep, qs])
         qvel.append(out[keep, vs])
-        ctrls.append(ctrl[keep])
+        ctrls.append(ctrl_at_state[keep])
         state = out[-1].copy()
         done += n
         if progress is not None:
@@ -218,7 +227,7 @@ def sine_coefficients(exciter: InstalledExciter, force: float, omega: float) -> 
             force * exciter.centering_damping / (m * omega))
 
 
-def plan_command(hull_model: HullModel, plan: ForcePlan, rise_cycles: float = 5.0) -> SineCommand:
+def plan_command(hull_model: HullModel, plan: ForcePlan, rise_cycles: float = 10.0) -> SineCommand:
     """The sine command of a force plan, ramped up over ``rise_cycles`` periods."""
     if len(plan.forces) != len(hull_model.exciters):
         raise SimulationError(f"the plan has {len(plan.forces)} exciters, the model {len(hull_model.exciters)}")

@@ -1,0 +1,531 @@
+"""The SSC-306 measurement sequence on the MuJoCo model (sections 3.5.5.1 and 3.7.6).
+
+1. **Frequency survey**: a logarithmic swept sine from one exciter; H1 frequency responses from its load
+   cell to every accelerometer; the first ten natural frequencies and the operating deflection shapes.
+2. **Steady-state dwell** on each of the first five flexible modes: a mode-tuned force plan at the
+   survey-identified frequency, run until the response is steady (detected, cycle by cycle) and then
+   recorded at every station.
+3. **Stop and decay**: the excitation stops at a stroke turning point, the moving masses are held, and the
+   free decay is recorded at the same stations.
+
+Each dwell starts from rest, as if the hull had settled between tests.  Ground truth (modal coordinates,
+power dissipated by each damping mechanism, the true damping of each mode) is kept apart from the measured
+channels; identification may use only the latter.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from .build import HullModel, build
+from .errors import SimulationError
+from .exciters import catalogue_exciter, seed_exciter
+from .hull import Hull, load_hull
+from .instruments import NoiseModel, SensorChain
+from .modal import ModalModel, linearise, mechanism_damping_matrices, modal_analysis
+from .plan import ForcePlan, make_plan, optimise_stations
+from .scenario import Scenario
+from .simulate import LimitEvent, SineCommand, Trajectory, initial_state, limit_events, ramp, run, sine_coefficients
+from .survey import h1_estimate, mobility_from_accelerance, operating_shapes, pick_peaks
+
+SURVEY_MODES = 10
+EXPONENTIAL_WINDOW_END = 0.05
+"""The survey's exponential window falls to this value at the end of the record."""
+STEADY_CYCLES = 3
+"""Fewest cycles of a build-up examined by the steady-state test (:func:`steady_remaining`)."""
+
+
+@dataclass(eq=False)
+class Phase:
+    """One recorded phase of the sequence.
+
+    Parameters
+    ----------
+    name
+        ``survey``, ``dwell_N`` or ``decay_N``.
+    kind
+        ``survey``, ``dwell`` or ``decay``.
+    mode
+        Flexible mode number of a dwell or decay.
+    times
+        Sample times, in s (each phase has its own clock, starting at 0).
+    values
+        Measured channels (samples × channels), noise included.
+    noise_rms
+        Rms of the noise added to each channel.
+    truth_times
+        Times of the ground-truth records, in s.
+    modal_coordinates
+        Modal coordinates of the hull modes at ``truth_times`` (truth), mass-normalised.
+    dissipated_power
+        Power dissipated by each mechanism at ``truth_times`` (truth), in W.
+    events
+        Exciter limits reached.
+    info
+        Phase facts (frequency, forces, steady-state time …).
+    """
+
+    name: str
+    kind: str
+    mode: int | None
+    times: np.ndarray
+    values: np.ndarray
+    noise_rms: np.ndarray
+    truth_times: np.ndarray
+    modal_coordinates: np.ndarray
+    dissipated_power: dict[str, np.ndarray]
+    events: list[LimitEvent] = field(default_factory=list)
+    info: dict = field(default_factory=dict)
+
+
+@dataclass(eq=False)
+class Experiment:
+    """Everything a run produced."""
+
+    scenario: Scenario
+    hull: Hull
+    hull_model: HullModel
+    modal: ModalModel
+    modal_driven: ModalModel
+    channels: list
+    sample_rate: float
+    phases: list[Phase] = field(default_factory=list)
+    survey: dict = field(default_factory=dict)
+    plans: dict[int, ForcePlan] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)
+
+    def phase(self, name: str) -> Phase:
+        """A phase by name."""
+        for p in self.phases:
+            if p.name == name:
+                return p
+        raise KeyError(name)
+
+    def channel_index(self, name: str) -> int:
+        """Column of a channel in the phases' values."""
+        return [c.name for c in self.channels].index(name)
+
+
+@dataclass(frozen=True)
+class SweepCommand:
+    """A logarithmic swept sine from one exciter, at a constant share of its stroke (capped by its rating).
+
+    Parameters
+    ----------
+    exciter
+        Index of the exciter.
+    f_start, f_stop
+        Sweep range, in Hz.
+    duration
+        Sweep time, in s; a quiet tail follows.
+    force_cap
+        Largest hull force amplitude, in N.
+    stroke_use
+        Share of the half stroke the moving mass uses (moving-mass exciters).
+    """
+
+    exciter: int
+    f_start: float
+    f_stop: float
+    duration: float
+    force_cap: float
+    stroke_use: float = 0.4
+
+    def controls(self, hull_model: HullModel, times: np.ndarray) -> np.ndarray:
+        """Controls of every actuator at ``times`` (s)."""
+        ctrl = np.zeros((len(times), hull_model.model.nu))
+        k = np.log(self.f_stop / self.f_start) / self.duration
+        t = np.clip(times, 0.0, self.duration)
+        phase = 2 * np.pi * self.f_start * np.expm1(k * t) / k
+        omega = 2 * np.pi * self.f_start * np.exp(k * t)
+        taper = ramp(t, 0.02 * self.duration) * ramp(self.duration - t, 0.02 * self.duration)
+        taper = np.where(times <= self.duration, taper, 0.0)
+        e = hull_model.exciters[self.exciter]
+        if e.is_moving_mass:
+            amplitude = np.minimum(self.force_cap, e.spec.moving_mass * omega**2 * self.stroke_use * 0.5 * e.spec.stroke)
+        else:
+            amplitude = np.minimum(self.force_cap, np.array([e.spec.available_force(w / (2 * np.pi)) for w in omega]))
+        a, b = np.vectorize(lambda w: sine_coefficients(e, 1.0, w))(omega)
+        ctrl[:, e.actuator] = taper * amplitude * (a * np.sin(phase) + b * np.cos(phase))
+        return ctrl
+
+
+def _exciter_template(scenario: Scenario, hull: Hull):
+    setup = scenario.exciters
+    if setup.kind != "electrohydraulic":
+        return catalogue_exciter(setup.kind, 0.0)
+    template = seed_exciter(0.0, ship_mass=hull.structural_mass.moments(0.0, hull.length)[0], ship_length=hull.length)
+    overrides = {k: v for k, v in (("moving_mass", setup.moving_mass), ("stroke", setup.stroke),
+                                   ("force_rating", setup.force_rating), ("frame_mass", setup.frame_mass),
+                                   ("mount_stiffness", setup.mount_stiffness)) if v is not None}
+    if setup.mount_stiffness is not None:
+        overrides["mount_damping"] = setup.mount_damping
+    return replace(template, **overrides)
+
+
+def condition_hull(scenario: Scenario) -> tuple[Hull, str]:
+    """The hull as tested: in air, the water's damping is gone and the added mass rides as weights."""
+    hull = load_hull(scenario.hull_file)
+    if scenario.medium == "air":
+        return hull.with_damping(hydrodynamic_viscous=0.0), "weights"
+    return hull, "inertia"
+
+
+def modal_projector(exp: Experiment) -> np.ndarray:
+    """Matrix P with η = P q: the hull's modal coordinates (held-mass modes) of a configuration q.
+
+    Exciter freedoms are left out (a driven moving mass is not part of the hull's shape): η is the
+    mass-weighted least-squares fit of the hull freedoms by the retained hull modes.
+    """
+    modal, hm = exp.modal, exp.hull_model
+    hull_dofs = np.setdiff1d(np.arange(hm.model.nv), hm.exciter_dofs())
+    phi = modal.shapes[np.ix_(hull_dofs, modal.hull_modes)]
+    m_hh = modal.linear.mass[np.ix_(hull_dofs, hull_dofs)]
+    p_h = np.linalg.solve(phi.T @ m_hh @ phi, phi.T @ m_hh)
+    projector = np.zeros((len(modal.hull_modes), hm.model.nv))
+    projector[:, hull_dofs] = p_h
+    return projector
+
+
+class _Recorder:
+    """Runs one phase: stepping, sensor chain, truth, limits."""
+
+    def __init__(self, exp: Experiment):
+        self.exp = exp
+        hm = exp.hull_model
+        self.dt = hm.model.opt.timestep
+        self.chain_q = None
+        self.hull_modes = exp.modal.hull_modes
+        self.projector = modal_projector(exp)
+
+    def run(self, control, nstep: int, start, chain: SensorChain, progress=None):
+        hm = self.exp.hull_model
+        traj, final = run(hm, control, nstep, start=start, record_every=chain.q, sensor_sink=chain,
+                          progress=progress)
+        return traj, final
+
+    def truth(self, traj: Trajectory, t0: float) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+        matrices = mechanism_damping_matrices(self.exp.hull_model)
+        power = {k: np.einsum("ti,ij,tj->t", traj.qvel, c, traj.qvel) for k, c in matrices.items() if np.any(c)}
+        return traj.times - t0, traj.qpos @ self.projector.T, power
+
+
+def _noise_model(scenario: Scenario) -> NoiseModel:
+    ins = scenario.instruments
+    return NoiseModel(seed=scenario.seed, snr_db=ins.snr_db, density=dict(ins.noise_density),
+                      quantisation_bits=ins.quantisation_bits)
+
+
+def _make_phase(exp: Experiment, name, kind, mode, chain: SensorChain, traj: Trajectory, t0, events, info,
+                index) -> Phase:
+    times, values = chain.result()
+    noisy, sigma = _noise_model(exp.scenario).apply(values, exp.channels, chain.sample_rate, index)
+    truth_t, eta, power = _Recorder(exp).truth(traj, t0)
+    return Phase(name, kind, mode, times - t0, noisy, sigma, truth_t, eta, power, events, info)
+
+
+def setup_experiment(scenario: Scenario) -> Experiment:
+    """Build the model of a scenario and its modal models, before any phase runs."""
+    hull, added_mass_as = condition_hull(scenario)
+    template = _exciter_template(scenario, hull)
+    exciters = [template.at(x) for x in scenario.exciters.stations]
+    stations = list(scenario.instruments.stations)
+    hull_model = build(hull, scenario.segments, rigid=scenario.rigid, added_mass_as=added_mass_as,
+                       exciters=exciters, timestep=scenario.timestep,
+                       stations=stations + (list(_centres(hull, scenario)) if
+                                            scenario.instruments.segment_centres else []))
+    check_timestep(hull_model, scenario.source)
+    n_modes = SURVEY_MODES + 4 + len(exciters)
+    modal = modal_analysis(hull_model, n_modes)
+    modal_driven = modal_analysis(hull_model, n_modes, exciter_state="driven")
+    hull_model.set_exciter_state("driven")
+    from .instruments import channel_list
+
+    rate = scenario.instruments.sample_rate or 5.0 * distinct_frequencies(modal, SURVEY_MODES)[-1][0]
+    chain = SensorChain(hull_model, rate)
+    return Experiment(scenario=scenario, hull=hull, hull_model=hull_model, modal=modal, modal_driven=modal_driven,
+                      channels=channel_list(hull_model), sample_rate=chain.sample_rate)
+
+
+def check_timestep(hull_model: HullModel, source: str = "") -> None:
+    """Refuse a time step too coarse for the model's fastest mode, before running (RK4: |λ| h < 2.8)."""
+    from .modal import MAX_OMEGA_STEP, _fastest_rate
+
+    dt = hull_model.model.opt.timestep
+    fastest = _fastest_rate(linearise(hull_model))
+    if fastest * dt > 2.5:
+        raise SimulationError(f"{source}: time step {dt:g} s is too coarse for the model's fastest mode "
+                              f"(|λ| = {fastest:.4g} 1/s, |λ|·dt = {fastest * dt:.3g}; RK4 diverges above 2.8): use at "
+                              f"most {MAX_OMEGA_STEP / fastest:.3g} s, or leave hull.timestep out")
+
+
+def _centres(hull: Hull, scenario: Scenario) -> np.ndarray:
+    return (np.arange(scenario.segments) + 0.5) * hull.length / scenario.segments
+
+
+def distinct_frequencies(modal: ModalModel, n: int, tol: float = 0.005) -> list[tuple[float, list[int]]]:
+    """The first n distinct hull frequencies (Hz), merging modes within ``tol`` (a uniform hull's heave and
+    pitch), each with the mode indices it stands for."""
+    out: list[tuple[float, list[int]]] = []
+    for m in modal.hull_modes:
+        f = float(modal.frequency_hz[m])
+        if out and abs(f / out[-1][0] - 1) < tol:
+            out[-1][1].append(int(m))
+        else:
+            out.append((f, [int(m)]))
+    return out[:n]
+
+
+def run_survey(exp: Experiment, progress=None) -> Phase:
+    """The frequency survey (phase 1)."""
+    sc, hm, modal = exp.scenario, exp.hull_model, exp.modal
+    hull_f = modal.frequency_hz[modal.hull_modes]
+    f_start = sc.sequence.survey_f_start or 0.7 * hull_f[0]
+    f_stop = sc.sequence.survey_f_stop or 1.25 * distinct_frequencies(exp.modal_driven, SURVEY_MODES)[-1][0]
+    duration = sc.sequence.survey_duration or 60.0 / hull_f[0]
+    e = hm.exciters[sc.exciters.survey_exciter]
+    cap = sc.sequence.survey_force or 0.5 * (e.spec.force_rating if e.is_moving_mass else e.spec.max_force)
+    command = SweepCommand(sc.exciters.survey_exciter, f_start, f_stop, duration, cap)
+    tail = 0.1 * duration
+    nstep = int(round((duration + tail) / exp.hull_model.model.opt.timestep))
+    chain = SensorChain(hm, exp.sample_rate)
+    dt = hm.model.opt.timestep
+    traj, _ = _Recorder(exp).run(lambda s: command.controls(hm, (s + 0.5) * dt), nstep, initial_state(hm), chain,
+                                 progress)
+    events = limit_events(hm, traj)
+    phase = _make_phase(exp, "survey", "survey", None, chain, traj, 0.0, events,
+                        {"f_start_hz": f_start, "f_stop_hz": f_stop, "duration_s": duration, "force_cap_N": cap,
+                         "exciter": sc.exciters.survey_exciter}, 0)
+    exp.phases.append(phase)
+    _analyse_survey(exp, phase)
+    return phase
+
+
+def _analyse_survey(exp: Experiment, phase: Phase) -> None:
+    acc = [i for i, c in enumerate(exp.channels) if c.kind == "acc"]
+    # Exponential window, exact for a linear system: it moves every pole left by σ (adds ζ = σ/ω), so that
+    # lightly damped modes stop ringing before the record ends.  Identification subtracts it again.
+    sigma = np.log(1.0 / EXPONENTIAL_WINDOW_END) / phase.times[-1]
+    window = np.exp(-sigma * phase.times)
+    phase.info["exponential_window_per_s"] = float(sigma)
+    force = phase.values[:, exp.channel_index(f"force_{phase.info['exciter']}")] * window
+    frf = h1_estimate(force, phase.values[:, acc] * window[:, None], exp.sample_rate)
+    mobility = mobility_from_accelerance(frf)
+    indicator = np.sum(np.abs(mobility), axis=1)
+    import scipy.signal
+
+    _, s_ff = scipy.signal.welch(force, fs=exp.sample_rate, window="boxcar", nperseg=len(force),
+                                 nfft=2 * (len(frf.frequency) - 1), detrend="constant")
+    in_band = (frf.frequency >= phase.info["f_start_hz"]) & (frf.frequency <= phase.info["f_stop_hz"])
+    valid = s_ff > 1e-3 * np.median(s_ff[in_band])
+    peaks = pick_peaks(frf.frequency, indicator, phase.info["f_start_hz"], phase.info["f_stop_hz"], SURVEY_MODES,
+                       valid=valid)
+    reference = distinct_frequencies(exp.modal_driven, SURVEY_MODES)  # the survey runs with masses driven
+    modes = []
+    shapes = operating_shapes(frf.frequency, mobility, peaks) if len(peaks) else np.zeros((0, len(acc)))
+    stations = np.array([exp.channels[i].x for i in acc])
+    model_shapes = exp.modal_driven.deflection_at(stations)
+    from .survey import mac
+
+    for k, f in enumerate(peaks):
+        f_model, members = min(reference, key=lambda r: abs(np.log(r[0] / f)))
+        labels = [exp.modal_driven.label(m) for m in members]
+        # MAC against the model shape; for a degenerate pair, against the pair's subspace (the share of the
+        # operating shape that the pair can represent).
+        basis = model_shapes[:, members]
+        fit = basis @ np.linalg.lstsq(basis, shapes[k], rcond=None)[0]
+        modes.append({"index": k + 1, "frequency_hz": float(f), "model_frequency_hz": f_model,
+                      "kinds": labels, "mode_indices": [m + 1 for m in members],
+                      "error": float(f / f_model - 1), "mac": mac(shapes[k], fit)})
+    exp.survey = {"frf": frf, "mobility": mobility, "indicator": indicator, "peaks": peaks, "modes": modes,
+                  "shapes": shapes, "stations": stations,
+                  "note": "a uniform hull's heave and pitch have one frequency: they are counted as one peak"}
+    if len(peaks) < SURVEY_MODES:
+        exp.warnings.append(f"the survey found {len(peaks)} peaks between {phase.info['f_start_hz']:.4g} and "
+                            f"{phase.info['f_stop_hz']:.4g} Hz, fewer than {SURVEY_MODES}")
+
+
+def survey_frequency(exp: Experiment, mode: int) -> float:
+    """The survey-identified frequency of a flexible mode (Hz), or the model's if the survey missed it."""
+    target = exp.modal_driven.flexible_index(mode)
+    f_model = exp.modal_driven.frequency_hz[target]
+    peaks = exp.survey.get("peaks", np.zeros(0))
+    if len(peaks):
+        nearest = peaks[np.argmin(np.abs(np.log(peaks / f_model)))]
+        if abs(np.log(nearest / f_model)) < 0.05:
+            return float(nearest)
+    exp.warnings.append(f"mode {mode}: no survey peak within 5 % of the model's {f_model:.4g} Hz; the dwell uses "
+                        "the model's frequency")
+    return float(f_model)
+
+
+def run_dwell_and_decay(exp: Experiment, mode: int, index: int, progress=None) -> tuple[Phase, Phase]:
+    """Dwell on one flexible mode until steady, record, stop at a turning point, record the decay."""
+    sc, hm = exp.scenario, exp.hull_model
+    hm.set_exciter_state("driven")
+    lin = linearise(hm)
+    exciters = [e.spec for e in hm.exciters]
+    if sc.exciters.placement == "optimise":
+        stations = optimise_stations(exp.modal_driven, lin, mode, len(exciters), [(0.0, exp.hull.length)])
+        exp.warnings.append(f"mode {mode}: optimised stations {np.round(stations, 3).tolist()} m are reported; "
+                            "the model keeps its exciters at the scenario's stations")
+    plan = make_plan(exp.modal_driven, lin, mode, exciters, amplitude=sc.sequence.dwell_amplitude)
+    f_dwell = survey_frequency(exp, mode)
+    omega = 2 * np.pi * f_dwell
+    plan = replace(plan, omega=omega)
+    exp.plans[mode] = plan
+    period = 2 * np.pi / omega
+    dt = hm.model.opt.timestep
+    command = SineCommand(omega, np.asarray(plan.forces), 10 * period)
+    zeta = max(float(exp.modal_driven.zeta[plan.mode_index]), 1e-4)
+    max_duration = sc.sequence.dwell_max_duration or command.rise + 12.0 / (zeta * omega) + 40 * period
+    chunk = max(1, int(round(4 * period / dt)))
+    chain = SensorChain(hm, exp.sample_rate)
+    state = initial_state(hm)
+    trajs = []
+    done, steady_at, amplitudes = 0, None, []
+    acc = [i for i, c in enumerate(exp.channels) if c.kind == "acc"]
+    record_steps = int(np.ceil(sc.sequence.dwell_record_cycles * period / dt))
+    while done * dt < max_duration:
+        steps = chunk if steady_at is None else record_steps
+        start_step = done
+        traj, state = _Recorder(exp).run(lambda s, k0=start_step: command.controls(hm, (s + k0 + 0.5) * dt),
+                                         steps, state, chain, progress)
+        trajs.append(traj)
+        done += steps
+        if steady_at is not None:
+            break
+        times, values = chain.result()
+        t_end = done * dt
+        # Amplitude of the strongest accelerometer over each whole cycle since the ramp.
+        reference = acc[int(np.argmax(np.abs(values[-int(period * exp.sample_rate):, acc]).max(axis=0)))]
+        amplitudes = _cycle_amplitudes(times, values[:, reference], omega, command.rise, t_end)
+        if steady_remaining(amplitudes) < sc.sequence.dwell_tolerance:
+            steady_at = t_end
+    if steady_at is None:
+        exp.warnings.append(f"mode {mode}: no steady state within {max_duration:.4g} s (amplitude still changing "
+                            f"by more than {100 * sc.sequence.dwell_tolerance:g} % per cycle); the last "
+                            f"{sc.sequence.dwell_record_cycles} cycles are recorded as the dwell")
+    # Stop at the next turning point of the largest stroke: that moving mass is at rest on its frame when
+    # it is held, so the hold adds the least shock.
+    t_now = done * dt
+    times, values = chain.result()
+    phase_at_stop = _turning_phase(exp, times, values, omega, t_now - 2 * period)
+    cycles = (t_now - command.start) * omega / (2 * np.pi)
+    t_stop = command.start + (np.ceil(cycles - phase_at_stop) + phase_at_stop) * period
+    extra = int(round((t_stop - t_now) / dt))
+    if extra > 0:
+        traj, state = _Recorder(exp).run(lambda s, k0=done: command.controls(hm, (s + k0 + 0.5) * dt), extra,
+                                         state, chain)
+        trajs.append(traj)
+        done += extra
+    t_stop = done * dt
+    dwell_traj = _join(trajs)
+    events = limit_events(hm, dwell_traj)
+    times, values = chain.result()
+    info = {"frequency_hz": f_dwell, "model_frequency_hz": float(exp.modal_driven.frequency_hz[plan.mode_index]),
+            "modal_purity": plan.modal_purity, "steady_state_reached_s": steady_at,
+            "record_start_s": (steady_at if steady_at is not None else max(0.0, t_stop - record_steps * dt)),
+            "stop_s": t_stop, "forces_N": plan.forces.tolist(), "stations_m": plan.stations.tolist()}
+    dwell = _make_phase(exp, f"dwell_{mode}", "dwell", mode, chain, dwell_traj, 0.0, events, info, 2 * index + 1)
+    # Decay: hold the masses where they are, no command.
+    strokes = [state[1 + e.stroke_qpos] for e in hm.exciters if e.is_moving_mass]
+    hm.set_exciter_state("held", np.array(strokes))
+    decay_duration = min(sc.sequence.decay_cycles * period, sc.sequence.decay_max_duration or np.inf)
+    chain = SensorChain(hm, exp.sample_rate)
+    nstep = int(round(decay_duration / dt))
+    traj, state = _Recorder(exp).run(lambda s: np.zeros((len(s), hm.model.nu)), nstep, state, chain, progress)
+    events = limit_events(hm, traj)
+    decay = _make_phase(exp, f"decay_{mode}", "decay", mode, chain, traj, t_stop, events,
+                        {"frequency_hz": f_dwell, "duration_s": decay_duration, "stop_s": t_stop}, 2 * index + 2)
+    hm.set_exciter_state("driven")
+    exp.phases += [dwell, decay]
+    return dwell, decay
+
+
+def _turning_phase(exp: Experiment, times, values, omega, since) -> float:
+    """Fraction of a cycle, after a zero of the command's sine, where the largest stroke turns."""
+    strokes = [i for i, c in enumerate(exp.channels) if c.kind == "stroke"]
+    if not strokes:
+        return 0.25
+    w = times >= since
+    s, c = np.sin(omega * times[w]), np.cos(omega * times[w])
+    basis = np.column_stack([s, c, np.ones_like(s)])
+    coeff, *_ = np.linalg.lstsq(basis, values[w][:, strokes], rcond=None)
+    k = int(np.argmax(np.hypot(coeff[0], coeff[1])))
+    # x = a sin θ + b cos θ turns where tan θ = a / b.
+    theta = np.arctan2(coeff[0, k], coeff[1, k])
+    return float((theta / (2 * np.pi)) % 0.5)
+
+
+def steady_remaining(amplitudes: np.ndarray, window: int = 8) -> float:
+    """The share of the response still to come, from the cycle-by-cycle amplitudes of a build-up.
+
+    A linear build-up approaches its steady amplitude geometrically, aₖ = A − B qᵏ, so the steps
+    dₖ = aₖ₊₁ − aₖ shrink by q per cycle and the rest to come is d q/(1 − q).  q is fitted to the last
+    ``window`` steps.  Where the steps change sign (noise or beating), the rest is taken as the largest of
+    the last steps.  Returns inf until enough cycles are in.
+    """
+    if len(amplitudes) < STEADY_CYCLES + 2:
+        return np.inf
+    a = np.asarray(amplitudes[-(window + 1):])
+    d = np.diff(a)
+    last = abs(a[-1])
+    if last == 0:
+        return np.inf
+    if np.all(d > 0) or np.all(d < 0):
+        q = float(np.exp(np.polyfit(np.arange(len(d)), np.log(np.abs(d)), 1)[0]))
+        if q >= 1.0:
+            return np.inf
+        return abs(d[-1]) * q / (1 - q) / last
+    return float(np.max(np.abs(d[-STEADY_CYCLES:]))) / last
+
+
+def _cycle_amplitudes(times, signal, omega, start, t_end) -> np.ndarray:
+    period = 2 * np.pi / omega
+    n = int(np.floor((t_end - start) / period))
+    out = []
+    for k in range(n):
+        a, b = start + k * period, start + (k + 1) * period
+        w = (times >= a) & (times < b)
+        if w.sum() < 8:
+            continue
+        s, c = np.sin(omega * times[w]), np.cos(omega * times[w])
+        basis = np.column_stack([s, c, np.ones_like(s)])
+        coeff, *_ = np.linalg.lstsq(basis, signal[w], rcond=None)
+        out.append(np.hypot(coeff[0], coeff[1]))
+    return np.array(out)
+
+
+def _join(trajs: list[Trajectory]) -> Trajectory:
+    return Trajectory(np.concatenate([t.times for t in trajs]), np.concatenate([t.qpos for t in trajs]),
+                      np.concatenate([t.qvel for t in trajs]), np.concatenate([t.ctrl for t in trajs]))
+
+
+def run_experiment(scenario: Scenario, progress=None) -> Experiment:
+    """Run the whole sequence of a scenario: survey, then dwell and decay on each mode.
+
+    Parameters
+    ----------
+    scenario
+        The test condition.
+    progress
+        Optional callable ``progress(label, done_steps, total_steps)`` for a progress display.
+    """
+    exp = setup_experiment(scenario)
+
+    def reporter(label):
+        if progress is None:
+            return None
+        return lambda done, total: progress(label, done, total)
+
+    run_survey(exp, reporter("survey"))
+    for index, mode in enumerate(scenario.sequence.dwell_modes):
+        try:
+            exp.modal_driven.flexible_index(mode)
+        except Exception as exc:
+            raise SimulationError(f"{scenario.source}: dwell mode {mode} is not in the model: {exc}") from None
+        run_dwell_and_decay(exp, mode, index, reporter(f"mode {mode}"))
+    return exp

@@ -1,0 +1,212 @@
+"""Run outputs: ``results.json``, ``timeseries.npz`` (measured channels) and ``truth.npz`` (ground truth).
+
+All files are written whole or not at all.  The JSON schema is :data:`RESULTS_SCHEMA` (documented in the
+README); :func:`validate_results` checks a document against it.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import platform
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError
+from .experiment import Experiment, Phase
+from .io import write_bytes_atomic, write_text_atomic
+from .simulate import harmonic_amplitudes
+
+RESULTS_VERSION = 1
+
+#: A compact JSON-schema-like description: for each key, its type, and nested keys for objects or list items.
+RESULTS_SCHEMA = {
+    "schema_version": int,
+    "scenario": {"name": str, "title": str, "source": str, "hull": str, "segments": int, "rigid": bool,
+                 "medium": str, "seed": int},
+    "software": {"virtualrig": str, "mujoco": str, "numpy": str, "scipy": str, "python": str},
+    "model": {"timestep_s": float, "sample_rate_hz": float, "dof": int, "stations_m": [float],
+              "exciters": [{"index": int, "kind": str, "x_m": float}],
+              "channels": [{"name": str, "kind": str, "unit": str}]},
+    "survey": {"modes": [{"index": int, "frequency_hz": float, "model_frequency_hz": float, "kinds": [str],
+                          "mac": float}],
+               "exponential_window_per_s": float, "exciter": int, "note": str},
+    "dwell": [{"mode": int, "frequency_hz": float, "modal_purity": float,
+               "steady_state_reached_s": (float, type(None)), "record_start_s": float, "stop_s": float,
+               "forces_N": [float], "stations_m": [float],
+               "amplitudes": [{"channel": str, "amplitude": float, "phase_rad": float, "unit": str}]}],
+    "decay": [{"mode": int, "frequency_hz": float, "duration_s": float}],
+    "limits": [{"phase": str, "exciter": int, "kind": str, "time_s": float, "peak": float, "limit": float,
+                "margin": float}],
+    "ground_truth": {"modes": [{"index": int, "label": str, "flexible_mode": (int, type(None)),
+                                "frequency_hz": float, "zeta": float, "zeta_uncoupled": float}],
+                     "dwell": [{"mode": int, "purity": float}]},
+    "warnings": [str],
+}
+
+
+def _versions() -> dict[str, str]:
+    out = {"python": platform.python_version()}
+    for package, key in (("virtualrig", "virtualrig"), ("mujoco", "mujoco"), ("numpy", "numpy"), ("scipy", "scipy"),
+                         ("rerun-sdk", "rerun")):
+        try:
+            out[key] = metadata.version(package)
+        except metadata.PackageNotFoundError:
+            out[key] = "not installed"
+    return out
+
+
+def dwell_amplitudes(exp: Experiment, phase: Phase) -> list[dict]:
+    """Amplitude and phase of every channel over a dwell's record window, phase relative to exciter 0's force."""
+    w = (phase.times >= phase.info["record_start_s"]) & (phase.times < phase.info["stop_s"])
+    omega = 2 * np.pi * phase.info["frequency_hz"]
+    amp = harmonic_amplitudes(phase.times[w], phase.values[w], omega)
+    reference = amp[exp.channel_index("force_0")]
+    rel = amp * np.exp(-1j * np.angle(reference)) if abs(reference) > 0 else amp
+    return [{"channel": c.name, "amplitude": float(abs(a)), "phase_rad": float(np.angle(a)), "unit": c.unit}
+            for c, a in zip(exp.channels, rel, strict=True)]
+
+
+def truth_purity(exp: Experiment, phase: Phase) -> float:
+    """Modal purity of a dwell's record window from the true modal coordinates."""
+    w = (phase.truth_times >= phase.info["record_start_s"]) & (phase.truth_times < phase.info["stop_s"])
+    omega = 2 * np.pi * phase.info["frequency_hz"]
+    amp = harmonic_amplitudes(phase.truth_times[w], phase.modal_coordinates[w], omega)
+    modal = exp.modal
+    energy = 0.25 * (modal.omega[modal.hull_modes] ** 2 + omega**2) * np.abs(amp) ** 2
+    target = list(modal.hull_modes).index(modal.flexible_index(phase.mode))
+    return float(energy[target] / energy.sum())
+
+
+def results_dict(exp: Experiment) -> dict:
+    """The ``results.json`` document of a run."""
+    sc, hm, modal = exp.scenario, exp.hull_model, exp.modal
+    exciters = []
+    for e in hm.exciters:
+        item = {"index": e.index, "kind": e.spec.kind, "x_m": e.spec.x, "name": e.spec.name,
+                "total_mass_kg": e.spec.total_mass}
+        if e.is_moving_mass:
+            item |= {"moving_mass_kg": e.spec.moving_mass, "stroke_m": e.spec.stroke,
+                     "force_rating_N": e.spec.force_rating}
+        exciters.append(item)
+    survey = exp.phase("survey")
+    dwell, decay, limits, truth_dwell = [], [], [], []
+    for p in exp.phases:
+        for ev in p.events:
+            limits.append({"phase": p.name} | ev.as_dict())
+        if p.kind == "dwell":
+            dwell.append({"mode": p.mode, **{k: p.info[k] for k in ("frequency_hz", "model_frequency_hz",
+                                                                    "modal_purity", "steady_state_reached_s",
+                                                                    "record_start_s", "stop_s", "forces_N",
+                                                                    "stations_m")},
+                          "amplitudes": dwell_amplitudes(exp, p)})
+            truth_dwell.append({"mode": p.mode, "purity": truth_purity(exp, p)})
+        elif p.kind == "decay":
+            decay.append({"mode": p.mode, "frequency_hz": p.info["frequency_hz"], "duration_s": p.info["duration_s"],
+                          "stop_s": p.info["stop_s"]})
+    from .report import flexible_mode_number
+
+    truth_modes = [{"index": int(n) + 1, "label": modal.label(n), "flexible_mode": flexible_mode_number(modal, n),
+                    "frequency_hz": float(modal.frequency_hz[n]), "zeta": float(modal.zeta[n]),
+                    "zeta_uncoupled": float(modal.zeta_modal[n])} for n in modal.hull_modes]
+    return {
+        "schema_version": RESULTS_VERSION,
+        "scenario": {"name": sc.name, "title": sc.title, "source": sc.source, "hull": exp.hull.name,
+                     "segments": sc.segments, "rigid": sc.rigid, "medium": sc.medium, "seed": sc.seed},
+        "software": _versions(),
+        "model": {"timestep_s": float(hm.model.opt.timestep), "sample_rate_hz": exp.sample_rate,
+                  "dof": int(hm.model.nv),
+                  "stations_m": list(hm.stations), "exciters": exciters,
+                  "channels": [{"name": c.name, "kind": c.kind, "unit": c.unit, "x_m": c.x,
+                                "description": c.description} for c in exp.channels]},
+        "survey": {"modes": exp.survey["modes"], "exponential_window_per_s": survey.info["exponential_window_per_s"],
+                   "exciter": survey.info["exciter"], "f_start_hz": survey.info["f_start_hz"],
+                   "f_stop_hz": survey.info["f_stop_hz"], "duration_s": survey.info["duration_s"],
+                   "note": exp.survey["note"]},
+        "dwell": dwell,
+        "decay": decay,
+        "limits": limits,
+        "ground_truth": {"modes": truth_modes, "dwell": truth_dwell,
+                         "note": "from the linear model with the moving masses held (the decay's modes); "
+                                 "zeta is the exact complex-mode value, zeta_uncoupled the diagonal one of eq. 2-19"},
+        "warnings": list(exp.warnings),
+    }
+
+
+def validate_results(doc: object, schema: object = RESULTS_SCHEMA, where: str = "results") -> None:
+    """Check a results document against :data:`RESULTS_SCHEMA`; raise InputError naming the first mismatch."""
+    if isinstance(schema, dict):
+        if not isinstance(doc, dict):
+            raise InputError(f"{where}: must be an object, got {type(doc).__name__}")
+        for key, sub in schema.items():
+            if key not in doc:
+                raise InputError(f"{where}: missing key '{key}'")
+            validate_results(doc[key], sub, f"{where}.{key}")
+    elif isinstance(schema, list):
+        if not isinstance(doc, list):
+            raise InputError(f"{where}: must be a list, got {type(doc).__name__}")
+        for i, item in enumerate(doc):
+            validate_results(item, schema[0], f"{where}[{i}]")
+    else:
+        types = schema if isinstance(schema, tuple) else (schema,)
+        if float in types:
+            types = (*types, int)
+        if isinstance(doc, bool) and bool not in types:
+            raise InputError(f"{where}: must be {types}, got a boolean")
+        if not isinstance(doc, types):
+            raise InputError(f"{where}: must be {[t.__name__ for t in types]}, got {type(doc).__name__}")
+
+
+def _npz_bytes(arrays: dict[str, np.ndarray]) -> bytes:
+    buffer = io.BytesIO()
+    np.savez_compressed(buffer, **arrays)
+    return buffer.getvalue()
+
+
+def timeseries_arrays(exp: Experiment) -> dict[str, np.ndarray]:
+    """Measured channels: ``PHASE/time`` (s) and ``PHASE/CHANNEL``, plus ``channels`` and ``units``."""
+    arrays: dict[str, np.ndarray] = {"channels": np.array([c.name for c in exp.channels]),
+                                     "units": np.array([c.unit for c in exp.channels]),
+                                     "stations_x_m": np.array([np.nan if c.x is None else c.x for c in exp.channels]),
+                                     "phases": np.array([p.name for p in exp.phases]),
+                                     "sample_rate_hz": np.array(exp.sample_rate)}
+    for p in exp.phases:
+        arrays[f"{p.name}/time"] = p.times
+        for c, column in zip(exp.channels, p.values.T, strict=True):
+            arrays[f"{p.name}/{c.name}"] = column
+        arrays[f"{p.name}/noise_rms"] = p.noise_rms
+    return arrays
+
+
+def truth_arrays(exp: Experiment) -> dict[str, np.ndarray]:
+    """Ground truth: modal coordinates and dissipated power per mechanism, per phase."""
+    arrays: dict[str, np.ndarray] = {"mode_labels": np.array([exp.modal.label(n) for n in exp.modal.hull_modes]),
+                                     "zeta": exp.modal.zeta[exp.modal.hull_modes],
+                                     "omega": exp.modal.omega[exp.modal.hull_modes]}
+    for p in exp.phases:
+        arrays[f"{p.name}/time"] = p.truth_times
+        arrays[f"{p.name}/modal_coordinates"] = p.modal_coordinates
+        for k, v in p.dissipated_power.items():
+            arrays[f"{p.name}/power_{k}"] = v
+    return arrays
+
+
+def write_run(exp: Experiment, out_dir: str | Path) -> dict:
+    """Write results.json, timeseries.npz and truth.npz; returns the results document."""
+    out = Path(out_dir)
+    doc = results_dict(exp)
+    validate_results(doc)
+    write_bytes_atomic(out / "timeseries.npz", _npz_bytes(timeseries_arrays(exp)))
+    write_bytes_atomic(out / "truth.npz", _npz_bytes(truth_arrays(exp)))
+    write_text_atomic(out / "results.json", json.dumps(doc, indent=2, default=_json_default))
+    return doc
+
+
+def _json_default(value):
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")

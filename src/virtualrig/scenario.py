@@ -1,0 +1,363 @@
+"""Scenario files: one test condition of the SSC-306 programme, read from TOML (no mujoco here).
+
+Schema version 1::
+
+    schema_version = 1
+    name = "cort-model-air"
+    title = "…"
+    seed = 1                                  # sensor-noise seed
+
+    [hull]
+    file = "hulls/cort-model.toml"            # relative to the scenario file
+    segments = 20
+    rigid = false
+    timestep = "0.2 ms"                       # optional: default from the model's own frequencies
+
+    [condition]
+    medium = "air"                            # "air": support springs and added-mass weights (3.5.5.1)
+                                              # "water": the hull file's added mass and damping
+
+    [exciters]
+    kind = "electrohydraulic"                 # or a catalogue name: "TMB-40000", "LAB-AA", …
+    stations = [0.02, 0.5, 0.98]              # fractions of the length from aft, or quantities "6 m"
+    moving_mass = "65 t"                      # optional: default the seed's exciter scaled to the ship
+    stroke = "24 in"
+    force_rating = "20 kip"
+    survey_exciter = 0                        # which one drives the frequency survey
+
+    [instruments]
+    stations = [0.1, 0.3, 0.5, 0.7, 0.9]      # sections A–E; fractions of the length or quantities
+    sample_rate = "200 Hz"
+    snr_db = 60                               # additive noise, or noise_density per channel kind
+    quantisation_bits = 0                     # 0 = none
+
+    [sequence.survey]
+    f_start = "0.05 Hz"                       # defaults: around the model's first and tenth modes
+    f_stop = "12 Hz"
+    duration = "400 s"
+    force = "10 kN"
+    [sequence.dwell]
+    modes = [1, 2, 3, 4, 5]
+    tolerance = 0.002                         # steady when less than this share of the build-up remains
+    max_duration = "600 s"
+    record_cycles = 10
+    [sequence.decay]
+    cycles = 30
+
+Every physical value may carry a unit; unknown keys are errors with a close-match suggestion.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .errors import InputError, unknown_key_message
+from .units import to_si
+
+SCHEMA_VERSION = 1
+MEDIA = ("air", "water")
+#: Sections A–E of Fig. 3-1, as fractions of the length from aft.  The figure is not in the text; these are
+#: our reading of "five sections" spread over the hull girder.
+DEFAULT_STATIONS = (0.1, 0.3, 0.5, 0.7, 0.9)
+
+_TOP = {"schema_version", "name", "title", "notes", "seed", "hull", "condition", "exciters", "instruments",
+        "sequence"}
+_TABLES = {
+    "hull": {"file", "segments", "rigid", "timestep"},
+    "condition": {"medium"},
+    "exciters": {"kind", "stations", "moving_mass", "stroke", "force_rating", "frame_mass", "mount_stiffness",
+                 "mount_damping", "survey_exciter", "placement"},
+    "instruments": {"stations", "sample_rate", "snr_db", "acceleration_noise_density",
+                    "displacement_noise_density", "moment_noise_density", "quantisation_bits", "segment_centres"},
+    "sequence": {"survey", "dwell", "decay"},
+    "sequence.survey": {"f_start", "f_stop", "duration", "force", "kind"},
+    "sequence.dwell": {"modes", "tolerance", "max_duration", "record_cycles", "amplitude"},
+    "sequence.decay": {"cycles", "max_duration"},
+}
+
+
+@dataclass(frozen=True)
+class ExciterSetup:
+    """Exciters of a scenario (SI units; None means the default)."""
+
+    kind: str = "electrohydraulic"
+    stations: tuple[float, ...] = ()
+    moving_mass: float | None = None
+    stroke: float | None = None
+    force_rating: float | None = None
+    frame_mass: float | None = None
+    mount_stiffness: float | None = None
+    mount_damping: float = 0.0
+    survey_exciter: int = 0
+    placement: str = "fixed"
+
+
+@dataclass(frozen=True)
+class InstrumentSetup:
+    """Virtual instruments (SI units).
+
+    Parameters
+    ----------
+    stations
+        Accelerometer and displacement stations, in m.
+    sample_rate
+        Sampling rate of every channel, in Hz.
+    snr_db
+        Additive white noise at this signal-to-noise ratio per channel and phase (None: none).
+    noise_density
+        Or noise densities by channel kind (acceleration m/s²/√Hz, displacement m/√Hz, moment N·m/√Hz).
+    quantisation_bits
+        Quantise each channel to this many bits over ±1.25 × its peak in the phase (0: none).
+    segment_centres
+        Also put accelerometers at every segment centre.
+    """
+
+    stations: tuple[float, ...]
+    sample_rate: float
+    snr_db: float | None = None
+    noise_density: dict[str, float] = field(default_factory=dict)
+    quantisation_bits: int = 0
+    segment_centres: bool = False
+
+
+@dataclass(frozen=True)
+class Sequence:
+    """The test sequence (SI units; None means chosen from the modal model)."""
+
+    survey_f_start: float | None = None
+    survey_f_stop: float | None = None
+    survey_duration: float | None = None
+    survey_force: float | None = None
+    dwell_modes: tuple[int, ...] = (1, 2, 3, 4, 5)
+    dwell_tolerance: float = 0.002
+    dwell_max_duration: float | None = None
+    dwell_record_cycles: int = 10
+    dwell_amplitude: float | None = None
+    decay_cycles: float = 30.0
+    decay_max_duration: float | None = None
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One test condition.
+
+    Parameters
+    ----------
+    name, title, notes
+        Identification.
+    source
+        The scenario file.
+    hull_file
+        The hull file, resolved.
+    segments, rigid
+        Model build options.
+    medium
+        ``"air"`` or ``"water"``.
+    exciters, instruments, sequence
+        As above.
+    seed
+        Sensor-noise seed.
+    """
+
+    name: str
+    title: str
+    source: str
+    hull_file: Path
+    segments: int
+    rigid: bool
+    medium: str
+    exciters: ExciterSetup
+    instruments: InstrumentSetup
+    sequence: Sequence
+    seed: int = 0
+    notes: str = ""
+    timestep: float | None = None
+    raw: dict = field(default_factory=dict)
+
+
+class _Reader:
+    def __init__(self, data: dict, source: str, length: float | None = None):
+        self.data, self.source, self.length = data, source, length
+
+    def err(self, message: str, key: str) -> InputError:
+        return InputError(message, source=self.source, key=key)
+
+    def table(self, dotted: str) -> dict:
+        node = self.data
+        for part in dotted.split("."):
+            node = node.get(part, {}) if isinstance(node, dict) else {}
+        if not isinstance(node, dict):
+            raise self.err(f"must be a table, got {node!r}", dotted)
+        for k in node:
+            if k not in _TABLES[dotted] and not (isinstance(node[k], dict) and f"{dotted}.{k}" in _TABLES):
+                raise self.err(unknown_key_message(k, _TABLES[dotted]), f"{dotted}.{k}")
+        return node
+
+    def quantity(self, dotted: str, dimension: str, default=None, positive=True):
+        section, _, name = dotted.rpartition(".")
+        table = self.table(section)
+        if name not in table:
+            return default
+        value = to_si(table[name], dimension, source=self.source, key=dotted)
+        if positive and value <= 0:
+            raise self.err(f"must be positive, got {table[name]!r}", dotted)
+        return value
+
+    def integer(self, dotted: str, default: int, minimum: int = 0) -> int:
+        section, _, name = dotted.rpartition(".")
+        value = self.table(section).get(name, default) if section else self.data.get(name, default)
+        if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
+            raise self.err(f"must be an integer of at least {minimum}, got {value!r}", dotted)
+        return value
+
+    def stations(self, dotted: str, default: tuple[float, ...]) -> tuple[float, ...]:
+        section, _, name = dotted.rpartition(".")
+        raw = self.table(section).get(name)
+        if raw is None:
+            return tuple(f * self.length for f in default)
+        if not isinstance(raw, list) or not raw:
+            raise self.err(f"must be a non-empty list of fractions of the length or quantities, got {raw!r}", dotted)
+        out = []
+        for v in raw:
+            if isinstance(v, int | float) and not isinstance(v, bool):
+                if not 0.0 <= v <= 1.0:
+                    raise self.err(f"a plain number is a fraction of the length and must be 0 to 1, got {v!r}", dotted)
+                out.append(float(v) * self.length)
+            else:
+                x = to_si(v, "length", source=self.source, key=dotted)
+                if not 0.0 <= x <= self.length:
+                    raise self.err(f"must lie on the hull, 0 to {self.length:g} m, got {v!r}", dotted)
+                out.append(x)
+        return tuple(out)
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and check a scenario file (the hull file is read too, to resolve stations)."""
+    from .hull import load_hull
+
+    path = Path(path)
+    source = str(path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError("scenario file not found", source=source) from None
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"is not valid TOML: {exc}", source=source) from None
+    for k in data:
+        if k not in _TOP:
+            raise InputError(unknown_key_message(k, _TOP), source=source, key=k)
+    if data.get("schema_version") != SCHEMA_VERSION:
+        raise InputError(f"must be {SCHEMA_VERSION}, got {data.get('schema_version')!r}", source=source,
+                         key="schema_version")
+    name = data.get("name")
+    if not isinstance(name, str) or not name:
+        raise InputError(f"must be a non-empty string, got {name!r}", source=source, key="name")
+    r = _Reader(data, source)
+    hull_table = r.table("hull")
+    if "file" not in hull_table:
+        raise r.err("is required (the hull file, relative to the scenario)", "hull.file")
+    hull_file = (path.parent / str(hull_table["file"])).resolve()
+    hull = load_hull(hull_file)
+    r.length = hull.length
+    segments = r.integer("hull.segments", 20, minimum=10)
+    rigid = hull_table.get("rigid", False)
+    if not isinstance(rigid, bool):
+        raise r.err(f"must be true or false, got {rigid!r}", "hull.rigid")
+    medium = r.table("condition").get("medium", "water")
+    if medium not in MEDIA:
+        raise r.err(f"must be one of {list(MEDIA)}, got {medium!r}", "condition.medium")
+
+    ex = r.table("exciters")
+    kind = ex.get("kind", "electrohydraulic")
+    from .exciters import CATALOGUE
+
+    if kind != "electrohydraulic" and kind not in CATALOGUE:
+        raise r.err(unknown_key_message(kind, ["electrohydraulic", *CATALOGUE]).replace("unknown key",
+                                                                                          "unknown exciter kind"),
+                    "exciters.kind")
+    stations = r.stations("exciters.stations", (0.02, 0.5, 0.98))
+    placement = ex.get("placement", "fixed")
+    if placement not in ("fixed", "optimise"):
+        raise r.err(f"must be 'fixed' or 'optimise', got {placement!r}", "exciters.placement")
+    exciters = ExciterSetup(
+        kind=kind, stations=stations, moving_mass=r.quantity("exciters.moving_mass", "mass"),
+        stroke=r.quantity("exciters.stroke", "length"), force_rating=r.quantity("exciters.force_rating", "force"),
+        frame_mass=r.quantity("exciters.frame_mass", "mass", positive=False),
+        mount_stiffness=r.quantity("exciters.mount_stiffness", "stiffness"),
+        mount_damping=r.quantity("exciters.mount_damping", "damping", 0.0, positive=False),
+        survey_exciter=r.integer("exciters.survey_exciter", 0), placement=placement)
+    if exciters.survey_exciter >= len(stations):
+        raise r.err(f"must be an index below the number of exciters ({len(stations)}), got "
+                    f"{exciters.survey_exciter}", "exciters.survey_exciter")
+
+    r.table("instruments")
+    densities = {}
+    for kind_name, key in (("acceleration", "acceleration_noise_density"),
+                           ("displacement", "displacement_noise_density"), ("moment", "moment_noise_density")):
+        value = r.table("instruments").get(key)
+        if value is not None:
+            densities[kind_name] = _density(value, kind_name, source, f"instruments.{key}")
+    snr = r.table("instruments").get("snr_db")
+    if snr is not None and (isinstance(snr, bool) or not isinstance(snr, int | float)):
+        raise r.err(f"must be a number of decibels, got {snr!r}", "instruments.snr_db")
+    centres = r.table("instruments").get("segment_centres", False)
+    if not isinstance(centres, bool):
+        raise r.err(f"must be true or false, got {centres!r}", "instruments.segment_centres")
+    instruments = InstrumentSetup(
+        stations=r.stations("instruments.stations", DEFAULT_STATIONS),
+        sample_rate=r.quantity("instruments.sample_rate", "frequency", 0.0) or 0.0,
+        snr_db=None if snr is None else float(snr), noise_density=densities,
+        quantisation_bits=r.integer("instruments.quantisation_bits", 0), segment_centres=centres)
+    if len(instruments.stations) < 5:
+        raise r.err(f"must list at least five stations (SSC-306 measures at five or more), got "
+                    f"{len(instruments.stations)}", "instruments.stations")
+
+    r.table("sequence")
+    modes = r.table("sequence.dwell").get("modes", [1, 2, 3, 4, 5])
+    if not isinstance(modes, list) or not all(isinstance(m, int) and not isinstance(m, bool) and m >= 1
+                                              for m in modes):
+        raise r.err(f"must be a list of flexible mode numbers (1 = 2-node), got {modes!r}", "sequence.dwell.modes")
+    tolerance = r.table("sequence.dwell").get("tolerance", 0.002)
+    if isinstance(tolerance, bool) or not isinstance(tolerance, int | float) or not 0 < tolerance < 0.5:
+        raise r.err(f"must be a fraction between 0 and 0.5, got {tolerance!r}", "sequence.dwell.tolerance")
+    cycles = r.table("sequence.decay").get("cycles", 30)
+    if isinstance(cycles, bool) or not isinstance(cycles, int | float) or cycles <= 0:
+        raise r.err(f"must be a positive number of cycles, got {cycles!r}", "sequence.decay.cycles")
+    survey_kind = r.table("sequence.survey").get("kind", "sweep")
+    if survey_kind != "sweep":
+        raise r.err(f"must be 'sweep', got {survey_kind!r}", "sequence.survey.kind")
+    sequence = Sequence(
+        survey_f_start=r.quantity("sequence.survey.f_start", "frequency"),
+        survey_f_stop=r.quantity("sequence.survey.f_stop", "frequency"),
+        survey_duration=r.quantity("sequence.survey.duration", "time"),
+        survey_force=r.quantity("sequence.survey.force", "force"),
+        dwell_modes=tuple(modes), dwell_tolerance=float(tolerance),
+        dwell_max_duration=r.quantity("sequence.dwell.max_duration", "time"),
+        dwell_record_cycles=r.integer("sequence.dwell.record_cycles", 10, minimum=2),
+        dwell_amplitude=r.quantity("sequence.dwell.amplitude", "length"),
+        decay_cycles=float(cycles), decay_max_duration=r.quantity("sequence.decay.max_duration", "time"))
+    seed = r.integer("seed", 0)
+    return Scenario(name=name, title=str(data.get("title", name)), notes=str(data.get("notes", "")), source=source,
+                    hull_file=hull_file, segments=segments, rigid=rigid, medium=medium, exciters=exciters,
+                    instruments=instruments, sequence=sequence, seed=seed,
+                    timestep=r.quantity("hull.timestep", "time"), raw=data)
+
+
+_DENSITY_UNITS = {"acceleration": ("acceleration", "m/s**2/Hz**0.5"), "displacement": ("length", "m/Hz**0.5"),
+                  "moment": ("force", "N*m/Hz**0.5")}
+
+
+def _density(value, kind: str, source: str, key: str) -> float:
+    """A noise density: the quantity per √Hz, in SI."""
+    from .units import registry
+
+    unit = _DENSITY_UNITS[kind][1]
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        return float(value)
+    try:
+        q = registry().Quantity(str(value))
+        return float(q.to(unit).magnitude)
+    except Exception:
+        raise InputError(f"must be a noise density in {unit}, got {value!r}", source=source, key=key) from None

@@ -1,0 +1,138 @@
+"""Frequency survey analysis (no mujoco): H1 frequency responses, peak picking, operating shapes.
+
+Works on measured channels alone, so it serves real test data as well.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.signal
+
+
+@dataclass(frozen=True, eq=False)
+class FrequencyResponse:
+    """H1 estimates from one force to many responses.
+
+    Parameters
+    ----------
+    frequency
+        Frequencies, in Hz.
+    h1
+        H1 = S_fy/S_ff per response channel (frequencies × channels), in the response unit per N.
+    coherence
+        Ordinary coherence per channel.
+    """
+
+    frequency: np.ndarray
+    h1: np.ndarray
+    coherence: np.ndarray
+
+
+def h1_estimate(force: np.ndarray, responses: np.ndarray, sample_rate: float, *, segments: int = 1,
+                oversample: int = 8) -> FrequencyResponse:
+    """H1 estimator (scipy.signal.csd / welch) of responses to one measured force.
+
+    Parameters
+    ----------
+    force
+        Force samples, in N.
+    responses
+        Response samples × channels.
+    sample_rate
+        In Hz.
+    segments
+        Number of Welch segments (1 for a swept sine recorded whole).
+    oversample
+        Zero-padding factor of each segment, to interpolate the spectrum.
+    """
+    n = len(force) // segments
+    nfft = int(2 ** np.ceil(np.log2(n * oversample)))
+    window = "boxcar" if segments == 1 else "hann"
+    f, s_ff = scipy.signal.welch(force, fs=sample_rate, window=window, nperseg=n, nfft=nfft, detrend="constant")
+    _, s_fy = scipy.signal.csd(force[:, None], responses, fs=sample_rate, window=window, nperseg=n, nfft=nfft,
+                               axis=0, detrend="constant")
+    _, s_yy = scipy.signal.welch(responses, fs=sample_rate, window=window, nperseg=n, nfft=nfft, axis=0,
+                                 detrend="constant")
+    with np.errstate(divide="ignore", invalid="ignore"):
+        h1 = s_fy / s_ff[:, None]
+        coherence = np.abs(s_fy) ** 2 / (s_ff[:, None] * s_yy)
+    return FrequencyResponse(f, h1, np.nan_to_num(coherence))
+
+
+def mobility_from_accelerance(frf: FrequencyResponse) -> np.ndarray:
+    """Velocity per force from acceleration per force: H_v = H_a / (iω)."""
+    omega = 2 * np.pi * frf.frequency
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(omega[:, None] > 0, frf.h1 / (1j * omega[:, None]), 0.0)
+
+
+def pick_peaks(frequency: np.ndarray, indicator: np.ndarray, f_min: float, f_max: float, n_peaks: int,
+               prominence: float = 0.05, separation: float = 0.03, valid: np.ndarray | None = None) -> np.ndarray:
+    """The first ``n_peaks`` resonance peaks of a positive indicator between f_min and f_max, in Hz.
+
+    The indicator is resampled on a logarithmic frequency axis, so that one rule holds for low and high
+    modes: a peak must stand ``prominence`` decades above its surroundings and be the highest within
+    ``separation`` (a fraction of its frequency) either side (scipy.signal.find_peaks).  Each peak is
+    refined by a parabola through the three highest bins of the linear spectrum.
+
+    Parameters
+    ----------
+    frequency, indicator
+        The spectrum (Hz) and a positive peak indicator (for example the summed mobility magnitude).
+    f_min, f_max
+        The band searched, in Hz.
+    n_peaks
+        How many peaks to return at most, lowest first.
+    valid
+        Optional mask of usable bins (where the force had power).
+    """
+    band = (frequency >= f_min) & (frequency <= f_max) & (indicator > 0)
+    if valid is not None:
+        band &= valid
+    idx = np.nonzero(band)[0]
+    if idx.size < 8:
+        return np.zeros(0)
+    per_decade = 4000
+    log_f = np.linspace(np.log10(frequency[idx[0]]), np.log10(frequency[idx[-1]]),
+                        max(16, int(per_decade * np.log10(frequency[idx[-1]] / frequency[idx[0]]))))
+    log_i = np.interp(log_f, np.log10(frequency[idx]), np.log10(indicator[idx]))
+    distance = max(1, int(per_decade * np.log10(1 + separation)))
+    peaks, _ = scipy.signal.find_peaks(log_i, prominence=prominence, distance=distance)
+    found = []
+    df = frequency[1] - frequency[0]
+    for p in peaks[:n_peaks]:
+        f_peak = 10 ** log_f[p]
+        near = np.nonzero(np.abs(frequency - f_peak) <= max(separation * f_peak / 2, 2 * df))[0]
+        near = near[band[near]] if band[near].any() else near
+        k = near[np.argmax(indicator[near])]
+        if 0 < k < len(frequency) - 1:
+            y0, y1, y2 = np.log10(indicator[k - 1 : k + 2])
+            denom = y0 - 2 * y1 + y2
+            shift = 0.5 * (y0 - y2) / denom if denom != 0 else 0.0
+        else:
+            shift = 0.0
+        found.append(frequency[k] + shift * df)
+    return np.array(found)
+
+
+def operating_shapes(frequency: np.ndarray, mobility: np.ndarray, peaks: np.ndarray) -> np.ndarray:
+    """Operating deflection shapes: the real (in-phase with force) mobility at each peak, unit peak.
+
+    Returns
+    -------
+    numpy.ndarray
+        peaks × channels.
+    """
+    shapes = []
+    for f in peaks:
+        k = int(np.argmin(np.abs(frequency - f)))
+        row = mobility[k].real
+        shapes.append(row / np.max(np.abs(row)))
+    return np.array(shapes)
+
+
+def mac(a: np.ndarray, b: np.ndarray) -> float:
+    """Modal assurance criterion of two real shapes."""
+    return float(np.dot(a, b) ** 2 / (np.dot(a, a) * np.dot(b, b)))

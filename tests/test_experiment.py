@@ -1,0 +1,165 @@
+"""The virtual experiment: survey, dwell, decay, instruments, outputs and failures."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from virtualrig.cli import main
+from virtualrig.errors import InputError, SimulationError
+from virtualrig.experiment import run_experiment
+from virtualrig.instruments import NoiseModel, channel_list
+from virtualrig.paths import scenarios_dir
+from virtualrig.results import results_dict, validate_results, write_run
+from virtualrig.scenario import load_scenario
+
+BASE = (scenarios_dir() / "cort-model-air.toml").read_text(encoding="utf-8")
+
+
+def scenario_file(tmp: Path, text: str, name: str = "test.toml") -> Path:
+    (tmp / "hulls").mkdir(exist_ok=True)
+    for hull in ("cort.toml", "cort-model.toml"):
+        (tmp / "hulls" / hull).write_text((scenarios_dir() / "hulls" / hull).read_text(encoding="utf-8"),
+                                          encoding="utf-8")
+    path = tmp / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+@pytest.fixture(scope="module")
+def clean_run(tmp_path_factory):
+    """The built-in model-in-air scenario, noise-free, dwelling on modes 1 to 3."""
+    tmp = tmp_path_factory.mktemp("clean")
+    text = BASE.replace("snr_db = 60\n", "").replace("modes = [1, 2, 3, 4, 5]", "modes = [1, 2, 3]")
+    return run_experiment(load_scenario(scenario_file(tmp, text)))
+
+
+def test_survey_finds_the_first_ten_frequencies(clean_run):
+    modes = clean_run.survey["modes"]
+    # The uniform hull's heave and pitch share one frequency and are counted as one peak.
+    assert len(modes) == 10
+    assert modes[0]["kinds"] == ["pitch", "heave"] or modes[0]["kinds"] == ["heave", "pitch"]
+    assert [m["kinds"][0] for m in modes[1:]] == [f"{n}-node" for n in range(2, 11)]
+    for m in modes:
+        assert m["frequency_hz"] == pytest.approx(m["model_frequency_hz"], rel=0.01), m
+        assert m["mac"] > 0.99
+
+
+def test_steady_state_is_detected_and_amplitudes_match_eq_2_13(clean_run):
+    exp = clean_run
+    modal = exp.modal_driven
+    doc = results_dict(exp)
+    for dwell in doc["dwell"]:
+        assert dwell["steady_state_reached_s"] is not None
+        assert dwell["steady_state_reached_s"] < dwell["stop_s"]
+        omega = 2 * np.pi * dwell["frequency_hz"]
+        stations = np.array(exp.hull_model.stations)
+        forces = np.array(dwell["forces_N"])
+        hull = modal.hull_modes
+        modal_force = modal.deflection_at(np.array(dwell["stations_m"]))[:, hull].T @ forces
+        zeta = modal.zeta_modal[hull]
+        w = modal.omega[hull]
+        eta = modal_force / (w**2 - omega**2 + 2j * zeta * w * omega)  # eq. 2-13, uncoupled modes
+        predicted = np.abs(modal.deflection_at(stations)[:, hull] @ eta)
+        measured = np.array([a["amplitude"] for a in dwell["amplitudes"] if a["channel"].startswith("disp_")])
+        strong = predicted > 0.2 * predicted.max()
+        np.testing.assert_allclose(measured[strong], predicted[strong], rtol=0.02)
+
+
+def test_decay_starts_at_the_stop_and_decays_at_the_modal_zeta(clean_run):
+    exp = clean_run
+    for mode in (1, 2):
+        dwell, decay = exp.phase(f"dwell_{mode}"), exp.phase(f"decay_{mode}")
+        target = list(exp.modal.hull_modes).index(exp.modal.flexible_index(mode))
+        eta_d, eta = dwell.modal_coordinates[:, target], decay.modal_coordinates[:, target]
+        # Clean start: the decay's first record continues the dwell's last (one record apart).
+        step = np.abs(np.diff(eta_d[-20:])).max()
+        assert abs(eta[0] - eta_d[-1]) <= 1.5 * step
+        peaks = [k for k in range(1, len(eta) - 1) if eta[k] > eta[k - 1] and eta[k] >= eta[k + 1] and eta[k] > 0]
+        slope = np.polyfit(decay.truth_times[peaks], np.log(eta[peaks]), 1)[0]
+        n = exp.modal.flexible_index(mode)
+        measured = -slope / exp.modal.omega[n]
+        assert measured == pytest.approx(exp.modal.zeta[n], rel=0.03)
+
+
+def test_results_validate_and_files_are_written(clean_run, tmp_path):
+    doc = write_run(clean_run, tmp_path)
+    validate_results(json.loads((tmp_path / "results.json").read_text()))
+    data = np.load(tmp_path / "timeseries.npz")
+    assert "survey/time" in data and "dwell_1/acc_0" in data and "decay_3/bm_0" in data
+    assert list(data["channels"]) == [c["name"] for c in doc["model"]["channels"]]
+    truth = np.load(tmp_path / "truth.npz")
+    assert "dwell_1/modal_coordinates" in truth
+    broken = json.loads((tmp_path / "results.json").read_text())
+    del broken["dwell"][0]["modal_purity"]
+    with pytest.raises(InputError, match=r"dwell\[0\]: missing key 'modal_purity'"):
+        validate_results(broken)
+
+
+def test_rerun_recording_reads_back(clean_run, tmp_path):
+    from rerun.chunk import RrdReader
+
+    from virtualrig.recording import MAX_SAMPLES_PER_PHASE, record
+
+    path = record(clean_run, tmp_path / "run.rrd")
+    rows: dict[str, int] = {}
+    for chunk in RrdReader(str(path)).stream().to_chunks():
+        rows[chunk.entity_path] = rows.get(chunk.entity_path, 0) + chunk.num_rows
+    expected = 0
+    for p in clean_run.phases:
+        stride = int(np.ceil(len(p.times) / MAX_SAMPLES_PER_PHASE))
+        expected += len(p.times[::stride])
+    for c in channel_list(clean_run.hull_model):
+        assert rows[f"/channels/{c.name}"] == expected
+    assert all(f"/hull/segment_{i}" in rows for i in range(clean_run.hull_model.n_segments))
+    assert "/modes/2-node" in rows and "/survey/frf/station_0" in rows and "/hull/exciter_0" in rows
+
+
+def test_noise_is_reproducible_bit_for_bit_at_a_seed():
+    rng = np.random.default_rng(0)
+    values = rng.normal(size=(1000, 3))
+    channels = [type("C", (), {"kind": "acc"})()] * 3
+    a, _ = NoiseModel(seed=7, snr_db=20).apply(values, channels, 100.0, 2)
+    b, _ = NoiseModel(seed=7, snr_db=20).apply(values, channels, 100.0, 2)
+    c, _ = NoiseModel(seed=8, snr_db=20).apply(values, channels, 100.0, 2)
+    assert np.array_equal(a, b) and not np.array_equal(a, c)
+    noise = a - values
+    np.testing.assert_allclose(np.std(noise, axis=0) / np.std(values, axis=0), 0.1, rtol=0.1)
+
+
+def test_exciter_limit_hit_is_reported_in_results_and_on_stderr(tmp_path, capsys):
+    text = (BASE.replace("modes = [1, 2, 3, 4, 5]", 'modes = [1]\namplitude = "4 mm"')
+            .replace("[sequence.dwell]", '[sequence.survey]\nduration = "5 s"\n\n[sequence.dwell]')
+            .replace("cycles = 30", "cycles = 3"))
+    path = scenario_file(tmp_path, text)
+    assert main(["run", str(path), "--out", str(tmp_path / "out"), "--quiet"]) == 0
+    err = capsys.readouterr().err
+    assert "LIMIT: dwell_1: exciter" in err and "stroke limit reached" in err
+    doc = json.loads((tmp_path / "out" / "results.json").read_text())
+    assert any(e["kind"] == "stroke" and e["phase"] == "dwell_1" and e["margin"] <= 0 for e in doc["limits"])
+
+
+def test_too_coarse_a_time_step_fails_clearly(tmp_path):
+    text = BASE.replace("segments = 20", 'segments = 20\ntimestep = "5 ms"')
+    with pytest.raises(SimulationError, match=r"time step 0.005 s is too coarse.*use at most"):
+        run_experiment(load_scenario(scenario_file(tmp_path, text)))
+
+
+@pytest.mark.parametrize(("edit", "key"), [
+    (lambda t: t.replace("[condition]", "[condition]\nmediun = 1"), "condition.mediun"),
+    (lambda t: t.replace('medium = "air"', 'medium = "oil"'), "condition.medium"),
+    (lambda t: t.replace("stations = [0.1, 0.3, 0.5, 0.7, 0.9]", "stations = [0.1, 0.5]"), "instruments.stations"),
+    (lambda t: t.replace('stroke = "20 mm"', 'stroke = "20 kg"'), "exciters.stroke"),
+])
+def test_bad_scenarios_name_file_and_key(tmp_path, edit, key):
+    path = scenario_file(tmp_path, edit(BASE))
+    with pytest.raises(InputError) as info:
+        load_scenario(path)
+    assert str(path) in str(info.value) and f"key '{key}'" in str(info.value)
+
+
+def test_unknown_key_suggests_the_close_match(tmp_path):
+    path = scenario_file(tmp_path, BASE.replace("[instruments]", "[instruments]\nsampel_rate = 100"))
+    with pytest.raises(InputError, match="did you mean 'sample_rate'"):
+        load_scenario(path)
