@@ -1,0 +1,93 @@
+"""Rig overhead against bare MuJoCo stepping of the same compiled model, as ratios within one run.
+
+    python benchmarks/bench_rig.py [--steps 20000] [--scenarios]
+
+For each segment count the hull (CORT, three exciters, five stations) is stepped (a) by bare
+``mujoco.rollout`` with the same number of steps and a zero control array, and (b) by the rig: a dwell's
+sine commands built with numpy, chunked rollout, MuJoCo sensors streamed through the anti-alias filter and
+decimator, states kept for ground truth.  The ratio bare/rig is the rig's speed as a share of bare MuJoCo
+(target: 0.9 or better).  A plain Python ``mj_step`` loop is shown for reference.  Wall-clock numbers vary
+between machines and runs; only the ratios within one run mean something.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+from virtualrig.build import build
+from virtualrig.exciters import seed_exciter
+from virtualrig.hull import load_hull
+from virtualrig.instruments import SensorChain
+from virtualrig.paths import hull_file, scenarios_dir
+from virtualrig.simulate import SineCommand, initial_state, run
+
+
+def best_of(fn, repeats: int = 3) -> float:
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return min(times)
+
+
+def bench_segments(n_segments: int, steps: int) -> dict:
+    hull = load_hull(hull_file("cort"))
+    exciters = [seed_exciter(x * hull.length) for x in (0.02, 0.5, 0.98)]
+    hm = build(hull, n_segments, exciters=exciters, stations=[f * hull.length for f in (0.1, 0.3, 0.5, 0.7, 0.9)])
+    model = hm.model
+    data = mujoco.MjData(model)
+    state = initial_state(hm)
+    zeros = np.zeros((1, steps, model.nu))
+
+    def bare():
+        rollout.rollout(model, data, state[None, :], zeros, nstep=steps)
+
+    omega = 2 * np.pi * 0.283
+    command = SineCommand(omega, np.array([3e4, -6e4, 3e4]), 10 * 2 * np.pi / omega)
+    dt = model.opt.timestep
+
+    def rig():
+        chain = SensorChain(hm, 40.0)
+        run(hm, lambda s: command.controls(hm, (s + 0.5) * dt), steps, record_every=chain.q, sensor_sink=chain)
+
+    def python_loop():
+        d = mujoco.MjData(model)
+        for _ in range(steps // 10):
+            mujoco.mj_step(model, d)
+
+    bare_t, rig_t = best_of(bare), best_of(rig)
+    loop_t = best_of(python_loop, 1) * 10
+    return {"segments": n_segments, "dof": model.nv, "timestep_s": dt, "bare_steps_per_s": steps / bare_t,
+            "rig_steps_per_s": steps / rig_t, "python_loop_steps_per_s": steps / loop_t, "ratio": bare_t / rig_t}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--steps", type=int, default=20000)
+    parser.add_argument("--scenarios", action="store_true", help="also time the shipped scenarios end to end")
+    args = parser.parse_args()
+    print(f"{'N':>4} {'nv':>4} {'dt (s)':>9} {'bare steps/s':>13} {'rig steps/s':>12} {'py loop':>9} {'rig/bare':>9}")
+    for n in (10, 20, 50, 100):
+        r = bench_segments(n, args.steps)
+        print(f"{r['segments']:>4} {r['dof']:>4} {r['timestep_s']:>9.3g} {r['bare_steps_per_s']:>13.0f} "
+              f"{r['rig_steps_per_s']:>12.0f} {r['python_loop_steps_per_s']:>9.0f} {r['ratio']:>9.3f}")
+    if args.scenarios:
+        from virtualrig.experiment import run_experiment
+        from virtualrig.scenario import load_scenario
+
+        for path in sorted(scenarios_dir().glob("*.toml")):
+            t = time.perf_counter()
+            exp = run_experiment(load_scenario(path))
+            wall = time.perf_counter() - t
+            sim = sum(p.times[-1] for p in exp.phases if len(p.times))
+            print(f"{path.stem}: {wall:.1f} s wall for {sim:.4g} s simulated at dt = {exp.hull_model.model.opt.timestep:g} s")
+
+
+if __name__ == "__main__":
+    main()
