@@ -163,3 +163,46 @@ def test_unknown_key_suggests_the_close_match(tmp_path):
     path = scenario_file(tmp_path, BASE.replace("[instruments]", "[instruments]\nsampel_rate = 100"))
     with pytest.raises(InputError, match="did you mean 'sample_rate'"):
         load_scenario(path)
+
+
+def identified(clean_run, tmp_path):
+    from virtualrig.identify.pipeline import identify_folder
+
+    write_run(clean_run, tmp_path)
+    return identify_folder(tmp_path)
+
+
+def test_identification_recovers_the_true_damping_noise_free(clean_run, tmp_path):
+    """Decay methods within 2 %, magnification and half-power within 3 % of the truth (modes 1 to 3)."""
+    ident = identified(clean_run, tmp_path)
+    limits = {"log_decrement": 0.02, "decaying_cosine": 0.02, "magnification_displacement": 0.03,
+              "magnification_acceleration": 0.03, "magnification_bending_moment": 0.03, "half_power": 0.03,
+              "energy_balance": 0.03}
+    for mode in ident["modes"]:
+        for estimate in mode["methods"]:
+            assert abs(estimate["error"]) < limits[estimate["method"]], (mode["mode"], estimate)
+        assert mode["consistency"]["pass"], mode["consistency"]
+    assert (tmp_path / "figures" / "damping.png").exists() and (tmp_path / "figures" / "decay_fits.png").exists()
+
+
+def test_identification_runs_from_measured_files_alone(clean_run, tmp_path):
+    """Real-data format: results.json without ground truth and timeseries.npz, no simulation state."""
+    from virtualrig.identify import identify_run, load_run
+
+    write_run(clean_run, tmp_path)
+    (tmp_path / "truth.npz").unlink()
+    doc = json.loads((tmp_path / "results.json").read_text())
+    del doc["ground_truth"]
+    (tmp_path / "results.json").write_text(json.dumps(doc))
+    ident = identify_run(load_run(tmp_path))
+    assert [m["mode"] for m in ident["modes"]] == [1, 2, 3]
+    assert all(m["truth_zeta"] is None and "error" not in m["methods"][0] for m in ident["modes"])
+
+
+def test_cli_identify_rewrites_results(clean_run, tmp_path, capsys):
+    write_run(clean_run, tmp_path)
+    assert main(["identify", str(tmp_path)]) == 0
+    assert "consistency" in capsys.readouterr().out
+    doc = json.loads((tmp_path / "results.json").read_text())
+    validate_results(doc)
+    assert {"modes", "tolerances"} <= set(doc["identification"])

@@ -99,6 +99,15 @@ def _parser() -> argparse.ArgumentParser:
     group.add_argument("--rrd", type=Path, metavar="FILE", help="also write a rerun recording")
     group.add_argument("--spawn", action="store_true", help="also open the rerun viewer")
     p.add_argument("--quiet", action="store_true", help="no progress display")
+    p.add_argument("--no-identify", action="store_true", help="skip damping identification")
+
+    p = sub.add_parser("identify", help="identify damping from a saved run (no simulation)",
+                       description="Re-run every damping identification method of SSC-306 on a saved run's measured "
+                                   "channels (timeseries.npz) and its model shapes (results.json): log decrement, "
+                                   "decaying-cosine fit, magnification, half-power, energy balance, eq. 2-28 and the "
+                                   "distribution; scored against the truth where the run has it.")
+    p.add_argument("folder", type=Path, help="a run folder written by 'virtualrig run'")
+    p.add_argument("--quiet", action="store_true", help="no table")
     return parser
 
 
@@ -263,7 +272,7 @@ def _cmd_run(args) -> int:
     progress = _Progress(not args.quiet)
     exp = run_experiment(scenario, progress)
     doc = write_run(exp, out)
-    figures = write_figures(exp, out)
+    write_figures(exp, out)
     for line in exp.warnings:
         print(f"warning: {line}", file=sys.stderr)
     for event in doc["limits"]:
@@ -274,6 +283,11 @@ def _cmd_run(args) -> int:
         from .recording import record
 
         record(exp, args.rrd or out / f"{scenario.name}.rrd", spawn=args.spawn)
+    ident = None
+    if not args.no_identify:
+        from .identify.pipeline import identify_folder
+
+        ident = identify_folder(out)
     if not args.quiet:
         print(f"{scenario.title}")
         print(f"  survey: {len(doc['survey']['modes'])} peaks")
@@ -285,11 +299,33 @@ def _cmd_run(args) -> int:
             steady = d["steady_state_reached_s"]
             print(f"  dwell mode {d['mode']}: {d['frequency_hz']:.5g} Hz, purity planned {d['modal_purity']:.4f} / "
                   f"true {truth[d['mode']]:.4f}, steady at {'NOT REACHED' if steady is None else f'{steady:.4g} s'}")
-        print(f"wrote {out}/results.json, timeseries.npz, truth.npz and {len(figures)} figures")
+        if ident is not None:
+            _print_identification(ident)
+        print(f"wrote {out}/results.json, timeseries.npz, truth.npz and the figures")
     return 0
 
 
-_COMMANDS = {"run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes, "size-exciter": _cmd_size_exciter, "plan": _cmd_plan}
+def _print_identification(ident: dict) -> None:
+    print("  identification (zeta %, error against the truth):")
+    for m in ident["modes"]:
+        parts = [f"{e['method'].replace('magnification_', 'mag_')} {100 * e['zeta']:.3f}"
+                 + (f" ({100 * e['error']:+.1f}%)" if "error" in e else "") for e in m["methods"]]
+        truth = "" if m["truth_zeta"] is None else f" truth {100 * m['truth_zeta']:.3f}"
+        print(f"    mode {m['mode']} {m['label']}:{truth}; consistency {'pass' if m['consistency']['pass'] else 'FAIL'}")
+        print("      " + "; ".join(parts))
+
+
+def _cmd_identify(args) -> int:
+    from .identify.pipeline import identify_folder
+
+    ident = identify_folder(args.folder)
+    if not args.quiet:
+        _print_identification(ident)
+    return 0
+
+
+_COMMANDS = {"identify": _cmd_identify, "run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes,
+             "size-exciter": _cmd_size_exciter, "plan": _cmd_plan}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -17,7 +17,7 @@ import numpy as np
 from .errors import InputError
 from .experiment import Experiment, Phase
 from .io import write_bytes_atomic, write_text_atomic
-from .simulate import harmonic_amplitudes
+from .survey import harmonic_amplitudes
 
 RESULTS_VERSION = 1
 
@@ -43,6 +43,8 @@ RESULTS_SCHEMA = {
     "ground_truth": {"modes": [{"index": int, "label": str, "flexible_mode": (int, type(None)),
                                 "frequency_hz": float, "zeta": float, "zeta_uncoupled": float}],
                      "dwell": [{"mode": int, "purity": float}]},
+    "modal_model": {"stations_m": [float], "joints_m": [float], "grid_m": [float],
+                    "modes": [{"index": int, "label": str, "frequency_hz": float, "deflection_at_stations": [float]}]},
     "warnings": [str],
 }
 
@@ -128,11 +130,64 @@ def results_dict(exp: Experiment) -> dict:
         "dwell": dwell,
         "decay": decay,
         "limits": limits,
-        "ground_truth": {"modes": truth_modes, "dwell": truth_dwell,
+        "ground_truth": {"modes": truth_modes, "dwell": truth_dwell, "damping": damping_truth(exp),
                          "note": "from the linear model with the moving masses held (the decay's modes); "
                                  "zeta is the exact complex-mode value, zeta_uncoupled the diagonal one of eq. 2-19"},
+        "modal_model": modal_model_dict(exp),
         "warnings": list(exp.warnings),
     }
+
+
+GRID_POINTS = 201
+
+
+def damping_truth(exp: Experiment) -> dict:
+    """The configured damping of the hull as tested, on the grid (for scoring distributions)."""
+    hull = exp.hull
+    grid = np.linspace(0.0, hull.length, GRID_POINTS)
+    d = hull.damping
+    return {"grid_m": grid.tolist(), "kelvin_voigt_s": d.kelvin_voigt(grid).tolist(),
+            "structural_viscous_N_s_m2": d.structural_viscous(grid).tolist(),
+            "hydrodynamic_viscous_N_s_m2": d.hydrodynamic_viscous(grid).tolist()}
+
+
+def modal_model_dict(exp: Experiment) -> dict:
+    """The model's hull modes as identification needs them, mass-normalised (N_nn = 1), in SI units.
+
+    Like a test engineer's finite-element model beside real data: shapes at the instrument stations, the
+    exciters and on a grid along the hull; bending moment per unit modal coordinate at the joints; the mass
+    and buoyancy distributions.  The dwell's (driven-mass) modes.
+    """
+    modal, hm, hull = exp.modal_driven, exp.hull_model, exp.hull
+    grid = np.linspace(0.0, hull.length, GRID_POINTS)
+    stations = np.array(hm.stations)
+    exciters = np.array([e.spec.x for e in hm.exciters])
+    modes = []
+    shapes_grid = modal.deflection_at(grid)
+    # Slope on the grid: the segment slope at each point (rigid segments).
+    seg = np.clip(np.floor(grid / hull.length * hm.n_segments).astype(int), 0, hm.n_segments - 1)
+    jac_slope_grid = modal.centre_jac_slope[seg]
+    slopes_grid = jac_slope_grid @ modal.shapes
+    for n in modal.hull_modes:
+        modes.append({"index": int(n) + 1, "label": modal.label(n), "flexible_mode": _flexible(modal, n),
+                      "frequency_hz": float(modal.frequency_hz[n]),
+                      "deflection_at_stations": modal.deflection_at(stations)[:, n].tolist(),
+                      "deflection_at_exciters": modal.deflection_at(exciters)[:, n].tolist() if len(exciters) else [],
+                      "deflection_on_grid": shapes_grid[:, n].tolist(), "slope_on_grid": slopes_grid[:, n].tolist(),
+                      "bending_moment_at_joints": (modal.bending_moment[:, n].tolist()
+                                                   if modal.bending_moment.size else [])})
+    mass = hull.total_mass  # structural plus added (in air the weights carry the added mass)
+    return {"normalisation": "mass-normalised: phi^T M phi = 1 (deflection in m per unit modal coordinate)",
+            "stations_m": stations.tolist(), "exciters_m": exciters.tolist(),
+            "joints_m": hm.segmented.joints.tolist(), "joint_stiffness_N_m_per_rad": hm.segmented.joint_stiffness.tolist(),
+            "grid_m": grid.tolist(), "mass_per_length_kg_m": mass(grid).tolist(),
+            "buoyancy_spring_N_m2": hull.buoyancy_spring(grid).tolist(), "modes": modes}
+
+
+def _flexible(modal, n):
+    from .report import flexible_mode_number
+
+    return flexible_mode_number(modal, n)
 
 
 def validate_results(doc: object, schema: object = RESULTS_SCHEMA, where: str = "results") -> None:

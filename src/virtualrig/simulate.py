@@ -17,6 +17,7 @@ from mujoco import rollout
 from .build import HullModel, InstalledExciter
 from .errors import SimulationError
 from .plan import ForcePlan
+from .survey import harmonic_amplitudes  # noqa: F401  (re-exported: one implementation)
 
 CHUNK_STEPS = 20000
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -280,20 +281,3 @@ def limit_events(hull_model: HullModel, traj: Trajectory) -> list[LimitEvent]:
             events.append(LimitEvent(k, "force", float(traj.times[over[0]]), float(np.abs(forces[:, k]).max()),
                                      float(rating)))
     return events
-
-
-def harmonic_amplitudes(times: np.ndarray, signals: np.ndarray, omega: float) -> np.ndarray:
-    """Complex amplitudes Â of signals ≈ Re(Â e^{iωt}) by least squares over the given window.
-
-    Parameters
-    ----------
-    times
-        Sample times, in s (best a whole number of periods).
-    signals
-        Samples × channels.
-    omega
-        Circular frequency, in rad/s.
-    """
-    basis = np.column_stack([np.cos(omega * times), -np.sin(omega * times), np.ones_like(times)])
-    coeff, *_ = np.linalg.lstsq(basis, signals, rcond=None)
-    return coeff[0] + 1j * coeff[1]

@@ -136,3 +136,20 @@ def operating_shapes(frequency: np.ndarray, mobility: np.ndarray, peaks: np.ndar
 def mac(a: np.ndarray, b: np.ndarray) -> float:
     """Modal assurance criterion of two real shapes."""
     return float(np.dot(a, b) ** 2 / (np.dot(a, a) * np.dot(b, b)))
+
+
+def harmonic_amplitudes(times: np.ndarray, signals: np.ndarray, omega: float) -> np.ndarray:
+    """Complex amplitudes Â of signals ≈ Re(Â e^{iωt}) + c by least squares over the given window.
+
+    Parameters
+    ----------
+    times
+        Sample times, in s (best a whole number of periods).
+    signals
+        Samples (× channels).
+    omega
+        Circular frequency, in rad/s.
+    """
+    basis = np.column_stack([np.cos(omega * times), -np.sin(omega * times), np.ones_like(times)])
+    coeff, *_ = np.linalg.lstsq(basis, signals, rcond=None)
+    return coeff[0] + 1j * coeff[1]

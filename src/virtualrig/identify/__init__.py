@@ -1,0 +1,21 @@
+"""Damping identification (SSC-306 sections 2.1.2 to 2.1.4, 3.4): pure Python, no mujoco.
+
+Every method reads measured channels only (``timeseries.npz``) and the model's mode shapes as a test
+engineer would have them from a finite-element model (``results.json``'s ``modal_model``), so it runs on
+real test data written in the same format.  :func:`identify_run` applies every method to a run and scores
+each against the ground truth when it is there.
+"""
+
+from .data import RunData, load_run
+from .methods import (
+    Estimate,
+    decaying_cosine_fit,
+    descriptors,
+    half_power,
+    log_decrement,
+    modal_filter,
+)
+from .pipeline import identify_run
+
+__all__ = ["Estimate", "RunData", "decaying_cosine_fit", "descriptors", "half_power", "identify_run", "load_run",
+           "log_decrement", "modal_filter"]

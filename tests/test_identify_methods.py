@@ -1,0 +1,169 @@
+"""Identification methods against closed-form single-mode signals (decay targets)."""
+
+import numpy as np
+import pytest
+
+from virtualrig.identify.methods import (
+    amplitude_dependence,
+    cycle_peaks,
+    decaying_cosine_fit,
+    descriptors,
+    half_power,
+    log_decrement,
+    modal_filter,
+)
+from virtualrig.identify.pipeline import separate_frequency_dependence
+
+OMEGA = 2 * np.pi * 1.5
+
+
+def sdof_decay(zeta, omega=OMEGA, cycles=30, rate=100.0):
+    """Free decay of a viscous SDOF from rest at unit displacement: the exact solution."""
+    t = np.arange(0, cycles * 2 * np.pi / omega, 1 / rate)
+    wd = omega * np.sqrt(1 - zeta**2)
+    return t, np.exp(-zeta * omega * t) * (np.cos(wd * t) + zeta * omega / wd * np.sin(wd * t))
+
+
+@pytest.mark.parametrize("zeta", [0.005, 0.01, 0.02])
+def test_log_decrement_and_cosine_fit_recover_zeta(zeta):
+    t, y = sdof_decay(zeta)
+    assert log_decrement(t, y, omega=OMEGA).zeta == pytest.approx(zeta, rel=0.005)
+    assert decaying_cosine_fit(t, y, OMEGA, zeta * 1.3).zeta == pytest.approx(zeta, rel=0.005)
+
+
+@pytest.mark.parametrize("zeta", [0.005, 0.01, 0.02])
+def test_half_power_on_mobility_is_exact_for_viscous_damping(zeta):
+    f = np.linspace(0.5, 2.5, 200001)
+    w = 2 * np.pi * f
+    sigma = 0.02  # an exponential window adds σ to the pole's real part
+    zeta_seen = zeta + sigma / OMEGA
+    mobility = 1j * w / (OMEGA**2 - w**2 + 2j * zeta_seen * OMEGA * w)
+    estimate = half_power(f, np.abs(mobility), OMEGA / (2 * np.pi), window_sigma=sigma)
+    assert estimate.zeta == pytest.approx(zeta, rel=0.01)
+
+
+def test_descriptors_follow_eq_1_1():
+    d = descriptors(0.02)
+    assert d["c_over_mu_omega"] == pytest.approx(0.04)
+    assert d["loss_factor"] == pytest.approx(1 / d["q_factor"])
+    assert d["log_decrement"] / np.pi == pytest.approx(0.04, rel=1e-3)  # δ/π = 2ζ for light damping
+
+
+def test_intervals_cover_the_truth_under_noise():
+    """95 % intervals of the decaying-cosine fit cover the truth in at least 90 of 100 seeded repeats."""
+    zeta = 0.01
+    t, clean = sdof_decay(zeta, cycles=20)
+    covered = 0
+    for seed in range(100):
+        noise = np.random.default_rng(seed).normal(0, 0.02 * np.std(clean), len(t))  # SNR 34 dB
+        est = decaying_cosine_fit(t, clean + noise, OMEGA, 0.012)
+        covered += est.low <= zeta <= est.high
+    assert covered >= 90
+
+
+def coulomb_decay(friction_drop, omega=OMEGA, cycles=12, rate=200.0):
+    """Exact free vibration with Coulomb friction: half-cycles about ±a, amplitude falls 2a per half-cycle,
+    a = F_c/k (so 4F_c/k per cycle)."""
+    a = friction_drop / 4
+    t = np.arange(0, cycles * 2 * np.pi / omega, 1 / rate)
+    x = np.empty_like(t)
+    amplitude, centre, start, sign = 1.0, -a, 0.0, 1.0
+    for i, ti in enumerate(t):
+        tau = ti - start
+        if tau >= np.pi / omega:
+            start += np.pi / omega
+            tau = ti - start
+            amplitude -= 2 * a
+            sign = -sign
+            centre = -sign * a
+        x[i] = centre + sign * (amplitude - a) * np.cos(omega * tau) if amplitude > a else x[i - 1]
+    return t, x
+
+
+def test_coulomb_friction_gives_a_linear_decay_and_is_flagged():
+    drop = 0.04  # 4 F_c / k, per cycle
+    t, x = coulomb_decay(drop)
+    _, peaks = cycle_peaks(t, x, OMEGA)
+    assert np.mean(-np.diff(peaks)) == pytest.approx(drop, rel=0.10)
+    ld = log_decrement(t, x, omega=OMEGA)
+    flag = amplitude_dependence(np.array(ld.extra["amplitudes"]), np.array(ld.extra["decrements"]))
+    assert flag["amplitude_dependent"] and flag["slope_per_unit_amplitude"] < 0
+    t, y = sdof_decay(0.01)
+    ld = log_decrement(t, y, omega=OMEGA)
+    assert not amplitude_dependence(np.array(ld.extra["amplitudes"]), np.array(ld.extra["decrements"]))[
+        "amplitude_dependent"]
+
+
+def test_modal_filter_recovers_known_coordinates():
+    rng = np.random.default_rng(3)
+    shapes = rng.normal(size=(7, 3))
+    coords = rng.normal(size=(50, 3))
+    recovered, cond = modal_filter(shapes, coords @ shapes.T)
+    np.testing.assert_allclose(recovered, coords, atol=1e-12)
+    assert np.isfinite(cond)
+
+
+def test_eq_2_28_separates_kelvin_voigt_and_viscous(cort):
+    """Modal-model μₙ of hulls with known damping: viscous makes ζ fall as 1/ω, Kelvin–Voigt makes it rise,
+    and the fit separates a mix within 10 %."""
+    from virtualrig.build import build
+    from virtualrig.modal import modal_analysis
+
+    mass, restoring = cort.total_mass(0.0), cort.buoyancy_spring(0.0) / cort.total_mass(0.0)
+
+    def flexible(hull):
+        m = modal_analysis(build(hull, 20), 8)
+        return m.omega[2:7], m.zeta_modal[2:7]
+
+    omega, z_viscous = flexible(cort.with_damping(kelvin_voigt=0.0, hydrodynamic_viscous=4.0e4))
+    np.testing.assert_allclose(z_viscous, 4.0e4 / (2 * mass * omega), rtol=1e-5)  # ζ = C/(2μω)
+    assert np.all(np.diff(z_viscous) < 0)
+    _, z_kv = flexible(cort.with_damping(kelvin_voigt=0.002, hydrodynamic_viscous=0.0))
+    assert np.all(np.diff(z_kv) > 0)
+    omega, z_mix = flexible(cort.with_damping(kelvin_voigt=0.002, hydrodynamic_viscous=4.0e4))
+    ck, cv_over_m = separate_frequency_dependence(omega, 2 * z_mix * omega, restoring)
+    assert ck == pytest.approx(0.002, rel=0.10)
+    assert cv_over_m * mass == pytest.approx(4.0e4, rel=0.10)
+
+
+def test_distribution_on_a_symmetric_hull_sees_only_the_symmetric_part(cort):
+    """Eq. 2-22 weighs C(x) by wₙ², which is fore-aft symmetric for every mode of a symmetric hull: damping in
+    the aft third cannot be told from the same damping forward.  The method must say so (the end thirds' resolution
+    falls well below 1, ½ in the limit, and the system is ill-conditioned) and recover their sum and the empty
+    middle."""
+    from virtualrig.build import build
+    from virtualrig.identify.distribution import damping_distribution
+    from virtualrig.lines import LineProperty
+    from virtualrig.modal import modal_analysis
+    from virtualrig.report import flexible_mode_number
+
+    length = cort.length
+    c_aft = 6.0e4
+    aft = LineProperty(np.array([0.0, length / 3 - 1e-6, length / 3, length]), np.array([c_aft, c_aft, 0.0, 0.0]))
+    hull = cort.with_damping(kelvin_voigt=0.0, hydrodynamic_viscous=aft)
+    hm = build(hull, 30)
+    modal = modal_analysis(hm, 10)
+    grid = np.linspace(0, length, 601)
+    modes = []
+    mu = {}
+    for n in range(len(modal)):
+        fm = flexible_mode_number(modal, n)
+        if fm is None or fm > 5:
+            continue
+        modes.append({"flexible_mode": fm, "deflection_on_grid": modal.deflection_at(grid)[:, n].tolist(),
+                      "bending_moment_at_joints": modal.bending_moment[:, n].tolist()})
+        mu[fm] = (2 * modal.zeta_modal[n] * modal.omega[n], modal.omega[n])
+
+    class Data:
+        modal_model = {"grid_m": grid.tolist(), "joint_stiffness_N_m_per_rad": hm.segmented.joint_stiffness.tolist()}
+        results = {}
+
+        def mode_record(self, fm):
+            return next(m for m in modes if m["flexible_mode"] == fm)
+
+    out = damping_distribution(Data(), mu, intervals=3)
+    aft_c, mid_c, fwd_c = out["viscous_N_s_m2"]
+    assert out["resolution"][0] < 0.9 and out["resolution"][2] < 0.9 and out["resolution"][1] > 0.9
+    assert out["condition_number"] > 1e3
+    assert aft_c + fwd_c == pytest.approx(c_aft, rel=0.10)
+    assert abs(mid_c) < 0.1 * c_aft
