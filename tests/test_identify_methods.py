@@ -167,3 +167,28 @@ def test_distribution_on_a_symmetric_hull_sees_only_the_symmetric_part(cort):
     assert out["condition_number"] > 1e3
     assert aft_c + fwd_c == pytest.approx(c_aft, rel=0.10)
     assert abs(mid_c) < 0.1 * c_aft
+
+
+def test_a_frictional_joint_in_mujoco_decays_linearly_and_is_flagged():
+    """A mass on a spring with MuJoCo frictionloss F_c: the amplitude drops by 4 F_c/k per cycle (within 10 %,
+    frictionloss is a soft constraint that creeps) and the detector flags the amplitude dependence."""
+    import mujoco
+
+    mass, k, friction = 10.0, 4000.0, 8.0
+    xml = f"""<mujoco><compiler angle="radian"/><option timestep="0.0005" integrator="RK4" gravity="0 0 0"/>
+      <worldbody><body><joint name="x" type="slide" axis="1 0 0" stiffness="{k}" frictionloss="{friction}"/>
+      <inertial pos="0 0 0" mass="{mass}" diaginertia="1 1 1"/></body></worldbody></mujoco>"""
+    model = mujoco.MjModel.from_xml_string(xml)
+    data = mujoco.MjData(model)
+    data.qpos[0] = 0.1
+    omega = np.sqrt(k / mass)
+    steps = int(10 * 2 * np.pi / omega / model.opt.timestep)
+    t, x = np.empty(steps), np.empty(steps)
+    for i in range(steps):
+        mujoco.mj_step(model, data)
+        t[i], x[i] = data.time, data.qpos[0]
+    _, peaks = cycle_peaks(t, x, omega)
+    drop = np.mean(-np.diff(peaks))
+    assert drop == pytest.approx(4 * friction / k, rel=0.10)
+    ld = log_decrement(t, x, omega=omega)
+    assert amplitude_dependence(np.array(ld.extra["amplitudes"]), np.array(ld.extra["decrements"]))["amplitude_dependent"]

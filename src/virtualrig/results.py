@@ -179,6 +179,8 @@ def modal_model_dict(exp: Experiment) -> dict:
     mass = hull.total_mass  # structural plus added (in air the weights carry the added mass)
     return {"normalisation": "mass-normalised: phi^T M phi = 1 (deflection in m per unit modal coordinate)",
             "stations_m": stations.tolist(), "exciters_m": exciters.tolist(),
+            "exciter_frame_masses_kg": [float(e.spec.frame_mass if e.is_moving_mass else e.spec.unit_mass)
+                                        for e in hm.exciters],
             "joints_m": hm.segmented.joints.tolist(), "joint_stiffness_N_m_per_rad": hm.segmented.joint_stiffness.tolist(),
             "grid_m": grid.tolist(), "mass_per_length_kg_m": mass(grid).tolist(),
             "buoyancy_spring_N_m2": hull.buoyancy_spring(grid).tolist(), "modes": modes}

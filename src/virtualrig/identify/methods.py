@@ -219,3 +219,79 @@ def half_power(frequency: np.ndarray, magnitude: np.ndarray, f_peak: float, wind
     return Estimate("half_power", float(zeta), note="mobility half-power bandwidth on the survey H1, exponential "
                     f"window (σ = {window_sigma:.3g} 1/s) removed; biased where neighbouring modes overlap",
                     extra={"f1_hz": float(f1), "f2_hz": float(f2)})
+
+
+def lscf_poles(frequency: np.ndarray, frf: np.ndarray, order: int) -> tuple[np.ndarray, np.ndarray]:
+    """Poles of a common-denominator rational fit (least-squares complex frequency, single reference).
+
+    The fit works in the z-domain, Ω = exp(−iωΔt) with Δt = 1/(2 f_max), so the frequency axis is scaled by
+    construction (a sub-hertz band needs no rescaling).
+
+    Parameters
+    ----------
+    frequency
+        Frequencies of the band, in Hz.
+    frf
+        Frequencies × outputs (complex).
+    order
+        Denominator order (number of poles, both signs of frequency).
+
+    Returns
+    -------
+    omega_n, zeta
+        Natural frequencies (rad/s) and damping ratios of the stable, positive-frequency poles.
+    """
+    dt = 1.0 / (2.0 * frequency[-1])
+    omega = 2 * np.pi * frequency
+    basis = np.exp(-1j * np.outer(omega * dt, np.arange(order + 1)))
+    m = np.zeros((order + 1, order + 1))
+    r = np.real(basis.conj().T @ basis)
+    r_inv = np.linalg.pinv(r)
+    for o in range(frf.shape[1]):
+        y = -frf[:, o][:, None] * basis
+        s = np.real(basis.conj().T @ y)
+        t = np.real(y.conj().T @ y)
+        m += t - s.T @ r_inv @ s
+    alpha = np.append(np.linalg.solve(m[:order, :order], -m[:order, order]), 1.0)
+    roots = np.roots(alpha[::-1])
+    poles = -np.log(roots.astype(complex)) / dt
+    keep = (poles.imag > 0) & (poles.real < 0)
+    poles = poles[keep]
+    return np.abs(poles), -poles.real / np.abs(poles)
+
+
+def pole_fit(frequency: np.ndarray, frf: np.ndarray, targets_hz: list[float], *, max_order: int = 40,
+             window_sigma: float = 0.0, freq_tol: float = 0.01, damp_tol: float = 0.05) -> list[Estimate]:
+    """Least-squares complex-frequency poles with a stability diagram, picked at the survey peaks.
+
+    A pole counts when it reappears, within ``freq_tol`` in frequency and ``damp_tol`` in damping, at the
+    next lower model order; the stable pole nearest each target frequency at the highest order is taken.
+    The survey's exponential window (σ) is removed from the damping.
+    """
+    previous = None
+    stable: list[tuple[float, float]] = []
+    for order in range(4, max_order + 1, 2):
+        wn, z = lscf_poles(frequency, frf, order)
+        if previous is not None:
+            current = []
+            for w_, z_ in zip(wn, z, strict=True):
+                near = np.abs(previous[0] / w_ - 1) < freq_tol
+                if np.any(near & (np.abs(previous[1] / np.maximum(z_, 1e-12) - 1) < damp_tol)):
+                    current.append((w_, z_))
+            if current:
+                stable = current
+        previous = (wn, z)
+    out = []
+    for f in targets_hz:
+        w_t = 2 * np.pi * f
+        if not stable:
+            out.append(Estimate("pole_fit", float("nan"), note="no stable pole"))
+            continue
+        w_, z_ = min(stable, key=lambda p: abs(p[0] / w_t - 1))
+        if abs(w_ / w_t - 1) > 0.02:
+            out.append(Estimate("pole_fit", float("nan"), note=f"no stable pole within 2 % of {f:.4g} Hz"))
+            continue
+        out.append(Estimate("pole_fit", float(z_ - window_sigma / w_), note="least-squares complex-frequency fit "
+                            f"(orders 4 to {max_order}, stability diagram) on the survey H1, window removed",
+                            extra={"frequency_hz": float(w_ / (2 * np.pi))}))
+    return out

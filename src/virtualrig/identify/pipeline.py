@@ -15,6 +15,7 @@ from .methods import (
     half_power,
     log_decrement,
     modal_filter,
+    pole_fit,
 )
 
 FILTER_MODES = 5
@@ -178,7 +179,8 @@ def _decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float
     return [ld, fit], {"condition": cond, "times": t, "eta": y, "fit": fit, "source": source}
 
 
-def _half_power(data: RunData, rec: dict, f_survey: float) -> Estimate:
+def survey_mobility(data: RunData) -> tuple[np.ndarray, np.ndarray, float]:
+    """The survey's H1 mobility from the measured channels, under the recorded exponential window."""
     survey = data.results["survey"]
     phase = data.phase("survey")
     force = phase[f"force_{survey['exciter']}"]
@@ -186,9 +188,22 @@ def _half_power(data: RunData, rec: dict, f_survey: float) -> Estimate:
     window = np.exp(-sigma * phase["time"])
     acc = data.block("survey", "acc_")
     frf = h1_estimate(force * window, acc * window[:, None], data.sample_rate)
-    mobility = np.abs(mobility_from_accelerance(frf))
+    return frf.frequency, mobility_from_accelerance(frf), sigma
+
+
+def _half_power(data: RunData, rec: dict, f_survey: float, survey) -> Estimate:
+    frequency, mobility, sigma = survey
     station = int(np.argmax(np.abs(rec["deflection_at_stations"])))
-    return half_power(frf.frequency, mobility[:, station], f_survey, sigma)
+    return half_power(frequency, np.abs(mobility[:, station]), f_survey, sigma)
+
+
+def _pole_fits(data: RunData, survey, targets: list[float]) -> list[Estimate]:
+    """Pole fit on a band around the dwell modes, thinned to about 600 lines."""
+    frequency, mobility, sigma = survey
+    band = (frequency >= 0.85 * min(targets)) & (frequency <= 1.15 * max(targets))
+    stride = max(1, int(band.sum() / 600))
+    idx = np.nonzero(band)[0][::stride]
+    return pole_fit(frequency[idx], mobility[idx], targets, window_sigma=sigma)
 
 
 def identify_run(data: RunData) -> dict:
@@ -200,9 +215,13 @@ def identify_run(data: RunData) -> dict:
         The ``identification`` section of results.json.
     """
     stations = data.results["model"]["stations_m"]
+    survey = survey_mobility(data)
+    targets = [_survey_frequency(data, d["mode"], d["frequency_hz"]) for d in data.results["dwell"]]
+    poles = dict(zip([d["mode"] for d in data.results["dwell"]], _pole_fits(data, survey, targets), strict=True))
     out_modes = []
     mu = {}
     decay_traces = []
+    bending = []
     for dwell in data.results["dwell"]:
         mode = dwell["mode"]
         rec = data.mode_record(mode)
@@ -212,13 +231,17 @@ def identify_run(data: RunData) -> dict:
         truth = _truth(data, mode)
         steady, ctx = _steady_estimates(data, dwell, basis, omega_n)
         decay, dctx = _decay_estimates(data, mode, basis, omega_n)
-        hp = _half_power(data, rec, f_survey)
-        estimates = decay + steady + [hp]
+        hp = _half_power(data, rec, f_survey, survey)
+        estimates = decay + steady + [hp, poles[mode]]
         by_method = {e.method: e for e in estimates}
         fit = by_method["decaying_cosine"]
         mu[mode] = (2 * fit.zeta * omega_n, omega_n)
         checks = _consistency(data, dwell, ctx, dctx, fit, by_method, omega_n, f_survey)
         decay_traces.append((mode, dctx["times"], dctx["eta"], fit.zeta, omega_n))
+        if "bm" in ctx["amplitudes"] and data.modal_model.get("exciters_m"):
+            from .bending import bending_moment_method
+
+            bending.append(bending_moment_method(data, dwell, ctx, basis))
         out_modes.append({
             "mode": mode, "label": rec["label"], "frequency_hz": f_survey, "truth_zeta": truth,
             "modal_filter": {"steady_modes": [m["label"] for m in basis], "decay_channels": dctx["source"],
@@ -226,7 +249,7 @@ def identify_run(data: RunData) -> dict:
             "methods": [e.as_dict(truth) for e in estimates],
             "consistency": checks,
         })
-    result = {"modes": out_modes, "tolerances": TOLERANCES,
+    result = {"modes": out_modes, "tolerances": TOLERANCES, "bending_moment_method": bending,
               "note": "inputs: measured channels of timeseries.npz and the model's mode shapes only; truth is used for "
                       "scoring alone"}
     if len(mu) >= 2:
