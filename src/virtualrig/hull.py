@@ -14,7 +14,6 @@ form) or a station table (``{ values = [...], unit = "t/m" }`` or a list, at the
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -420,15 +419,10 @@ def load_hull(path: str | Path) -> Hull:
     InputError
         With the file and the key, for a missing, unknown or invalid value.
     """
+    from .io import read_toml
+
     path = Path(path)
-    source = str(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError("hull file not found", source=source) from None
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"is not valid TOML: {exc}", source=source) from None
-    return hull_from_dict(data, source=source, base_dir=path.parent)
+    return hull_from_dict(read_toml(path, "hull file"), source=str(path), base_dir=path.parent)
 
 
 def hull_from_dict(data: dict, *, source: str = "<dict>", base_dir: Path | None = None) -> Hull:

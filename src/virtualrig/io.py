@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+import io
 import os
 import tempfile
+import tomllib
 from pathlib import Path
+
+import numpy as np
 
 from .errors import InputError
 
@@ -33,3 +37,40 @@ def write_bytes_atomic(path: str | Path, payload: bytes) -> Path:
 def write_text_atomic(path: str | Path, text: str) -> Path:
     """Write UTF-8 text atomically (see :func:`write_bytes_atomic`)."""
     return write_bytes_atomic(path, text.encode("utf-8"))
+
+
+def write_figure_atomic(figure, path: str | Path, dpi: int = 110) -> Path:
+    """Save a matplotlib figure as PNG atomically and close it."""
+    import matplotlib.pyplot as plt
+
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
+    plt.close(figure)
+    return write_bytes_atomic(path, buffer.getvalue())
+
+
+def read_toml(path: str | Path, what: str) -> dict:
+    """Parse a TOML input file; a missing or malformed file is an InputError naming it.
+
+    Parameters
+    ----------
+    path
+        The file.
+    what
+        What kind of file it is, for the message ("hull file", "scenario file").
+    """
+    try:
+        return tomllib.loads(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError(f"{what} not found", source=str(path)) from None
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"is not valid TOML: {exc}", source=str(path)) from None
+
+
+def json_default(value):
+    """``json.dumps`` default for numpy scalars and arrays."""
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")

@@ -16,7 +16,7 @@ import numpy as np
 
 from .errors import InputError
 from .experiment import Experiment, Phase
-from .io import write_bytes_atomic, write_text_atomic
+from .io import json_default, write_bytes_atomic, write_text_atomic
 from .survey import harmonic_amplitudes
 
 RESULTS_VERSION = 1
@@ -257,13 +257,5 @@ def write_run(exp: Experiment, out_dir: str | Path) -> dict:
     validate_results(doc)
     write_bytes_atomic(out / "timeseries.npz", _npz_bytes(timeseries_arrays(exp)))
     write_bytes_atomic(out / "truth.npz", _npz_bytes(truth_arrays(exp)))
-    write_text_atomic(out / "results.json", json.dumps(doc, indent=2, default=_json_default))
+    write_text_atomic(out / "results.json", json.dumps(doc, indent=2, default=json_default))
     return doc
-
-
-def _json_default(value):
-    if isinstance(value, np.generic):
-        return value.item()
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    raise TypeError(f"not JSON serialisable: {type(value).__name__}")

@@ -49,7 +49,6 @@ Every physical value may carry a unit; unknown keys are errors with a close-matc
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -236,15 +235,11 @@ class _Reader:
 def load_scenario(path: str | Path) -> Scenario:
     """Read and check a scenario file (the hull file is read too, to resolve stations)."""
     from .hull import load_hull
+    from .io import read_toml
 
     path = Path(path)
     source = str(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError("scenario file not found", source=source) from None
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"is not valid TOML: {exc}", source=source) from None
+    data = read_toml(path, "scenario file")
     for k in data:
         if k not in _TOP:
             raise InputError(unknown_key_message(k, _TOP), source=source, key=k)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import io
 from pathlib import Path
 
 import matplotlib
@@ -11,14 +10,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..io import write_bytes_atomic  # noqa: E402
+from ..io import write_figure_atomic  # noqa: E402
 
-
-def _save(fig, path: Path) -> Path:
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return write_bytes_atomic(path, buffer.getvalue())
+_save = write_figure_atomic
 
 
 def damping_figure(identification: dict, path: Path) -> Path:

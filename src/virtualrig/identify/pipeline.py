@@ -268,7 +268,7 @@ def identify_folder(folder) -> dict:
     import json
     from pathlib import Path
 
-    from ..io import write_text_atomic
+    from ..io import json_default, write_text_atomic
     from .data import load_run
     from .figures import damping_figure, decay_fit_figure
 
@@ -280,16 +280,8 @@ def identify_folder(folder) -> dict:
     decay_fit_figure(traces, folder / "figures" / "decay_fits.png")
     doc = dict(data.results)
     doc["identification"] = ident
-    write_text_atomic(folder / "results.json", json.dumps(doc, indent=2, default=_plain))
+    write_text_atomic(folder / "results.json", json.dumps(doc, indent=2, default=json_default))
     return ident
-
-
-def _plain(value):
-    if isinstance(value, np.generic):
-        return value.item()
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
 
 
 def separate_frequency_dependence(omega: np.ndarray, mu: np.ndarray, restoring: float) -> tuple[float, float]:
