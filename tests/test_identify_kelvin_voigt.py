@@ -1,0 +1,54 @@
+"""Decay targets: the vinyl model in air with Kelvin–Voigt joint damping alone, ζ of the 2-node mode 0.5, 1
+and 2 %, dwell and decay on modes 1 to 5, noise-free, accelerometers at every segment centre too.
+
+Ground truth ζₙ comes from the modal model (for Kelvin–Voigt, ζₙ ≈ C_k φᵀK_bend φ/(2ωₙ), rising with ω).
+Every method recovers it within its tolerance, except where theory says it is biased: the half-power
+bandwidth once neighbouring resonances overlap (ζ above about 3 %), which the test asserts.
+"""
+
+from pathlib import Path
+
+import pytest
+
+from virtualrig.experiment import run_experiment
+from virtualrig.identify.pipeline import identify_folder
+from virtualrig.paths import scenarios_dir
+from virtualrig.results import write_run
+from virtualrig.scenario import load_scenario
+
+OMEGA_1, OMEGA_B1_SQ = 22.31, 452.0  # the 1/100 CORT model's 2-node ω (rad/s) and its bending part ω_b²
+
+
+def kelvin_voigt_run(tmp: Path, zeta_1: float) -> dict:
+    (tmp / "hulls").mkdir()
+    (tmp / "hulls" / "cort.toml").write_text((scenarios_dir() / "hulls" / "cort.toml").read_text())
+    model = (scenarios_dir() / "hulls" / "cort-model.toml").read_text().rsplit("\n[damping]\n", 1)[0]
+    c_k = 2 * zeta_1 * OMEGA_1 / OMEGA_B1_SQ
+    (tmp / "hulls" / "cort-model.toml").write_text(model + f'\n[damping]\nkelvin_voigt = "{c_k} s"\n')
+    scenario = (scenarios_dir() / "cort-model-air.toml").read_text().replace("snr_db = 60\n", "segment_centres = true\n")
+    (tmp / "scenario.toml").write_text(scenario)
+    write_run(run_experiment(load_scenario(tmp / "scenario.toml")), tmp / "out")
+    return identify_folder(tmp / "out")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("zeta_1", [0.005, 0.01, 0.02])
+def test_every_method_recovers_kelvin_voigt_damping(tmp_path, zeta_1):
+    ident = kelvin_voigt_run(tmp_path, zeta_1)
+    assert ident["modes"][0]["truth_zeta"] == pytest.approx(zeta_1, rel=0.02)
+    for mode in ident["modes"]:
+        truth = mode["truth_zeta"]
+        errors = {e["method"]: abs(e["error"]) for e in mode["methods"]}
+        assert errors["log_decrement"] < 0.02 and errors["decaying_cosine"] < 0.02, (mode["mode"], errors)
+        assert errors["pole_fit"] < 0.03, (mode["mode"], errors)
+        if truth < 0.10:
+            for method in ("magnification_displacement", "magnification_acceleration",
+                           "magnification_bending_moment", "energy_balance"):
+                assert errors[method] < 0.03, (mode["mode"], method, errors)
+        if truth < 0.03:
+            assert errors["half_power"] < 0.03, (mode["mode"], errors)
+        elif truth > 0.10:
+            assert errors["half_power"] > 0.03  # overlapping resonances: biased by design
+    # Kelvin–Voigt damping only: eq. 2-28 finds it all in C_k.
+    fit = ident["frequency_dependence"]
+    assert fit["kelvin_voigt_s"] == pytest.approx(fit["truth"]["kelvin_voigt_s"], rel=0.10)
