@@ -28,8 +28,10 @@ def damping_figure(identification: dict, path: Path) -> Path:
             xs.append(i + (k - len(methods) / 2 + 0.5) * width)
             ys.append(100 * e["zeta"])
             interval = e["interval"] or [e["zeta"], e["zeta"]]
-            lo.append(100 * (e["zeta"] - interval[0]))
-            hi.append(100 * (interval[1] - e["zeta"]))
+            # An interval from a different estimator (the bootstrap of per-cycle decrements) may not straddle
+            # the point value; draw what lies on each side.
+            lo.append(max(0.0, 100 * (e["zeta"] - interval[0])))
+            hi.append(max(0.0, 100 * (interval[1] - e["zeta"])))
         ax.errorbar(xs, ys, yerr=[lo, hi], fmt="o", ms=4, capsize=2, label=method.replace("_", " "))
     for i, mode in enumerate(modes):
         if mode["truth_zeta"] is not None:
