@@ -97,3 +97,16 @@ def test_rigid_heave_with_viscous_damping_is_a_single_dof_oscillator(cort):
     omega_d = modal.omega[0] * np.sqrt(1 - zeta_sdof**2)
     assert peak_envelope_zeta(times, qs[:, 0], omega_d / np.sqrt(1 - zeta_sdof**2)) == pytest.approx(
         zeta_sdof, rel=0.02)
+
+
+def test_a_diverging_run_raises_instead_of_returning_garbage(cort):
+    from virtualrig.errors import SimulationError
+    from virtualrig.simulate import run
+
+    hull_model = build(cort, 20, timestep=0.5)  # far beyond RK4's limit for the highest chain mode
+    q0 = np.zeros(hull_model.model.nq)
+    q0[2] = 1e-3
+    with pytest.raises(SimulationError, match=r"diverged|warnings"):
+        from virtualrig.simulate import initial_state
+
+        run(hull_model, lambda s: np.zeros((len(s), hull_model.model.nu)), 400, start=initial_state(hull_model, q0))

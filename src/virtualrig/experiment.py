@@ -245,8 +245,12 @@ def setup_experiment(scenario: Scenario) -> Experiment:
 
     rate = scenario.instruments.sample_rate or 5.0 * distinct_frequencies(modal, SURVEY_MODES)[-1][0]
     chain = SensorChain(hull_model, rate)
+    from .exciters import local_resonance_warnings
+
+    distinct = distinct_frequencies(modal, SURVEY_MODES)
+    warnings = local_resonance_warnings(exciters, (distinct[0][0], distinct[-1][0]))
     return Experiment(scenario=scenario, hull=hull, hull_model=hull_model, modal=modal, modal_driven=modal_driven,
-                      channels=channel_list(hull_model), sample_rate=chain.sample_rate)
+                      channels=channel_list(hull_model), sample_rate=chain.sample_rate, warnings=warnings)
 
 
 def check_timestep(hull_model: HullModel, source: str = "") -> None:

@@ -35,7 +35,7 @@ RESULTS_SCHEMA = {
                "exponential_window_per_s": float, "exciter": int, "note": str},
     "dwell": [{"mode": int, "frequency_hz": float, "modal_purity": float,
                "steady_state_reached_s": (float, type(None)), "record_start_s": float, "stop_s": float,
-               "forces_N": [float], "stations_m": [float],
+               "forces_N": [float], "stations_m": [float], "force_tracking_error": [float],
                "amplitudes": [{"channel": str, "amplitude": float, "phase_rad": float, "unit": str}]}],
     "decay": [{"mode": int, "frequency_hz": float, "duration_s": float}],
     "limits": [{"phase": str, "exciter": int, "kind": str, "time_s": float, "peak": float, "limit": float,
@@ -71,6 +71,18 @@ def dwell_amplitudes(exp: Experiment, phase: Phase) -> list[dict]:
             for c, a in zip(exp.channels, rel, strict=True)]
 
 
+def force_tracking(amplitudes: list[dict], commanded: list[float]) -> list[float]:
+    """Per exciter, |measured − commanded| force amplitude over the largest commanded amplitude.
+
+    The load cells' amplitudes are relative to exciter 0's force phase, so the commanded forces (in phase,
+    signed) are compared in that frame.
+    """
+    measured = {a["channel"]: a["amplitude"] * np.exp(1j * a["phase_rad"]) for a in amplitudes}
+    peak = max(abs(f) for f in commanded) or 1.0
+    sign0 = np.sign(commanded[0]) or 1.0
+    return [float(abs(measured[f"force_{k}"] - sign0 * f) / peak) for k, f in enumerate(commanded)]
+
+
 def truth_purity(exp: Experiment, phase: Phase) -> float:
     """Modal purity of a dwell's record window from the true modal coordinates."""
     w = (phase.truth_times >= phase.info["record_start_s"]) & (phase.truth_times < phase.info["stop_s"])
@@ -99,11 +111,13 @@ def results_dict(exp: Experiment) -> dict:
         for ev in p.events:
             limits.append({"phase": p.name} | ev.as_dict())
         if p.kind == "dwell":
+            amplitudes = dwell_amplitudes(exp, p)
             dwell.append({"mode": p.mode, **{k: p.info[k] for k in ("frequency_hz", "model_frequency_hz",
                                                                     "modal_purity", "steady_state_reached_s",
                                                                     "record_start_s", "stop_s", "forces_N",
                                                                     "stations_m")},
-                          "amplitudes": dwell_amplitudes(exp, p)})
+                          "force_tracking_error": force_tracking(amplitudes, p.info["forces_N"]),
+                          "amplitudes": amplitudes})
             truth_dwell.append({"mode": p.mode, "purity": truth_purity(exp, p)})
         elif p.kind == "decay":
             decay.append({"mode": p.mode, "frequency_hz": p.info["frequency_hz"], "duration_s": p.info["duration_s"],
