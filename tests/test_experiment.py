@@ -65,10 +65,10 @@ def test_steady_state_is_detected_and_amplitudes_match_eq_2_13(clean_run):
         measured = np.array([a["amplitude"] for a in dwell["amplitudes"] if a["channel"].startswith("disp_")])
         strong = predicted > 0.2 * predicted.max()
         np.testing.assert_allclose(measured[strong], predicted[strong], rtol=0.02)
-        # The load cells follow the commanded forces (the tracking error is reported in results.json).  Measured:
-        # 1.1 % of the peak force at the model's 2-node mode (a 2.3 % amplitude shortfall of the end exciters,
-        # not yet explained), 0.6 % at the 3-node and under 0.25 % above.
-        assert max(dwell["force_tracking_error"]) < 0.02
+        # The load cells follow the commanded forces (the tracking error is reported in results.json).  The
+        # residual comes from the centring loop's damper acting on the stroke, which includes the hull's motion
+        # (build.CENTRING_FRACTION).
+        assert max(dwell["force_tracking_error"]) < 0.01
 
 
 def test_decay_starts_at_the_stop_and_decays_at_the_modal_zeta(clean_run):

@@ -32,6 +32,10 @@ from .paths import mjcf_dir
 ADDED_MASS_MODES = ("inertia", "weights")
 EXCITER_STATES = ("driven", "held")
 _SIDES = ("aft", "fwd")
+CENTRING_FRACTION = 0.03
+"""The slow centring loop's natural frequency as a share of the hull's lowest mode.  Its damper works on the
+stroke, i.e. on the motion relative to the hull, which the open-loop command cannot know; the force error it
+leaves is about 2ζ_c ω_c/ω times the hull's motion over the stroke, so ω_c is kept small."""
 HOLD_STIFFNESS_FACTOR = 1.0
 """A held moving mass is locked by a stiff servo of natural frequency HOLD_STIFFNESS_FACTOR / dt (at least
 three times the tenth hull mode, see :func:`virtualrig.modal.recommended_timestep`)."""
@@ -373,7 +377,7 @@ def _add_exciter(spec: mujoco.MjSpec, seg: SegmentedHull, k: int, exciter, carri
 
 
 def _tune_centring(hull_model: HullModel) -> None:
-    """Centring loop of each moving mass: a tenth of the hull's lowest frequency unless given."""
+    """Centring loop of each moving mass: CENTRING_FRACTION of the hull's lowest frequency unless given."""
     movers = [e for e in hull_model.exciters if e.is_moving_mass]
     if not movers:
         return
@@ -381,7 +385,7 @@ def _tune_centring(hull_model: HullModel) -> None:
 
     omega_low = lowest_hull_omega(hull_model)
     for e in movers:
-        omega_c = e.spec.centering_frequency or 0.1 * omega_low
+        omega_c = e.spec.centering_frequency or CENTRING_FRACTION * omega_low
         m = e.spec.moving_mass
         e.centering_stiffness = m * omega_c**2
         e.centering_damping = 2 * e.spec.centering_damping_ratio * m * omega_c
