@@ -131,7 +131,7 @@ class SweepCommand:
     f_stop: float
     duration: float
     force_cap: float
-    stroke_use: float = 0.4
+    stroke_use: float = 0.3
 
     def controls(self, hull_model: HullModel, times: np.ndarray) -> np.ndarray:
         """Controls of every actuator at ``times`` (s)."""
@@ -140,7 +140,10 @@ class SweepCommand:
         t = np.clip(times, 0.0, self.duration)
         phase = 2 * np.pi * self.f_start * np.expm1(k * t) / k
         omega = 2 * np.pi * self.f_start * np.exp(k * t)
-        taper = ramp(t, 0.02 * self.duration) * ramp(self.duration - t, 0.02 * self.duration)
+        # A long start (ten cycles of the lowest frequency) so that the moving mass starts without a net drift,
+        # which the slow centring loop would take long to remove.
+        rise = max(0.02 * self.duration, 10.0 / self.f_start)
+        taper = ramp(t, rise) * ramp(self.duration - t, 0.02 * self.duration)
         taper = np.where(times <= self.duration, taper, 0.0)
         e = hull_model.exciters[self.exciter]
         if e.is_moving_mass:

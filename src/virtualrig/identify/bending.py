@@ -84,7 +84,8 @@ def bending_moment_method(data: RunData, dwell: dict, ctx: dict, basis: list[dic
     residual = float(np.linalg.norm(a_real @ solution - b_real) / np.linalg.norm(b_real)) if np.any(b_real) else 0.0
     out = {"mode": dwell["mode"], "interval_edges_m": edges.tolist(), "viscous_N_s_m2": solution.tolist(),
            "condition_number": float(np.linalg.cond(a_real)), "relative_residual": residual,
-           "reliable": residual < RELIABLE_RESIDUAL,
+           # Reliable: the balance closes, and no interval comes out with clearly negative (unphysical) damping.
+           "reliable": bool(residual < RELIABLE_RESIDUAL and solution.min() > -0.1 * np.abs(solution).max()),
            "note": "eqs. 3-1 and 3-2: damping forces to ground only; blind to Kelvin-Voigt (internal) damping"}
     truth = data.results.get("ground_truth", {}).get("damping")
     if truth:
