@@ -32,10 +32,12 @@ from .paths import mjcf_dir
 ADDED_MASS_MODES = ("inertia", "weights")
 EXCITER_STATES = ("driven", "held")
 _SIDES = ("aft", "fwd")
-CENTRING_FRACTION = 0.03
+CENTRING_FRACTION = 0.1
 """The slow centring loop's natural frequency as a share of the hull's lowest mode.  Its damper works on the
-stroke, i.e. on the motion relative to the hull, which the open-loop command cannot know; the force error it
-leaves is about 2ζ_c ω_c/ω times the hull's motion over the stroke, so ω_c is kept small."""
+stroke, i.e. on the motion relative to the hull, which the open-loop command does not know: the force error
+it leaves is about 2ζ_c ω_c/ω times the hull's motion over the stroke (1 to 2 % at the lowest dwell of the
+1/100 model).  A slower loop (3 %) removed that error but let the moving masses drift onto their end stops
+in lightly damped dwells; feeding the planned hull motion forward into the command would remove both."""
 HOLD_STIFFNESS_FACTOR = 1.0
 """A held moving mass is locked by a stiff servo of natural frequency HOLD_STIFFNESS_FACTOR / dt (at least
 three times the tenth hull mode, see :func:`virtualrig.modal.recommended_timestep`)."""
