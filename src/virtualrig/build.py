@@ -103,8 +103,12 @@ class HullModel:
         ``"inertia"`` (added mass part of the segments) or ``"weights"`` (separate weight bodies).
     ground_elements
         For each ground mechanism, the actuator names and their (stiffness N/m, damping N·s/m, x m).
-    attached_mass
-        Per segment, the (mass kg, x m) of everything carried, for the equilibrium preloads.
+    exciters
+        The exciters as installed.
+    exciter_state
+        ``"driven"`` or ``"held"``.
+    stations
+        Instrument stations, in m.
     """
 
     spec: mujoco.MjSpec

@@ -197,10 +197,6 @@ class _Recorder:
 
     def __init__(self, exp: Experiment):
         self.exp = exp
-        hm = exp.hull_model
-        self.dt = hm.model.opt.timestep
-        self.chain_q = None
-        self.hull_modes = exp.modal.hull_modes
         self.projector = modal_projector(exp)
 
     def run(self, control, nstep: int, start, chain: SensorChain, progress=None):

@@ -260,8 +260,8 @@ def limit_events(hull_model: HullModel, traj: Trajectory) -> list[LimitEvent]:
     """Every exciter stroke or force limit reached in a run (never clipped silently).
 
     The stroke limit is reached when the mass comes within 0.1 % of its end stop; the force limit when the
-    force on the hull exceeds the exciter's rating (moving mass) or the device's available force at the
-    command frequency is not known here, so rotating exciters are checked against their maximum force.
+    force on the hull exceeds the exciter's rating (moving mass) or the device's maximum force (rotating
+    exciter; its frequency-dependent limit m·e·ω² is checked by the plan).
     """
     events = []
     forces = hull_forces(hull_model, traj)
