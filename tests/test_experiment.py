@@ -249,3 +249,29 @@ def test_sdypy_ema_cross_check(clean_run, tmp_path):
         zeta_ema = float(model.nat_xi[0]) - sigma / (2 * np.pi * f_ema)
         assert f_ema == pytest.approx(ours["frequency_hz"], rel=0.02)
         assert zeta_ema == pytest.approx(ours["zeta"], rel=0.10)
+
+
+@pytest.mark.slow
+def test_decay_intervals_cover_the_truth_under_rig_noise(clean_run, tmp_path):
+    """The rig's own noise model, 100 seeds at 40 dB on the dynamometers and displacement gauges of a
+    simulated decay: the decaying-cosine 95 % interval covers the true ζ in at least 90 of them."""
+    from virtualrig.identify import load_run
+    from virtualrig.identify.pipeline import _basis, _decay_estimates
+
+    write_run(clean_run, tmp_path)
+    data = load_run(tmp_path)
+    rec = data.mode_record(1)
+    basis = _basis(data, rec, len(clean_run.hull_model.stations))
+    omega_n = 2 * np.pi * rec["frequency_hz"]
+    truth = clean_run.modal.zeta[clean_run.modal.flexible_index(1)]
+    clean = {c: data.phases["decay_1"][c].copy() for c in data.channels}
+    channels = [c for c in clean_run.channels]
+    values = np.column_stack([clean[c.name] for c in channels])
+    covered = 0
+    for seed in range(100):
+        noisy, _ = NoiseModel(seed=seed, snr_db=40).apply(values, channels, clean_run.sample_rate, 2)
+        for k, c in enumerate(channels):
+            data.phases["decay_1"][c.name] = noisy[:, k]
+        fit = next(e for e in _decay_estimates(data, 1, basis, omega_n)[0] if e.method == "decaying_cosine")
+        covered += fit.low <= truth <= fit.high
+    assert covered >= 90

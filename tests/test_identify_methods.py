@@ -192,3 +192,50 @@ def test_a_frictional_joint_in_mujoco_decays_linearly_and_is_flagged():
     assert drop == pytest.approx(4 * friction / k, rel=0.10)
     ld = log_decrement(t, x, omega=omega)
     assert amplitude_dependence(np.array(ld.extra["amplitudes"]), np.array(ld.extra["decrements"]))["amplitude_dependent"]
+
+
+def _distribution_from_modal_model(hull, n_segments=30):
+    from virtualrig.build import build
+    from virtualrig.identify.distribution import damping_distribution
+    from virtualrig.modal import modal_analysis
+    from virtualrig.report import flexible_mode_number
+
+    hm = build(hull, n_segments)
+    modal = modal_analysis(hm, 12)
+    grid = np.linspace(0, hull.length, 601)
+    modes, mu = [], {}
+    for n in range(len(modal)):
+        fm = flexible_mode_number(modal, n)
+        if fm is None or fm > 5:
+            continue
+        modes.append({"flexible_mode": fm, "deflection_on_grid": modal.deflection_at(grid)[:, n].tolist(),
+                      "bending_moment_at_joints": modal.bending_moment[:, n].tolist()})
+        mu[fm] = (2 * modal.zeta_modal[n] * modal.omega[n], modal.omega[n])
+
+    class Data:
+        modal_model = {"grid_m": grid.tolist(), "joint_stiffness_N_m_per_rad": hm.segmented.joint_stiffness.tolist()}
+        results = {}
+
+        def mode_record(self, fm):
+            return next(m for m in modes if m["flexible_mode"] == fm)
+
+    return damping_distribution(Data(), mu, intervals=3)
+
+
+def test_distribution_on_an_asymmetric_hull_puts_aft_damping_aft():
+    """The illustrative (non-uniform, fore-aft asymmetric) hull with hydrodynamic damping in its aft third only:
+    eqs. 2-22 to 2-24 recover it in place, within 5 %, and nothing elsewhere (under 5 % of it)."""
+    from virtualrig.hull import load_hull
+    from virtualrig.lines import LineProperty
+    from virtualrig.paths import hull_file
+
+    hull = load_hull(hull_file("illustrative-bulker"))
+    c_aft = 5.0e4
+    x = np.array([0.0, hull.length / 3 - 1e-6, hull.length / 3, hull.length])
+    hull = hull.with_damping(kelvin_voigt=0.0, structural_viscous=0.0,
+                             hydrodynamic_viscous=LineProperty(x, np.array([c_aft, c_aft, 0.0, 0.0])))
+    out = _distribution_from_modal_model(hull)
+    aft_c, mid_c, fwd_c = out["viscous_N_s_m2"]
+    assert aft_c == pytest.approx(c_aft, rel=0.05)
+    assert abs(mid_c) < 0.05 * c_aft and abs(fwd_c) < 0.05 * c_aft
+    assert min(out["resolution"]) > 0.9
