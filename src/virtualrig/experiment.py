@@ -31,6 +31,8 @@ from .simulate import LimitEvent, SineCommand, Trajectory, initial_state, limit_
 from .survey import h1_estimate, mobility_from_accelerance, operating_shapes, pick_peaks
 
 SURVEY_MODES = 10
+UNMATCHED = 0.05
+"""A survey peak further than this (relative) from every model frequency is reported as unmatched."""
 EXPONENTIAL_WINDOW_END = 0.05
 """The survey's exponential window falls to this value at the end of the record."""
 STEADY_CYCLES = 3
@@ -339,6 +341,10 @@ def _analyse_survey(exp: Experiment, phase: Phase) -> None:
         # operating shape that the pair can represent).
         basis = model_shapes[:, members]
         fit = basis @ np.linalg.lstsq(basis, shapes[k], rcond=None)[0]
+        if abs(np.log(f / f_model)) > UNMATCHED:
+            labels = ["unmatched"]
+            exp.warnings.append(f"survey peak at {f:.4g} Hz is {100 * abs(f / f_model - 1):.0f} % from the nearest "
+                                f"model frequency ({f_model:.4g} Hz): left unmatched")
         modes.append({"index": k + 1, "frequency_hz": float(f), "model_frequency_hz": f_model,
                       "kinds": labels, "mode_indices": [m + 1 for m in members],
                       "error": float(f / f_model - 1), "mac": mac(shapes[k], fit)})
