@@ -31,6 +31,8 @@ from .simulate import LimitEvent, SineCommand, Trajectory, initial_state, limit_
 from .survey import h1_estimate, mobility_from_accelerance, operating_shapes, pick_peaks
 
 SURVEY_MODES = 10
+EDGE_MARGIN = 0.1
+"""Share of frequency at each end of the survey sweep where peaks are not searched."""
 UNMATCHED = 0.05
 """A survey peak further than this (relative) from every model frequency is reported as unmatched."""
 EXPONENTIAL_WINDOW_END = 0.05
@@ -325,8 +327,9 @@ def _analyse_survey(exp: Experiment, phase: Phase) -> None:
                                  nfft=2 * (len(frf.frequency) - 1), detrend="constant")
     in_band = (frf.frequency >= phase.info["f_start_hz"]) & (frf.frequency <= phase.info["f_stop_hz"])
     valid = s_ff > 1e-3 * np.median(s_ff[in_band])
-    peaks = pick_peaks(frf.frequency, indicator, phase.info["f_start_hz"], phase.info["f_stop_hz"], SURVEY_MODES,
-                       valid=valid)
+    # Peaks within EDGE_MARGIN of either end of the sweep are not trusted: the force is still ramping there.
+    peaks = pick_peaks(frf.frequency, indicator, phase.info["f_start_hz"] * (1 + EDGE_MARGIN),
+                       phase.info["f_stop_hz"] / (1 + EDGE_MARGIN), SURVEY_MODES, valid=valid)
     reference = distinct_frequencies(exp.modal_driven, SURVEY_MODES)  # the survey runs with masses driven
     modes = []
     shapes = operating_shapes(frf.frequency, mobility, peaks) if len(peaks) else np.zeros((0, len(acc)))
