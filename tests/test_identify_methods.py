@@ -131,37 +131,12 @@ def test_distribution_on_a_symmetric_hull_sees_only_the_symmetric_part(cort):
     the aft third cannot be told from the same damping forward.  The method must say so (the end thirds' resolution
     falls well below 1, ½ in the limit, and the system is ill-conditioned) and recover their sum and the empty
     middle."""
-    from virtualrig.build import build
-    from virtualrig.identify.distribution import damping_distribution
     from virtualrig.lines import LineProperty
-    from virtualrig.modal import modal_analysis
-    from virtualrig.report import flexible_mode_number
 
     length = cort.length
     c_aft = 6.0e4
     aft = LineProperty(np.array([0.0, length / 3 - 1e-6, length / 3, length]), np.array([c_aft, c_aft, 0.0, 0.0]))
-    hull = cort.with_damping(kelvin_voigt=0.0, hydrodynamic_viscous=aft)
-    hm = build(hull, 30)
-    modal = modal_analysis(hm, 10)
-    grid = np.linspace(0, length, 601)
-    modes = []
-    mu = {}
-    for n in range(len(modal)):
-        fm = flexible_mode_number(modal, n)
-        if fm is None or fm > 5:
-            continue
-        modes.append({"flexible_mode": fm, "deflection_on_grid": modal.deflection_at(grid)[:, n].tolist(),
-                      "bending_moment_at_joints": modal.bending_moment[:, n].tolist()})
-        mu[fm] = (2 * modal.zeta_modal[n] * modal.omega[n], modal.omega[n])
-
-    class Data:
-        modal_model = {"grid_m": grid.tolist(), "joint_stiffness_N_m_per_rad": hm.segmented.joint_stiffness.tolist()}
-        results = {}
-
-        def mode_record(self, fm):
-            return next(m for m in modes if m["flexible_mode"] == fm)
-
-    out = damping_distribution(Data(), mu, intervals=3)
+    out = _distribution_from_modal_model(cort.with_damping(kelvin_voigt=0.0, hydrodynamic_viscous=aft))
     aft_c, mid_c, fwd_c = out["viscous_N_s_m2"]
     assert out["resolution"][0] < 0.9 and out["resolution"][2] < 0.9 and out["resolution"][1] > 0.9
     assert out["condition_number"] > 1e3

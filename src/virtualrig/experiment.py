@@ -321,10 +321,7 @@ def _analyse_survey(exp: Experiment, phase: Phase) -> None:
     frf = h1_estimate(force, phase.values[:, acc] * window[:, None], exp.sample_rate)
     mobility = mobility_from_accelerance(frf)
     indicator = np.sum(np.abs(mobility), axis=1)
-    import scipy.signal
-
-    _, s_ff = scipy.signal.welch(force, fs=exp.sample_rate, window="boxcar", nperseg=len(force),
-                                 nfft=2 * (len(frf.frequency) - 1), detrend="constant")
+    s_ff = frf.force_psd
     in_band = (frf.frequency >= phase.info["f_start_hz"]) & (frf.frequency <= phase.info["f_stop_hz"])
     valid = s_ff > 1e-3 * np.median(s_ff[in_band])
     # Peaks within EDGE_MARGIN of either end of the sweep are not trusted: the force is still ramping there.

@@ -23,11 +23,14 @@ class FrequencyResponse:
         H1 = S_fy/S_ff per response channel (frequencies × channels), in the response unit per N.
     coherence
         Ordinary coherence per channel.
+    force_psd
+        Power spectral density of the force, in N²/Hz.
     """
 
     frequency: np.ndarray
     h1: np.ndarray
     coherence: np.ndarray
+    force_psd: np.ndarray
 
 
 def h1_estimate(force: np.ndarray, responses: np.ndarray, sample_rate: float, *, segments: int = 1,
@@ -58,7 +61,7 @@ def h1_estimate(force: np.ndarray, responses: np.ndarray, sample_rate: float, *,
     with np.errstate(divide="ignore", invalid="ignore"):
         h1 = s_fy / s_ff[:, None]
         coherence = np.abs(s_fy) ** 2 / (s_ff[:, None] * s_yy)
-    return FrequencyResponse(f, h1, np.nan_to_num(coherence))
+    return FrequencyResponse(f, h1, np.nan_to_num(coherence), s_ff)
 
 
 def mobility_from_accelerance(frf: FrequencyResponse) -> np.ndarray:
