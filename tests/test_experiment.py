@@ -223,11 +223,13 @@ def test_bending_moment_method_recovers_the_viscous_damping_of_the_two_node_mode
 
 @pytest.mark.filterwarnings("ignore::DeprecationWarning")
 def test_sdypy_ema_cross_check(clean_run, tmp_path):
-    """The same survey FRFs through an independent package (sdypy-EMA's LSCF, one band per mode).
+    """The same survey mobility FRFs through an independent package (sdypy-EMA's LSCF).
 
-    Frequencies agree within 2 %.  Its damping, taken with its own closest-pole selection at order 10, runs
-    2 to 8 % below ours and the truth (ours: within 1.5 % of the truth); at higher orders that selection
-    picks spurious poles for some modes, so the damping agreement asked for (2 %) is not reached with it."""
+    EMA gets the band and thinning our pole fit uses (0.85 f₁ to 1.15 f₃, about 600 lines), so that the two
+    estimators see the same data.  Its pole nearest each mode is taken at every order from 21 to 40 and the
+    median kept: that is a stability-diagram consensus, which survives the odd spurious (even negatively
+    damped) pole that a single order's closest-pole pick can return.  Frequencies and damping agree with
+    ours within 2 %.  (One narrow band per mode, or the accelerance form, gave a ±3 % scatter across orders.)"""
     from sdypy import EMA
 
     from virtualrig.identify import load_run
@@ -235,20 +237,25 @@ def test_sdypy_ema_cross_check(clean_run, tmp_path):
 
     ident = identified(clean_run, tmp_path)
     frequency, mobility, sigma = survey_mobility(load_run(tmp_path))
+    targets = [mode["frequency_hz"] for mode in ident["modes"]]
+    band = (frequency >= 0.85 * min(targets)) & (frequency <= 1.15 * max(targets))
+    idx = np.nonzero(band)[0][:: max(1, int(band.sum() / 600))]
+    model = EMA.Model(frf=mobility[idx].T, freq=frequency[idx], lower=frequency[idx][0], upper=frequency[idx][-1],
+                      pol_order_high=40, frf_form="mobility")
+    model.get_poles(show_progress=False)
     for mode in ident["modes"]:
         ours = next(e for e in mode["methods"] if e["method"] == "pole_fit")
         f0 = mode["frequency_hz"]
-        idx = np.nonzero((frequency >= 0.85 * f0) & (frequency <= 1.15 * f0))[0]
-        idx = idx[:: max(1, len(idx) // 400)]
-        accelerance = mobility[idx] * (2j * np.pi * frequency[idx])[:, None]
-        model = EMA.Model(frf=accelerance.T, freq=frequency[idx], lower=frequency[idx][0], upper=frequency[idx][-1],
-                          pol_order_high=10, frf_form="accelerance")
-        model.get_poles(show_progress=False)
-        model.select_closest_poles([f0], f_window=0.05 * f0)
-        f_ema = float(model.nat_freq[0])
-        zeta_ema = float(model.nat_xi[0]) - sigma / (2 * np.pi * f_ema)
+        picks = []
+        for poles in model.all_poles[20:]:
+            poles = np.asarray(poles)
+            poles = poles[poles.imag > 0]
+            nearest = poles[np.argmin(np.abs(np.abs(poles) / (2 * np.pi) - f0))]
+            picks.append((abs(nearest) / (2 * np.pi), -nearest.real / abs(nearest)))
+        f_ema, zeta_windowed = np.median(np.array(picks), axis=0)
+        zeta_ema = zeta_windowed - sigma / (2 * np.pi * f_ema)
         assert f_ema == pytest.approx(ours["frequency_hz"], rel=0.02)
-        assert zeta_ema == pytest.approx(ours["zeta"], rel=0.10)
+        assert zeta_ema == pytest.approx(ours["zeta"], rel=0.02)
 
 
 @pytest.mark.slow
