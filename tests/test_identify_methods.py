@@ -191,7 +191,7 @@ def _distribution_from_modal_model(hull, n_segments=30):
         modal_model = {"grid_m": grid.tolist(), "joint_stiffness_N_m_per_rad": hm.segmented.joint_stiffness.tolist()}
         results = {}
 
-        def mode_record(self, fm):
+        def mode_record(self, fm, held=False):
             return next(m for m in modes if m["flexible_mode"] == fm)
 
     return damping_distribution(Data(), mu, intervals=3)
@@ -211,6 +211,58 @@ def test_distribution_on_an_asymmetric_hull_puts_aft_damping_aft():
                              hydrodynamic_viscous=LineProperty(x, np.array([c_aft, c_aft, 0.0, 0.0])))
     out = _distribution_from_modal_model(hull)
     aft_c, mid_c, fwd_c = out["viscous_N_s_m2"]
+    assert aft_c == pytest.approx(c_aft, rel=0.05)
+    assert abs(mid_c) < 0.05 * c_aft and abs(fwd_c) < 0.05 * c_aft
+    assert min(out["resolution"]) > 0.9
+
+
+def test_distribution_from_a_rig_run_puts_aft_damping_aft(tmp_path):
+    """The same asymmetric hull, aft-third damping 10⁵ N·s/m², now through a whole rig run in water (survey,
+    dwell and decay of modes 1 to 5, noise-free) and identification from the written files: the decays' ζ
+    within 0.1 % of the exact complex-mode ζ, and eqs. 2-22 to 2-24 put the damping aft within 5 %, with
+    under 5 % of it elsewhere.  15 segments, so that L/3 is a segment boundary and the rig itself carries
+    the step exactly."""
+    import dataclasses
+
+    from virtualrig.experiment import run_experiment
+    from virtualrig.identify.pipeline import identify_folder
+    from virtualrig.lines import LineProperty
+    from virtualrig.paths import hull_file
+    from virtualrig.results import write_run
+    from virtualrig.scenario import load_scenario
+
+    path = tmp_path / "aft.toml"
+    path.write_text(f"""schema_version = 1
+name = "bulker-aft"
+[hull]
+file = "{hull_file('illustrative-bulker').as_posix()}"
+segments = 15
+[condition]
+medium = "water"
+[exciters]
+stations = [0.02, 0.25, 0.5, 0.75, 0.98]
+[instruments]
+stations = [0.05, 0.2, 0.35, 0.5, 0.65, 0.8, 0.95]
+segment_centres = true
+[sequence.dwell]
+modes = [1, 2, 3, 4, 5]
+[sequence.decay]
+cycles = 20
+""", encoding="utf-8")
+    scenario = load_scenario(path)
+    hull = scenario.hull
+    c_aft = 1.0e5
+    x = np.array([0.0, hull.length / 3 - 1e-6, hull.length / 3, hull.length])
+    hull = hull.with_damping(kelvin_voigt=0.0, structural_viscous=0.0,
+                             hydrodynamic_viscous=LineProperty(x, np.array([c_aft, c_aft, 0.0, 0.0])))
+    write_run(run_experiment(dataclasses.replace(scenario, hull=hull)), tmp_path / "run")
+    ident = identify_folder(tmp_path / "run")
+    for mode in ident["modes"]:
+        cosine = next(e for e in mode["methods"] if e["method"] == "decaying_cosine")
+        assert abs(cosine["error"]) < 1e-3, mode["mode"]
+    out = ident["distribution"]
+    aft_c, mid_c, fwd_c = out["viscous_N_s_m2"]
+    assert out["truth"]["viscous_N_s_m2"][0] == pytest.approx(c_aft, rel=1e-4)
     assert aft_c == pytest.approx(c_aft, rel=0.05)
     assert abs(mid_c) < 0.05 * c_aft and abs(fwd_c) < 0.05 * c_aft
     assert min(out["resolution"]) > 0.9

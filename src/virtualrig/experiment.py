@@ -174,7 +174,7 @@ def _exciter_template(scenario: Scenario, hull: Hull):
 
 def condition_hull(scenario: Scenario) -> tuple[Hull, str]:
     """The hull as tested: in air, the water's damping is gone and the added mass rides as weights."""
-    hull = load_hull(scenario.hull_file)
+    hull = scenario.hull if scenario.hull is not None else load_hull(scenario.hull_file)
     if scenario.medium == "air":
         return hull.with_damping(hydrodynamic_viscous=0.0), "weights"
     return hull, "inertia"

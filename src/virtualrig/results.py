@@ -162,7 +162,15 @@ def damping_truth(exp: Experiment) -> dict:
     d = hull.damping
     return {"grid_m": grid.tolist(), "kelvin_voigt_s": d.kelvin_voigt(grid).tolist(),
             "structural_viscous_N_s_m2": d.structural_viscous(grid).tolist(),
-            "hydrodynamic_viscous_N_s_m2": d.hydrodynamic_viscous(grid).tolist()}
+            "hydrodynamic_viscous_N_s_m2": d.hydrodynamic_viscous(grid).tolist(),
+            "viscous_table": _viscous_table(d)}
+
+
+def _viscous_table(damping) -> dict:
+    """Structural plus hydrodynamic viscous damping at the union of their breakpoints: exact, steps and all."""
+    x = np.union1d(damping.structural_viscous.x, damping.hydrodynamic_viscous.x)
+    total = damping.structural_viscous(x) + damping.hydrodynamic_viscous(x)
+    return {"x_m": x.tolist(), "N_s_m2": np.asarray(total, dtype=float).tolist()}
 
 
 def modal_model_dict(exp: Experiment) -> dict:
@@ -173,15 +181,30 @@ def modal_model_dict(exp: Experiment) -> dict:
     and buoyancy distributions.  The dwell's (driven-mass) modes.
     """
     modal, hm, hull = exp.modal_driven, exp.hull_model, exp.hull
-    grid = np.linspace(0.0, hull.length, GRID_POINTS)
+    # The segment boundaries are grid points, so that a rigid segment's linear shape is exactly the
+    # piecewise-linear interpolation of the grid values (the distribution's integrals are then exact).
+    grid = np.union1d(np.linspace(0.0, hull.length, GRID_POINTS), hm.segmented.edges)
     stations = np.array(hm.stations)
     exciters = np.array([e.spec.x for e in hm.exciters])
-    modes = []
+    modes = _mode_records(modal, hm, hull, grid, stations, exciters)
+    held = _mode_records(exp.modal, hm, hull, grid, stations, exciters)
+    mass = hull.total_mass  # structural plus added (in air the weights carry the added mass)
+    return {"normalisation": "mass-normalised: phi^T M phi = 1 (deflection in m per unit modal coordinate)",
+            "stations_m": stations.tolist(), "exciters_m": exciters.tolist(),
+            "exciter_frame_masses_kg": [float(e.spec.frame_mass if e.is_moving_mass else e.spec.unit_mass)
+                                        for e in hm.exciters],
+            "joints_m": hm.segmented.joints.tolist(), "joint_stiffness_N_m_per_rad": hm.segmented.joint_stiffness.tolist(),
+            "grid_m": grid.tolist(), "mass_per_length_kg_m": mass(grid).tolist(),
+            "buoyancy_spring_N_m2": hull.buoyancy_spring(grid).tolist(), "modes": modes,
+            "held_modes": held, "held_note": "the decay's modes: the same hull with the moving masses held"}
+
+
+def _mode_records(modal, hm, hull, grid, stations, exciters) -> list[dict]:
     shapes_grid = modal.deflection_at(grid)
     # Slope on the grid: the segment slope at each point (rigid segments).
-    seg = np.clip(np.floor(grid / hull.length * hm.n_segments).astype(int), 0, hm.n_segments - 1)
-    jac_slope_grid = modal.centre_jac_slope[seg]
-    slopes_grid = jac_slope_grid @ modal.shapes
+    seg = np.clip(np.searchsorted(hm.segmented.edges, grid, side="right") - 1, 0, hm.n_segments - 1)
+    slopes_grid = modal.centre_jac_slope[seg] @ modal.shapes
+    modes = []
     for n in modal.hull_modes:
         modes.append({"index": int(n) + 1, "label": modal.label(n), "flexible_mode": _flexible(modal, n),
                       "frequency_hz": float(modal.frequency_hz[n]),
@@ -190,14 +213,7 @@ def modal_model_dict(exp: Experiment) -> dict:
                       "deflection_on_grid": shapes_grid[:, n].tolist(), "slope_on_grid": slopes_grid[:, n].tolist(),
                       "bending_moment_at_joints": (modal.bending_moment[:, n].tolist()
                                                    if modal.bending_moment.size else [])})
-    mass = hull.total_mass  # structural plus added (in air the weights carry the added mass)
-    return {"normalisation": "mass-normalised: phi^T M phi = 1 (deflection in m per unit modal coordinate)",
-            "stations_m": stations.tolist(), "exciters_m": exciters.tolist(),
-            "exciter_frame_masses_kg": [float(e.spec.frame_mass if e.is_moving_mass else e.spec.unit_mass)
-                                        for e in hm.exciters],
-            "joints_m": hm.segmented.joints.tolist(), "joint_stiffness_N_m_per_rad": hm.segmented.joint_stiffness.tolist(),
-            "grid_m": grid.tolist(), "mass_per_length_kg_m": mass(grid).tolist(),
-            "buoyancy_spring_N_m2": hull.buoyancy_spring(grid).tolist(), "modes": modes}
+    return modes
 
 
 def _flexible(modal, n):

@@ -51,9 +51,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from .errors import InputError, unknown_key_message
 from .units import to_si
+
+if TYPE_CHECKING:
+    from .hull import Hull
 
 SCHEMA_VERSION = 1
 MEDIA = ("air", "water")
@@ -158,6 +162,9 @@ class Scenario:
         As above.
     seed
         Sensor-noise seed.
+    hull
+        The hull as read from ``hull_file``.  A test program replaces it to vary a condition (cargo,
+        damping) without writing a new hull file.
     """
 
     name: str
@@ -174,6 +181,7 @@ class Scenario:
     notes: str = ""
     timestep: float | None = None
     raw: dict = field(default_factory=dict)
+    hull: Hull | None = None
 
 
 class _Reader:
@@ -337,7 +345,7 @@ def load_scenario(path: str | Path) -> Scenario:
     return Scenario(name=name, title=str(data.get("title", name)), notes=str(data.get("notes", "")), source=source,
                     hull_file=hull_file, segments=segments, rigid=rigid, medium=medium, exciters=exciters,
                     instruments=instruments, sequence=sequence, seed=seed,
-                    timestep=r.quantity("hull.timestep", "time"), raw=data)
+                    timestep=r.quantity("hull.timestep", "time"), raw=data, hull=hull)
 
 
 _DENSITY_UNITS = {"acceleration": ("acceleration", "m/s**2/Hz**0.5"), "displacement": ("length", "m/Hz**0.5"),

@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .data import RunData
+from .distribution import true_interval_means
 
 INTERVALS = 3
 RELIABLE_RESIDUAL = 0.05
@@ -89,8 +90,5 @@ def bending_moment_method(data: RunData, dwell: dict, ctx: dict, basis: list[dic
            "note": "eqs. 3-1 and 3-2: damping forces to ground only; blind to Kelvin-Voigt (internal) damping"}
     truth = data.results.get("ground_truth", {}).get("damping")
     if truth:
-        tg = np.array(truth["grid_m"])
-        c_true = np.add(truth["structural_viscous_N_s_m2"], truth["hydrodynamic_viscous_N_s_m2"])
-        out["truth_viscous_N_s_m2"] = [float(np.trapezoid(c_true[(tg >= a_) & (tg <= b_)], tg[(tg >= a_) & (tg <= b_)])
-                                             / (b_ - a_)) for a_, b_ in zip(edges[:-1], edges[1:], strict=True)]
+        out["truth_viscous_N_s_m2"] = true_interval_means(truth, edges)
     return out

@@ -58,9 +58,14 @@ class RunData:
         """The model's mode shapes (see :func:`virtualrig.results.modal_model_dict`)."""
         return self.results["modal_model"]
 
-    def mode_record(self, flexible_mode: int) -> dict:
-        """The modal-model entry of a flexible mode (1 = 2-node)."""
-        for m in self.modal_model["modes"]:
+    def mode_record(self, flexible_mode: int, held: bool = False) -> dict:
+        """The modal-model entry of a flexible mode (1 = 2-node).
+
+        ``held=True`` asks for the decay's modes (moving masses held) where the file has them, and falls back
+        to the dwell's modes otherwise (a model without exciter masses has only one set).
+        """
+        records = self.modal_model.get("held_modes") if held else None
+        for m in records or self.modal_model["modes"]:
             if m.get("flexible_mode") == flexible_mode:
                 return m
         raise InputError(f"flexible mode {flexible_mode} is not in the run's modal model")

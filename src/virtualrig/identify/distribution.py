@@ -17,6 +17,44 @@ INTERVALS = 3
 REGULARISATION = 1e-6
 
 
+def _pieces(grid: np.ndarray, values: np.ndarray, a: float, b: float):
+    inner = grid[(grid > a) & (grid < b)]
+    x = np.concatenate(([a], inner, [b]))
+    return np.diff(x), np.interp(x, grid, values)
+
+
+def linear_integral(grid: np.ndarray, values: np.ndarray, a: float, b: float) -> float:
+    """∫ₐᵇ c dx of a quantity given on a grid, taken piecewise linear, exactly."""
+    h, c = _pieces(grid, values, a, b)
+    return float(np.sum(h * (c[:-1] + c[1:]) / 2.0))
+
+
+def square_integral(grid: np.ndarray, values: np.ndarray, a: float, b: float) -> float:
+    """∫ₐᵇ w² dx of a shape given on a grid, taken piecewise linear, exactly.
+
+    The interval ends are inserted into the grid, so an interval edge between grid points (a third of the
+    hull on a 1 m grid) is not rounded to the nearest point: that rounding, about 1 % of an interval's
+    integral, was amplified twentyfold by a system of condition number 200.  Each linear piece contributes
+    h (w₀² + w₀w₁ + w₁²)/3.
+    """
+    h, w = _pieces(grid, values, a, b)
+    return float(np.sum(h * (w[:-1] ** 2 + w[:-1] * w[1:] + w[1:] ** 2) / 3.0))
+
+
+def true_interval_means(truth: dict, edges: np.ndarray) -> list[float]:
+    """Mean configured viscous damping (structural plus hydrodynamic) on each interval, in N·s/m².
+
+    From the exact station table where the results carry it (steps included), else from the grid.
+    """
+    table = truth.get("viscous_table")
+    if table:
+        x, c = np.array(table["x_m"]), np.array(table["N_s_m2"])
+    else:
+        x = np.array(truth["grid_m"])
+        c = np.add(truth["structural_viscous_N_s_m2"], truth["hydrodynamic_viscous_N_s_m2"])
+    return [linear_integral(x, c, a, b) / (b - a) for a, b in zip(edges[:-1], edges[1:], strict=True)]
+
+
 def damping_distribution(data: RunData, mu: dict, intervals: int = INTERVALS) -> dict:
     """C(x) on ``intervals`` equal parts of the hull and a Kelvin–Voigt C_k, from μₙ of several modes.
 
@@ -36,12 +74,11 @@ def damping_distribution(data: RunData, mu: dict, intervals: int = INTERVALS) ->
     edges = np.linspace(grid[0], grid[-1], intervals + 1)
     rows, rhs = [], []
     for mode, (mu_n, _) in mu.items():
-        rec = data.mode_record(mode)
+        rec = data.mode_record(mode, held=True)  # μₙ comes from the decays
         w = np.array(rec["deflection_on_grid"])
         row = []
         for a, b in zip(edges[:-1], edges[1:], strict=True):
-            inside = (grid >= a) & (grid <= b)
-            row.append(np.trapezoid(w[inside] ** 2, grid[inside]))
+            row.append(square_integral(grid, w, a, b))
         moments = np.array(rec["bending_moment_at_joints"])
         row.append(float(np.sum(moments**2 / k_joint)) if moments.size else 0.0)
         rows.append(row)
@@ -60,11 +97,6 @@ def damping_distribution(data: RunData, mu: dict, intervals: int = INTERVALS) ->
            "note": "eqs. 2-22 to 2-24: viscous C on intervals plus one Kelvin-Voigt C_k; mu from the decaying-cosine fits"}
     truth = data.results.get("ground_truth", {}).get("damping")
     if truth:
-        tg = np.array(truth["grid_m"])
-        c_true = np.add(truth["structural_viscous_N_s_m2"], truth["hydrodynamic_viscous_N_s_m2"])
-        means = []
-        for a_, b_ in zip(edges[:-1], edges[1:], strict=True):
-            inside = (tg >= a_) & (tg <= b_)
-            means.append(float(np.trapezoid(c_true[inside], tg[inside]) / (b_ - a_)))
-        out["truth"] = {"viscous_N_s_m2": means, "kelvin_voigt_s": float(np.mean(truth["kelvin_voigt_s"]))}
+        out["truth"] = {"viscous_N_s_m2": true_interval_means(truth, edges),
+                        "kelvin_voigt_s": float(np.mean(truth["kelvin_voigt_s"]))}
     return out
