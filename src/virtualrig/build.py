@@ -120,6 +120,8 @@ class HullModel:
     exciters: list[InstalledExciter] = field(default_factory=list)
     exciter_state: str = "driven"
     stations: tuple[float, ...] = ()
+    cargo_shares: list = field(default_factory=list)
+    cargo_dofs: list[int] = field(default_factory=list)
 
     @property
     def hull(self) -> Hull:
@@ -161,6 +163,10 @@ class HullModel:
         """The model as MJCF text (6 significant digits)."""
         return self.spec.to_xml()
 
+    def attached_dofs(self) -> np.ndarray:
+        """DOF addresses of everything that rides on the hull but is not its shape: exciters and cargo."""
+        return np.array(sorted([*self.exciter_dofs().tolist(), *self.cargo_dofs]), dtype=int)
+
     def exciter_dofs(self) -> np.ndarray:
         """DOF addresses of every exciter stroke and mount slide."""
         dofs = [d for e in self.exciters for d in (e.stroke_dof, e.mount_dof) if d is not None]
@@ -193,7 +199,7 @@ class HullModel:
 def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False,
           added_mass_as: str = "inertia", timestep: float | None = None,
           exciters: tuple[MovingMassExciter | RotatingExciter, ...] | list = (),
-          stations: tuple[float, ...] | list = ()) -> HullModel:
+          stations: tuple[float, ...] | list = (), cargo: tuple | list = ()) -> HullModel:
     """Build the MuJoCo model of a hull.
 
     Parameters
@@ -214,6 +220,10 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
     exciters
         Exciters to mount on the hull.  Their masses, and their frames', are part of the model and its
         modes (SSC-306 section 3.6.3).  The physics sits on the neutral axis; only the looks stand on deck.
+    cargo
+        :class:`virtualrig.cargo.Cargo` loads in the holds.  Each becomes one body per segment it overlaps:
+        rigid for solid cargo and ballast, else on a vertical guide with its bed spring, damper and friction.
+        Their mass comes on top of the hull's (use :func:`virtualrig.cargo.make_room` for the same draft).
     stations
         Instrument stations (m): each gets a site with an accelerometer and a position sensor.  Every bending
         hinge gets angle and rate sensors (the dynamometers), every exciter a load cell and a stroke sensor.
@@ -280,12 +290,15 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
 
     hull_model = HullModel(spec=spec, model=None, segmented=seg, rigid=rigid,  # type: ignore[arg-type]
                            added_mass_as=added_mass_as)
+    _add_cargo(spec, hull_model, cargo, carried, beam, depth, draught)
     for k, exciter in enumerate(exciters):
         hull_model.exciters.append(_add_exciter(spec, seg, k, exciter, carried, depth - draught))
     _add_ground_elements(spec, hull_model, carried)
     _add_instruments(spec, hull_model, stations)
     hull_model.model = _compile(spec)
     _record_addresses(hull_model)
+    hull_model.cargo_dofs = [int(hull_model.model.jnt_dofadr[hull_model.model.joint(
+        names.cargo_joint(s.cargo_index, s.segment)).id]) for s in hull_model.cargo_shares if not s.rigid]
     _tune_centring(hull_model)
     if timestep is None:
         from .modal import recommended_timestep
@@ -465,6 +478,36 @@ def _set_inertia(body, mass: float, x_offset: float, pitch_inertia: float, beam:
     body.inertia = [roll, pitch_inertia, pitch_inertia]
 
 
+def _add_cargo(spec: mujoco.MjSpec, hull_model: HullModel, cargo, carried, beam: float, depth: float,
+               draught: float) -> None:
+    """One body per cargo share, on a vertical guide unless rigid; its bed spring holds it at rest at q = 0."""
+    from .cargo import shares
+
+    seg = hull_model.segmented
+    gravity = -float(spec.option.gravity[2])
+    visual = spec.find_default("visual")
+    hull_model.cargo_shares = shares(cargo, seg.edges)
+    for share in hull_model.cargo_shares:
+        parent = spec.body(names.segment(share.segment))
+        body = parent.add_body(name=names.cargo_body(share.cargo_index, share.segment),
+                               pos=[share.x - seg.centres[share.segment], 0, 0])
+        length = seg.lengths[share.segment]
+        _set_inertia(body, share.mass, 0.0, share.mass * share.length**2 / 12.0, beam, depth)
+        height = 0.3 * depth
+        body.add_geom(name=f"{names.cargo_body(share.cargo_index, share.segment)}_visual", default=visual,
+                      material="weight", size=[0.2 * length, 0.3 * beam, 0.5 * height],
+                      pos=[0, 0, 0.5 * height - draught])
+        if not share.rigid:
+            joint = body.add_joint(name=names.cargo_joint(share.cargo_index, share.segment),
+                                   type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
+            joint.stiffness[0] = share.stiffness
+            joint.springref = gravity * share.mass / share.stiffness  # the bed carries the weight at q = 0
+            joint.damping[0] = share.damping
+            joint.frictionloss = share.friction
+            joint.armature = 0.0
+        carried[share.segment].append((share.mass, share.x))
+
+
 def _add_ground_elements(spec: mujoco.MjSpec, hull_model: HullModel,
                          carried: list[list[tuple[float, float]]]) -> None:
     """Buoyancy springs and viscous dampers to ground, two per segment, with equilibrium preloads."""
@@ -472,7 +515,7 @@ def _add_ground_elements(spec: mujoco.MjSpec, hull_model: HullModel,
     gravity = -float(spec.option.gravity[2])
     spring_default = spec.find_default("spring_site")
     sources = {"buoyancy": seg.buoyancy, "structural_viscous": seg.structural_viscous,
-               "hydrodynamic_viscous": seg.hydrodynamic_viscous}
+               "hydrodynamic_viscous": seg.hydrodynamic_viscous, "support_viscous": seg.support_viscous}
     if np.any(seg.buoyancy[:, 0] <= 0):
         raise InputError("every segment needs a positive buoyancy spring (ρ g B): the hull would not float")
     for kind, table in sources.items():

@@ -173,10 +173,21 @@ def _exciter_template(scenario: Scenario, hull: Hull):
 
 
 def condition_hull(scenario: Scenario) -> tuple[Hull, str]:
-    """The hull as tested: in air, the water's damping is gone and the added mass rides as weights."""
+    """The hull as tested.
+
+    In air the water's damping is gone, the added mass rides as weights and the support springs get their
+    damping.  In water the Lewis-form model, where the scenario asks for it, replaces the hull file's added
+    mass.  Cargo takes its mass out of the structural mass (same displacement, same draft).
+    """
+    from .cargo import make_room
+    from .water import with_water
+
     hull = scenario.hull if scenario.hull is not None else load_hull(scenario.hull_file)
+    hull = make_room(hull, scenario.cargo)
     if scenario.medium == "air":
-        return hull.with_damping(hydrodynamic_viscous=0.0), "weights"
+        return hull.with_damping(hydrodynamic_viscous=0.0, support_viscous=scenario.support_damping), "weights"
+    if scenario.water is not None:
+        hull = with_water(hull, scenario.water)
     return hull, "inertia"
 
 
@@ -187,7 +198,7 @@ def modal_projector(exp: Experiment) -> np.ndarray:
     mass-weighted least-squares fit of the hull freedoms by the retained hull modes.
     """
     modal, hm = exp.modal, exp.hull_model
-    hull_dofs = np.setdiff1d(np.arange(hm.model.nv), hm.exciter_dofs())
+    hull_dofs = np.setdiff1d(np.arange(hm.model.nv), hm.attached_dofs())
     phi = modal.shapes[np.ix_(hull_dofs, modal.hull_modes)]
     m_hh = modal.linear.mass[np.ix_(hull_dofs, hull_dofs)]
     p_h = np.linalg.solve(phi.T @ m_hh @ phi, phi.T @ m_hh)
@@ -236,7 +247,7 @@ def setup_experiment(scenario: Scenario) -> Experiment:
     exciters = [template.at(x) for x in scenario.exciters.stations]
     stations = list(scenario.instruments.stations)
     hull_model = build(hull, scenario.segments, rigid=scenario.rigid, added_mass_as=added_mass_as,
-                       exciters=exciters, timestep=scenario.timestep,
+                       exciters=exciters, timestep=scenario.timestep, cargo=scenario.cargo,
                        stations=stations + (list(_centres(hull, scenario)) if
                                             scenario.instruments.segment_centres else []))
     check_timestep(hull_model, scenario.source)

@@ -10,7 +10,7 @@ modal value ζ_n = φₙᵀCφₙ/(2ωₙ) that SSC-306 eq. 2-19 assumes and as 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
@@ -75,6 +75,9 @@ class ModalModel:
     centres_x, centre_jac_w, centre_jac_slope
         Segment centres (m) and the Jacobians of deflection (m) and slope (rad) there per unit generalised
         coordinate; with them a point force anywhere on the hull maps to generalised forces.
+    zeta_by_mechanism
+        The uncoupled ζ each damping mechanism gives each mode, φᵀC_kφ/(2ω) (mechanism → array); they add
+        up to ``zeta_modal``.  This is the configured truth that a test programme's separation is scored on.
     exciter_state
         ``"held"`` or ``"driven"``: the state of the moving masses the modes were computed in.
     """
@@ -97,6 +100,7 @@ class ModalModel:
     centre_jac_w: np.ndarray
     centre_jac_slope: np.ndarray
     exciter_state: str = "held"
+    zeta_by_mechanism: dict = field(default_factory=dict)
 
     @property
     def frequency_hz(self) -> np.ndarray:
@@ -113,7 +117,7 @@ class ModalModel:
     @property
     def hull_modes(self) -> np.ndarray:
         """Indices of the hull modes (every mode but the exciters' own), ascending."""
-        return np.array([n for n, k in enumerate(self.kinds) if k != "exciter"], dtype=int)
+        return np.array([n for n, k in enumerate(self.kinds) if k not in ("exciter", "cargo")], dtype=int)
 
     def flexible_index(self, mode: int) -> int:
         """Index of SSC-306's flexible mode ``mode`` (1 = 2-node) in this modal model."""
@@ -238,6 +242,7 @@ def modal_analysis(hull_model: HullModel, n_modes: int = DEFAULT_MODES, *, excit
     hull_model.set_exciter_state(exciter_state)
     try:
         lin = linearise(hull_model)
+        mechanisms = mechanism_damping_matrices(hull_model)
     finally:
         hull_model.set_exciter_state(previous)
     nv = lin.mass.shape[0]
@@ -273,6 +278,10 @@ def modal_analysis(hull_model: HullModel, n_modes: int = DEFAULT_MODES, *, excit
             kinds.append("exciter")
             nodes.append(None)
             continue
+        if hull_model.cargo_dofs and kinetic[hull_model.cargo_dofs, n].sum() > 0.5:
+            kinds.append("cargo")
+            nodes.append(None)
+            continue
         count = _count_nodes(_hull_ends_deflection(x, deflection[:, n], slope[:, n], hull_model))
         if hull_count < 2 and count <= 1:
             kinds.append("heave" if count == 0 else "pitch")
@@ -285,13 +294,15 @@ def modal_analysis(hull_model: HullModel, n_modes: int = DEFAULT_MODES, *, excit
     modal_mass = 1.0 / peak**2
 
     zeta_modal = np.einsum("in,ij,jn->n", vectors, lin.damping, vectors) / (2 * omega)
+    by_mechanism = {k: np.einsum("in,ij,jn->n", vectors, c, vectors) / (2 * omega)
+                    for k, c in mechanisms.items() if np.any(c)}
     zeta, damped = _complex_mode_damping(lin, vectors)
     return ModalModel(omega=omega, shapes=vectors, kinds=tuple(kinds), nodes=tuple(nodes), stations_x=x,
                       deflection=deflection, slope=slope, joints_x=hull_model.segmented.joints.copy(),
                       bending_moment=moment, modal_mass=modal_mass, zeta_modal=zeta_modal, zeta=zeta,
                       damped_omega=damped, linear=lin, centres_x=hull_model.segmented.centres.copy(),
                       centre_jac_w=jac_w[is_centre], centre_jac_slope=jac_s[is_centre],
-                      exciter_state=exciter_state)
+                      exciter_state=exciter_state, zeta_by_mechanism=by_mechanism)
 
 
 def _separate_rigid_pair(omega_sq: np.ndarray, vectors: np.ndarray, mass: np.ndarray,
@@ -392,9 +403,9 @@ def _fastest_rate(lin: Linearisation) -> float:
 def mechanism_damping_matrices(hull_model: HullModel) -> dict[str, np.ndarray]:
     """The damping matrix of each mechanism in the model's current exciter state (N·s/m per DOF pair).
 
-    Keys: ``kelvin_voigt`` (joint dampers), ``structural_viscous``, ``hydrodynamic_viscous`` (ground
-    dampers), ``exciters`` (the centring or holding loops of the moving masses).  Their sum is the damping
-    of :func:`linearise`; the power each dissipates is vᵀ C v.
+    Keys: ``kelvin_voigt`` (joint dampers), ``structural_viscous``, ``hydrodynamic_viscous``,
+    ``support_viscous`` (ground dampers), ``exciters`` (the centring or holding loops of the moving
+    masses).  Their sum is the damping of :func:`linearise`; the power each dissipates is vᵀ C v.
     """
     model = hull_model.model
     nv = model.nv
@@ -419,4 +430,8 @@ def mechanism_damping_matrices(hull_model: HullModel) -> dict[str, np.ndarray]:
         if e.mount_dof is not None:
             exc[e.mount_dof, e.mount_dof] = e.spec.mount_damping
     out["exciters"] = exc
+    cargo = np.zeros((nv, nv))
+    for dof in hull_model.cargo_dofs:
+        cargo[dof, dof] = model.dof_damping[dof]
+    out["cargo"] = cargo
     return out

@@ -17,8 +17,8 @@ SHEAR_PATTERN = r"shear_(\d+)"
 CENTRE_SITE_PATTERN = r"segment_(\d+)_centre"
 JOINT_SITE_PATTERN = r"joint_(\d+)"
 #: Ground elements: buoyancy springs and viscous dampers, two per segment (aft and forward point).
-GROUND_PATTERN = r"(buoyancy|structural_viscous|hydrodynamic_viscous)_(\d+)_(aft|fwd)"
-GROUND_KINDS = ("buoyancy", "structural_viscous", "hydrodynamic_viscous")
+GROUND_PATTERN = r"(buoyancy|structural_viscous|hydrodynamic_viscous|support_viscous)_(\d+)_(aft|fwd)"
+GROUND_KINDS = ("buoyancy", "structural_viscous", "hydrodynamic_viscous", "support_viscous")
 
 
 def segment(i: int) -> str:
@@ -49,6 +49,16 @@ def bend_joint(j: int) -> str:
 def shear_joint(j: int) -> str:
     """Shear slide at joint j."""
     return f"shear_{j}"
+
+
+def cargo_body(cargo: int, i: int) -> str:
+    """Share of cargo load ``cargo`` carried on segment i."""
+    return f"cargo_{cargo}_{i}"
+
+
+def cargo_joint(cargo: int, i: int) -> str:
+    """Vertical guide of a cargo share on its bed (bulk, liquid and equipment loads)."""
+    return f"cargo_{cargo}_{i}_guide"
 
 
 def weight_body(i: int) -> str:

@@ -126,7 +126,9 @@ def results_dict(exp: Experiment) -> dict:
 
     truth_modes = [{"index": int(n) + 1, "label": modal.label(n), "flexible_mode": flexible_mode_number(modal, n),
                     "frequency_hz": float(modal.frequency_hz[n]), "zeta": float(modal.zeta[n]),
-                    "zeta_uncoupled": float(modal.zeta_modal[n])} for n in modal.hull_modes]
+                    "zeta_uncoupled": float(modal.zeta_modal[n]),
+                    "zeta_by_mechanism": {k: float(v[n]) for k, v in modal.zeta_by_mechanism.items()}}
+                   for n in modal.hull_modes]
     return {
         "schema_version": RESULTS_VERSION,
         "scenario": {"name": sc.name, "title": sc.title, "source": sc.source, "hull": exp.hull.name,
@@ -163,13 +165,15 @@ def damping_truth(exp: Experiment) -> dict:
     return {"grid_m": grid.tolist(), "kelvin_voigt_s": d.kelvin_voigt(grid).tolist(),
             "structural_viscous_N_s_m2": d.structural_viscous(grid).tolist(),
             "hydrodynamic_viscous_N_s_m2": d.hydrodynamic_viscous(grid).tolist(),
+            "support_viscous_N_s_m2": d.support_viscous(grid).tolist(),
             "viscous_table": _viscous_table(d)}
 
 
 def _viscous_table(damping) -> dict:
-    """Structural plus hydrodynamic viscous damping at the union of their breakpoints: exact, steps and all."""
-    x = np.union1d(damping.structural_viscous.x, damping.hydrodynamic_viscous.x)
-    total = damping.structural_viscous(x) + damping.hydrodynamic_viscous(x)
+    """All viscous damping to ground at the union of the breakpoints: exact, steps and all."""
+    parts = (damping.structural_viscous, damping.hydrodynamic_viscous, damping.support_viscous)
+    x = np.unique(np.concatenate([p.x for p in parts]))
+    total = sum(p(x) for p in parts)
     return {"x_m": x.tolist(), "N_s_m2": np.asarray(total, dtype=float).tolist()}
 
 

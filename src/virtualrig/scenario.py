@@ -53,8 +53,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from .cargo import KINDS as CARGO_KINDS
+from .cargo import Cargo
 from .errors import InputError, unknown_key_message
 from .units import to_si
+from .water import WaterSetup
 
 if TYPE_CHECKING:
     from .hull import Hull
@@ -66,10 +69,11 @@ MEDIA = ("air", "water")
 DEFAULT_STATIONS = (0.1, 0.3, 0.5, 0.7, 0.9)
 
 _TOP = {"schema_version", "name", "title", "notes", "seed", "hull", "condition", "exciters", "instruments",
-        "sequence"}
+        "sequence", "cargo"}
 _TABLES = {
     "hull": {"file", "segments", "rigid", "timestep"},
-    "condition": {"medium"},
+    "condition": {"medium", "support_damping", "water"},
+    "condition.water": {"added_mass", "density", "area_coefficient", "draught", "depth", "j_factor_nodes"},
     "exciters": {"kind", "stations", "moving_mass", "stroke", "force_rating", "frame_mass", "mount_stiffness",
                  "mount_damping", "survey_exciter", "placement"},
     "instruments": {"stations", "sample_rate", "snr_db", "acceleration_noise_density",
@@ -162,6 +166,13 @@ class Scenario:
         As above.
     seed
         Sensor-noise seed.
+    water
+        The Lewis-form water model (:mod:`virtualrig.water`), or None to keep the hull file's added mass.
+    support_damping
+        In air: the support springs' damping per length, in N·s/m².
+    cargo
+        Cargo and ballast loads (:mod:`virtualrig.cargo`); their mass is taken out of the hull's structural
+        mass, so the displacement is the hull file's.
     hull
         The hull as read from ``hull_file``.  A test program replaces it to vary a condition (cargo,
         damping) without writing a new hull file.
@@ -182,6 +193,9 @@ class Scenario:
     timestep: float | None = None
     raw: dict = field(default_factory=dict)
     hull: Hull | None = None
+    water: WaterSetup | None = None
+    support_damping: float = 0.0
+    cargo: tuple[Cargo, ...] = ()
 
 
 class _Reader:
@@ -271,6 +285,11 @@ def load_scenario(path: str | Path) -> Scenario:
     medium = r.table("condition").get("medium", "water")
     if medium not in MEDIA:
         raise r.err(f"must be one of {list(MEDIA)}, got {medium!r}", "condition.medium")
+    support_damping = r.quantity("condition.support_damping", "damping_per_length", 0.0, positive=False)
+    if support_damping and medium != "air":
+        raise r.err(f"is for the in-air test on springs; must be left out in {medium}", "condition.support_damping")
+    water = _water(r, medium)
+    cargo = _cargo(r, data.get("cargo", []), hull.length)
 
     ex = r.table("exciters")
     kind = ex.get("kind", "electrohydraulic")
@@ -345,7 +364,88 @@ def load_scenario(path: str | Path) -> Scenario:
     return Scenario(name=name, title=str(data.get("title", name)), notes=str(data.get("notes", "")), source=source,
                     hull_file=hull_file, segments=segments, rigid=rigid, medium=medium, exciters=exciters,
                     instruments=instruments, sequence=sequence, seed=seed,
-                    timestep=r.quantity("hull.timestep", "time"), raw=data, hull=hull)
+                    timestep=r.quantity("hull.timestep", "time"), raw=data, hull=hull, water=water,
+                    support_damping=support_damping, cargo=cargo)
+
+
+def _water(r: _Reader, medium: str) -> WaterSetup | None:
+    table = r.table("condition.water")
+    if not table:
+        return None
+    if medium != "water":
+        raise r.err(f"describes the water; must be left out in {medium}", "condition.water")
+    model = table.get("added_mass", "lewis")
+    if model == "hull":
+        if set(table) - {"added_mass"}:
+            raise r.err("with added_mass = 'hull' the hull file's added mass is used; the other keys would be "
+                        "ignored, so leave them out", "condition.water")
+        return None
+    if model != "lewis":
+        raise r.err(f"must be 'lewis' or 'hull', got {model!r}", "condition.water.added_mass")
+    sigma = table.get("area_coefficient", WaterSetup.area_coefficient)
+    if isinstance(sigma, bool) or not isinstance(sigma, int | float) or not 0 < sigma <= 1:
+        raise r.err(f"must be a section area coefficient between 0 and 1, got {sigma!r}",
+                    "condition.water.area_coefficient")
+    return WaterSetup(density=r.quantity("condition.water.density", "density", WaterSetup.density),
+                      area_coefficient=float(sigma), draught=r.quantity("condition.water.draught", "length"),
+                      depth=r.quantity("condition.water.depth", "length"),
+                      j_factor_nodes=r.integer("condition.water.j_factor_nodes", 2, minimum=2))
+
+
+def _entry_quantity(r: _Reader, entry: dict, key: str, k: str, dimension: str, default=None, positive=True):
+    if k not in entry:
+        return default
+    value = to_si(entry[k], dimension, source=r.source, key=f"{key}.{k}")
+    if positive and not value > 0:
+        raise r.err(f"must be positive, got {entry[k]!r}", f"{key}.{k}")
+    return value
+
+def _entry_position(r: _Reader, entry: dict, key: str, k: str, default: float, length: float) -> float:
+    v = entry.get(k, default)
+    if isinstance(v, int | float) and not isinstance(v, bool):
+        if not 0.0 <= v <= 1.0:
+            raise r.err(f"a plain number is a fraction of the length and must be 0 to 1, got {v!r}",
+                        f"{key}.{k}")
+        return float(v) * length
+    x = to_si(v, "length", source=r.source, key=f"{key}.{k}")
+    if not 0.0 <= x <= length:
+        raise r.err(f"must lie on the hull, 0 to {length:g} m, got {v!r}", f"{key}.{k}")
+    return x
+
+
+
+_CARGO_KEYS = {"kind", "start", "end", "mass", "frequency", "damping_ratio", "friction"}
+
+
+def _cargo(r: _Reader, entries, length: float) -> tuple[Cargo, ...]:
+    if not isinstance(entries, list):
+        raise r.err(f"must be an array of tables ([[cargo]]), got {entries!r}", "cargo")
+    out = []
+    for i, entry in enumerate(entries):
+        key = f"cargo[{i}]"
+        if not isinstance(entry, dict):
+            raise r.err(f"must be a table, got {entry!r}", key)
+        for k in entry:
+            if k not in _CARGO_KEYS:
+                raise r.err(unknown_key_message(k, _CARGO_KEYS), f"{key}.{k}")
+        kind = entry.get("kind")
+        if kind not in CARGO_KINDS:
+            raise r.err(f"must be one of {list(CARGO_KINDS)}, got {kind!r}", f"{key}.kind")
+        mass = _entry_quantity(r, entry, key, "mass", "mass")
+        if mass is None:
+            raise r.err("is required (the cargo's total mass)", f"{key}.mass")
+        ratio = entry.get("damping_ratio", 0.0)
+        if isinstance(ratio, bool) or not isinstance(ratio, int | float) or ratio < 0:
+            raise r.err(f"must be a non-negative number, got {ratio!r}", f"{key}.damping_ratio")
+        try:
+            out.append(Cargo(kind=kind, start=_entry_position(r, entry, key, "start", 0.0, length),
+                             end=_entry_position(r, entry, key, "end", 1.0, length), mass=mass,
+                             frequency=_entry_quantity(r, entry, key, "frequency", "frequency"),
+                             damping_ratio=float(ratio),
+                             friction=_entry_quantity(r, entry, key, "friction", "force", 0.0, positive=False)))
+        except InputError as exc:
+            raise r.err(str(exc), key) from None
+    return tuple(out)
 
 
 _DENSITY_UNITS = {"acceleration": ("acceleration", "m/s**2/Hz**0.5"), "displacement": ("length", "m/Hz**0.5"),

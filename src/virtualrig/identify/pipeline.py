@@ -319,7 +319,10 @@ def _frequency_fit(data: RunData, mu: dict) -> dict:
     truth = data.results.get("ground_truth", {}).get("damping")
     if truth:
         ck_true = float(np.mean(truth["kelvin_voigt_s"]))
-        cv_true = float(np.mean(np.add(truth["structural_viscous_N_s_m2"], truth["hydrodynamic_viscous_N_s_m2"])))
+        from .distribution import true_interval_means
+
+        grid = np.array(truth["grid_m"])
+        cv_true = true_interval_means(truth, np.array([grid[0], grid[-1]]))[0]
         out["truth"] = {"kelvin_voigt_s": ck_true, "viscous_N_s_m2": cv_true}
         out["error"] = {"kelvin_voigt": (ck / ck_true - 1) if ck_true else None,
                         "viscous": (out["viscous_N_s_m2"] / cv_true - 1) if cv_true else None}

@@ -1,0 +1,188 @@
+"""Stationary water: sectional added mass from Lewis forms, its 3-D reduction, and finite depth.
+
+Pure (no mujoco): it turns a hull's section data into an added-mass distribution m_a(x) for the builder.
+
+Model and its limits
+--------------------
+* **Lewis forms** (Lewis 1929; the mapping as set out by Journée & Massie, *Offshore Hydromechanics*,
+  2001, ch. 3): a section of half-beam b, draught T and area coefficient σ = A/(BT) is the conformal image
+  x + iy = M(ζ + a₁/ζ + a₃/ζ³) of a circle.  Its high-frequency (φ = 0 on the free surface) heave added
+  mass per length is
+
+      m_a = (π ρ b² / 2) · ((1 + a₁)² + 3 a₃²) / (1 + a₁ + a₃)²,
+
+  which is π ρ B²/8 for a semicircle (a₁ = a₃ = 0) and, for any half-ellipse (a₃ = 0), depends on the beam
+  alone.  The high-frequency limit is the right one for hull vibration: at the 2-node frequency of the CORT,
+  ω²B/(2g) ≈ 5, and higher modes are further out.  Radiation (wave) damping vanishes in the same limit and
+  is not modelled here: the hull file's viscous hydrodynamic damping carries the water's damping.
+* **3-D reduction** (J-factor): Townsin's fit for ship forms, as quoted in ship-vibration texts,
+  Jₙ = 1.02 − 3 (1.2 − 1/n) B/L for the n-node mode.  One segmented model carries one added-mass
+  distribution, so one mode's J is applied to all (the scenario chooses which; the 2-node mode by
+  default), and the modes report lists what the other modes' J would change.
+* **Finite depth**: water of depth h under the free surface raises the added mass.  With φ = 0 on the
+  free surface and no flow through the bottom, the section's far-field dipole has images of alternating
+  sign at ±2kh (k = 1, 2, …); their induced flow at the section, summed with Σ(−1)^{k+1}/k² = π²/12, gives
+  to first order
+
+      m_a(h) = m_a(∞) + π (m_a(∞) + ρA)² / (24 ρ h²),
+
+  (the dipole strength of a 2-D body is (m_a + ρA)U/(2πρ), G. I. Taylor's relation, applied to the
+  double body).  For a semicircle of radius a that is a factor 1 + π²a²/(12h²).  It is first order in
+  (draught/h)²: good to a few per cent for h > 3 T; beyond that the correction is refused rather than
+  extrapolated.  SSC-306 section 3.6.1 (Figs. 3-2 to 3-5, Volcy) shows the frequencies falling as the
+  water gets shallower, the same sign.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .errors import InputError
+from .hull import Hull
+from .lines import LineProperty
+from .units import STANDARD_GRAVITY
+
+SEA_WATER_DENSITY = 1025.0
+#: Shallowest depth the first-order correction is trusted at, in draughts.
+MIN_DEPTH_IN_DRAUGHTS = 3.0
+
+
+def lewis_coefficients(half_beam: float, draught: float, area_coefficient: float) -> tuple[float, float]:
+    """The Lewis mapping coefficients (a₁, a₃) of a section.
+
+    Parameters
+    ----------
+    half_beam
+        Half-beam b at the waterline, in m.
+    draught
+        Draught T, in m.
+    area_coefficient
+        Section area coefficient σ = A/(2bT), dimensionless.
+
+    Raises
+    ------
+    InputError
+        If no Lewis form has these proportions (σ outside the range the mapping can reach).
+    """
+    if not (half_beam > 0 and draught > 0):
+        raise InputError(f"Lewis section: half-beam and draught must be positive, got {half_beam!r} m and {draught!r} m")
+    h0 = half_beam / draught
+    s = 4.0 * area_coefficient / np.pi
+    c1 = (3.0 + s) + (1.0 - s) * ((h0 - 1.0) / (h0 + 1.0)) ** 2
+    root = 9.0 - 2.0 * c1
+    if root < 0 or not 0 < area_coefficient <= 1:
+        raise InputError(f"Lewis section: area coefficient must be one a Lewis form can have at B/2T = {h0:.3g} "
+                         f"(its c₁ at most 4.5, and σ at most 1), got σ = {area_coefficient:.3g} (c₁ = {c1:.3g})")
+    a3 = (-c1 + 3.0 + np.sqrt(root)) / c1
+    a1 = (h0 - 1.0) * (a3 + 1.0) / (h0 + 1.0)
+    # Conformal outside the unit circle: dz/dζ = M(1 − a₁/ζ² − 3a₃/ζ⁴) must not vanish for |ζ| > 1, so both
+    # roots u = ζ² of u² − a₁u − 3a₃ must lie inside it; otherwise the contour loops on itself (re-entrant).
+    if np.max(np.abs(np.roots([1.0, -a1, -3.0 * a3]))) >= 1.0:
+        raise InputError(f"Lewis section: area coefficient σ = {area_coefficient:.3g} at B/2T = {h0:.3g} gives a "
+                         "re-entrant Lewis form (the mapping folds over); must be a fuller or a less extreme section")
+    return float(a1), float(a3)
+
+
+def lewis_added_mass(beam: float, draught: float, area_coefficient: float,
+                     density: float = SEA_WATER_DENSITY) -> float:
+    """Deep-water, high-frequency heave added mass per length of a Lewis section, in kg/m.
+
+    Parameters
+    ----------
+    beam
+        Waterline beam B, in m.
+    draught
+        Draught T, in m.
+    area_coefficient
+        Section area coefficient σ = A/(BT).
+    density
+        Water density ρ, in kg/m³.
+    """
+    b = 0.5 * beam
+    a1, a3 = lewis_coefficients(b, draught, area_coefficient)
+    return float(0.5 * np.pi * density * b**2 * ((1 + a1) ** 2 + 3 * a3**2) / (1 + a1 + a3) ** 2)
+
+
+def shallow_water_added_mass(deep: float, section_area: float, depth: float, draught: float,
+                             density: float = SEA_WATER_DENSITY) -> float:
+    """Added mass per length in water of finite depth, first-order image correction, in kg/m.
+
+    Parameters
+    ----------
+    deep
+        The deep-water added mass per length m_a(∞), in kg/m.
+    section_area
+        Immersed section area A, in m².
+    depth
+        Water depth h from the free surface to the bottom, in m.
+    draught
+        Draught T, in m (to check the correction's range).
+    density
+        Water density ρ, in kg/m³.
+    """
+    if not depth >= MIN_DEPTH_IN_DRAUGHTS * draught:
+        raise InputError(f"water depth: must be at least {MIN_DEPTH_IN_DRAUGHTS:g} draughts "
+                         f"({MIN_DEPTH_IN_DRAUGHTS * draught:.4g} m) for the first-order shallow-water correction, "
+                         f"got {depth:.4g} m")
+    return float(deep + np.pi * (deep + density * section_area) ** 2 / (24.0 * density * depth**2))
+
+
+def townsin_j_factor(nodes: int, beam: float, length: float) -> float:
+    """Townsin's 3-D reduction of 2-D added mass for the ``nodes``-node vertical mode, Jₙ (dimensionless)."""
+    if nodes < 2:
+        raise InputError(f"J-factor: a flexible mode has at least 2 nodes, got {nodes}")
+    return float(1.02 - 3.0 * (1.2 - 1.0 / nodes) * beam / length)
+
+
+@dataclass(frozen=True)
+class WaterSetup:
+    """How the water's added mass is made.
+
+    Parameters
+    ----------
+    density
+        ρ, in kg/m³.
+    area_coefficient
+        Section area coefficient σ, uniform along the hull.
+    draught
+        Draught, in m (default: the hull's).
+    depth
+        Water depth, in m, or None for deep water.
+    j_factor_nodes
+        The mode (by node count) whose J-factor reduces the whole distribution.
+    """
+
+    density: float = SEA_WATER_DENSITY
+    area_coefficient: float = 0.95
+    draught: float | None = None
+    depth: float | None = None
+    j_factor_nodes: int = 2
+
+
+def lewis_added_mass_line(hull: Hull, setup: WaterSetup) -> LineProperty:
+    """m_a(x) from Lewis forms on the hull's waterline beam B(x) = k(x)/(ρg), J-reduced, depth-corrected, in kg/m.
+
+    The beam at each station comes from the buoyancy spring (eq. 3-7 read backwards), so the added mass and
+    the buoyancy always describe the same waterline.
+    """
+    draught = setup.draught if setup.draught is not None else hull.draught
+    if draught is None:
+        raise InputError(f"water model: hull {hull.name!r} has no draught; give [condition.water].draught")
+    x = hull.buoyancy_spring.x
+    beams = hull.buoyancy_spring.values / (setup.density * STANDARD_GRAVITY)
+    j = townsin_j_factor(setup.j_factor_nodes, float(np.max(beams)), hull.length)
+    values = []
+    for b in beams:
+        deep = lewis_added_mass(b, draught, setup.area_coefficient, setup.density)
+        if setup.depth is not None:
+            deep = shallow_water_added_mass(deep, setup.area_coefficient * b * draught, setup.depth, draught,
+                                            setup.density)
+        values.append(j * deep)
+    return LineProperty(x, np.array(values))
+
+
+def with_water(hull: Hull, setup: WaterSetup) -> Hull:
+    """The hull with its added mass replaced by the Lewis-form model of ``setup``."""
+    return replace(hull, added_mass=lewis_added_mass_line(hull, setup))
