@@ -122,6 +122,8 @@ class HullModel:
     stations: tuple[float, ...] = ()
     cargo_shares: list = field(default_factory=list)
     cargo_dofs: list[int] = field(default_factory=list)
+    speed: float = 0.0
+    speed_forces: object | None = None
 
     @property
     def hull(self) -> Hull:
@@ -199,7 +201,7 @@ class HullModel:
 def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False,
           added_mass_as: str = "inertia", timestep: float | None = None,
           exciters: tuple[MovingMassExciter | RotatingExciter, ...] | list = (),
-          stations: tuple[float, ...] | list = (), cargo: tuple | list = ()) -> HullModel:
+          stations: tuple[float, ...] | list = (), cargo: tuple | list = (), speed: float = 0.0) -> HullModel:
     """Build the MuJoCo model of a hull.
 
     Parameters
@@ -220,6 +222,9 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
     exciters
         Exciters to mount on the hull.  Their masses, and their frames', are part of the model and its
         modes (SSC-306 section 3.6.3).  The physics sits on the neutral axis; only the looks stand on deck.
+    speed
+        Forward speed U, in m/s (in water only): adds the strip-theory speed forces of
+        :mod:`virtualrig.speed` through a compiled passive-force callback.
     cargo
         :class:`virtualrig.cargo.Cargo` loads in the holds.  Each becomes one body per segment it overlaps:
         rigid for solid cargo and ballast, else on a vertical guide with its bed spring, damper and friction.
@@ -300,6 +305,7 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
     hull_model.cargo_dofs = [int(hull_model.model.jnt_dofadr[hull_model.model.joint(
         names.cargo_joint(s.cargo_index, s.segment)).id]) for s in hull_model.cargo_shares if not s.rigid]
     _tune_centring(hull_model)
+    _add_speed(hull_model, speed)  # the recompile below changes only the time step and the stops
     if timestep is None:
         from .modal import recommended_timestep
 
@@ -314,6 +320,18 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
     hull_model.model = _compile(spec)
     _finish_exciters(hull_model)
     return hull_model
+
+
+def _add_speed(hull_model: HullModel, speed: float) -> None:
+    if not np.isfinite(speed) or speed < 0:
+        raise InputError(f"forward speed must be a finite non-negative speed in m/s, got {speed!r}")
+    hull_model.speed = float(speed)
+    if speed == 0.0:
+        hull_model.speed_forces = None
+        return
+    from .speed import SpeedForces, speed_matrices
+
+    hull_model.speed_forces = SpeedForces(hull_model, *speed_matrices(hull_model, speed))
 
 
 def _add_instruments(spec: mujoco.MjSpec, hull_model: HullModel, stations) -> None:

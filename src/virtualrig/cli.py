@@ -50,6 +50,17 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--modes", type=int, default=12, metavar="K", help="how many modes (default 12)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
 
+    p = sub.add_parser("speed-sweep", help="frequency and damping against Froude number (eq. 2-2)",
+                       description="The analytical forward-speed investigation of SSC-306 section 3.1: the hull in "
+                                   "water with the strip-theory speed terms (gyroscopic, transom, speed stiffness), "
+                                   "its exact complex modes at each Froude number.")
+    p.add_argument("hull", nargs="?", type=Path, default=None, help=f"hull file (default: {DEFAULT_HULL})")
+    p.add_argument("--segments", type=int, default=20, metavar="N", help="rigid segments (default 20)")
+    p.add_argument("--froude", type=float, nargs="+", default=[0.0, 0.05, 0.1, 0.15, 0.2], metavar="FN",
+                   help="Froude numbers (default 0 0.05 0.1 0.15 0.2)")
+    p.add_argument("--modes", type=int, default=5, metavar="K", help="flexible modes (default 5)")
+    p.add_argument("--out", type=Path, default=None, metavar="DIR", help="write speed_sweep.json and a figure here")
+
     p = sub.add_parser("size-exciter", help="size an electrohydraulic exciter (eqs. 3-8 to 3-11)",
                        description="Size an electrohydraulic moving-mass exciter by SSC-306 section 3.7.3.2: "
                                    "moving weight, piston area, servo-valve and supply flows. Values take units.",
@@ -143,6 +154,29 @@ def _quantity(text: str, dimension: str, option: str) -> float:
     from .units import to_si
 
     return to_si(text, dimension, source="command line", key=option)
+
+
+def _cmd_speed_sweep(args) -> int:
+    from .hull import load_hull
+    from .speed import speed_sweep
+
+    hull = load_hull(args.hull if args.hull is not None else hull_file(DEFAULT_HULL))
+    sweep = speed_sweep(hull, args.froude, args.segments, args.modes)
+    header = "mode      " + "".join(f"  Fn={fn:<5.3g}      " for fn in sweep["froude_number"])
+    print(f"{hull.title}: damped frequency (Hz) / zeta (%) against Froude number")
+    print(header)
+    for row in sweep["modes"]:
+        cells = "".join(f"  {f:8.4f} {100 * z:5.2f}" for f, z in zip(row["frequency_hz"], row["zeta"], strict=True))
+        print(f"{row['label']:<10}{cells}")
+    if args.out is not None:
+        from .figures import speed_sweep_figure
+        from .io import write_json_atomic
+
+        args.out.mkdir(parents=True, exist_ok=True)
+        write_json_atomic(args.out / "speed_sweep.json", sweep)
+        speed_sweep_figure(sweep, args.out / "speed_sweep.png")
+        print(f"wrote {args.out / 'speed_sweep.json'} and {args.out / 'speed_sweep.png'}")
+    return 0
 
 
 def _cmd_size_exciter(args) -> int:
@@ -325,7 +359,7 @@ def _cmd_identify(args) -> int:
 
 
 _COMMANDS = {"identify": _cmd_identify, "run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes,
-             "size-exciter": _cmd_size_exciter, "plan": _cmd_plan}
+             "size-exciter": _cmd_size_exciter, "plan": _cmd_plan, "speed-sweep": _cmd_speed_sweep}
 
 
 def main(argv: list[str] | None = None) -> int:

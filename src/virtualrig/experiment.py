@@ -247,7 +247,7 @@ def setup_experiment(scenario: Scenario) -> Experiment:
     exciters = [template.at(x) for x in scenario.exciters.stations]
     stations = list(scenario.instruments.stations)
     hull_model = build(hull, scenario.segments, rigid=scenario.rigid, added_mass_as=added_mass_as,
-                       exciters=exciters, timestep=scenario.timestep, cargo=scenario.cargo,
+                       exciters=exciters, timestep=scenario.timestep, cargo=scenario.cargo, speed=scenario.speed,
                        stations=stations + (list(_centres(hull, scenario)) if
                                             scenario.instruments.segment_centres else []))
     check_timestep(hull_model, scenario.source)

@@ -99,3 +99,20 @@ def write_figures(exp: Experiment, out_dir: str | Path) -> list[Path]:
     if any(p.kind == "dwell" for p in exp.phases):
         paths += [dwell_figure(exp, folder / "dwell.png"), decay_figure(exp, folder / "decay.png")]
     return paths
+
+
+def speed_sweep_figure(sweep: dict, path: Path) -> Path:
+    """Frequency and damping of each flexible mode against Froude number (from :func:`virtualrig.speed.speed_sweep`)."""
+    fn = np.array(sweep["froude_number"])
+    fig, (ax_f, ax_z) = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
+    for row in sweep["modes"]:
+        f = np.array(row["frequency_hz"])
+        ax_f.plot(fn, f / f[0], "o-", label=row["label"])
+        ax_z.plot(fn, 100 * np.array(row["zeta"]), "o-", label=row["label"])
+    ax_f.set(xlabel="Froude number U/√(gL)", ylabel="damped frequency / value at the first Fn",
+             title=f"{sweep['hull']}: frequency against speed")
+    ax_z.set(xlabel="Froude number U/√(gL)", ylabel="ζ (%)", title="damping against speed (exact complex modes)")
+    for ax in (ax_f, ax_z):
+        ax.grid(True, alpha=0.3)
+    ax_z.legend(fontsize=8)
+    return write_figure_atomic(fig, path)

@@ -39,6 +39,13 @@ def write_text_atomic(path: str | Path, text: str) -> Path:
     return write_bytes_atomic(path, text.encode("utf-8"))
 
 
+def write_json_atomic(path: str | Path, document) -> Path:
+    """Write a JSON document (numpy values allowed) whole or not at all."""
+    import json
+
+    return write_text_atomic(path, json.dumps(document, indent=2, default=json_default))
+
+
 def write_figure_atomic(figure, path: str | Path, dpi: int = 110) -> Path:
     """Save a matplotlib figure as PNG atomically and close it."""
     import matplotlib.pyplot as plt

@@ -30,11 +30,27 @@ _FD_STEP = 1e-6
 
 @dataclass(frozen=True, eq=False)
 class Linearisation:
-    """The linear model M q̈ + C q̇ + K q = f about the rest state, in generalised coordinates (SI)."""
+    """The linear model M q̈ + (C + G) q̇ + (K + H) q = f about the rest state, in generalised coordinates (SI).
+
+    C and K are symmetric.  Forward speed adds a skew gyroscopic G and a skew circulatory H (zero at rest
+    and without speed); their symmetric parts are in C and K.
+    """
 
     mass: np.ndarray
     stiffness: np.ndarray
     damping: np.ndarray
+    gyroscopic: np.ndarray | None = None
+    circulatory: np.ndarray | None = None
+
+    @property
+    def full_damping(self) -> np.ndarray:
+        """C + G, in N·s/m per DOF pair."""
+        return self.damping if self.gyroscopic is None else self.damping + self.gyroscopic
+
+    @property
+    def full_stiffness(self) -> np.ndarray:
+        """K + H, in N/m per DOF pair."""
+        return self.stiffness if self.circulatory is None else self.stiffness + self.circulatory
 
 
 @dataclass(frozen=True, eq=False)
@@ -184,8 +200,16 @@ def linearise(hull_model: HullModel) -> Linearisation:
         damping[:, k] = -(cols[0] - cols[1]) / (2 * _FD_STEP)
     data.qpos[:] = qpos0
     data.qvel[:] = 0
-    return Linearisation(mass=0.5 * (mass + mass.T), stiffness=0.5 * (stiffness + stiffness.T),
-                         damping=0.5 * (damping + damping.T))
+    stiffness, damping = 0.5 * (stiffness + stiffness.T), 0.5 * (damping + damping.T)
+    speed = getattr(hull_model, "speed_forces", None)
+    if speed is None:
+        return Linearisation(mass=0.5 * (mass + mass.T), stiffness=stiffness, damping=damping)
+    # The speed terms are known exactly (and the callback is not installed here): add them, split into
+    # their symmetric and skew parts.  They are forces Q = C_U q̇ + K_U q; damping and stiffness are −∂Q.
+    c_u, k_u = -speed.damping, -speed.stiffness
+    return Linearisation(mass=0.5 * (mass + mass.T), stiffness=stiffness + 0.5 * (k_u + k_u.T),
+                         damping=damping + 0.5 * (c_u + c_u.T), gyroscopic=0.5 * (c_u - c_u.T),
+                         circulatory=0.5 * (k_u - k_u.T))
 
 
 def station_jacobians(hull_model: HullModel) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -347,11 +371,11 @@ def _complex_mode_damping(lin: Linearisation, vectors: np.ndarray) -> tuple[np.n
     """Exact damping ratio of the complex mode that best matches each undamped mode (by MAC)."""
     nv = lin.mass.shape[0]
     n_modes = vectors.shape[1]
-    if not np.any(lin.damping):
+    if not np.any(lin.full_damping) and lin.circulatory is None:
         omega = np.sqrt(np.maximum(np.diag(vectors.T @ lin.stiffness @ vectors), 0.0))
         return np.zeros(n_modes), omega
     minv = np.linalg.inv(lin.mass)
-    a = np.block([[np.zeros((nv, nv)), np.eye(nv)], [-minv @ lin.stiffness, -minv @ lin.damping]])
+    a = np.block([[np.zeros((nv, nv)), np.eye(nv)], [-minv @ lin.full_stiffness, -minv @ lin.full_damping]])
     eigvals, eigvecs = np.linalg.eig(a)
     keep = eigvals.imag > 0
     poles, psi = eigvals[keep], eigvecs[:nv, keep]
@@ -396,7 +420,7 @@ def _fastest_rate(lin: Linearisation) -> float:
     """Largest |λ| of the first-order system [[0, I], [−M⁻¹K, −M⁻¹C]], in 1/s."""
     nv = lin.mass.shape[0]
     minv = np.linalg.inv(lin.mass)
-    a = np.block([[np.zeros((nv, nv)), np.eye(nv)], [-minv @ lin.stiffness, -minv @ lin.damping]])
+    a = np.block([[np.zeros((nv, nv)), np.eye(nv)], [-minv @ lin.full_stiffness, -minv @ lin.full_damping]])
     return float(np.max(np.abs(np.linalg.eigvals(a))))
 
 
@@ -405,7 +429,9 @@ def mechanism_damping_matrices(hull_model: HullModel) -> dict[str, np.ndarray]:
 
     Keys: ``kelvin_voigt`` (joint dampers), ``structural_viscous``, ``hydrodynamic_viscous``,
     ``support_viscous`` (ground dampers), ``exciters`` (the centring or holding loops of the moving
-    masses).  Their sum is the damping of :func:`linearise`; the power each dissipates is vᵀ C v.
+    masses), ``cargo`` (the cargo beds' dampers) and ``forward_speed`` (the symmetric part of the speed
+    damping: the transom term).  Their sum is the damping of :func:`linearise`; the power each dissipates
+    is vᵀ C v.  (Coulomb friction of bulk cargo is not linear and is not among them.)
     """
     model = hull_model.model
     nv = model.nv
@@ -434,4 +460,6 @@ def mechanism_damping_matrices(hull_model: HullModel) -> dict[str, np.ndarray]:
     for dof in hull_model.cargo_dofs:
         cargo[dof, dof] = model.dof_damping[dof]
     out["cargo"] = cargo
+    speed = getattr(hull_model, "speed_forces", None)
+    out["forward_speed"] = np.zeros((nv, nv)) if speed is None else -0.5 * (speed.damping + speed.damping.T)
     return out

@@ -6,8 +6,8 @@ README); :func:`validate_results` checks a document against it.
 
 from __future__ import annotations
 
+import dataclasses
 import io
-import json
 import platform
 from importlib import metadata
 from pathlib import Path
@@ -16,7 +16,7 @@ import numpy as np
 
 from .errors import InputError
 from .experiment import Experiment, Phase
-from .io import json_default, write_bytes_atomic, write_text_atomic
+from .io import write_bytes_atomic, write_json_atomic
 from .survey import harmonic_amplitudes
 
 RESULTS_VERSION = 1
@@ -25,7 +25,7 @@ RESULTS_VERSION = 1
 RESULTS_SCHEMA = {
     "schema_version": int,
     "scenario": {"name": str, "title": str, "source": str, "hull": str, "segments": int, "rigid": bool,
-                 "medium": str, "seed": int},
+                 "medium": str, "seed": int, "speed_m_s": float},
     "software": {"virtualrig": str, "mujoco": str, "numpy": str, "scipy": str, "python": str},
     "model": {"timestep_s": float, "sample_rate_hz": float, "dof": int, "stations_m": [float],
               "exciters": [{"index": int, "kind": str, "x_m": float}],
@@ -132,7 +132,10 @@ def results_dict(exp: Experiment) -> dict:
     return {
         "schema_version": RESULTS_VERSION,
         "scenario": {"name": sc.name, "title": sc.title, "source": sc.source, "hull": exp.hull.name,
-                     "segments": sc.segments, "rigid": sc.rigid, "medium": sc.medium, "seed": sc.seed},
+                     "segments": sc.segments, "rigid": sc.rigid, "medium": sc.medium, "seed": sc.seed,
+                     "speed_m_s": sc.speed, "support_damping_N_s_m2": sc.support_damping,
+                     "water_model": None if sc.water is None else dataclasses.asdict(sc.water),
+                     "cargo": [dataclasses.asdict(c) for c in sc.cargo]},
         "software": _versions(),
         "model": {"timestep_s": float(hm.model.opt.timestep), "sample_rate_hz": exp.sample_rate,
                   "dof": int(hm.model.nv),
@@ -291,5 +294,5 @@ def write_run(exp: Experiment, out_dir: str | Path) -> dict:
     validate_results(doc)
     write_bytes_atomic(out / "timeseries.npz", _npz_bytes(timeseries_arrays(exp)))
     write_bytes_atomic(out / "truth.npz", _npz_bytes(truth_arrays(exp)))
-    write_text_atomic(out / "results.json", json.dumps(doc, indent=2, default=json_default))
+    write_json_atomic(out / "results.json", doc)
     return doc

@@ -72,7 +72,7 @@ _TOP = {"schema_version", "name", "title", "notes", "seed", "hull", "condition",
         "sequence", "cargo"}
 _TABLES = {
     "hull": {"file", "segments", "rigid", "timestep"},
-    "condition": {"medium", "support_damping", "water"},
+    "condition": {"medium", "support_damping", "water", "speed", "froude_number"},
     "condition.water": {"added_mass", "density", "area_coefficient", "draught", "depth", "j_factor_nodes"},
     "exciters": {"kind", "stations", "moving_mass", "stroke", "force_rating", "frame_mass", "mount_stiffness",
                  "mount_damping", "survey_exciter", "placement"},
@@ -170,6 +170,8 @@ class Scenario:
         The Lewis-form water model (:mod:`virtualrig.water`), or None to keep the hull file's added mass.
     support_damping
         In air: the support springs' damping per length, in N·s/m².
+    speed
+        Forward speed U, in m/s (in water; :mod:`virtualrig.speed`).
     cargo
         Cargo and ballast loads (:mod:`virtualrig.cargo`); their mass is taken out of the hull's structural
         mass, so the displacement is the hull file's.
@@ -196,6 +198,7 @@ class Scenario:
     water: WaterSetup | None = None
     support_damping: float = 0.0
     cargo: tuple[Cargo, ...] = ()
+    speed: float = 0.0
 
 
 class _Reader:
@@ -289,6 +292,7 @@ def load_scenario(path: str | Path) -> Scenario:
     if support_damping and medium != "air":
         raise r.err(f"is for the in-air test on springs; must be left out in {medium}", "condition.support_damping")
     water = _water(r, medium)
+    speed = _speed(r, medium, hull.length)
     cargo = _cargo(r, data.get("cargo", []), hull.length)
 
     ex = r.table("exciters")
@@ -365,7 +369,28 @@ def load_scenario(path: str | Path) -> Scenario:
                     hull_file=hull_file, segments=segments, rigid=rigid, medium=medium, exciters=exciters,
                     instruments=instruments, sequence=sequence, seed=seed,
                     timestep=r.quantity("hull.timestep", "time"), raw=data, hull=hull, water=water,
-                    support_damping=support_damping, cargo=cargo)
+                    support_damping=support_damping, cargo=cargo, speed=speed)
+
+
+def _speed(r: _Reader, medium: str, length: float) -> float:
+    table = r.table("condition")
+    if "speed" in table and "froude_number" in table:
+        raise r.err("give either speed or froude_number, not both", "condition.froude_number")
+    if "froude_number" in table:
+        fn = table["froude_number"]
+        if isinstance(fn, bool) or not isinstance(fn, int | float) or not 0 <= fn < 1:
+            raise r.err(f"must be a Froude number from 0 to 1, got {fn!r}", "condition.froude_number")
+        from .speed import speed_from_froude
+
+        speed = speed_from_froude(float(fn), length)
+    else:
+        speed = r.quantity("condition.speed", "velocity", 0.0, positive=False)
+        if speed < 0:
+            raise r.err(f"must not be negative (astern runs are not modelled), got {table['speed']!r}",
+                        "condition.speed")
+    if speed and medium != "water":
+        raise r.err(f"forward speed needs water, got medium = {medium!r}", "condition.speed")
+    return speed
 
 
 def _water(r: _Reader, medium: str) -> WaterSetup | None:

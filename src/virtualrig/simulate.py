@@ -8,6 +8,7 @@ exciter's stroke or force limit returns the events, which callers report loudly.
 
 from __future__ import annotations
 
+import contextlib
 from dataclasses import dataclass, field
 
 import mujoco
@@ -146,7 +147,9 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
         ctrl = np.asarray(control(steps), dtype=float).reshape(n, model.nu)
         following = np.asarray(control(np.array([done + n])), dtype=float).reshape(1, model.nu)
         ctrl_at_state = 0.5 * (ctrl + np.concatenate((ctrl[1:], following)))
-        out, sensors = rollout.rollout(model, data, state[None, :], ctrl[None, :, :], nstep=n)
+        speed = getattr(hull_model, "speed_forces", None)
+        with speed.installed() if speed is not None else contextlib.nullcontext():
+            out, sensors = rollout.rollout(model, data, state[None, :], ctrl[None, :, :], nstep=n)
         out = out[0]
         if sensor_sink is not None:
             sensor_sink(np.concatenate(([state[0]], out[:-1, 0])), sensors[0], ctrl)

@@ -265,10 +265,9 @@ def identify_run(data: RunData) -> dict:
 def identify_folder(folder) -> dict:
     """Identify a saved run (no simulation): add ``identification`` to its results.json and write the
     figures ``figures/damping.png`` and ``figures/decay_fits.png``."""
-    import json
     from pathlib import Path
 
-    from ..io import json_default, write_text_atomic
+    from ..io import write_json_atomic
     from .data import load_run
     from .figures import damping_figure, decay_fit_figure
 
@@ -280,7 +279,7 @@ def identify_folder(folder) -> dict:
     decay_fit_figure(traces, folder / "figures" / "decay_fits.png")
     doc = dict(data.results)
     doc["identification"] = ident
-    write_text_atomic(folder / "results.json", json.dumps(doc, indent=2, default=json_default))
+    write_json_atomic(folder / "results.json", doc)
     return ident
 
 
