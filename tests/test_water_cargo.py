@@ -115,7 +115,7 @@ def test_cargo_and_ballast_conditions_float_at_the_same_displacement():
     masses = [m.body_mass.sum() for m in (with_cargo, with_ballast, empty_loaded)]
     np.testing.assert_allclose(masses, masses[2], rtol=1e-3)
     assert total_mass(room, [ore]) == pytest.approx(total_mass(cort, []), rel=1e-6)
-    with pytest.raises(InputError, match="less than the cargo"):
+    with pytest.raises(InputError, match="must be lighter than the loaded ship"):
         make_room(cort, [dataclasses.replace(ore, mass=1e9)])
 
 

@@ -123,6 +123,46 @@
     <site name="structural_viscous_18_fwd_ground" class="spring_site" pos="2.83047 0 0"/>
     <site name="structural_viscous_19_aft_ground" class="spring_site" pos="2.89414 0 0"/>
     <site name="structural_viscous_19_fwd_ground" class="spring_site" pos="2.98111 0 0"/>
+    <site name="hydrodynamic_viscous_0_aft_ground" class="spring_site" pos="0.0318355 0 0"/>
+    <site name="hydrodynamic_viscous_0_fwd_ground" class="spring_site" pos="0.118812 0 0"/>
+    <site name="hydrodynamic_viscous_1_aft_ground" class="spring_site" pos="0.182483 0 0"/>
+    <site name="hydrodynamic_viscous_1_fwd_ground" class="spring_site" pos="0.269459 0 0"/>
+    <site name="hydrodynamic_viscous_2_aft_ground" class="spring_site" pos="0.33313 0 0"/>
+    <site name="hydrodynamic_viscous_2_fwd_ground" class="spring_site" pos="0.420107 0 0"/>
+    <site name="hydrodynamic_viscous_3_aft_ground" class="spring_site" pos="0.483778 0 0"/>
+    <site name="hydrodynamic_viscous_3_fwd_ground" class="spring_site" pos="0.570754 0 0"/>
+    <site name="hydrodynamic_viscous_4_aft_ground" class="spring_site" pos="0.634425 0 0"/>
+    <site name="hydrodynamic_viscous_4_fwd_ground" class="spring_site" pos="0.721401 0 0"/>
+    <site name="hydrodynamic_viscous_5_aft_ground" class="spring_site" pos="0.785073 0 0"/>
+    <site name="hydrodynamic_viscous_5_fwd_ground" class="spring_site" pos="0.872049 0 0"/>
+    <site name="hydrodynamic_viscous_6_aft_ground" class="spring_site" pos="0.93572 0 0"/>
+    <site name="hydrodynamic_viscous_6_fwd_ground" class="spring_site" pos="1.0227 0 0"/>
+    <site name="hydrodynamic_viscous_7_aft_ground" class="spring_site" pos="1.08637 0 0"/>
+    <site name="hydrodynamic_viscous_7_fwd_ground" class="spring_site" pos="1.17334 0 0"/>
+    <site name="hydrodynamic_viscous_8_aft_ground" class="spring_site" pos="1.23701 0 0"/>
+    <site name="hydrodynamic_viscous_8_fwd_ground" class="spring_site" pos="1.32399 0 0"/>
+    <site name="hydrodynamic_viscous_9_aft_ground" class="spring_site" pos="1.38766 0 0"/>
+    <site name="hydrodynamic_viscous_9_fwd_ground" class="spring_site" pos="1.47464 0 0"/>
+    <site name="hydrodynamic_viscous_10_aft_ground" class="spring_site" pos="1.53831 0 0"/>
+    <site name="hydrodynamic_viscous_10_fwd_ground" class="spring_site" pos="1.62529 0 0"/>
+    <site name="hydrodynamic_viscous_11_aft_ground" class="spring_site" pos="1.68896 0 0"/>
+    <site name="hydrodynamic_viscous_11_fwd_ground" class="spring_site" pos="1.77593 0 0"/>
+    <site name="hydrodynamic_viscous_12_aft_ground" class="spring_site" pos="1.8396 0 0"/>
+    <site name="hydrodynamic_viscous_12_fwd_ground" class="spring_site" pos="1.92658 0 0"/>
+    <site name="hydrodynamic_viscous_13_aft_ground" class="spring_site" pos="1.99025 0 0"/>
+    <site name="hydrodynamic_viscous_13_fwd_ground" class="spring_site" pos="2.07723 0 0"/>
+    <site name="hydrodynamic_viscous_14_aft_ground" class="spring_site" pos="2.1409 0 0"/>
+    <site name="hydrodynamic_viscous_14_fwd_ground" class="spring_site" pos="2.22788 0 0"/>
+    <site name="hydrodynamic_viscous_15_aft_ground" class="spring_site" pos="2.29155 0 0"/>
+    <site name="hydrodynamic_viscous_15_fwd_ground" class="spring_site" pos="2.37852 0 0"/>
+    <site name="hydrodynamic_viscous_16_aft_ground" class="spring_site" pos="2.44219 0 0"/>
+    <site name="hydrodynamic_viscous_16_fwd_ground" class="spring_site" pos="2.52917 0 0"/>
+    <site name="hydrodynamic_viscous_17_aft_ground" class="spring_site" pos="2.59284 0 0"/>
+    <site name="hydrodynamic_viscous_17_fwd_ground" class="spring_site" pos="2.67982 0 0"/>
+    <site name="hydrodynamic_viscous_18_aft_ground" class="spring_site" pos="2.74349 0 0"/>
+    <site name="hydrodynamic_viscous_18_fwd_ground" class="spring_site" pos="2.83047 0 0"/>
+    <site name="hydrodynamic_viscous_19_aft_ground" class="spring_site" pos="2.89414 0 0"/>
+    <site name="hydrodynamic_viscous_19_fwd_ground" class="spring_site" pos="2.98111 0 0"/>
     <light name="sun" pos="0 0 50" type="directional"/>
     <body name="segment_0" pos="0.0753237 0 0">
       <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
@@ -134,6 +174,8 @@
       <site name="buoyancy_0_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
       <site name="structural_viscous_0_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
       <site name="structural_viscous_0_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+      <site name="hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+      <site name="hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
       <body name="segment_1" pos="0.150647 0 0">
         <inertial pos="-2.77556e-17 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
         <joint name="bend_0" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -144,6 +186,8 @@
         <site name="buoyancy_1_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
         <site name="structural_viscous_1_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
         <site name="structural_viscous_1_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+        <site name="hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+        <site name="hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
         <body name="segment_2" pos="0.150647 0 0">
           <inertial pos="-5.55112e-17 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
           <joint name="bend_1" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -154,6 +198,8 @@
           <site name="buoyancy_2_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
           <site name="structural_viscous_2_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
           <site name="structural_viscous_2_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+          <site name="hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+          <site name="hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
           <body name="segment_3" pos="0.150647 0 0">
             <inertial pos="-1.11022e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
             <joint name="bend_2" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -164,6 +210,8 @@
             <site name="buoyancy_3_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
             <site name="structural_viscous_3_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
             <site name="structural_viscous_3_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+            <site name="hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+            <site name="hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
             <body name="segment_4" pos="0.150647 0 0">
               <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
               <joint name="bend_3" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -174,6 +222,8 @@
               <site name="buoyancy_4_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
               <site name="structural_viscous_4_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
               <site name="structural_viscous_4_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+              <site name="hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+              <site name="hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
               <body name="segment_5" pos="0.150647 0 0">
                 <inertial pos="-1.11022e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                 <joint name="bend_4" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -184,6 +234,8 @@
                 <site name="buoyancy_5_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                 <site name="structural_viscous_5_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                 <site name="structural_viscous_5_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                <site name="hydrodynamic_viscous_5_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                <site name="hydrodynamic_viscous_5_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                 <body name="segment_6" pos="0.150647 0 0">
                   <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                   <joint name="bend_5" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -194,6 +246,8 @@
                   <site name="buoyancy_6_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                   <site name="structural_viscous_6_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                   <site name="structural_viscous_6_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                  <site name="hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                  <site name="hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                   <body name="segment_7" pos="0.150647 0 0">
                     <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                     <joint name="bend_6" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -204,6 +258,8 @@
                     <site name="buoyancy_7_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                     <site name="structural_viscous_7_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                     <site name="structural_viscous_7_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                    <site name="hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                    <site name="hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                     <body name="segment_8" pos="0.150647 0 0">
                       <inertial pos="-2.22045e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                       <joint name="bend_7" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -214,6 +270,8 @@
                       <site name="buoyancy_8_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                       <site name="structural_viscous_8_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                       <site name="structural_viscous_8_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                      <site name="hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                      <site name="hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                       <body name="segment_9" pos="0.150647 0 0">
                         <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                         <joint name="bend_8" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -224,6 +282,8 @@
                         <site name="buoyancy_9_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                         <site name="structural_viscous_9_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                         <site name="structural_viscous_9_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                        <site name="hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                        <site name="hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                         <body name="segment_10" pos="0.150647 0 0">
                           <inertial pos="-2.22045e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                           <joint name="bend_9" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -234,6 +294,8 @@
                           <site name="buoyancy_10_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                           <site name="structural_viscous_10_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                           <site name="structural_viscous_10_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                          <site name="hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                          <site name="hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                           <body name="segment_11" pos="0.150647 0 0">
                             <inertial pos="-2.22045e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                             <joint name="bend_10" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -244,6 +306,8 @@
                             <site name="buoyancy_11_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                             <site name="structural_viscous_11_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                             <site name="structural_viscous_11_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                            <site name="hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                            <site name="hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                             <body name="segment_12" pos="0.150647 0 0">
                               <inertial pos="-4.44089e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                               <joint name="bend_11" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -254,6 +318,8 @@
                               <site name="buoyancy_12_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                               <site name="structural_viscous_12_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                               <site name="structural_viscous_12_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                              <site name="hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                              <site name="hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                               <body name="segment_13" pos="0.150647 0 0">
                                 <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                                 <joint name="bend_12" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -264,6 +330,8 @@
                                 <site name="buoyancy_13_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                 <site name="structural_viscous_13_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                 <site name="structural_viscous_13_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                <site name="hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                <site name="hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                 <body name="segment_14" pos="0.150647 0 0">
                                   <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                                   <joint name="bend_13" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -274,6 +342,8 @@
                                   <site name="buoyancy_14_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                   <site name="structural_viscous_14_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                   <site name="structural_viscous_14_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                  <site name="hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                  <site name="hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                   <body name="segment_15" pos="0.150647 0 0">
                                     <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                                     <joint name="bend_14" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -284,6 +354,8 @@
                                     <site name="buoyancy_15_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                     <site name="structural_viscous_15_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                     <site name="structural_viscous_15_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                    <site name="hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                    <site name="hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                     <body name="segment_16" pos="0.150647 0 0">
                                       <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                                       <joint name="bend_15" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -294,6 +366,8 @@
                                       <site name="buoyancy_16_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                       <site name="structural_viscous_16_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                       <site name="structural_viscous_16_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                      <site name="hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                      <site name="hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                       <body name="segment_17" pos="0.150647 0 0">
                                         <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                                         <joint name="bend_16" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -304,6 +378,8 @@
                                         <site name="buoyancy_17_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                         <site name="structural_viscous_17_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                         <site name="structural_viscous_17_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                        <site name="hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                        <site name="hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                         <body name="segment_18" pos="0.150647 0 0">
                                           <inertial pos="-4.44089e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                                           <joint name="bend_17" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -314,6 +390,8 @@
                                           <site name="buoyancy_18_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                           <site name="structural_viscous_18_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                           <site name="structural_viscous_18_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                          <site name="hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                          <site name="hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                           <body name="segment_19" pos="0.150647 0 0">
                                             <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
                                             <joint name="bend_18" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
@@ -324,6 +402,8 @@
                                             <site name="buoyancy_19_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                             <site name="structural_viscous_19_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                                             <site name="structural_viscous_19_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                                            <site name="hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                                            <site name="hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                                           </body>
                                         </body>
                                       </body>
@@ -427,6 +507,46 @@
     <general name="structural_viscous_18_fwd" site="structural_viscous_18_fwd_site" refsite="structural_viscous_18_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
     <general name="structural_viscous_19_aft" site="structural_viscous_19_aft_site" refsite="structural_viscous_19_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
     <general name="structural_viscous_19_fwd" site="structural_viscous_19_fwd_site" refsite="structural_viscous_19_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="hydrodynamic_viscous_0_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="hydrodynamic_viscous_0_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="hydrodynamic_viscous_1_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="hydrodynamic_viscous_1_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="hydrodynamic_viscous_2_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="hydrodynamic_viscous_2_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="hydrodynamic_viscous_3_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="hydrodynamic_viscous_3_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_4_aft" site="hydrodynamic_viscous_4_aft_site" refsite="hydrodynamic_viscous_4_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_4_fwd" site="hydrodynamic_viscous_4_fwd_site" refsite="hydrodynamic_viscous_4_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_5_aft" site="hydrodynamic_viscous_5_aft_site" refsite="hydrodynamic_viscous_5_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_5_fwd" site="hydrodynamic_viscous_5_fwd_site" refsite="hydrodynamic_viscous_5_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_6_aft" site="hydrodynamic_viscous_6_aft_site" refsite="hydrodynamic_viscous_6_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_6_fwd" site="hydrodynamic_viscous_6_fwd_site" refsite="hydrodynamic_viscous_6_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_7_aft" site="hydrodynamic_viscous_7_aft_site" refsite="hydrodynamic_viscous_7_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_7_fwd" site="hydrodynamic_viscous_7_fwd_site" refsite="hydrodynamic_viscous_7_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_8_aft" site="hydrodynamic_viscous_8_aft_site" refsite="hydrodynamic_viscous_8_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_8_fwd" site="hydrodynamic_viscous_8_fwd_site" refsite="hydrodynamic_viscous_8_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_9_aft" site="hydrodynamic_viscous_9_aft_site" refsite="hydrodynamic_viscous_9_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_9_fwd" site="hydrodynamic_viscous_9_fwd_site" refsite="hydrodynamic_viscous_9_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_10_aft" site="hydrodynamic_viscous_10_aft_site" refsite="hydrodynamic_viscous_10_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_10_fwd" site="hydrodynamic_viscous_10_fwd_site" refsite="hydrodynamic_viscous_10_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_11_aft" site="hydrodynamic_viscous_11_aft_site" refsite="hydrodynamic_viscous_11_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_11_fwd" site="hydrodynamic_viscous_11_fwd_site" refsite="hydrodynamic_viscous_11_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_12_aft" site="hydrodynamic_viscous_12_aft_site" refsite="hydrodynamic_viscous_12_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_12_fwd" site="hydrodynamic_viscous_12_fwd_site" refsite="hydrodynamic_viscous_12_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_13_aft" site="hydrodynamic_viscous_13_aft_site" refsite="hydrodynamic_viscous_13_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_13_fwd" site="hydrodynamic_viscous_13_fwd_site" refsite="hydrodynamic_viscous_13_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_14_aft" site="hydrodynamic_viscous_14_aft_site" refsite="hydrodynamic_viscous_14_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_14_fwd" site="hydrodynamic_viscous_14_fwd_site" refsite="hydrodynamic_viscous_14_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_15_aft" site="hydrodynamic_viscous_15_aft_site" refsite="hydrodynamic_viscous_15_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_15_fwd" site="hydrodynamic_viscous_15_fwd_site" refsite="hydrodynamic_viscous_15_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="hydrodynamic_viscous_16_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="hydrodynamic_viscous_16_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="hydrodynamic_viscous_17_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="hydrodynamic_viscous_17_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="hydrodynamic_viscous_18_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="hydrodynamic_viscous_18_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="hydrodynamic_viscous_19_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="hydrodynamic_viscous_19_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
   </actuator>
 
   <sensor>

@@ -296,6 +296,10 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
     hull_model = HullModel(spec=spec, model=None, segmented=seg, rigid=rigid,  # type: ignore[arg-type]
                            added_mass_as=added_mass_as)
     _add_cargo(spec, hull_model, cargo, carried, beam, depth, draught)
+    if any(s.friction > 0 for s in hull_model.cargo_shares):
+        # MuJoCo's RK4 with frictionloss constraints was seen to add energy (a Coulomb slider's amplitude grew
+        # instead of falling by 4F_c/k per cycle); semi-implicit Euler gets the Coulomb decay right.
+        spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
     for k, exciter in enumerate(exciters):
         hull_model.exciters.append(_add_exciter(spec, seg, k, exciter, carried, depth - draught))
     _add_ground_elements(spec, hull_model, carried)

@@ -12,6 +12,8 @@ tuned to the cargo's own natural frequency, a viscous damper and a friction forc
   single amplitude cannot tell it from viscous damping.
 * ``liquid`` — an equivalent spring-mass with viscous damping (the sloshing or liquid-column model).
 * ``equipment`` — a sprung mass on its mounts, with the mounts' viscous damping.
+* ``empty`` — an empty hold: the mass is taken out and nothing replaces it, so the ship floats lighter (the
+  ballast condition at its operating draught, section 3.3.4).
 
 Same draft: the hull file's structural mass is the ship as loaded, cargo included.  A cargo element takes
 its mass *out* of the structural mass over its hold, so displacement and draft are unchanged; the condition
@@ -28,7 +30,7 @@ from .errors import InputError
 from .hull import Hull
 from .lines import LineProperty
 
-KINDS = ("solid", "bulk", "liquid", "equipment")
+KINDS = ("solid", "bulk", "liquid", "equipment", "empty")
 
 
 @dataclass(frozen=True)
@@ -67,11 +69,16 @@ class Cargo:
                              f"{self.start:g} m to {self.end:g} m")
         if not self.mass > 0:
             raise InputError(f"cargo mass must be positive, got {self.mass!r} kg")
-        if self.kind != "solid" and not (self.frequency and self.frequency > 0):
+        if self.kind not in ("solid", "empty") and not (self.frequency and self.frequency > 0):
             raise InputError(f"{self.kind} cargo needs a positive bed frequency, got {self.frequency!r}")
         if self.damping_ratio < 0 or self.friction < 0:
             raise InputError(f"cargo damping ratio and friction must not be negative, got {self.damping_ratio!r} "
                              f"and {self.friction!r} N")
+
+    @property
+    def is_empty(self) -> bool:
+        """True for an emptied hold (mass taken out, nothing carried)."""
+        return self.kind == "empty"
 
     @property
     def is_rigid(self) -> bool:
@@ -107,6 +114,8 @@ def shares(cargo: tuple[Cargo, ...] | list[Cargo], edges: np.ndarray) -> list[Ca
     """Split each cargo over the segments it overlaps, by overlap length."""
     out = []
     for c_index, c in enumerate(cargo):
+        if c.is_empty:
+            continue
         for i, (a, b) in enumerate(zip(edges[:-1], edges[1:], strict=True)):
             lo, hi = max(a, c.start), min(b, c.end)
             if hi <= lo + 1e-12:
@@ -143,13 +152,14 @@ def make_room(hull: Hull, cargo: tuple[Cargo, ...] | list[Cargo]) -> Hull:
         inside = (x >= c.start) & (x <= c.end)
         values[inside] -= c.mass_per_length()
     if np.any(values <= 0):
-        where = x[int(np.argmin(values))]
-        raise InputError(f"cargo: the loaded hull {hull.name!r} carries {hull.structural_mass(where):.4g} kg/m at "
-                         f"x = {where:.4g} m, less than the cargo put there; the structural mass must exceed the "
-                         f"cargo's {values.min() + hull.structural_mass(where):.4g} kg/m")
+        k = int(np.argmin(values))
+        loaded = float(hull.structural_mass(x[k : k + 1])[0])
+        raise InputError(f"cargo: at x = {x[k]:.4g} m the cargo comes to {loaded - values[k]:.4g} kg/m, but the loaded "
+                         f"hull {hull.name!r} weighs only {loaded:.4g} kg/m there (cargo included); the cargo must "
+                         "be lighter than the loaded ship it is taken out of")
     return replace(hull, structural_mass=LineProperty(x, values))
 
 
 def total_mass(hull: Hull, cargo: tuple[Cargo, ...] | list[Cargo]) -> float:
     """Structural mass of the hull plus all cargo, in kg (the displacement it floats at)."""
-    return float(hull.structural_mass.moments(0.0, hull.length)[0] + sum(c.mass for c in cargo))
+    return float(hull.structural_mass.moments(0.0, hull.length)[0] + sum(c.mass for c in cargo if not c.is_empty))

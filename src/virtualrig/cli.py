@@ -50,6 +50,19 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--modes", type=int, default=12, metavar="K", help="how many modes (default 12)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
 
+    p = sub.add_parser("program", help="run a test programme: conditions in parallel, damping separated",
+                       description="Run every condition of a programme file (scenarios/programs/*.toml) through the "
+                                   "survey-dwell-decay sequence in parallel processes, identify each, separate "
+                                   "structural, hydrodynamic, cargo and forward-speed damping by comparing conditions "
+                                   "(SSC-306 section 3.3.4), score each against the truth, and write program.json and "
+                                   "report.md.")
+    p.add_argument("program", type=Path, help="programme file")
+    p.add_argument("--out", type=Path, default=None, metavar="DIR", help="programme folder (default out/NAME)")
+    p.add_argument("--rrd", type=Path, default=None, metavar="DIR", help="also write one .rrd recording per condition")
+    p.add_argument("--workers", type=int, default=None, metavar="N", help="processes (default: the file's, 2)")
+    p.add_argument("--reuse", action="store_true",
+                   help="keep conditions already run in DIR (same scenario name, identified); re-separate only")
+
     p = sub.add_parser("speed-sweep", help="frequency and damping against Froude number (eq. 2-2)",
                        description="The analytical forward-speed investigation of SSC-306 section 3.1: the hull in "
                                    "water with the strip-theory speed terms (gyroscopic, transom, speed stiffness), "
@@ -154,6 +167,22 @@ def _quantity(text: str, dimension: str, option: str) -> float:
     from .units import to_si
 
     return to_si(text, dimension, source="command line", key=option)
+
+
+def _cmd_program(args) -> int:
+    from .program import load_program, run_program
+
+    program = load_program(args.program)
+    out = args.out or Path("out") / program.name
+    doc = run_program(program, out, rrd_dir=args.rrd, workers=args.workers, reuse=args.reuse)
+    print(program.title)
+    for comp in doc["components"]:
+        print(f"  {comp['name']}: {comp['verdict']} ({comp['reason']})")
+        for m in comp["modes"]:
+            err = "" if m["error"] is None else f" ({100 * m['error']:+.1f} %)"
+            print(f"    {m['label']:<8} measured {100 * m['measured']:7.3f} %  truth {100 * m['truth']:7.3f} %{err}")
+    print(f"wrote {out}/program.json, {out}/report.md and {out}/conditions/")
+    return 0
 
 
 def _cmd_speed_sweep(args) -> int:
@@ -359,7 +388,8 @@ def _cmd_identify(args) -> int:
 
 
 _COMMANDS = {"identify": _cmd_identify, "run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes,
-             "size-exciter": _cmd_size_exciter, "plan": _cmd_plan, "speed-sweep": _cmd_speed_sweep}
+             "size-exciter": _cmd_size_exciter, "plan": _cmd_plan, "speed-sweep": _cmd_speed_sweep,
+             "program": _cmd_program}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -176,18 +176,19 @@ def condition_hull(scenario: Scenario) -> tuple[Hull, str]:
     """The hull as tested.
 
     In air the water's damping is gone, the added mass rides as weights and the support springs get their
-    damping.  In water the Lewis-form model, where the scenario asks for it, replaces the hull file's added
-    mass.  Cargo takes its mass out of the structural mass (same displacement, same draft).
+    damping.  The Lewis-form model, where the scenario asks for it, replaces the hull file's added mass: in
+    water as the water's inertia, in air as the weights that stand in for it (SSC-306 section 3.5.5.1).
+    Cargo takes its mass out of the structural mass (same displacement, same draft).
     """
     from .cargo import make_room
     from .water import with_water
 
     hull = scenario.hull if scenario.hull is not None else load_hull(scenario.hull_file)
     hull = make_room(hull, scenario.cargo)
+    if scenario.water is not None:  # in air: the weights are sized from the same water model
+        hull = with_water(hull, scenario.water)
     if scenario.medium == "air":
         return hull.with_damping(hydrodynamic_viscous=0.0, support_viscous=scenario.support_damping), "weights"
-    if scenario.water is not None:
-        hull = with_water(hull, scenario.water)
     return hull, "inertia"
 
 
@@ -251,7 +252,7 @@ def setup_experiment(scenario: Scenario) -> Experiment:
                        stations=stations + (list(_centres(hull, scenario)) if
                                             scenario.instruments.segment_centres else []))
     check_timestep(hull_model, scenario.source)
-    n_modes = SURVEY_MODES + 4 + len(exciters)
+    n_modes = SURVEY_MODES + 4 + len(exciters) + len(hull_model.cargo_dofs)  # cargo modes take slots too
     modal = modal_analysis(hull_model, n_modes)
     modal_driven = modal_analysis(hull_model, n_modes, exciter_state="driven")
     hull_model.set_exciter_state("driven")
@@ -391,7 +392,8 @@ def run_dwell_and_decay(exp: Experiment, mode: int, index: int, progress=None) -
         stations = optimise_stations(exp.modal_driven, lin, mode, len(exciters), [(0.0, exp.hull.length)])
         exp.warnings.append(f"mode {mode}: optimised stations {np.round(stations, 3).tolist()} m are reported; "
                             "the model keeps its exciters at the scenario's stations")
-    plan = make_plan(exp.modal_driven, lin, mode, exciters, amplitude=sc.sequence.dwell_amplitude)
+    plan = make_plan(exp.modal_driven, lin, mode, exciters, amplitude=sc.sequence.dwell_amplitude,
+                     level=sc.sequence.dwell_drive_level)
     f_dwell = survey_frequency(exp, mode)
     omega = 2 * np.pi * f_dwell
     plan = replace(plan, omega=omega)

@@ -218,7 +218,7 @@ def _limits(exciter, frequency_hz: float) -> tuple[float, float]:
 
 
 def make_plan(modal: ModalModel, linear: Linearisation, mode: int, exciters: list, *,
-              amplitude: float | None = None, force: float | None = None) -> ForcePlan:
+              amplitude: float | None = None, force: float | None = None, level: float = 1.0) -> ForcePlan:
     """A mode-tuned force plan for exciters at their stations.
 
     Parameters
@@ -236,6 +236,9 @@ def make_plan(modal: ModalModel, linear: Linearisation, mode: int, exciters: lis
     force
         Or the largest exciter force amplitude, in N.  With neither, the plan takes the largest response
         that keeps every exciter within LIMIT_USE (85 %) of its force and stroke limits.
+    level
+        With neither, the drive level: that largest response times ``level`` (0 < level ≤ 1), for tests of
+        amplitude dependence at the same mode and exciters.
     """
     if amplitude is not None and force is not None:
         raise InputError("give a response amplitude or a force, not both")
@@ -270,7 +273,9 @@ def make_plan(modal: ModalModel, linear: Linearisation, mode: int, exciters: lis
     else:
         limits = [_limits(e, f_hz) for e in exciters]
         unit_strokes = strokes(1.0)
-        scale = LIMIT_USE * min(min(fl / abs(u) if abs(u) > 0 else np.inf, sl / s if s > 0 else np.inf)
+        if not 0 < level <= 1:
+            raise InputError(f"drive level must be a fraction from 0 (exclusive) to 1, got {level!r}")
+        scale = level * LIMIT_USE * min(min(fl / abs(u) if abs(u) > 0 else np.inf, sl / s if s > 0 else np.inf)
                                 for (fl, sl), u, s in zip(limits, unit, unit_strokes, strict=True))
     forces = scale * unit
     stroke = strokes(scale)

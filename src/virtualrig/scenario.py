@@ -80,7 +80,7 @@ _TABLES = {
                     "displacement_noise_density", "moment_noise_density", "quantisation_bits", "segment_centres"},
     "sequence": {"survey", "dwell", "decay"},
     "sequence.survey": {"f_start", "f_stop", "duration", "force", "kind"},
-    "sequence.dwell": {"modes", "tolerance", "max_duration", "record_cycles", "amplitude"},
+    "sequence.dwell": {"modes", "tolerance", "max_duration", "record_cycles", "amplitude", "drive_level"},
     "sequence.decay": {"cycles", "max_duration"},
 }
 
@@ -142,6 +142,7 @@ class Sequence:
     dwell_max_duration: float | None = None
     dwell_record_cycles: int = 10
     dwell_amplitude: float | None = None
+    dwell_drive_level: float = 1.0
     decay_cycles: float = 30.0
     decay_max_duration: float | None = None
 
@@ -259,12 +260,26 @@ class _Reader:
 
 def load_scenario(path: str | Path) -> Scenario:
     """Read and check a scenario file (the hull file is read too, to resolve stations)."""
-    from .hull import load_hull
     from .io import read_toml
 
     path = Path(path)
-    source = str(path)
-    data = read_toml(path, "scenario file")
+    return scenario_from_dict(read_toml(path, "scenario file"), source=str(path), base_dir=path.parent)
+
+
+def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
+    """Check a scenario document already read (a test programme's condition: a base scenario with overrides).
+
+    Parameters
+    ----------
+    data
+        The document, as TOML would give it.
+    source
+        Where it came from, for error messages (file, and condition where there is one).
+    base_dir
+        The folder that relative paths (the hull file) are relative to.
+    """
+    from .hull import load_hull
+
     for k in data:
         if k not in _TOP:
             raise InputError(unknown_key_message(k, _TOP), source=source, key=k)
@@ -278,7 +293,7 @@ def load_scenario(path: str | Path) -> Scenario:
     hull_table = r.table("hull")
     if "file" not in hull_table:
         raise r.err("is required (the hull file, relative to the scenario)", "hull.file")
-    hull_file = (path.parent / str(hull_table["file"])).resolve()
+    hull_file = (Path(base_dir) / str(hull_table["file"])).resolve()
     hull = load_hull(hull_file)
     r.length = hull.length
     segments = r.integer("hull.segments", 20, minimum=10)
@@ -294,6 +309,13 @@ def load_scenario(path: str | Path) -> Scenario:
     water = _water(r, medium)
     speed = _speed(r, medium, hull.length)
     cargo = _cargo(r, data.get("cargo", []), hull.length)
+    if cargo:
+        from .cargo import make_room
+
+        try:
+            make_room(hull, cargo)  # checked now, not in the middle of a run
+        except InputError as exc:
+            raise r.err(str(exc), "cargo") from None
 
     ex = r.table("exciters")
     kind = ex.get("kind", "electrohydraulic")
@@ -363,6 +385,7 @@ def load_scenario(path: str | Path) -> Scenario:
         dwell_max_duration=r.quantity("sequence.dwell.max_duration", "time"),
         dwell_record_cycles=r.integer("sequence.dwell.record_cycles", 10, minimum=2),
         dwell_amplitude=r.quantity("sequence.dwell.amplitude", "length"),
+        dwell_drive_level=_drive_level(r),
         decay_cycles=float(cycles), decay_max_duration=r.quantity("sequence.decay.max_duration", "time"))
     seed = r.integer("seed", 0)
     return Scenario(name=name, title=str(data.get("title", name)), notes=str(data.get("notes", "")), source=source,
@@ -370,6 +393,17 @@ def load_scenario(path: str | Path) -> Scenario:
                     instruments=instruments, sequence=sequence, seed=seed,
                     timestep=r.quantity("hull.timestep", "time"), raw=data, hull=hull, water=water,
                     support_damping=support_damping, cargo=cargo, speed=speed)
+
+
+def _drive_level(r: _Reader) -> float:
+    table = r.table("sequence.dwell")
+    level = table.get("drive_level", 1.0)
+    if isinstance(level, bool) or not isinstance(level, int | float) or not 0 < level <= 1:
+        raise r.err(f"must be a fraction of the exciters' largest safe drive, 0 (exclusive) to 1, got {level!r}",
+                    "sequence.dwell.drive_level")
+    if "amplitude" in table and "drive_level" in table:
+        raise r.err("give either amplitude or drive_level, not both", "sequence.dwell.drive_level")
+    return float(level)
 
 
 def _speed(r: _Reader, medium: str, length: float) -> float:
@@ -397,8 +431,8 @@ def _water(r: _Reader, medium: str) -> WaterSetup | None:
     table = r.table("condition.water")
     if not table:
         return None
-    if medium != "water":
-        raise r.err(f"describes the water; must be left out in {medium}", "condition.water")
+    if medium != "water" and "depth" in table:
+        raise r.err(f"is the water's depth; must be left out in {medium}", "condition.water.depth")
     model = table.get("added_mass", "lewis")
     if model == "hull":
         if set(table) - {"added_mass"}:

@@ -1,0 +1,189 @@
+"""The test programme: conditions in parallel, components separated and scored against the truth."""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from virtualrig.cli import main
+from virtualrig.errors import InputError
+from virtualrig.paths import scenarios_dir
+from virtualrig.program import load_program, merge, run_program
+
+MODEL_BASE = (scenarios_dir() / "cort-model-air.toml").read_text(encoding="utf-8")
+FULL_BASE = (scenarios_dir() / "cort-full-scale.toml").read_text(encoding="utf-8")
+
+REDUCED = """schema_version = 1
+name = "reduced"
+title = "reduced CORT model programme"
+base = "base.toml"
+workers = 2
+
+[[conditions]]
+name = "air"
+description = "in air on damped springs"
+[conditions.overrides]
+condition = { medium = "air", support_damping = "5 N*s/m**2", water = { area_coefficient = 0.926 } }
+
+[[conditions]]
+name = "water"
+[conditions.overrides]
+condition = { medium = "water", water = { area_coefficient = 0.926 } }
+
+[[conditions]]
+name = "speed"
+[conditions.overrides]
+condition = { medium = "water", froude_number = 0.15, water = { area_coefficient = 0.926 } }
+
+[[components]]
+name = "structural"
+kind = "structural"
+with = "air"
+
+[[components]]
+name = "hydrodynamic"
+kind = "hydrodynamic"
+with = "water"
+without = "air"
+
+[[components]]
+name = "forward speed"
+kind = "forward_speed"
+with = "speed"
+without = "water"
+"""
+
+
+def _folder(tmp: Path, base: str, program: str) -> Path:
+    (tmp / "hulls").mkdir(exist_ok=True)
+    for hull in ("cort.toml", "cort-model.toml"):
+        (tmp / "hulls" / hull).write_text((scenarios_dir() / "hulls" / hull).read_text(encoding="utf-8"),
+                                          encoding="utf-8")
+    (tmp / "base.toml").write_text(base, encoding="utf-8")
+    path = tmp / "program.toml"
+    path.write_text(program, encoding="utf-8")
+    return path
+
+
+@pytest.fixture(scope="module")
+def reduced(tmp_path_factory):
+    """The CORT model programme, noise-free, dwelling on the 2- and 3-node modes: air, water, speed."""
+    tmp = tmp_path_factory.mktemp("program")
+    base = MODEL_BASE.replace("snr_db = 60\n", "").replace("modes = [1, 2, 3, 4, 5]", "modes = [1, 2]")
+    program = load_program(_folder(tmp, base, REDUCED))
+    return run_program(program, tmp / "out", log=lambda line: None), tmp / "out"
+
+
+def test_every_component_is_separated_within_five_percent(reduced):
+    doc, _ = reduced
+    assert [c["verdict"] for c in doc["components"]] == ["separated"] * 3, doc["summary"]
+    for comp in doc["components"]:
+        for mode in comp["modes"]:
+            assert mode["truth"] > 0
+            assert abs(mode["error"]) < 0.05, (comp["name"], mode)
+
+
+def test_spring_alone_test_recovers_the_support_damping(reduced):
+    """Section 3.6.3: the MuJoCo decay of a piece of the bed under a test mass gives c_s within 1 % (its ζ is
+    c/(2√(km)), closed form)."""
+    spring = reduced[0]["spring_test"]
+    assert spring["damping_per_length_N_s_m2"] == pytest.approx(5.0, rel=0.01)
+    assert spring["zeta"] == pytest.approx(spring["truth_zeta"], rel=0.01)
+
+
+def test_air_and_water_frequencies_agree_when_the_weights_stand_in_for_the_water(reduced):
+    """With weights sized from the same water model the in-air and in-water modes coincide (3.6.5)."""
+    doc, _ = reduced
+    checks = [c for c in doc["consistency"] if c["check"] == "frequency water / air"]
+    assert checks and all(c["pass"] and abs(c["measured_ratio"] - 1) < 0.002 for c in checks)
+
+
+def test_programme_writes_json_report_figures_and_condition_folders(reduced):
+    doc, out = reduced
+    saved = json.loads((out / "program.json").read_text())
+    assert saved["summary"] == doc["summary"]
+    report = (out / "report.md").read_text()
+    assert "## Separated components against the truth" in report and "![components]" in report
+    assert (out / "figures" / "components.png").exists() and (out / "figures" / "damping_vs_frequency.png").exists()
+    for name in ("air", "water", "speed"):
+        assert (out / "conditions" / name / "results.json").exists()
+
+
+def test_reuse_reseparates_without_running(reduced, tmp_path):
+    """--reuse keeps identified condition folders: the programme re-separates from the saved files alone."""
+    doc, out = reduced
+    program = load_program(out.parent / "program.toml")
+    lines = []
+    again = run_program(program, out, reuse=True, log=lines.append)
+    assert again["summary"] == doc["summary"]
+    assert sum("reusing" in line for line in lines) == 3
+
+
+@pytest.mark.parametrize(("edit", "key"), [
+    (lambda t: t.replace("workers = 2", "workers = 2\nwokers = 3"), "wokers"),
+    (lambda t: t.replace('without = "air"', 'without = "vacuum"'), "components[1].without"),
+    (lambda t: t.replace('kind = "structural"', 'kind = "magic"'), "components[0].kind"),
+    (lambda t: t.replace('froude_number = 0.15', 'froude_number = 1.5'), "condition.froude_number"),
+    (lambda t: t.replace('name = "water"\n', 'name = "air"\n'), "conditions[1].name"),
+])
+def test_bad_programmes_name_file_and_key(tmp_path, edit, key):
+    path = _folder(tmp_path, MODEL_BASE, edit(REDUCED))
+    with pytest.raises(InputError, match=key.replace("[", r"\[").replace("]", r"\]")):
+        load_program(path)
+
+
+def test_speed_in_air_is_refused(tmp_path):
+    path = _folder(tmp_path, MODEL_BASE, REDUCED.replace(
+        'condition = { medium = "air", support_damping', 'condition = { medium = "air", speed = "1 m/s", support_damping'))
+    with pytest.raises(InputError, match="forward speed needs water"):
+        load_program(path)
+
+
+def test_merge_replaces_arrays_and_merges_tables():
+    base = {"condition": {"medium": "air", "water": {"depth": 1}}, "cargo": [1, 2]}
+    out = merge(base, {"condition": {"water": {"area_coefficient": 0.9}}, "cargo": [3]})
+    assert out == {"condition": {"medium": "air", "water": {"depth": 1, "area_coefficient": 0.9}}, "cargo": [3]}
+    assert base["cargo"] == [1, 2]
+
+
+@pytest.mark.slow
+def test_bulk_cargo_is_reported_as_confounded_by_amplitude(tmp_path, capsys):
+    """Ore on frictional sliders against solid ballast at the same draft, at two drive levels: the programme
+    must not claim a separated cargo damping; it says why (amplitude dependence) and how to fix it."""
+    ore = '{ kind = "bulk", start = 0.12, end = 0.85, mass = "50000 t", frequency = "6 Hz", friction = "1500 kN" }'
+    program = f"""schema_version = 1
+name = "ore"
+base = "base.toml"
+[[conditions]]
+name = "ballasted"
+[conditions.overrides]
+cargo = [{{ kind = "solid", start = 0.12, end = 0.85, mass = "50000 t" }}]
+[[conditions]]
+name = "ore"
+[conditions.overrides]
+cargo = [{ore}]
+[[conditions]]
+name = "ore-low"
+[conditions.overrides]
+cargo = [{ore}]
+sequence.dwell = {{ modes = [1, 2], drive_level = 0.25 }}
+[[components]]
+name = "ore"
+kind = "cargo"
+with = "ore"
+without = "ballasted"
+[[components]]
+name = "ore low"
+kind = "cargo"
+with = "ore-low"
+without = "ballasted"
+"""
+    base = FULL_BASE.replace("snr_db = 60\n", "").replace("modes = [1, 2, 3, 4, 5]", "modes = [1, 2]")
+    path = _folder(tmp_path, base, program)
+    assert main(["program", str(path), "--out", str(tmp_path / "out")]) == 0
+    doc = json.loads((tmp_path / "out" / "program.json").read_text())
+    for comp in doc["components"]:
+        assert comp["verdict"] == "confounded"
+        assert "amplitude" in comp["reason"] and "drive level" in comp["reason"]
+    assert doc["amplitude_comparison"] and len(doc["amplitude_comparison"][0]["modes"]) == 2
+    assert "confounded" in capsys.readouterr().out
