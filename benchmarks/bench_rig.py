@@ -7,7 +7,8 @@ For each segment count the hull (CORT, three exciters, five stations) is stepped
 sine commands built with numpy, chunked rollout, MuJoCo sensors streamed through the anti-alias filter and
 decimator, states kept for ground truth.  The ratio bare/rig is the rig's speed as a share of bare MuJoCo
 (target: 0.9 or better).  A plain Python ``mj_step`` loop is shown for reference.  Wall-clock numbers vary
-between machines and runs; only the ratios within one run mean something.
+between machines and runs; only the ratios within one run mean something.  The forward-speed callback is
+timed the same way: bare rollout of the speed model with and without the compiled callback installed.
 """
 
 from __future__ import annotations
@@ -67,6 +68,29 @@ def bench_segments(n_segments: int, steps: int) -> dict:
             "rig_steps_per_s": steps / rig_t, "python_loop_steps_per_s": steps / loop_t, "ratio": bare_t / rig_t}
 
 
+def bench_speed(n_segments: int, steps: int, froude: float = 0.15) -> dict:
+    """The forward-speed callback's cost: bare rollout of the same model with and without it installed."""
+    from virtualrig.speed import speed_from_froude
+
+    hull = load_hull(hull_file("cort"))
+    hm = build(hull, n_segments, speed=speed_from_froude(froude, hull.length))
+    model = hm.model
+    data = mujoco.MjData(model)
+    state = initial_state(hm)
+    zeros = np.zeros((1, steps, model.nu))
+
+    def bare():
+        rollout.rollout(model, data, state[None, :], zeros, nstep=steps)
+
+    def with_speed():
+        with hm.speed_forces.installed():
+            rollout.rollout(model, data, state[None, :], zeros, nstep=steps)
+
+    bare_t, speed_t = best_of(bare), best_of(with_speed)
+    return {"segments": n_segments, "dof": model.nv, "bare_steps_per_s": steps / bare_t,
+            "speed_steps_per_s": steps / speed_t, "ratio": bare_t / speed_t}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--steps", type=int, default=20000)
@@ -77,6 +101,11 @@ def main() -> None:
         r = bench_segments(n, args.steps)
         print(f"{r['segments']:>4} {r['dof']:>4} {r['timestep_s']:>9.3g} {r['bare_steps_per_s']:>13.0f} "
               f"{r['rig_steps_per_s']:>12.0f} {r['python_loop_steps_per_s']:>9.0f} {r['ratio']:>9.3f}")
+    print("forward speed (numba mjcb_passive) against bare rollout of the same model:")
+    for n in (20, 50):
+        r = bench_speed(n, args.steps)
+        print(f"{r['segments']:>4} {r['dof']:>4} bare {r['bare_steps_per_s']:>9.0f} steps/s, with speed "
+              f"{r['speed_steps_per_s']:>9.0f} steps/s, ratio {r['ratio']:.3f}")
     if args.scenarios:
         from virtualrig.experiment import run_experiment
         from virtualrig.scenario import load_scenario
