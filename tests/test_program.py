@@ -20,6 +20,18 @@ base = "base.toml"
 workers = 2
 
 [[conditions]]
+name = "rigid"
+[conditions.overrides]
+hull = { rigid = true }
+condition = { medium = "water", water = { area_coefficient = 0.926 } }
+
+[[conditions]]
+name = "rigid-speed"
+[conditions.overrides]
+hull = { rigid = true }
+condition = { medium = "water", froude_number = 0.15, water = { area_coefficient = 0.926 } }
+
+[[conditions]]
 name = "air"
 description = "in air on damped springs"
 [conditions.overrides]
@@ -39,6 +51,17 @@ condition = { medium = "water", froude_number = 0.15, water = { area_coefficient
 name = "structural"
 kind = "structural"
 with = "air"
+
+[[components]]
+name = "rigid-body hydrodynamic"
+kind = "hydrodynamic"
+with = "rigid"
+
+[[components]]
+name = "rigid-body speed"
+kind = "forward_speed"
+with = "rigid-speed"
+without = "rigid"
 
 [[components]]
 name = "hydrodynamic"
@@ -75,12 +98,25 @@ def reduced(tmp_path_factory):
 
 
 def test_every_component_is_separated_within_five_percent(reduced):
+    """Structural (air less springs), hydrodynamic (water less structural; and the rigid model's heave and pitch
+    decays) and forward speed on the flexible modes: all within 5 % of the configured truth."""
     doc, _ = reduced
-    assert [c["verdict"] for c in doc["components"]] == ["separated"] * 3, doc["summary"]
-    for comp in doc["components"]:
+    separable = [c for c in doc["components"] if c["name"] != "rigid-body speed"]
+    assert [c["verdict"] for c in separable] == ["separated"] * 4, doc["summary"]
+    assert [m["label"] for m in separable[1]["modes"]] == ["heave", "pitch"]
+    for comp in separable:
         for mode in comp["modes"]:
             assert mode["truth"] > 0
             assert abs(mode["error"]) < 0.05, (comp["name"], mode)
+
+
+def test_speed_coupled_rigid_body_pair_is_reported_as_coupled_not_separated(reduced):
+    """The uniform hull's heave and pitch share one frequency; the speed terms couple them, so the exact
+    complex-mode ζ is no sum of mechanism shares.  The programme must say so instead of scoring a number."""
+    comp = next(c for c in reduced[0]["components"] if c["name"] == "rigid-body speed")
+    assert comp["verdict"] == "biased"
+    assert "couples the modes" in comp["reason"] and "two-mode fit" in comp["reason"]
+    assert any(abs(m["exact_zeta"] / m["uncoupled_zeta"] - 1) > 0.05 for m in comp["modes"])
 
 
 def test_spring_alone_test_recovers_the_support_damping(reduced):
@@ -105,7 +141,7 @@ def test_programme_writes_json_report_figures_and_condition_folders(reduced):
     report = (out / "report.md").read_text()
     assert "## Separated components against the truth" in report and "![components]" in report
     assert (out / "figures" / "components.png").exists() and (out / "figures" / "damping_vs_frequency.png").exists()
-    for name in ("air", "water", "speed"):
+    for name in ("rigid", "rigid-speed", "air", "water", "speed"):
         assert (out / "conditions" / name / "results.json").exists()
 
 
@@ -116,15 +152,16 @@ def test_reuse_reseparates_without_running(reduced, tmp_path):
     lines = []
     again = run_program(program, out, reuse=True, log=lines.append)
     assert again["summary"] == doc["summary"]
-    assert sum("reusing" in line for line in lines) == 3
+    assert sum("reusing" in line for line in lines) == 5
 
 
 @pytest.mark.parametrize(("edit", "key"), [
     (lambda t: t.replace("workers = 2", "workers = 2\nwokers = 3"), "wokers"),
-    (lambda t: t.replace('without = "air"', 'without = "vacuum"'), "components[1].without"),
+    (lambda t: t.replace('without = "air"', 'without = "vacuum"'), "components[3].without"),
     (lambda t: t.replace('kind = "structural"', 'kind = "magic"'), "components[0].kind"),
-    (lambda t: t.replace('froude_number = 0.15', 'froude_number = 1.5'), "condition.froude_number"),
-    (lambda t: t.replace('name = "water"\n', 'name = "air"\n'), "conditions[1].name"),
+    (lambda t: t.replace('without = "air"\n', ''), "components[3].without"),
+    (lambda t: t.replace('froude_number = 0.15, water', 'froude_number = 1.5, water'), "condition.froude_number"),
+    (lambda t: t.replace('name = "water"\n', 'name = "air"\n'), "conditions[3].name"),
 ])
 def test_bad_programmes_name_file_and_key(tmp_path, edit, key):
     path = _folder(tmp_path, MODEL_BASE, edit(REDUCED))

@@ -175,16 +175,21 @@ def _exciter_template(scenario: Scenario, hull: Hull):
 def condition_hull(scenario: Scenario) -> tuple[Hull, str]:
     """The hull as tested.
 
-    In air the water's damping is gone, the added mass rides as weights and the support springs get their
-    damping.  The Lewis-form model, where the scenario asks for it, replaces the hull file's added mass: in
-    water as the water's inertia, in air as the weights that stand in for it (SSC-306 section 3.5.5.1).
-    Cargo takes its mass out of the structural mass (same displacement, same draft).
+    A rigid hull keeps no structural damping.  In air the water's damping is gone, the added mass rides as
+    weights and the support springs get their damping.  The Lewis-form model, where the scenario asks for
+    it, replaces the hull file's added mass: in water as the water's inertia, in air as the weights that
+    stand in for it (SSC-306 section 3.5.5.1).  Cargo takes its mass out of the structural mass (same
+    displacement, same draft).
     """
     from .cargo import make_room
     from .water import with_water
 
     hull = scenario.hull if scenario.hull is not None else load_hull(scenario.hull_file)
     hull = make_room(hull, scenario.cargo)
+    if scenario.rigid:
+        # The rigid variant stands for a separate, stiff model (section 3.3.4's rigid model): the flexible
+        # hull's structural damping (C_v of eq. 2-25 acts on absolute velocity) is not carried over to it.
+        hull = hull.with_damping(structural_viscous=0.0)
     if scenario.water is not None:  # in air: the weights are sized from the same water model
         hull = with_water(hull, scenario.water)
     if scenario.medium == "air":
@@ -467,6 +472,41 @@ def run_dwell_and_decay(exp: Experiment, mode: int, index: int, progress=None) -
     return dwell, decay
 
 
+#: Initial peak deflection of a rigid-body decay, as a share of the draught.
+RIGID_DECAY_DISPLACEMENT = 0.01
+
+
+def run_rigid_decay(exp: Experiment, n: int, index: int, progress=None) -> Phase:
+    """A free decay of the rigid-body mode ``n`` (heave or pitch): displaced along its held-mass shape by
+    :data:`RIGID_DECAY_DISPLACEMENT` of the draught at its largest, released, masses held.
+
+    This is how a rigid model's heave and pitch damping are measured in a tank (section 3.3.4: "rigid-model
+    values for rigid-body modes"); the exciters' moving masses stay held, so they add their mass only.
+    """
+    sc, hm, modal = exp.scenario, exp.hull_model, exp.modal
+    label = modal.label(n)
+    hm.set_exciter_state("held", np.zeros(sum(e.is_moving_mass for e in hm.exciters)))
+    peak = float(np.max(np.abs(modal.deflection[:, n])))
+    draught = exp.hull.draught or 0.05 * exp.hull.length
+    model = hm.model
+    qpos = model.qpos0.copy()
+    for dof in range(model.nv):
+        qpos[model.jnt_qposadr[model.dof_jntid[dof]]] += RIGID_DECAY_DISPLACEMENT * draught * modal.shapes[dof, n] / peak
+    state = initial_state(hm, qpos=qpos)
+    period = 2 * np.pi / modal.omega[n]
+    duration = min(sc.sequence.decay_cycles * period, sc.sequence.decay_max_duration or np.inf)
+    dt = model.opt.timestep
+    chain = SensorChain(hm, exp.sample_rate)
+    traj, _ = _Recorder(exp).run(lambda s: np.zeros((len(s), model.nu)), int(round(duration / dt)), state, chain,
+                                 progress)
+    phase = _make_phase(exp, f"decay_{label}", "rigid_decay", None, chain, traj, 0.0, limit_events(hm, traj),
+                        {"label": label, "frequency_hz": float(modal.frequency_hz[n]), "duration_s": duration,
+                         "initial_deflection_m": RIGID_DECAY_DISPLACEMENT * draught}, 100 + index)
+    hm.set_exciter_state("driven")
+    exp.phases.append(phase)
+    return phase
+
+
 def _turning_phase(exp: Experiment, times, values, omega, since) -> float:
     """Fraction of a cycle, after a zero of the command's sine, where the largest stroke turns."""
     strokes = [i for i, c in enumerate(exp.channels) if c.kind == "stroke"]
@@ -544,6 +584,11 @@ def run_experiment(scenario: Scenario, progress=None) -> Experiment:
         return lambda done, total: progress(label, done, total)
 
     run_survey(exp, reporter("survey"))
+    if scenario.rigid:
+        # A rigid hull has no flexible modes to dwell on: its heave and pitch are measured by free decays.
+        for index, n in enumerate(n for n in exp.modal.hull_modes if exp.modal.kinds[n] in ("heave", "pitch")):
+            run_rigid_decay(exp, int(n), index, reporter(exp.modal.label(n)))
+        return exp
     for index, mode in enumerate(scenario.sequence.dwell_modes):
         try:
             exp.modal_driven.flexible_index(mode)

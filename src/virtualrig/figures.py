@@ -81,13 +81,14 @@ def dwell_figure(exp: Experiment, path: Path) -> Path:
 
 
 def decay_figure(exp: Experiment, path: Path) -> Path:
-    """Free decay of the strongest displacement after each stop."""
-    decays = [p for p in exp.phases if p.kind == "decay"]
+    """Free decay of the strongest displacement after each stop (or each rigid-body release)."""
+    decays = [p for p in exp.phases if p.kind in ("decay", "rigid_decay")]
     fig, axes = plt.subplots(len(decays), 1, figsize=(9, 1.6 * len(decays) + 0.5), squeeze=False)
     for ax, p in zip(axes[:, 0], decays, strict=True):
         c = _strongest(exp, p, "disp")
         ax.plot(p.times, p.values[:, c], lw=0.6)
-        ax.set_ylabel(f"mode {p.mode}\n{exp.channels[c].name} (m)", fontsize=7)
+        name = p.info.get("label") if p.mode is None else f"mode {p.mode}"
+        ax.set_ylabel(f"{name}\n{exp.channels[c].name} (m)", fontsize=7)
     axes[-1, 0].set_xlabel("time after the stop (s)")
     return _save(fig, path)
 
@@ -97,7 +98,9 @@ def write_figures(exp: Experiment, out_dir: str | Path) -> list[Path]:
     folder = Path(out_dir) / "figures"
     paths = [frf_figure(exp, folder / "frf.png"), shapes_figure(exp, folder / "shapes.png")]
     if any(p.kind == "dwell" for p in exp.phases):
-        paths += [dwell_figure(exp, folder / "dwell.png"), decay_figure(exp, folder / "decay.png")]
+        paths.append(dwell_figure(exp, folder / "dwell.png"))
+    if any(p.kind in ("decay", "rigid_decay") for p in exp.phases):
+        paths.append(decay_figure(exp, folder / "decay.png"))
     return paths
 
 

@@ -168,9 +168,13 @@ def load_program(path: str | Path) -> Program:
         if with_c not in names:
             raise InputError(f"must name a condition ({sorted(names)}), got {with_c!r}", source=source,
                              key=f"{key}.with")
-        if kind != "structural" and without_c not in names:
-            raise InputError(f"must name a condition ({sorted(names)}), got {without_c!r}", source=source,
-                             key=f"{key}.without")
+        rigid_with = bool(condition_document(base, next(c for c in conditions if c.name == with_c))
+                          .get("hull", {}).get("rigid", False))
+        optional = kind == "structural" or (kind == "hydrodynamic" and rigid_with)
+        if not (optional and without_c is None) and without_c not in names:
+            raise InputError(f"must name a condition ({sorted(names)})"
+                             + (" (it may be left out only for a rigid model in water)" if kind == "hydrodynamic" else "")
+                             + f", got {without_c!r}", source=source, key=f"{key}.without")
         components.append(Component(str(raw.get("name", kind)), kind, with_c, without_c))
     spring = data.get("spring_test", {})
     return Program(name=name, title=str(data.get("title", name)), source=source, base=base,
@@ -333,8 +337,9 @@ def _spring_test(program: Program, runs: dict) -> dict | None:
 # Separation
 
 
-def _mode_table(run: dict) -> dict[int, dict]:
-    """Per flexible mode: frequency, ζ per method, truth by mechanism, amplitude dependence, shape."""
+def _mode_table(run: dict) -> dict[int | str, dict]:
+    """Per mode (flexible number, or "heave"/"pitch" for a rigid hull's decays): frequency, ζ per method,
+    truth by mechanism, amplitude dependence, shape."""
     results, ident = run["results"], run["identification"] or {"modes": []}
     truth = {t["flexible_mode"]: t for t in results.get("ground_truth", {}).get("modes", [])
              if t.get("flexible_mode")}
@@ -350,7 +355,24 @@ def _mode_table(run: dict) -> dict[int, dict]:
                           "amplitude_dependence": ld.get("amplitude_dependence"),
                           "model_frequency_hz": truth.get(m["mode"], {}).get("frequency_hz"),
                           "shape": held.get(m["mode"], {}).get("deflection_on_grid")}
+    rigid_shapes = {m["label"]: m for m in results["modal_model"].get("held_modes", results["modal_model"]["modes"])}
+    for r in ident.get("rigid_body", []):
+        methods = {e["method"]: e["zeta"] for e in r["methods"]}
+        ld = next((e for e in r["methods"] if e["method"] == "log_decrement"), {})
+        t = next((t for t in results.get("ground_truth", {}).get("modes", []) if t["label"] == r["label"]), {})
+        out[r["label"]] = {"label": r["label"], "frequency_hz": r["frequency_hz"], "methods": methods,
+                           "zeta": methods.get(SEPARATION_METHOD), "truth_zeta": r["truth_zeta"],
+                           "truth_by_mechanism": r["truth_by_mechanism"],
+                           "truth_total_uncoupled": t.get("zeta_uncoupled"),
+                           "amplitude_dependence": ld.get("amplitude_dependence"),
+                           "model_frequency_hz": t.get("frequency_hz", r["frequency_hz"]),
+                           "shape": rigid_shapes.get(r["label"], {}).get("deflection_on_grid")}
     return out
+
+
+def _mode_order(key) -> tuple:
+    """Rigid-body modes (by name) first, then flexible modes by number."""
+    return (0, str(key)) if isinstance(key, str) else (1, f"{key:04d}")
 
 
 def separate(program: Program, runs: dict, spring: dict | None) -> list[dict]:
@@ -377,13 +399,17 @@ def separate(program: Program, runs: dict, spring: dict | None) -> list[dict]:
         with_t = tables[comp.with_condition]
         without_t = tables.get(comp.without_condition, {}) if comp.without_condition else {}
         modes = []
-        for mode, row in sorted(with_t.items()):
+        for mode, row in sorted(with_t.items(), key=lambda item: _mode_order(item[0])):
             truth_parts = TRUTH_MECHANISMS[comp.kind]
             truth = float(sum(row["truth_by_mechanism"].get(k, 0.0) for k in truth_parts))
-            entry = {"mode": mode, "label": row["label"], "truth": truth}
+            entry = {"mode": mode, "label": row["label"], "truth": truth, "exact_zeta": row["truth_zeta"],
+                     "uncoupled_zeta": row["truth_total_uncoupled"]}
             if comp.kind == "structural":
                 measured, share = structural_part(comp.with_condition, mode, row)
                 entry.update(measured=measured, support_share=share)
+            elif comp.without_condition is None:
+                # A rigid model in water: its rigid-body ζ is the water's alone (no structural damping acts).
+                entry["measured"] = row["zeta"]
             else:
                 other = without_t.get(mode)
                 if other is None:
@@ -434,6 +460,15 @@ def _verdict(comp: Component, modes: list[dict], cargo_kinds: set, tables: dict)
         why.append("the conditions' frequencies differ (" + ", ".join(
             f"mode {m['mode']}: {100 * (m['frequency_ratio'] - 1):+.1f} %" for m in shifted)
             + "), so the other mechanisms' ζ changed too and the difference is not this component alone")
+    coupled = [m for m in modes if m.get("exact_zeta") is not None and m.get("uncoupled_zeta")
+               and abs(m["exact_zeta"] / m["uncoupled_zeta"] - 1) > COMPONENT_TOLERANCE]
+    if coupled:
+        why.append("the damping couples the modes (" + ", ".join(
+            f"{m['label']}: exact complex-mode ζ {100 * m['exact_zeta']:.3f} % against the uncoupled sum "
+            f"{100 * m['uncoupled_zeta']:.3f} %" for m in coupled)
+            + "): a mode's damping is no longer a sum of mechanism shares, and a single-mode decay fit of a "
+            "mixed (beating) decay is not valid either; a close or degenerate pair, such as a uniform hull's heave "
+            "and pitch coupled by the speed terms, needs a two-mode fit")
     cross = [m for m in modes if m.get("truth_of_difference") is not None and m["truth"]
              and abs(m["truth_of_difference"] / m["truth"] - 1) > COMPONENT_TOLERANCE]
     if cross:
@@ -472,7 +507,7 @@ def consistency_across_conditions(program: Program, runs: dict) -> list[dict]:
         if comp.without_condition is None:
             continue
         a, b = tables[comp.with_condition], tables[comp.without_condition]
-        for mode in sorted(set(a) & set(b)):
+        for mode in sorted(set(a) & set(b), key=_mode_order):
             measured = a[mode]["frequency_hz"] / b[mode]["frequency_hz"]
             model = a[mode]["model_frequency_hz"] / b[mode]["model_frequency_hz"]
             out.append({"check": f"frequency {comp.with_condition} / {comp.without_condition}", "mode": mode,
@@ -495,9 +530,13 @@ def program_document(program: Program, runs: dict, spring: dict | None) -> dict:
             "limits": run["results"]["limits"], "warnings": run["results"]["warnings"],
             "modes": [{"mode": m, "label": r["label"], "frequency_hz": r["frequency_hz"], "zeta_by_method": r["methods"],
                        "truth_zeta": r["truth_zeta"], "truth_by_mechanism": r["truth_by_mechanism"]}
-                      for m, r in sorted(table.items())]})
+                      for m, r in sorted(table.items(), key=lambda item: _mode_order(item[0]))]})
     components = separate(program, runs, spring)
-    return {"amplitude_comparison": amplitude_comparison(components), "schema_version": SCHEMA_VERSION,
+    distributions = [{"condition": c.name, **runs[c.name]["identification"]["distribution"]}
+                     for c in program.conditions if runs[c.name]["results"]["scenario"]["medium"] == "air"
+                     and (runs[c.name]["identification"] or {}).get("distribution")]
+    return {"structural_distribution": distributions, "amplitude_comparison": amplitude_comparison(components),
+            "schema_version": SCHEMA_VERSION,
             "name": program.name, "title": program.title, "source": program.source,
             "separation_method": SEPARATION_METHOD, "component_tolerance": COMPONENT_TOLERANCE,
             "conditions": conditions, "spring_test": spring, "components": components,
@@ -561,6 +600,19 @@ def report_markdown(doc: dict, figures: list[Path]) -> str:
             lines.append(f"| {m['label']} | {_pct(m['measured'])} | {_pct(m['truth'])} | {err} | "
                          f"{_pct(m.get('truth_of_difference'))} | {m.get('frequency_ratio', 1.0):.4f} |")
         lines.append("")
+    for dist in doc.get("structural_distribution", []):
+        truth = dist.get("truth", {})
+        lines += [f"## Structural distribution ({dist['condition']}, eqs. 2-22 to 2-24)", "",
+                  f"Viscous C(x) on {len(dist['viscous_N_s_m2'])} intervals and one Kelvin–Voigt C_k from the in-air "
+                  f"μₙ (support springs included in the viscous part); condition number {dist['condition_number']:.3g}.",
+                  "", "| interval (m) | identified C (N·s/m²) | configured C (N·s/m²) | resolution |", "|---|---|---|---|"]
+        edges = dist["interval_edges_m"]
+        for k, value in enumerate(dist["viscous_N_s_m2"]):
+            t = truth.get("viscous_N_s_m2", [None] * len(dist["viscous_N_s_m2"]))[k]
+            lines.append(f"| {edges[k]:.4g}–{edges[k + 1]:.4g} | {value:.4g} | {'—' if t is None else f'{t:.4g}'} | "
+                         f"{dist['resolution'][k]:.3f} |")
+        lines += [f"| Kelvin–Voigt C_k (s) | {dist['kelvin_voigt_s']:.4g} | "
+                  f"{truth.get('kelvin_voigt_s', float('nan')):.4g} | {dist['resolution'][-1]:.3f} |", ""]
     for comp in doc.get("amplitude_comparison", []):
         lines += [f"## Amplitude dependence: {comp['first']} against {comp['second']}", "",
                   "The same cargo against the same reference at two drive levels. Linear damping would give the "

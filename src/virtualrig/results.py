@@ -106,7 +106,7 @@ def results_dict(exp: Experiment) -> dict:
                      "force_rating_N": e.spec.force_rating}
         exciters.append(item)
     survey = exp.phase("survey")
-    dwell, decay, limits, truth_dwell = [], [], [], []
+    dwell, decay, limits, truth_dwell, rigid = [], [], [], [], []
     for p in exp.phases:
         for ev in p.events:
             limits.append({"phase": p.name} | ev.as_dict())
@@ -122,6 +122,9 @@ def results_dict(exp: Experiment) -> dict:
         elif p.kind == "decay":
             decay.append({"mode": p.mode, "frequency_hz": p.info["frequency_hz"], "duration_s": p.info["duration_s"],
                           "stop_s": p.info["stop_s"]})
+        elif p.kind == "rigid_decay":
+            rigid.append({"label": p.info["label"], "phase": p.name, "frequency_hz": p.info["frequency_hz"],
+                          "duration_s": p.info["duration_s"], "initial_deflection_m": p.info["initial_deflection_m"]})
     from .report import flexible_mode_number
 
     truth_modes = [{"index": int(n) + 1, "label": modal.label(n), "flexible_mode": flexible_mode_number(modal, n),
@@ -148,6 +151,7 @@ def results_dict(exp: Experiment) -> dict:
                    "note": exp.survey["note"]},
         "dwell": dwell,
         "decay": decay,
+        "rigid_decays": rigid,
         "limits": limits,
         "ground_truth": {"modes": truth_modes, "dwell": truth_dwell, "damping": damping_truth(exp),
                          "note": "from the linear model with the moving masses held (the decay's modes); "

@@ -16,15 +16,17 @@ _save = write_figure_atomic
 
 
 def damping_figure(identification: dict, path: Path) -> Path:
-    """ζ per mode and method with 95 % intervals; the truth as a black bar."""
-    modes = identification["modes"]
-    methods = [m["method"] for m in modes[0]["methods"]]
+    """ζ per mode and method with 95 % intervals; the truth as a black bar (rigid-body decays included)."""
+    modes = identification["modes"] + [dict(r, mode=r["label"]) for r in identification.get("rigid_body", [])]
+    methods = list(dict.fromkeys(e["method"] for m in modes for e in m["methods"]))
     fig, ax = plt.subplots(figsize=(10, 4.5))
     width = 0.8 / len(methods)
     for k, method in enumerate(methods):
         xs, ys, lo, hi = [], [], [], []
         for i, mode in enumerate(modes):
-            e = next(e for e in mode["methods"] if e["method"] == method)
+            e = next((e for e in mode["methods"] if e["method"] == method), None)
+            if e is None:
+                continue
             xs.append(i + (k - len(methods) / 2 + 0.5) * width)
             ys.append(100 * e["zeta"])
             interval = e["interval"] or [e["zeta"], e["zeta"]]
@@ -36,7 +38,8 @@ def damping_figure(identification: dict, path: Path) -> Path:
     for i, mode in enumerate(modes):
         if mode["truth_zeta"] is not None:
             ax.hlines(100 * mode["truth_zeta"], i - 0.45, i + 0.45, color="k", lw=2, label="truth" if i == 0 else None)
-    ax.set_xticks(range(len(modes)), [f"mode {m['mode']}\n{m['label']}" for m in modes])
+    ax.set_xticks(range(len(modes)), [f"mode {m['mode']}\n{m['label']}" if m["mode"] != m["label"] else m["label"]
+                                      for m in modes])
     ax.set_ylabel("damping ratio ζ (%)")
     ax.legend(fontsize=7, ncol=4, loc="upper left", bbox_to_anchor=(0.0, -0.18))
     ax.set_title("Identified damping by method (95 % intervals) against the simulation's truth", fontsize=9)

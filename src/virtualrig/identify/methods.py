@@ -125,6 +125,10 @@ def log_decrement(times: np.ndarray, signal: np.ndarray, cycles: int | None = No
     t_peaks, a_peaks = cycle_peaks(times, signal, omega)
     if cycles is not None:
         t_peaks, a_peaks = t_peaks[: cycles + 1], a_peaks[: cycles + 1]
+    # A beating decay (two close modes) can leave a refined "peak" at or below zero: stop before it.
+    not_positive = np.nonzero(a_peaks <= 0)[0]
+    if not_positive.size:
+        t_peaks, a_peaks = t_peaks[: not_positive[0]], a_peaks[: not_positive[0]]
     if len(a_peaks) < 3:
         return Estimate("log_decrement", float("nan"), note="fewer than three peaks")
     m = len(a_peaks) - 1

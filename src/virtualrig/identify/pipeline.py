@@ -169,6 +169,12 @@ def _decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float
         if low.size:
             keep = t <= t_peaks[low[0]]
             t, y = t[keep], y[keep]
+    ld, fit = _fit_decay(t, y, omega_n)
+    return [ld, fit], {"condition": cond, "times": t, "eta": y, "fit": fit, "source": source}
+
+
+def _fit_decay(t: np.ndarray, y: np.ndarray, omega_n: float) -> tuple[Estimate, Estimate]:
+    """Log decrement (with its amplitude-dependence test) and decaying-cosine fit of one modal decay."""
     ld = log_decrement(t, y, omega=omega_n)
     guess = ld.zeta if np.isfinite(ld.zeta) else 0.01
     fit = decaying_cosine_fit(t, y, omega_n, guess)
@@ -176,7 +182,36 @@ def _decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float
     ld = Estimate(ld.method, ld.zeta, ld.low, ld.high, ld.note,
                   {"cycles": ld.extra.get("cycles"), "damped_frequency_hz": ld.extra.get("damped_frequency_hz"),
                    "amplitude_dependence": dependence})
-    return [ld, fit], {"condition": cond, "times": t, "eta": y, "fit": fit, "source": source}
+    return ld, fit
+
+
+def rigid_body_estimates(data: RunData) -> list[dict]:
+    """Heave and pitch damping of a rigid hull from its free decays (``rigid_decays`` in results.json).
+
+    The two rigid-body shapes at the displacement stations make a two-column modal filter (five or more
+    stations: well conditioned); each decay's own coordinate is fitted after its first cycle.
+    """
+    out = []
+    records = {m["label"]: m for m in data.modal_model["held_modes" if "held_modes" in data.modal_model else "modes"]
+               if m["label"] in ("heave", "pitch")}
+    truth = {t["label"]: t for t in data.results.get("ground_truth", {}).get("modes", [])}
+    for item in data.results.get("rigid_decays", []):
+        label = item["label"]
+        basis = [records[k] for k in ("heave", "pitch") if k in records]
+        shapes = np.array([m["deflection_at_stations"] for m in basis]).T
+        eta, cond = modal_filter(shapes, data.block(item["phase"], "disp_"))
+        y = eta[:, [m["label"] for m in basis].index(label)]
+        t = data.phase(item["phase"])["time"]
+        omega = 2 * np.pi * item["frequency_hz"]
+        start = t >= 2 * np.pi / omega
+        if y[start][0] < 0:
+            y = -y
+        estimates = _fit_decay(t[start], y[start], omega)
+        z_true = truth.get(label, {}).get("zeta")
+        out.append({"label": label, "frequency_hz": item["frequency_hz"], "truth_zeta": z_true,
+                    "modal_filter_condition_number": cond, "methods": [e.as_dict(z_true) for e in estimates],
+                    "truth_by_mechanism": truth.get(label, {}).get("zeta_by_mechanism", {})})
+    return out
 
 
 def survey_mobility(data: RunData) -> tuple[np.ndarray, np.ndarray, float]:
@@ -217,7 +252,8 @@ def identify_run(data: RunData) -> dict:
     stations = data.results["model"]["stations_m"]
     survey = survey_mobility(data)
     targets = [_survey_frequency(data, d["mode"], d["frequency_hz"]) for d in data.results["dwell"]]
-    poles = dict(zip([d["mode"] for d in data.results["dwell"]], _pole_fits(data, survey, targets), strict=True))
+    poles = dict(zip([d["mode"] for d in data.results["dwell"]], _pole_fits(data, survey, targets) if targets else [],
+                     strict=True))
     out_modes = []
     mu = {}
     decay_traces = []
@@ -249,7 +285,8 @@ def identify_run(data: RunData) -> dict:
             "methods": [e.as_dict(truth) for e in estimates],
             "consistency": checks,
         })
-    result = {"modes": out_modes, "tolerances": TOLERANCES, "bending_moment_method": bending,
+    result = {"modes": out_modes, "rigid_body": rigid_body_estimates(data), "tolerances": TOLERANCES,
+              "bending_moment_method": bending,
               "note": "inputs: measured channels of timeseries.npz and the model's mode shapes only; truth is used for "
                       "scoring alone"}
     if len(mu) >= 2:
@@ -275,8 +312,10 @@ def identify_folder(folder) -> dict:
     data = load_run(folder)
     ident = identify_run(data)
     traces = ident.pop("_decay_traces")
-    damping_figure(ident, folder / "figures" / "damping.png")
-    decay_fit_figure(traces, folder / "figures" / "decay_fits.png")
+    if ident["modes"] or ident["rigid_body"]:
+        damping_figure(ident, folder / "figures" / "damping.png")
+    if traces:
+        decay_fit_figure(traces, folder / "figures" / "decay_fits.png")
     doc = dict(data.results)
     doc["identification"] = ident
     write_json_atomic(folder / "results.json", doc)
