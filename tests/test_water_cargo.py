@@ -172,3 +172,26 @@ def test_damping_by_mechanism_adds_up():
     assert {"kelvin_voigt", "hydrodynamic_viscous", "cargo"} <= set(modal.zeta_by_mechanism)
     # The linearised C is a finite difference, the mechanisms' matrices are exact.
     np.testing.assert_allclose(sum(modal.zeta_by_mechanism.values()), modal.zeta_modal, rtol=1e-4)
+
+
+def test_per_mode_j_check_reports_the_single_j_simplification():
+    """The run carries the 2-node J; each dwelt mode is also computed with its own Jₙ.  For the uniform CORT
+    every frequency scales as 1/√μ, so the own-J frequency must be the single-J one times
+    √((m_s + J₂ m₂D)/(m_s + Jₙ m₂D)) (closed form); and higher modes, with smaller J, come out higher."""
+    from virtualrig.experiment import per_mode_j_check, setup_experiment
+    from virtualrig.paths import scenarios_dir
+    from virtualrig.scenario import load_scenario
+
+    scenario = dataclasses.replace(load_scenario(scenarios_dir() / "cort-full-scale.toml"),
+                                   water=WaterSetup(area_coefficient=0.926))
+    rows = per_mode_j_check(setup_experiment(scenario))
+    cort = scenario.hull
+    beam = cort.buoyancy_spring.values[0] / (RHO * 9.80665)
+    m2d = lewis_added_mass(beam, cort.draught, 0.926, RHO)
+    m_s = cort.structural_mass.values[0]
+    assert [r["mode"] for r in rows] == [1, 2, 3, 4, 5]
+    for r in rows:
+        expected = np.sqrt((m_s + r["j_factor_used"] * m2d) / (m_s + r["j_factor"] * m2d))
+        assert r["frequency_hz_own_j"] / r["frequency_hz_single_j"] == pytest.approx(expected, rel=1e-6)
+    assert rows[0]["frequency_hz_own_j"] == pytest.approx(rows[0]["frequency_hz_single_j"], rel=1e-12)
+    assert rows[-1]["frequency_hz_own_j"] > 1.02 * rows[-1]["frequency_hz_single_j"]

@@ -29,6 +29,7 @@ from .plan import ForcePlan, make_plan, optimise_stations
 from .scenario import Scenario
 from .simulate import LimitEvent, SineCommand, Trajectory, initial_state, limit_events, ramp, run, sine_coefficients
 from .survey import h1_estimate, mobility_from_accelerance, operating_shapes, pick_peaks
+from .units import STANDARD_GRAVITY
 
 SURVEY_MODES = 10
 EDGE_MARGIN = 0.1
@@ -99,6 +100,7 @@ class Experiment:
     survey: dict = field(default_factory=dict)
     plans: dict[int, ForcePlan] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
+    water_j_check: list[dict] = field(default_factory=list)
 
     def phase(self, name: str) -> Phase:
         """A phase by name."""
@@ -195,6 +197,33 @@ def condition_hull(scenario: Scenario) -> tuple[Hull, str]:
     if scenario.medium == "air":
         return hull.with_damping(hydrodynamic_viscous=0.0, support_viscous=scenario.support_damping), "weights"
     return hull, "inertia"
+
+
+def per_mode_j_check(exp: Experiment) -> list[dict]:
+    """Each dwelt mode's frequency with its own J-factor, against the run's single-J model (Lewis water only).
+
+    The run's model carries one J (``j_factor_nodes``); a mode with n + 1 nodes would have J_{n+1}.  This
+    builds the bare hull (no exciters) once per dwelt mode with that mode's J and reports both frequencies,
+    so a reader sees how much the single-J simplification moves each mode.
+    """
+    from .water import townsin_j_factor, with_water
+
+    sc = exp.scenario
+    if sc.water is None or sc.medium != "water" or sc.rigid:
+        return []
+    base_hull = condition_hull(replace(sc, water=None))[0]
+    own = modal_analysis(build(with_water(base_hull, sc.water), sc.segments, rigid=sc.rigid), SURVEY_MODES + 4)
+    out = []
+    for mode in sc.sequence.dwell_modes:
+        nodes = mode + 1
+        model = modal_analysis(build(with_water(base_hull, replace(sc.water, j_factor_nodes=nodes)), sc.segments,
+                                     rigid=sc.rigid), SURVEY_MODES + 4)
+        beam = float(np.max(base_hull.buoyancy_spring.values)) / (sc.water.density * STANDARD_GRAVITY)
+        out.append({"mode": mode, "j_factor": townsin_j_factor(nodes, beam, base_hull.length),
+                    "j_factor_used": townsin_j_factor(sc.water.j_factor_nodes, beam, base_hull.length),
+                    "frequency_hz_single_j": float(own.frequency_hz[own.flexible_index(mode)]),
+                    "frequency_hz_own_j": float(model.frequency_hz[model.flexible_index(mode)])})
+    return out
 
 
 def modal_projector(exp: Experiment) -> np.ndarray:
@@ -595,4 +624,5 @@ def run_experiment(scenario: Scenario, progress=None) -> Experiment:
         except Exception as exc:
             raise SimulationError(f"{scenario.source}: dwell mode {mode} is not in the model: {exc}") from None
         run_dwell_and_decay(exp, mode, index, reporter(f"mode {mode}"))
+    exp.water_j_check = per_mode_j_check(exp)
     return exp

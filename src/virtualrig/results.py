@@ -152,6 +152,7 @@ def results_dict(exp: Experiment) -> dict:
         "dwell": dwell,
         "decay": decay,
         "rigid_decays": rigid,
+        "water_j_check": exp.water_j_check,
         "limits": limits,
         "ground_truth": {"modes": truth_modes, "dwell": truth_dwell, "damping": damping_truth(exp),
                          "note": "from the linear model with the moving masses held (the decay's modes); "

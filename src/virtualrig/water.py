@@ -18,7 +18,8 @@ Model and its limits
 * **3-D reduction** (J-factor): Townsin's fit for ship forms, as quoted in ship-vibration texts,
   Jₙ = 1.02 − 3 (1.2 − 1/n) B/L for the n-node mode.  One segmented model carries one added-mass
   distribution, so one mode's J is applied to all (the scenario chooses which; the 2-node mode by
-  default), and the modes report lists what the other modes' J would change.
+  default).  Each run reports, in ``results.json`` (``water_j_check``), every dwelt mode's frequency in a
+  model carrying that mode's own J, beside the run's: the size of this simplification, mode by mode.
 * **Finite depth**: water of depth h under the free surface raises the added mass.  With φ = 0 on the
   free surface and no flow through the bottom, the section's far-field dipole has images of alternating
   sign at ±2kh (k = 1, 2, …); their induced flow at the section, summed with Σ(−1)^{k+1}/k² = π²/12, gives
