@@ -224,3 +224,20 @@ without = "ballasted"
         assert "amplitude" in comp["reason"] and "drive level" in comp["reason"]
     assert doc["amplitude_comparison"] and len(doc["amplitude_comparison"][0]["modes"]) == 2
     assert "confounded" in capsys.readouterr().out
+
+
+def test_in_water_modal_model_and_simulation_agree(reduced):
+    """In Lewis water (and at speed) the simulated decays give the modal model's exact ζ within 1 %, and the
+    survey finds the model's frequencies within 0.5 %: the frequency-independent (high-frequency limit)
+    coefficients are what both use, so they must agree."""
+    doc, out = reduced
+    for name in ("water", "speed", "rigid"):
+        condition = next(c for c in doc["conditions"] if c["name"] == name)
+        for mode in condition["modes"]:
+            assert mode["zeta_by_method"]["decaying_cosine"] == pytest.approx(mode["truth_zeta"], rel=0.01), (name, mode)
+        survey = json.loads((out / "conditions" / name / "results.json").read_text())["survey"]["modes"]
+        # Bending modes only: at speed the heave-pitch pair is coupled by the speed terms, and its peaks sit at
+        # the complex modes' frequencies, not at the undamped ones the survey lists beside them.
+        bending = [m for m in survey if any(k.endswith("-node") for k in m["kinds"])]
+        assert bending or name == "rigid"
+        assert all(abs(m["frequency_hz"] / m["model_frequency_hz"] - 1) < 0.005 for m in bending), name
