@@ -241,3 +241,26 @@ def test_in_water_modal_model_and_simulation_agree(reduced):
         bending = [m for m in survey if any(k.endswith("-node") for k in m["kinds"])]
         assert bending or name == "rigid"
         assert all(abs(m["frequency_hz"] / m["model_frequency_hz"] - 1) < 0.005 for m in bending), name
+
+
+def test_programme_writes_one_recording_per_condition(tmp_path):
+    """--rrd DIR: each condition's rerun recording, written by its own worker process (a rigid model: fast)."""
+    program = """schema_version = 1
+name = "rrd"
+base = "base.toml"
+[[conditions]]
+name = "rigid"
+[conditions.overrides]
+hull = { rigid = true }
+condition = { medium = "water" }
+[[components]]
+name = "rigid-body hydrodynamic"
+kind = "hydrodynamic"
+with = "rigid"
+"""
+    path = _folder(tmp_path, MODEL_BASE, program)
+    assert main(["program", str(path), "--out", str(tmp_path / "out"), "--rrd", str(tmp_path / "rrd")]) == 0
+    recording = tmp_path / "rrd" / "rigid.rrd"
+    assert recording.exists() and recording.stat().st_size > 10_000
+    doc = json.loads((tmp_path / "out" / "program.json").read_text())
+    assert doc["summary"] == {"rigid-body hydrodynamic": "separated"}
