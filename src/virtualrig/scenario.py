@@ -10,12 +10,28 @@ Schema version 1::
     [hull]
     file = "hulls/cort-model.toml"            # relative to the scenario file
     segments = 20
-    rigid = false
+    rigid = false                             # true: heave and pitch decays instead of dwells
     timestep = "0.2 ms"                       # optional: default from the model's own frequencies
 
     [condition]
     medium = "air"                            # "air": support springs and added-mass weights (3.5.5.1)
                                               # "water": the hull file's added mass and damping
+    support_damping = "5 N*s/m**2"            # air only: the support springs' own damping per length
+    speed = "13 knot"                         # water only, or froude_number = 0.15 (eq. 2-2)
+    [condition.water]                         # optional: Lewis-form added mass instead of the hull file's
+    area_coefficient = 0.926                  # section area coefficient σ
+    depth = "40 m"                            # finite water (first-order image correction)
+    draught = "8.5 m"                         # default: the hull's
+    j_factor_nodes = 2                        # whose Townsin J reduces the 2-D added mass
+
+    [[cargo]]                                 # any number; mass taken out of the loaded hull (same draft)
+    kind = "bulk"                             # solid, bulk, liquid, equipment, empty
+    start = 0.12                              # hold, fractions of the length or quantities
+    end = 0.85
+    mass = "50000 t"
+    frequency = "6 Hz"                        # bed frequency (not for solid or empty)
+    damping_ratio = 0.0
+    friction = "1500 kN"                      # total Coulomb force (bulk)
 
     [exciters]
     kind = "electrohydraulic"                 # or a catalogue name: "TMB-40000", "LAB-AA", …
@@ -38,6 +54,7 @@ Schema version 1::
     force = "10 kN"
     [sequence.dwell]
     modes = [1, 2, 3, 4, 5]
+    drive_level = 1.0                         # share of the exciters' largest safe drive (or amplitude = "3 mm")
     tolerance = 0.002                         # steady when less than this share of the build-up remains
     max_duration = "600 s"
     record_cycles = 10
