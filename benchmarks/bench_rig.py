@@ -37,18 +37,21 @@ def best_of(fn, repeats: int = 3) -> float:
     return min(times)
 
 
+def bare_rollout(hm, steps: int):
+    """Bare ``mujoco.rollout`` of a built model from rest, zero control: the reference every ratio uses."""
+    model = hm.model
+    data = mujoco.MjData(model)
+    state = initial_state(hm)
+    zeros = np.zeros((1, steps, model.nu))
+    return lambda: rollout.rollout(model, data, state[None, :], zeros, nstep=steps)
+
+
 def bench_segments(n_segments: int, steps: int) -> dict:
     hull = load_hull(hull_file("cort"))
     exciters = [seed_exciter(x * hull.length) for x in (0.02, 0.5, 0.98)]
     hm = build(hull, n_segments, exciters=exciters, stations=[f * hull.length for f in (0.1, 0.3, 0.5, 0.7, 0.9)])
     model = hm.model
-    data = mujoco.MjData(model)
-    state = initial_state(hm)
-    zeros = np.zeros((1, steps, model.nu))
-
-    def bare():
-        rollout.rollout(model, data, state[None, :], zeros, nstep=steps)
-
+    bare = bare_rollout(hm, steps)
     omega = 2 * np.pi * 0.283
     command = SineCommand(omega, np.array([3e4, -6e4, 3e4]), 10 * 2 * np.pi / omega)
     dt = model.opt.timestep
@@ -75,16 +78,11 @@ def bench_speed(n_segments: int, steps: int, froude: float = 0.15) -> dict:
     hull = load_hull(hull_file("cort"))
     hm = build(hull, n_segments, speed=speed_from_froude(froude, hull.length))
     model = hm.model
-    data = mujoco.MjData(model)
-    state = initial_state(hm)
-    zeros = np.zeros((1, steps, model.nu))
-
-    def bare():
-        rollout.rollout(model, data, state[None, :], zeros, nstep=steps)
+    bare = bare_rollout(hm, steps)
 
     def with_speed():
         with hm.speed_forces.installed():
-            rollout.rollout(model, data, state[None, :], zeros, nstep=steps)
+            bare()
 
     bare_t, speed_t = best_of(bare), best_of(with_speed)
     return {"segments": n_segments, "dof": model.nv, "bare_steps_per_s": steps / bare_t,

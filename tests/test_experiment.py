@@ -1,11 +1,11 @@
 """The virtual experiment: survey, dwell, decay, instruments, outputs and failures."""
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+from scenario_files import scenario_file
 from virtualrig.cli import main
 from virtualrig.errors import InputError, SimulationError
 from virtualrig.experiment import run_experiment
@@ -15,16 +15,6 @@ from virtualrig.results import results_dict, validate_results, write_run
 from virtualrig.scenario import load_scenario
 
 BASE = (scenarios_dir() / "cort-model-air.toml").read_text(encoding="utf-8")
-
-
-def scenario_file(tmp: Path, text: str, name: str = "test.toml") -> Path:
-    (tmp / "hulls").mkdir(exist_ok=True)
-    for hull in ("cort.toml", "cort-model.toml"):
-        (tmp / "hulls" / hull).write_text((scenarios_dir() / "hulls" / hull).read_text(encoding="utf-8"),
-                                          encoding="utf-8")
-    path = tmp / name
-    path.write_text(text, encoding="utf-8")
-    return path
 
 
 @pytest.fixture(scope="module")

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import pytest
 
+from scenario_files import scenario_file
 from virtualrig.cli import main
 from virtualrig.errors import InputError
 from virtualrig.paths import scenarios_dir
@@ -78,11 +79,7 @@ without = "water"
 
 
 def _folder(tmp: Path, base: str, program: str) -> Path:
-    (tmp / "hulls").mkdir(exist_ok=True)
-    for hull in ("cort.toml", "cort-model.toml"):
-        (tmp / "hulls" / hull).write_text((scenarios_dir() / "hulls" / hull).read_text(encoding="utf-8"),
-                                          encoding="utf-8")
-    (tmp / "base.toml").write_text(base, encoding="utf-8")
+    scenario_file(tmp, base, "base.toml")
     path = tmp / "program.toml"
     path.write_text(program, encoding="utf-8")
     return path

@@ -61,8 +61,8 @@ def test_speed_terms_conserve_energy_but_for_the_transom(cort):
     speed = 8.0
     hm = build(cort, 20)
     c_u, _ = speed_matrices(hm, speed)
-    x, jac_w, _, _ = station_jacobians(hm)
-    stern_w = jac_w[0] - (x[0] - 0.0) * station_jacobians(hm)[2][0]  # w at x = 0 from the first centre
+    x, jac_w, jac_s, _ = station_jacobians(hm)
+    stern_w = jac_w[0] - x[0] * jac_s[0]  # w at x = 0 from the first centre
     rng = np.random.default_rng(2)
     for _ in range(5):
         v = rng.standard_normal(hm.model.nv)

@@ -323,34 +323,21 @@ class _Progress:
 
 
 def _cmd_run(args) -> int:
-    from .experiment import run_experiment
-    from .figures import write_figures
     from .paths import scenarios_dir
-    from .results import write_run
+    from .program import run_and_write
     from .scenario import load_scenario
 
     path = args.scenario if args.scenario is not None else scenarios_dir() / f"{DEFAULT_SCENARIO}.toml"
     scenario = load_scenario(path)
     out = args.out or Path("out") / scenario.name
-    progress = _Progress(not args.quiet)
-    exp = run_experiment(scenario, progress)
-    doc = write_run(exp, out)
-    write_figures(exp, out)
-    for line in exp.warnings:
+    doc, ident = run_and_write(scenario, out, _Progress(not args.quiet), rrd=args.rrd, spawn=args.spawn,
+                               identify=not args.no_identify)
+    for line in doc["warnings"]:
         print(f"warning: {line}", file=sys.stderr)
     for event in doc["limits"]:
         print(f"LIMIT: {event['phase']}: exciter {event['exciter']} {event['kind']} limit reached at "
               f"t = {event['time_s']:.4g} s (peak {event['peak']:.4g}, limit {event['limit']:.4g}, margin "
               f"{100 * event['margin']:+.1f} %)", file=sys.stderr)
-    if args.rrd or args.spawn:
-        from .recording import record
-
-        record(exp, args.rrd or out / f"{scenario.name}.rrd", spawn=args.spawn)
-    ident = None
-    if not args.no_identify:
-        from .identify.pipeline import identify_folder
-
-        ident = identify_folder(out)
     if not args.quiet:
         print(f"{scenario.title}")
         print(f"  survey: {len(doc['survey']['modes'])} peaks")

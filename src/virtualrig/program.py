@@ -106,20 +106,12 @@ def merge(base: dict, overrides: dict) -> dict:
 def load_program(path: str | Path) -> Program:
     """Read and check a programme file; every condition's scenario is checked too, before anything runs."""
     from .io import read_toml
-    from .scenario import scenario_from_dict
+    from .scenario import check_header, scenario_from_dict
 
     path = Path(path)
     source = str(path)
     data = read_toml(path, "programme file")
-    for key in data:
-        if key not in _TOP:
-            raise InputError(unknown_key_message(key, _TOP), source=source, key=key)
-    if data.get("schema_version") != SCHEMA_VERSION:
-        raise InputError(f"must be {SCHEMA_VERSION}, got {data.get('schema_version')!r}", source=source,
-                         key="schema_version")
-    name = data.get("name")
-    if not isinstance(name, str) or not name:
-        raise InputError(f"must be a non-empty string, got {name!r}", source=source, key="name")
+    name = check_header(data, _TOP, SCHEMA_VERSION, source)
     if "base" not in data:
         raise InputError("is required (the scenario every condition starts from, relative to this file)",
                          source=source, key="base")
@@ -214,7 +206,6 @@ def run_and_write(scenario, out: Path, progress=None, rrd: Path | None = None, s
         from .identify.pipeline import identify_folder
 
         ident = identify_folder(out)
-    doc["warnings"] = list(exp.warnings)
     return doc, ident
 
 
@@ -269,7 +260,7 @@ def run_program(program: Program, out: str | Path, *, rrd_dir: str | Path | None
     started = time.perf_counter()
     log(f"programme {program.name}: {len(payloads)} condition(s) to run on {n_workers} process(es)")
     context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=n_workers, mp_context=context) if payloads else _NoPool() as pool:
+    with ProcessPoolExecutor(max_workers=n_workers, mp_context=context) as pool:
         futures = {pool.submit(_run_condition, p): name for name, p in payloads.items()}
         for future in as_completed(futures):
             name = futures[future]
@@ -284,17 +275,6 @@ def run_program(program: Program, out: str | Path, *, rrd_dir: str | Path | None
     doc = program_document(program, runs, spring)
     write_program(doc, runs, out)
     return doc
-
-
-class _NoPool:
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        return False
-
-    def submit(self, *args):  # pragma: no cover - never called: there is nothing to run
-        raise AssertionError("no conditions to run")
 
 
 def _saved_run(folder: Path, document: dict) -> dict | None:

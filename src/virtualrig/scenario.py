@@ -283,6 +283,23 @@ def load_scenario(path: str | Path) -> Scenario:
     return scenario_from_dict(read_toml(path, "scenario file"), source=str(path), base_dir=path.parent)
 
 
+def check_header(data: dict, allowed: set[str], version: int, source: str) -> str:
+    """The checks every input document starts with: known top-level keys, the schema version and a name.
+
+    Returns the name.
+    """
+    for k in data:
+        if k not in allowed:
+            raise InputError(unknown_key_message(k, allowed), source=source, key=k)
+    if data.get("schema_version") != version:
+        raise InputError(f"must be {version}, got {data.get('schema_version')!r}", source=source,
+                         key="schema_version")
+    name = data.get("name")
+    if not isinstance(name, str) or not name:
+        raise InputError(f"must be a non-empty string, got {name!r}", source=source, key="name")
+    return name
+
+
 def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
     """Check a scenario document already read (a test programme's condition: a base scenario with overrides).
 
@@ -297,15 +314,7 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
     """
     from .hull import load_hull
 
-    for k in data:
-        if k not in _TOP:
-            raise InputError(unknown_key_message(k, _TOP), source=source, key=k)
-    if data.get("schema_version") != SCHEMA_VERSION:
-        raise InputError(f"must be {SCHEMA_VERSION}, got {data.get('schema_version')!r}", source=source,
-                         key="schema_version")
-    name = data.get("name")
-    if not isinstance(name, str) or not name:
-        raise InputError(f"must be a non-empty string, got {name!r}", source=source, key="name")
+    name = check_header(data, _TOP, SCHEMA_VERSION, source)
     r = _Reader(data, source)
     hull_table = r.table("hull")
     if "file" not in hull_table:

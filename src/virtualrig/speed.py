@@ -57,7 +57,7 @@ def speed_matrices(hull_model, speed: float) -> tuple[np.ndarray, np.ndarray]:
     speed
         Forward speed U, in m/s (0 gives zero matrices).
     """
-    from .modal import rest_data
+    from .modal import station_jacobians
 
     model = hull_model.model
     nv = model.nv
@@ -69,14 +69,10 @@ def speed_matrices(hull_model, speed: float) -> tuple[np.ndarray, np.ndarray]:
     if hull_model.added_mass_as != "inertia":
         raise ModelError("forward speed needs the hull in water (added mass as inertia), not the in-air rig")
     seg = hull_model.segmented
-    data = rest_data(hull_model)
-    jacp = np.zeros((3, nv))
-    jacr = np.zeros((3, nv))
+    _, jac_w, jac_s, is_centre = station_jacobians(hull_model)
     added, hydro = hull.added_mass, hull.damping.hydrodynamic_viscous
     stern = None
-    for i in range(seg.n_segments):
-        mujoco.mj_jacSite(model, data, jacp, jacr, hull_model.site(_centre(i)))
-        jw, js = jacp[2].copy(), -jacr[1].copy()
+    for i, (jw, js) in enumerate(zip(jac_w[is_centre], jac_s[is_centre], strict=True)):
         a, b = seg.edges[i], seg.edges[i + 1]
         xc = seg.centres[i]
         m0 = added.moments(a, b)[0]
@@ -95,12 +91,6 @@ def speed_matrices(hull_model, speed: float) -> tuple[np.ndarray, np.ndarray]:
     damping -= speed * m_stern * np.outer(jw0, jw0)
     stiffness += speed**2 * m_stern * np.outer(jw0, js0)
     return damping, stiffness
-
-
-def _centre(i: int) -> str:
-    from . import names
-
-    return names.centre_site(i)
 
 
 # ---------------------------------------------------------------------------------------------------------
