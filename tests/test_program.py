@@ -24,29 +24,29 @@ workers = 2
 name = "rigid"
 [conditions.overrides]
 hull = { rigid = true }
-condition = { medium = "water", water = { area_coefficient = 0.926 } }
+condition = { medium = "water", water = { area_coefficient = 0.926, radiation = true } }
 
 [[conditions]]
 name = "rigid-speed"
 [conditions.overrides]
 hull = { rigid = true }
-condition = { medium = "water", froude_number = 0.15, water = { area_coefficient = 0.926 } }
+condition = { medium = "water", froude_number = 0.15, water = { area_coefficient = 0.926, radiation = true } }
 
 [[conditions]]
 name = "air"
 description = "in air on damped springs"
 [conditions.overrides]
-condition = { medium = "air", support_damping = "5 N*s/m**2", water = { area_coefficient = 0.926 } }
+condition = { medium = "air", support_damping = "5 N*s/m**2", water = { area_coefficient = 0.926, radiation = true } }
 
 [[conditions]]
 name = "water"
 [conditions.overrides]
-condition = { medium = "water", water = { area_coefficient = 0.926 } }
+condition = { medium = "water", water = { area_coefficient = 0.926, radiation = true } }
 
 [[conditions]]
 name = "speed"
 [conditions.overrides]
-condition = { medium = "water", froude_number = 0.15, water = { area_coefficient = 0.926 } }
+condition = { medium = "water", froude_number = 0.15, water = { area_coefficient = 0.926, radiation = true } }
 
 [[components]]
 name = "structural"
@@ -224,10 +224,15 @@ without = "ballasted"
 
 
 def test_in_water_modal_model_and_simulation_agree(reduced):
-    """In Lewis water (and at speed) the simulated decays give the modal model's exact ζ within 1 %, and the
-    survey finds the model's frequencies within 0.5 %: the frequency-independent (high-frequency limit)
-    coefficients are what both use, so they must agree."""
+    """In Lewis water with radiation (and at speed) each mode runs on its own model, the coefficients taken at
+    its own frequency: the simulated decays give that model's exact ζ within 1 %, and the survey finds the
+    survey model's frequencies within 0.5 %."""
     doc, out = reduced
+    rigid = json.loads((out / "conditions" / "rigid" / "results.json").read_text())["ground_truth"]["modes"]
+    for truth in (t for t in rigid if t["label"] in ("heave", "pitch")):
+        # The frequency fixed point: the model is evaluated at the frequency it has, and the waves matter there.
+        assert truth["own_model"]["evaluated_at_hz"] == pytest.approx(truth["frequency_hz"], rel=1e-5)
+        assert truth["zeta_by_mechanism"]["hydrodynamic_radiation"] > 0.1
     for name in ("water", "speed", "rigid"):
         condition = next(c for c in doc["conditions"] if c["name"] == name)
         for mode in condition["modes"]:

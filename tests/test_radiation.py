@@ -85,3 +85,34 @@ def test_added_mass_and_damping_satisfy_kramers_kronig_for_a_semicircle():
 def test_bad_frequency_is_refused():
     with pytest.raises(InputError, match="frequency must be positive"):
         section_radiation(10.0, 5.0, 0.9, 0.0)
+
+
+def test_rigid_heave_model_sits_at_its_own_frequency_with_the_sections_wave_damping():
+    """The rigid 1/100 CORT in water with radiation, heave on its own model: the whole chain (sections → hull
+    lines → MuJoCo model → modal model, at the frequency fixed point) against a closed-form one-DOF
+    oscillator of the uniform hull: ω² = ρgB L/(M + L m₃₃(ω)), ζ_rad = L b₃₃(ω)/(2ω(M + L m₃₃(ω)))."""
+    import tomllib
+
+    from virtualrig.experiment import evaluated_condition, mode_index
+    from virtualrig.paths import scenarios_dir
+    from virtualrig.program import merge
+    from virtualrig.scenario import scenario_from_dict
+
+    base = scenarios_dir() / "cort-model-air.toml"
+    overrides = {"hull": {"rigid": True},
+                 "condition": {"medium": "water", "water": {"area_coefficient": 0.926, "radiation": True}}}
+    scenario = scenario_from_dict(merge(tomllib.loads(base.read_text(encoding="utf-8")), overrides), source="test",
+                                  base_dir=base.parent)
+    own = evaluated_condition(scenario, "heave", nodes=0)
+    heave = mode_index(own.modal, "heave")
+    hull = own.hull
+    length, spring = hull.length, float(hull.buoyancy_spring.values[0])
+    dry_mass = own.hull_model.model.body_mass.sum() - hull.added_mass.moments(0.0, length)[0]  # hull and exciters
+    section = section_radiation(spring / (RHO * G), hull.draught, 0.926, own.omega, RHO)
+    inertia = dry_mass + length * section.added_mass
+    omega = np.sqrt(spring * length / inertia)
+    assert own.omega == pytest.approx(omega, rel=1e-3)
+    assert own.modal.omega[heave] == pytest.approx(own.omega, rel=1e-5)  # the fixed point
+    zeta_radiation = own.modal.zeta_by_mechanism["hydrodynamic_radiation"][heave]
+    assert zeta_radiation == pytest.approx(length * section.damping / (2 * omega * inertia), rel=2e-3)
+    assert zeta_radiation > 0.1  # the waves matter at a ship model's heave frequency

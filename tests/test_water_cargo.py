@@ -195,3 +195,31 @@ def test_per_mode_j_check_reports_the_single_j_simplification():
         assert r["frequency_hz_own_j"] / r["frequency_hz_single_j"] == pytest.approx(expected, rel=1e-6)
     assert rows[0]["frequency_hz_own_j"] == pytest.approx(rows[0]["frequency_hz_single_j"], rel=1e-12)
     assert rows[-1]["frequency_hz_own_j"] > 1.02 * rows[-1]["frequency_hz_single_j"]
+
+
+def test_radiation_switch_must_be_a_boolean_and_per_mode_follows_it(tmp_path):
+    from scenario_files import scenario_file
+    from virtualrig.paths import scenarios_dir
+    from virtualrig.scenario import load_scenario
+
+    base = (scenarios_dir() / "cort-model-air.toml").read_text(encoding="utf-8")
+    water = base.replace('medium = "air"', 'medium = "water"') + "\n[condition.water]\narea_coefficient = 0.926\n"
+    path = scenario_file(tmp_path, water + 'radiation = "yes"\n')
+    with pytest.raises(InputError) as info:
+        load_scenario(path)
+    assert str(path) in str(info.value) and "condition.water.radiation" in str(info.value)
+    setup = load_scenario(scenario_file(tmp_path, water + "radiation = true\n")).water
+    assert setup.radiation and setup.per_mode
+    setup = load_scenario(scenario_file(tmp_path, water + "radiation = true\nper_mode = false\n")).water
+    assert setup.radiation and not setup.per_mode
+
+
+def test_radiation_where_the_waves_feel_the_bottom_is_refused():
+    """Deep-water radiation damping with a depth correction only where the waves do not feel the bottom."""
+    from virtualrig.water import water_lines
+
+    hull = load_hull(hull_file("cort"))
+    setup = WaterSetup(area_coefficient=0.926, depth=40.0, radiation=True)
+    water_lines(hull, setup, omega=2.0)  # ν h = 16: deep-water waves
+    with pytest.raises(InputError, match="feel the bottom"):
+        water_lines(hull, setup, omega=0.5)  # ν h = 1.0

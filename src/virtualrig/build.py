@@ -537,7 +537,8 @@ def _add_ground_elements(spec: mujoco.MjSpec, hull_model: HullModel,
     gravity = -float(spec.option.gravity[2])
     spring_default = spec.find_default("spring_site")
     sources = {"buoyancy": seg.buoyancy, "structural_viscous": seg.structural_viscous,
-               "hydrodynamic_viscous": seg.hydrodynamic_viscous, "support_viscous": seg.support_viscous}
+               "hydrodynamic_viscous": seg.hydrodynamic_viscous, "hydrodynamic_radiation": seg.hydrodynamic_radiation,
+               "support_viscous": seg.support_viscous}
     if np.any(seg.buoyancy[:, 0] <= 0):
         raise InputError("every segment needs a positive buoyancy spring (ρ g B): the hull would not float")
     for kind, table in sources.items():

@@ -15,6 +15,7 @@ channels; identification may use only the latter.
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -85,6 +86,11 @@ class Phase:
     info: dict = field(default_factory=dict)
 
 
+def phase_key(phase: Phase) -> int | str | None:
+    """The mode a phase measures: flexible mode number, rigid-body kind, or None (the survey)."""
+    return phase.mode if phase.mode is not None else phase.info.get("label")
+
+
 @dataclass(eq=False)
 class Experiment:
     """Everything a run produced."""
@@ -101,6 +107,28 @@ class Experiment:
     plans: dict[int, ForcePlan] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
     water_j_check: list[dict] = field(default_factory=list)
+    mode_models: dict = field(default_factory=dict)
+    """Per-mode models (:class:`ModeModel`) by flexible mode number or rigid-body kind, where the water is
+    evaluated per mode; the survey and every other mode use the fields above."""
+    survey_model: dict | None = None
+    """Where the survey's model has its water evaluated (with radiation)."""
+
+    def model_for(self, key: int | str | None) -> tuple[Hull, HullModel, ModalModel, ModalModel]:
+        """(hull, hull_model, modal, modal_driven) that mode ``key`` was measured on."""
+        own = self.mode_models.get(key)
+        if own is None:
+            return self.hull, self.hull_model, self.modal, self.modal_driven
+        return own.hull, own.hull_model, own.modal, own.modal_driven
+
+    @contextmanager
+    def measuring(self, key: int | str):
+        """Within this block the experiment's model is mode ``key``'s own, where it has one."""
+        kept = (self.hull, self.hull_model, self.modal, self.modal_driven)
+        self.hull, self.hull_model, self.modal, self.modal_driven = self.model_for(key)
+        try:
+            yield
+        finally:
+            self.hull, self.hull_model, self.modal, self.modal_driven = kept
 
     def phase(self, name: str) -> Phase:
         """A phase by name."""
@@ -174,8 +202,9 @@ def _exciter_template(scenario: Scenario, hull: Hull):
     return replace(template, **overrides)
 
 
-def condition_hull(scenario: Scenario) -> tuple[Hull, str]:
-    """The hull as tested.
+def condition_hull(scenario: Scenario, omega: float | None = None, nodes: int | None = None) -> tuple[Hull, str]:
+    """The hull as tested (``omega``, ``nodes``: where the water's coefficients are evaluated, see
+    :func:`virtualrig.water.water_lines`).
 
     A rigid hull keeps no structural damping.  In air the water's damping is gone, the added mass rides as
     weights and the support springs get their damping.  The Lewis-form model, where the scenario asks for
@@ -193,9 +222,10 @@ def condition_hull(scenario: Scenario) -> tuple[Hull, str]:
         # hull's structural damping (C_v of eq. 2-25 acts on absolute velocity) is not carried over to it.
         hull = hull.with_damping(structural_viscous=0.0)
     if scenario.water is not None:  # in air: the weights are sized from the same water model
-        hull = with_water(hull, scenario.water)
+        hull = with_water(hull, scenario.water, omega, nodes)
     if scenario.medium == "air":
-        return hull.with_damping(hydrodynamic_viscous=0.0, support_viscous=scenario.support_damping), "weights"
+        return hull.with_damping(hydrodynamic_viscous=0.0, hydrodynamic_radiation=0.0,
+                                 support_viscous=scenario.support_damping), "weights"
     return hull, "inertia"
 
 
@@ -209,8 +239,8 @@ def per_mode_j_check(exp: Experiment) -> list[dict]:
     from .water import townsin_j_factor, with_water
 
     sc = exp.scenario
-    if sc.water is None or sc.medium != "water" or sc.rigid:
-        return []
+    if sc.water is None or sc.medium != "water" or sc.rigid or sc.water.per_mode:
+        return []  # (with per-mode models every dwell already has its own J)
     base_hull = condition_hull(replace(sc, water=None))[0]
     own = modal_analysis(build(with_water(base_hull, sc.water), sc.segments, rigid=sc.rigid), SURVEY_MODES + 4)
     out = []
@@ -275,21 +305,115 @@ def _make_phase(exp: Experiment, name, kind, mode, chain: SensorChain, traj: Tra
     return Phase(name, kind, mode, times - t0, noisy, sigma, truth_t, eta, power, events, info)
 
 
-def setup_experiment(scenario: Scenario) -> Experiment:
-    """Build the model of a scenario and its modal models, before any phase runs."""
-    hull, added_mass_as = condition_hull(scenario)
+@dataclass(eq=False)
+class ModeModel:
+    """The model one mode is measured on, where the water is evaluated per mode (``[condition.water]
+    per_mode``): the coefficients at the mode's own frequency and its own J-factor.
+
+    Parameters
+    ----------
+    key
+        Flexible mode number, or ``"heave"`` / ``"pitch"`` for a rigid-body decay.
+    hull, hull_model, modal, modal_driven
+        As in :class:`Experiment`, for this mode.
+    omega
+        Circular frequency the water's coefficients are evaluated at, in rad/s (None without radiation).
+    nodes
+        Node count of the J-factor used (0: none, J = 1).
+    iterations
+        Model builds the frequency fixed point took.
+    """
+
+    key: int | str
+    hull: Hull
+    hull_model: HullModel
+    modal: ModalModel
+    modal_driven: ModalModel
+    omega: float | None
+    nodes: int
+    iterations: int
+
+    def describe(self) -> dict:
+        """The facts a results file keeps about this model."""
+        return {"evaluated_at_hz": None if self.omega is None else self.omega / (2 * np.pi), "j_factor_nodes": self.nodes,
+                "iterations": self.iterations}
+
+
+#: Relative change of the evaluation frequency at which the fixed point is taken as reached.
+FREQUENCY_FIXED_POINT = 1e-6
+MAX_FIXED_POINT_ITERATIONS = 12
+
+
+def _build_condition(scenario: Scenario, hull: Hull, added_mass_as: str) -> HullModel:
     template = _exciter_template(scenario, hull)
     exciters = [template.at(x) for x in scenario.exciters.stations]
     stations = list(scenario.instruments.stations)
-    hull_model = build(hull, scenario.segments, rigid=scenario.rigid, added_mass_as=added_mass_as,
-                       exciters=exciters, timestep=scenario.timestep, cargo=scenario.cargo, speed=scenario.speed,
-                       stations=stations + (list(_centres(hull, scenario)) if
-                                            scenario.instruments.segment_centres else []))
-    check_timestep(hull_model, scenario.source)
-    n_modes = SURVEY_MODES + 4 + len(exciters) + len(hull_model.cargo_dofs)  # cargo modes take slots too
+    return build(hull, scenario.segments, rigid=scenario.rigid, added_mass_as=added_mass_as,
+                 exciters=exciters, timestep=scenario.timestep, cargo=scenario.cargo, speed=scenario.speed,
+                 stations=stations + (list(_centres(hull, scenario)) if scenario.instruments.segment_centres else []))
+
+
+def _modal_pair(hull_model: HullModel) -> tuple[ModalModel, ModalModel]:
+    n_modes = SURVEY_MODES + 4 + len(hull_model.exciters) + len(hull_model.cargo_dofs)  # cargo modes take slots
     modal = modal_analysis(hull_model, n_modes)
     modal_driven = modal_analysis(hull_model, n_modes, exciter_state="driven")
     hull_model.set_exciter_state("driven")
+    return modal, modal_driven
+
+
+def mode_index(modal: ModalModel, key: int | str) -> int:
+    """Index in ``modal`` of flexible mode ``key`` (1 = 2-node), or of the rigid-body mode of that kind."""
+    if isinstance(key, str):
+        return next(int(n) for n in modal.hull_modes if modal.kinds[n] == key)
+    return modal.flexible_index(key)
+
+
+def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = None) -> ModeModel:
+    """The condition's model with the water evaluated at mode ``key``'s own frequency (a fixed point).
+
+    The coefficients depend on ω and the mode's frequency on the coefficients: starting from the
+    high-frequency model's frequency, the model is rebuilt at the frequency it gives (held masses, the
+    decay's state) until that changes by less than :data:`FREQUENCY_FIXED_POINT`.  Without radiation the
+    coefficients do not depend on ω and one build (with the mode's J) is all.
+    """
+    water = scenario.water
+    omega = None
+    iterations = 0
+    if water is not None and water.radiation:
+        def mode_omega(sc: Scenario, at: float | None) -> float:
+            hull_model = _build_condition(sc, *condition_hull(sc, at, nodes))
+            modal = modal_analysis(hull_model, SURVEY_MODES + 4 + len(hull_model.exciters) + len(hull_model.cargo_dofs))
+            return float(modal.omega[mode_index(modal, key)])
+
+        omega = mode_omega(replace(scenario, water=replace(water, radiation=False)), None)
+        for count in range(1, MAX_FIXED_POINT_ITERATIONS + 1):
+            iterations = count
+            new = mode_omega(scenario, omega)
+            converged = abs(new / omega - 1) < FREQUENCY_FIXED_POINT
+            omega = new
+            if converged:
+                break
+        else:
+            raise SimulationError(f"{scenario.source}: the water's coefficients for mode {key} found no frequency "
+                                  f"fixed point in {MAX_FIXED_POINT_ITERATIONS} builds (last {omega:.6g} rad/s)")
+    hull, how = condition_hull(scenario, omega, nodes)
+    hull_model = _build_condition(scenario, hull, how)
+    check_timestep(hull_model, scenario.source)
+    modal, modal_driven = _modal_pair(hull_model)
+    used = nodes if nodes is not None else (water.j_factor_nodes if water is not None else 0)
+    return ModeModel(key, hull, hull_model, modal, modal_driven, omega, used, iterations)
+
+
+def _survey_key(scenario: Scenario) -> int | str:
+    """The mode the survey's (single) model is evaluated at: the J-factor's mode, or heave for a rigid hull."""
+    return "heave" if scenario.rigid or scenario.water is None else scenario.water.j_factor_nodes - 1
+
+
+def setup_experiment(scenario: Scenario) -> Experiment:
+    """Build the model of a scenario and its modal models, before any phase runs."""
+    main = evaluated_condition(scenario, _survey_key(scenario))
+    hull, hull_model, modal, modal_driven = main.hull, main.hull_model, main.modal, main.modal_driven
+    exciters = [e.spec for e in hull_model.exciters]
     from .instruments import channel_list
 
     rate = scenario.instruments.sample_rate or 5.0 * distinct_frequencies(modal, SURVEY_MODES)[-1][0]
@@ -298,8 +422,11 @@ def setup_experiment(scenario: Scenario) -> Experiment:
 
     distinct = distinct_frequencies(modal, SURVEY_MODES)
     warnings = local_resonance_warnings(exciters, (distinct[0][0], distinct[-1][0]))
-    return Experiment(scenario=scenario, hull=hull, hull_model=hull_model, modal=modal, modal_driven=modal_driven,
-                      channels=channel_list(hull_model), sample_rate=chain.sample_rate, warnings=warnings)
+    exp = Experiment(scenario=scenario, hull=hull, hull_model=hull_model, modal=modal, modal_driven=modal_driven,
+                     channels=channel_list(hull_model), sample_rate=chain.sample_rate, warnings=warnings)
+    if scenario.water is not None and scenario.water.radiation:
+        exp.survey_model = main.describe()
+    return exp
 
 
 def check_timestep(hull_model: HullModel, source: str = "") -> None:
@@ -416,8 +543,39 @@ def survey_frequency(exp: Experiment, mode: int) -> float:
     return float(f_model)
 
 
+def prepare_mode_model(exp: Experiment, key: int | str) -> None:
+    """Give mode ``key`` its own model where the water is evaluated per mode (its J, its frequency).
+
+    Flexible modes get the J-factor of their node count; rigid-body modes none (J = 1, strip theory).  The
+    model keeps the survey model's time step, so every phase has the same sample clock.
+    """
+    water = exp.scenario.water
+    if water is None or not water.per_mode or key in exp.mode_models:
+        return
+    nodes = 0 if isinstance(key, str) else key + 1
+    sc = replace(exp.scenario, timestep=float(exp.hull_model.model.opt.timestep))
+    exp.mode_models[key] = evaluated_condition(sc, key, nodes)
+
+
 def run_dwell_and_decay(exp: Experiment, mode: int, index: int, progress=None) -> tuple[Phase, Phase]:
-    """Dwell on one flexible mode until steady, record, stop at a turning point, record the decay."""
+    """Dwell on one flexible mode until steady, record, stop at a turning point, record the decay.
+
+    Where the water is evaluated per mode, both run on the mode's own model (:func:`prepare_mode_model`).
+    """
+    prepare_mode_model(exp, mode)
+    f_survey = survey_frequency(exp, mode)
+    own = exp.mode_models.get(mode)
+    if own is not None:
+        # The survey ran on the survey's model; the dwell is tuned on the mode's own: its frequency, moved by
+        # the survey's own error against the survey's model (what a tester's survey would have found).
+        main = exp.modal_driven
+        f_survey *= float(own.modal_driven.frequency_hz[own.modal_driven.flexible_index(mode)]
+                          / main.frequency_hz[main.flexible_index(mode)])
+    with exp.measuring(mode):
+        return _dwell_and_decay(exp, mode, index, f_survey, progress)
+
+
+def _dwell_and_decay(exp: Experiment, mode: int, index: int, f_survey: float, progress) -> tuple[Phase, Phase]:
     sc, hm = exp.scenario, exp.hull_model
     hm.set_exciter_state("driven")
     lin = linearise(hm)
@@ -428,7 +586,7 @@ def run_dwell_and_decay(exp: Experiment, mode: int, index: int, progress=None) -
                             "the model keeps its exciters at the scenario's stations")
     plan = make_plan(exp.modal_driven, lin, mode, exciters, amplitude=sc.sequence.dwell_amplitude,
                      level=sc.sequence.dwell_drive_level)
-    f_dwell = survey_frequency(exp, mode)
+    f_dwell = f_survey
     omega = 2 * np.pi * f_dwell
     plan = replace(plan, omega=omega)
     exp.plans[mode] = plan
@@ -512,6 +670,13 @@ def run_rigid_decay(exp: Experiment, n: int, index: int, progress=None) -> Phase
     This is how a rigid model's heave and pitch damping are measured in a tank (section 3.3.4: "rigid-model
     values for rigid-body modes"); the exciters' moving masses stay held, so they add their mass only.
     """
+    key = exp.modal.kinds[n]
+    prepare_mode_model(exp, key)
+    with exp.measuring(key):
+        return _rigid_decay(exp, mode_index(exp.modal, key), index, progress)
+
+
+def _rigid_decay(exp: Experiment, n: int, index: int, progress) -> Phase:
     sc, hm, modal = exp.scenario, exp.hull_model, exp.modal
     label = modal.label(n)
     hm.set_exciter_state("held", np.zeros(sum(e.is_moving_mass for e in hm.exciters)))

@@ -96,7 +96,9 @@ def decay_figure(exp: Experiment, path: Path) -> Path:
 def write_figures(exp: Experiment, out_dir: str | Path) -> list[Path]:
     """All run figures under ``out_dir/figures``."""
     folder = Path(out_dir) / "figures"
-    paths = [frf_figure(exp, folder / "frf.png"), shapes_figure(exp, folder / "shapes.png")]
+    paths = [frf_figure(exp, folder / "frf.png")]
+    if exp.survey.get("modes"):  # a heavily damped rigid pair can leave the survey without a clear peak
+        paths.append(shapes_figure(exp, folder / "shapes.png"))
     if any(p.kind == "dwell" for p in exp.phases):
         paths.append(dwell_figure(exp, folder / "dwell.png"))
     if any(p.kind in ("decay", "rigid_decay") for p in exp.phases):

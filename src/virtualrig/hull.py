@@ -42,6 +42,10 @@ class HullDamping:
         Viscous structural damping C_v on absolute velocity (eq. 2-25), in N·s/m².
     hydrodynamic_viscous
         Viscous hydrodynamic damping on absolute velocity, in N·s/m².
+    hydrodynamic_radiation
+        Radiation (wave) damping of the sections, on absolute velocity, in N·s/m²: strip theory's b₃₃(x) at
+        the frequency the model is evaluated at (:mod:`virtualrig.radiation`).  Not read from hull files: the
+        water model sets it.
     support_viscous
         Damping of the support springs of an in-air test (SSC-306 section 3.5.5.1), on absolute velocity,
         in N·s/m².  Not read from hull files: a test condition sets it (it belongs to the rig, not the hull).
@@ -50,6 +54,7 @@ class HullDamping:
     kelvin_voigt: LineProperty = field(default_factory=lambda: LineProperty.uniform(0.0))
     structural_viscous: LineProperty = field(default_factory=lambda: LineProperty.uniform(0.0))
     hydrodynamic_viscous: LineProperty = field(default_factory=lambda: LineProperty.uniform(0.0))
+    hydrodynamic_radiation: LineProperty = field(default_factory=lambda: LineProperty.uniform(0.0))
     support_viscous: LineProperty = field(default_factory=lambda: LineProperty.uniform(0.0))
 
 
@@ -165,7 +170,7 @@ class SegmentedHull:
         Kelvin–Voigt rotational damper of each joint, in N·m·s/rad.
     shear_stiffness
         Shear spring of each joint, in N/m, or None.
-    buoyancy, structural_viscous, hydrodynamic_viscous, support_viscous
+    buoyancy, structural_viscous, hydrodynamic_viscous, hydrodynamic_radiation, support_viscous
         Per segment (K, x̄, d): two equal point elements of K/2 each at x̄ ± d that carry the segment's
         share of the line quantity (see :func:`virtualrig.lines.two_point_equivalent`); K in N/m or N·s/m.
     """
@@ -184,6 +189,7 @@ class SegmentedHull:
     buoyancy: np.ndarray
     structural_viscous: np.ndarray
     hydrodynamic_viscous: np.ndarray
+    hydrodynamic_radiation: np.ndarray
     support_viscous: np.ndarray
 
     @property
@@ -272,6 +278,7 @@ def segment(hull: Hull, n_segments: int = DEFAULT_SEGMENTS) -> SegmentedHull:
         buoyancy=ground(hull.buoyancy_spring),
         structural_viscous=ground(hull.damping.structural_viscous),
         hydrodynamic_viscous=ground(hull.damping.hydrodynamic_viscous),
+        hydrodynamic_radiation=ground(hull.damping.hydrodynamic_radiation),
         support_viscous=ground(hull.damping.support_viscous),
     )
 

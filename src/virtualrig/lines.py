@@ -66,6 +66,11 @@ class LineProperty:
         """Evaluate at positions ``x`` (m)."""
         return np.interp(x, self.x, self.values)
 
+    def plus(self, other: LineProperty) -> LineProperty:
+        """The sum of two distributions, exact: linear between the union of both sets of stations."""
+        x = np.union1d(self.x, other.x)
+        return LineProperty(x, self(x) + other(x))
+
     def scaled(self, length_factor: float, value_factor: float) -> LineProperty:
         """The same distribution on a hull ``length_factor`` times as long, values times ``value_factor``."""
         return LineProperty(self.x * length_factor, self.values * value_factor)

@@ -314,6 +314,14 @@ def modal_analysis(hull_model: HullModel, n_modes: int = DEFAULT_MODES, *, excit
             kinds.append("bending")
             nodes.append(count)
         hull_count += 1
+    rigid = [n for n, k in enumerate(kinds) if k in ("heave", "pitch")]
+    if len(rigid) == 2 and kinds[rigid[0]] == kinds[rigid[1]]:
+        # A strongly coupled pair (speed terms, heavy wave damping) can give both shapes the same node count:
+        # the one that translates more is the heave.
+        share = [abs(np.mean(deflection[:, n])) / np.mean(np.abs(deflection[:, n])) for n in rigid]
+        heave = rigid[int(np.argmax(share))]
+        for n in rigid:
+            kinds[n] = "heave" if n == heave else "pitch"
     peak = np.max(np.abs(deflection), axis=0)
     modal_mass = 1.0 / peak**2
 
@@ -428,7 +436,7 @@ def mechanism_damping_matrices(hull_model: HullModel) -> dict[str, np.ndarray]:
     """The damping matrix of each mechanism in the model's current exciter state (N·s/m per DOF pair).
 
     Keys: ``kelvin_voigt`` (joint dampers), ``structural_viscous``, ``hydrodynamic_viscous``,
-    ``support_viscous`` (ground dampers), ``exciters`` (the centring or holding loops of the moving
+    ``hydrodynamic_radiation``, ``support_viscous`` (ground dampers), ``exciters`` (the centring or holding loops of the moving
     masses), ``cargo`` (the cargo beds' dampers) and ``forward_speed`` (the symmetric part of the speed
     damping: the transom term).  Their sum is the damping of :func:`linearise`; the power each dissipates
     is vᵀ C v.  (Coulomb friction of bulk cargo is not linear and is not among them.)

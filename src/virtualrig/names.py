@@ -17,8 +17,9 @@ SHEAR_PATTERN = r"shear_(\d+)"
 CENTRE_SITE_PATTERN = r"segment_(\d+)_centre"
 JOINT_SITE_PATTERN = r"joint_(\d+)"
 #: Ground elements: buoyancy springs and viscous dampers, two per segment (aft and forward point).
-GROUND_PATTERN = r"(buoyancy|structural_viscous|hydrodynamic_viscous|support_viscous)_(\d+)_(aft|fwd)"
-GROUND_KINDS = ("buoyancy", "structural_viscous", "hydrodynamic_viscous", "support_viscous")
+GROUND_PATTERN = (r"(buoyancy|structural_viscous|hydrodynamic_viscous|hydrodynamic_radiation|support_viscous)"
+                  r"_(\d+)_(aft|fwd)")
+GROUND_KINDS = ("buoyancy", "structural_viscous", "hydrodynamic_viscous", "hydrodynamic_radiation", "support_viscous")
 
 
 def segment(i: int) -> str:

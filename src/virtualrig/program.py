@@ -40,7 +40,8 @@ COMPONENT_TOLERANCE = 0.05
 FREQUENCY_MATCH = 0.01
 COMPONENT_KINDS = ("structural", "hydrodynamic", "cargo", "forward_speed")
 #: The mechanisms whose uncoupled ζ is each component's truth.
-TRUTH_MECHANISMS = {"structural": ("kelvin_voigt", "structural_viscous"), "hydrodynamic": ("hydrodynamic_viscous",),
+TRUTH_MECHANISMS = {"structural": ("kelvin_voigt", "structural_viscous"),
+                    "hydrodynamic": ("hydrodynamic_viscous", "hydrodynamic_radiation"),
                     "cargo": ("cargo",), "forward_speed": ("forward_speed",)}
 #: The decay method whose ζ the separation uses (the lowest-variance one, issue 5).
 SEPARATION_METHOD = "decaying_cosine"

@@ -120,10 +120,13 @@ def record(exp: Experiment, path: str | Path, *, spawn: bool = False) -> Path:
 
 
 def _log_motion(rec, exp: Experiment, phase, t0: float, factor: float) -> None:
+    from .experiment import phase_key
+
     hm = exp.hull_model
+    modal = exp.model_for(phase_key(phase))[2]  # the phase's own model, where it had one
     stride = max(1, int(np.ceil(len(phase.truth_times) / MAX_FRAMES_PER_PHASE)))
     # Rebuild generalised positions from the modal coordinates of the hull modes (exact for the recorded modes).
-    q = phase.modal_coordinates[::stride] @ exp.modal.shapes[:, exp.modal.hull_modes].T
+    q = phase.modal_coordinates[::stride] @ modal.shapes[:, modal.hull_modes].T
     z, pitch = _segment_poses(exp, q, factor)
     times = rr.TimeColumn("run_time", duration=t0 + phase.truth_times[::stride])
     centres = hm.segmented.centres

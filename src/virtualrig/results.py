@@ -88,7 +88,7 @@ def truth_purity(exp: Experiment, phase: Phase) -> float:
     w = (phase.truth_times >= phase.info["record_start_s"]) & (phase.truth_times < phase.info["stop_s"])
     omega = 2 * np.pi * phase.info["frequency_hz"]
     amp = harmonic_amplitudes(phase.truth_times[w], phase.modal_coordinates[w], omega)
-    modal = exp.modal
+    modal = exp.model_for(phase.mode)[2]
     energy = 0.25 * (modal.omega[modal.hull_modes] ** 2 + omega**2) * np.abs(amp) ** 2
     target = list(modal.hull_modes).index(modal.flexible_index(phase.mode))
     return float(energy[target] / energy.sum())
@@ -127,11 +127,18 @@ def results_dict(exp: Experiment) -> dict:
                           "duration_s": p.info["duration_s"], "initial_deflection_m": p.info["initial_deflection_m"]})
     from .report import flexible_mode_number
 
-    truth_modes = [{"index": int(n) + 1, "label": modal.label(n), "flexible_mode": flexible_mode_number(modal, n),
-                    "frequency_hz": float(modal.frequency_hz[n]), "zeta": float(modal.zeta[n]),
-                    "zeta_uncoupled": float(modal.zeta_modal[n]),
-                    "zeta_by_mechanism": {k: float(v[n]) for k, v in modal.zeta_by_mechanism.items()}}
-                   for n in modal.hull_modes]
+    truth_modes = []
+    for n in modal.hull_modes:
+        key = own_model_key(exp, modal, n)
+        own = exp.mode_models.get(key)
+        m, k = (modal, n) if own is None else (own.modal, _own_index(own.modal, key))
+        record = {"index": int(n) + 1, "label": modal.label(n), "flexible_mode": flexible_mode_number(modal, n),
+                  "frequency_hz": float(m.frequency_hz[k]), "zeta": float(m.zeta[k]),
+                  "zeta_uncoupled": float(m.zeta_modal[k]),
+                  "zeta_by_mechanism": {name: float(v[k]) for name, v in m.zeta_by_mechanism.items()}}
+        if own is not None:
+            record["own_model"] = own.describe()
+        truth_modes.append(record)
     return {
         "schema_version": RESULTS_VERSION,
         "scenario": {"name": sc.name, "title": sc.title, "source": sc.source, "hull": exp.hull.name,
@@ -153,6 +160,8 @@ def results_dict(exp: Experiment) -> dict:
         "decay": decay,
         "rigid_decays": rigid,
         "water_j_check": exp.water_j_check,
+        "water_evaluation": {"survey_model": exp.survey_model,
+                             "mode_models": [{"mode": k} | v.describe() for k, v in exp.mode_models.items()]},
         "limits": limits,
         "ground_truth": {"modes": truth_modes, "dwell": truth_dwell, "damping": damping_truth(exp),
                          "note": "from the linear model with the moving masses held (the decay's modes); "
@@ -173,16 +182,51 @@ def damping_truth(exp: Experiment) -> dict:
     return {"grid_m": grid.tolist(), "kelvin_voigt_s": d.kelvin_voigt(grid).tolist(),
             "structural_viscous_N_s_m2": d.structural_viscous(grid).tolist(),
             "hydrodynamic_viscous_N_s_m2": d.hydrodynamic_viscous(grid).tolist(),
+            "hydrodynamic_radiation_N_s_m2": d.hydrodynamic_radiation(grid).tolist(),
             "support_viscous_N_s_m2": d.support_viscous(grid).tolist(),
             "viscous_table": _viscous_table(d)}
 
 
 def _viscous_table(damping) -> dict:
     """All viscous damping to ground at the union of the breakpoints: exact, steps and all."""
-    parts = (damping.structural_viscous, damping.hydrodynamic_viscous, damping.support_viscous)
+    parts = (damping.structural_viscous, damping.hydrodynamic_viscous, damping.hydrodynamic_radiation,
+             damping.support_viscous)
     x = np.unique(np.concatenate([p.x for p in parts]))
     total = sum(p(x) for p in parts)
     return {"x_m": x.tolist(), "N_s_m2": np.asarray(total, dtype=float).tolist()}
+
+
+def own_model_key(exp: Experiment, modal, n: int) -> int | str:
+    """The key of mode n of ``modal`` among the experiment's per-mode models."""
+    from .report import flexible_mode_number
+
+    flexible = flexible_mode_number(modal, n)
+    return flexible if flexible is not None else modal.kinds[n]
+
+
+def _own_index(modal, key) -> int:
+    from .experiment import mode_index
+
+    return mode_index(modal, key)
+
+
+def _mode_records_with_own(exp: Experiment, driven: bool, grid, stations, exciters) -> list[dict]:
+    """The hull modes' records, each from the model its mode was measured on (its own, where it had one)."""
+    modal = exp.modal_driven if driven else exp.modal
+    records = _mode_records(modal, exp.hull_model, exp.hull, grid, stations, exciters)
+    for k, n in enumerate(modal.hull_modes):
+        key = own_model_key(exp, modal, n)
+        own = exp.mode_models.get(key)
+        if own is None:
+            continue
+        own_modal = own.modal_driven if driven else own.modal
+        index = _own_index(own_modal, key)
+        # A copy of the own model's modal model restricted to this mode, as one record.
+        record = _mode_records(own_modal, own.hull_model, own.hull, grid, stations, exciters,
+                               only=[index])[0]
+        records[k] = record | {"index": records[k]["index"], "own_model": own.describe(),
+                               "mass_per_length_kg_m": own.hull.total_mass(grid).tolist()}
+    return records
 
 
 def modal_model_dict(exp: Experiment) -> dict:
@@ -192,14 +236,14 @@ def modal_model_dict(exp: Experiment) -> dict:
     exciters and on a grid along the hull; bending moment per unit modal coordinate at the joints; the mass
     and buoyancy distributions.  The dwell's (driven-mass) modes.
     """
-    modal, hm, hull = exp.modal_driven, exp.hull_model, exp.hull
+    hm, hull = exp.hull_model, exp.hull
     # The segment boundaries are grid points, so that a rigid segment's linear shape is exactly the
     # piecewise-linear interpolation of the grid values (the distribution's integrals are then exact).
     grid = np.union1d(np.linspace(0.0, hull.length, GRID_POINTS), hm.segmented.edges)
     stations = np.array(hm.stations)
     exciters = np.array([e.spec.x for e in hm.exciters])
-    modes = _mode_records(modal, hm, hull, grid, stations, exciters)
-    held = _mode_records(exp.modal, hm, hull, grid, stations, exciters)
+    modes = _mode_records_with_own(exp, True, grid, stations, exciters)
+    held = _mode_records_with_own(exp, False, grid, stations, exciters)
     mass = hull.total_mass  # structural plus added (in air the weights carry the added mass)
     return {"normalisation": "mass-normalised: phi^T M phi = 1 (deflection in m per unit modal coordinate)",
             "stations_m": stations.tolist(), "exciters_m": exciters.tolist(),
@@ -211,13 +255,13 @@ def modal_model_dict(exp: Experiment) -> dict:
             "held_modes": held, "held_note": "the decay's modes: the same hull with the moving masses held"}
 
 
-def _mode_records(modal, hm, hull, grid, stations, exciters) -> list[dict]:
+def _mode_records(modal, hm, hull, grid, stations, exciters, only=None) -> list[dict]:
     shapes_grid = modal.deflection_at(grid)
     # Slope on the grid: the segment slope at each point (rigid segments).
     seg = np.clip(np.searchsorted(hm.segmented.edges, grid, side="right") - 1, 0, hm.n_segments - 1)
     slopes_grid = modal.centre_jac_slope[seg] @ modal.shapes
     modes = []
-    for n in modal.hull_modes:
+    for n in (modal.hull_modes if only is None else only):
         modes.append({"index": int(n) + 1, "label": modal.label(n), "flexible_mode": _flexible(modal, n),
                       "frequency_hz": float(modal.frequency_hz[n]),
                       "deflection_at_stations": modal.deflection_at(stations)[:, n].tolist(),

@@ -23,6 +23,9 @@ Schema version 1::
     depth = "40 m"                            # finite water (first-order image correction)
     draught = "8.5 m"                         # default: the hull's
     j_factor_nodes = 2                        # whose Townsin J reduces the 2-D added mass
+    radiation = true                          # frequency-dependent added mass and wave damping (Ursell–Tasai)
+    per_mode = true                           # each mode on its own model: its J, its frequency (default:
+                                              # as radiation)
 
     [[cargo]]                                 # any number; mass taken out of the loaded hull (same draft)
     kind = "bulk"                             # solid, bulk, liquid, equipment, empty
@@ -90,7 +93,8 @@ _TOP = {"schema_version", "name", "title", "notes", "seed", "hull", "condition",
 _TABLES = {
     "hull": {"file", "segments", "rigid", "timestep"},
     "condition": {"medium", "support_damping", "water", "speed", "froude_number"},
-    "condition.water": {"added_mass", "density", "area_coefficient", "draught", "depth", "j_factor_nodes"},
+    "condition.water": {"added_mass", "density", "area_coefficient", "draught", "depth", "j_factor_nodes",
+                        "radiation", "per_mode"},
     "exciters": {"kind", "stations", "moving_mass", "stroke", "force_rating", "frame_mass", "mount_stiffness",
                  "mount_damping", "survey_exciter", "placement"},
     "instruments": {"stations", "sample_rate", "snr_db", "acceleration_noise_density",
@@ -471,10 +475,16 @@ def _water(r: _Reader, medium: str) -> WaterSetup | None:
     if isinstance(sigma, bool) or not isinstance(sigma, int | float) or not 0 < sigma <= 1:
         raise r.err(f"must be a section area coefficient between 0 and 1, got {sigma!r}",
                     "condition.water.area_coefficient")
+    switches = {}
+    for key, default in (("radiation", False), ("per_mode", table.get("radiation", False))):
+        value = table.get(key, default)
+        if not isinstance(value, bool):
+            raise r.err(f"must be true or false, got {value!r}", f"condition.water.{key}")
+        switches[key] = value
     return WaterSetup(density=r.quantity("condition.water.density", "density", WaterSetup.density),
                       area_coefficient=float(sigma), draught=r.quantity("condition.water.draught", "length"),
                       depth=r.quantity("condition.water.depth", "length"),
-                      j_factor_nodes=r.integer("condition.water.j_factor_nodes", 2, minimum=2))
+                      j_factor_nodes=r.integer("condition.water.j_factor_nodes", 2, minimum=2), **switches)
 
 
 def _entry_quantity(r: _Reader, entry: dict, key: str, k: str, dimension: str, default=None, positive=True):

@@ -70,7 +70,8 @@ def speed_matrices(hull_model, speed: float) -> tuple[np.ndarray, np.ndarray]:
         raise ModelError("forward speed needs the hull in water (added mass as inertia), not the in-air rig")
     seg = hull_model.segmented
     _, jac_w, jac_s, is_centre = station_jacobians(hull_model)
-    added, hydro = hull.added_mass, hull.damping.hydrodynamic_viscous
+    added = hull.added_mass
+    hydro = hull.damping.hydrodynamic_viscous.plus(hull.damping.hydrodynamic_radiation)
     stern = None
     for i, (jw, js) in enumerate(zip(jac_w[is_centre], jac_s[is_centre], strict=True)):
         a, b = seg.edges[i], seg.edges[i + 1]

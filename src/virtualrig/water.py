@@ -13,8 +13,14 @@ Model and its limits
 
   which is π ρ B²/8 for a semicircle (a₁ = a₃ = 0) and, for any half-ellipse (a₃ = 0), depends on the beam
   alone.  The high-frequency limit is the right one for hull vibration: at the 2-node frequency of the CORT,
-  ω²B/(2g) ≈ 5, and higher modes are further out.  Radiation (wave) damping vanishes in the same limit and
-  is not modelled here: the hull file's viscous hydrodynamic damping carries the water's damping.
+  ω²B/(2g) ≈ 5, and higher modes are further out.  Radiation (wave) damping vanishes in the same limit.
+* **Radiation** (``radiation = true``): the added mass m₃₃(x, ω) and the wave damping b₃₃(x, ω) of every
+  section at the frequency ω the model is evaluated at, from the Ursell–Tasai multipole solution
+  (:mod:`virtualrig.radiation`).  A time-domain model carries constant coefficients, so frequency
+  dependence is honoured by evaluating them at each measured mode's own frequency (the experiment builds
+  one model per mode, :func:`virtualrig.experiment.mode_model`), not by a Cummins memory model: each dwell
+  and decay is then exact at its frequency, and the survey (a sweep) runs on the model evaluated at the
+  J-factor's mode.  The J-factor reduces the added mass only; the damping is strip theory's own.
 * **3-D reduction** (J-factor): Townsin's fit for ship forms, as quoted in ship-vibration texts,
   Jₙ = 1.02 − 3 (1.2 − 1/n) B/L for the n-node mode.  One segmented model carries one added-mass
   distribution, so one mode's J is applied to all (the scenario chooses which; the 2-node mode by
@@ -31,7 +37,8 @@ Model and its limits
   double body).  For a semicircle of radius a that is a factor 1 + π²a²/(12h²).  It is first order in
   (draught/h)²: good to a few per cent for h > 3 T; beyond that the correction is refused rather than
   extrapolated.  SSC-306 section 3.6.1 (Figs. 3-2 to 3-5, Volcy) shows the frequencies falling as the
-  water gets shallower, the same sign.
+  water gets shallower, the same sign.  With radiation, the damping stays the deep-water value: that is
+  refused unless the waves at ω do not feel the bottom (ν h ≥ π, where tanh νh > 0.996).
 """
 
 from __future__ import annotations
@@ -152,7 +159,14 @@ class WaterSetup:
     depth
         Water depth, in m, or None for deep water.
     j_factor_nodes
-        The mode (by node count) whose J-factor reduces the whole distribution.
+        The mode (by node count) whose J-factor reduces the whole distribution (of the survey's model; with
+        ``per_mode`` each mode's own model has its own).
+    radiation
+        Frequency-dependent added mass and radiation damping of the sections (Ursell–Tasai), instead of the
+        high-frequency added mass alone.
+    per_mode
+        Each dwelt or decayed mode runs on its own model: its own J-factor, and (with ``radiation``) the
+        coefficients at its own frequency.
     """
 
     density: float = SEA_WATER_DENSITY
@@ -160,30 +174,67 @@ class WaterSetup:
     draught: float | None = None
     depth: float | None = None
     j_factor_nodes: int = 2
+    radiation: bool = False
+    per_mode: bool = False
 
 
-def lewis_added_mass_line(hull: Hull, setup: WaterSetup) -> LineProperty:
-    """m_a(x) from Lewis forms on the hull's waterline beam B(x) = k(x)/(ρg), J-reduced, depth-corrected, in kg/m.
+def water_lines(hull: Hull, setup: WaterSetup, omega: float | None = None,
+                nodes: int | None = None) -> tuple[LineProperty, LineProperty]:
+    """Added mass m_a(x) in kg/m and radiation damping b(x) in N·s/m² of the hull's sections in this water.
 
     The beam at each station comes from the buoyancy spring (eq. 3-7 read backwards), so the added mass and
     the buoyancy always describe the same waterline.
+
+    Parameters
+    ----------
+    hull
+        The hull (its buoyancy springs give the beams).
+    setup
+        The water.
+    omega
+        Frequency the coefficients are evaluated at, in rad/s; needed with ``setup.radiation`` (else the
+        high-frequency limit is used and b = 0).
+    nodes
+        Node count of the mode whose J-factor reduces the added mass (default ``setup.j_factor_nodes``); 0 for
+        none (J = 1, strip theory's 2-D values: the rigid-body modes).
     """
+    from .errors import ModelError
+    from .radiation import section_radiation
+
     draught = setup.draught if setup.draught is not None else hull.draught
     if draught is None:
         raise InputError(f"water model: hull {hull.name!r} has no draught; give [condition.water].draught")
+    if setup.radiation and omega is None:
+        raise ModelError("water model with radiation: the coefficients need the frequency they are evaluated at")
     x = hull.buoyancy_spring.x
     beams = hull.buoyancy_spring.values / (setup.density * STANDARD_GRAVITY)
-    j = townsin_j_factor(setup.j_factor_nodes, float(np.max(beams)), hull.length)
-    values = []
+    nodes = setup.j_factor_nodes if nodes is None else nodes
+    j = 1.0 if nodes == 0 else townsin_j_factor(nodes, float(np.max(beams)), hull.length)
+    if setup.radiation and setup.depth is not None:
+        nu_h = omega**2 / STANDARD_GRAVITY * setup.depth
+        if nu_h < np.pi:
+            raise InputError(f"water model: radiation damping is deep-water strip theory; at {omega / (2 * np.pi):.4g} Hz "
+                             f"and depth {setup.depth:.4g} m the waves feel the bottom (ν h must be at least π, got "
+                             f"{nu_h:.3g}); leave radiation out or the depth")
+    added, damping = [], []
     for b in beams:
-        deep = lewis_added_mass(b, draught, setup.area_coefficient, setup.density)
+        if setup.radiation:
+            section = section_radiation(b, draught, setup.area_coefficient, omega, setup.density)
+            deep, wave = section.added_mass, section.damping
+        else:
+            deep, wave = lewis_added_mass(b, draught, setup.area_coefficient, setup.density), 0.0
         if setup.depth is not None:
             deep = shallow_water_added_mass(deep, setup.area_coefficient * b * draught, setup.depth, draught,
                                             setup.density)
-        values.append(j * deep)
-    return LineProperty(x, np.array(values))
+        added.append(j * deep)
+        damping.append(wave)
+    return LineProperty(x, np.array(added)), LineProperty(x, np.array(damping))
 
 
-def with_water(hull: Hull, setup: WaterSetup) -> Hull:
-    """The hull with its added mass replaced by the Lewis-form model of ``setup``."""
-    return replace(hull, added_mass=lewis_added_mass_line(hull, setup))
+def with_water(hull: Hull, setup: WaterSetup, omega: float | None = None, nodes: int | None = None) -> Hull:
+    """The hull with its added mass (and, with radiation, its wave damping) from the water model.
+
+    See :func:`water_lines` for ``omega`` and ``nodes``.
+    """
+    added, wave = water_lines(hull, setup, omega, nodes)
+    return replace(hull, added_mass=added).with_damping(hydrodynamic_radiation=wave)

@@ -53,6 +53,7 @@ def true_interval_means(truth: dict, edges: np.ndarray) -> list[float]:
         x = np.array(truth["grid_m"])
         c = np.add(truth["structural_viscous_N_s_m2"], truth["hydrodynamic_viscous_N_s_m2"])
         c = c + np.asarray(truth.get("support_viscous_N_s_m2", 0.0))
+        c = c + np.asarray(truth.get("hydrodynamic_radiation_N_s_m2", 0.0))
     return [linear_integral(x, c, a, b) / (b - a) for a, b in zip(edges[:-1], edges[1:], strict=True)]
 
 
