@@ -238,11 +238,11 @@ def test_in_water_modal_model_and_simulation_agree(reduced):
         for mode in condition["modes"]:
             assert mode["zeta_by_method"]["decaying_cosine"] == pytest.approx(mode["truth_zeta"], rel=0.01), (name, mode)
         survey = json.loads((out / "conditions" / name / "results.json").read_text())["survey"]["modes"]
-        # Bending modes only: at speed the heave-pitch pair is coupled by the speed terms, and its peaks sit at
-        # the complex modes' frequencies, not at the undamped ones the survey lists beside them.
-        bending = [m for m in survey if any(k.endswith("-node") for k in m["kinds"])]
-        assert bending or name == "rigid"
-        assert all(abs(m["frequency_hz"] / m["model_frequency_hz"] - 1) < 0.005 for m in bending), name
+        # Every peak, heave and pitch included: at speed that pair is coupled by the speed terms and its peaks
+        # sit at the complex modes' |λ|/2π, which is what the survey lists beside them.
+        assert survey or name == "rigid"
+        assert all(m["kinds"] != ["unmatched"] for m in survey), (name, survey)
+        assert all(abs(m["frequency_hz"] / m["model_frequency_hz"] - 1) < 0.005 for m in survey), (name, survey)
 
 
 def test_programme_writes_one_recording_per_condition(tmp_path):

@@ -447,10 +447,14 @@ def _centres(hull: Hull, scenario: Scenario) -> np.ndarray:
 
 def distinct_frequencies(modal: ModalModel, n: int, tol: float = 0.005) -> list[tuple[float, list[int]]]:
     """The first n distinct hull frequencies (Hz), merging modes within ``tol`` (a uniform hull's heave and
-    pitch), each with the mode indices it stands for."""
+    pitch), each with the mode indices it stands for.
+
+    The complex modes' |λ|/2π (:attr:`~virtualrig.modal.ModalModel.peak_frequency_hz`): where the survey's
+    mobility peaks, also when the speed terms or heavy damping couple modes."""
     out: list[tuple[float, list[int]]] = []
-    for m in modal.hull_modes:
-        f = float(modal.frequency_hz[m])
+    order = sorted(modal.hull_modes, key=lambda m: modal.peak_frequency_hz[m])
+    for m in order:
+        f = float(modal.peak_frequency_hz[m])
         if out and abs(f / out[-1][0] - 1) < tol:
             out[-1][1].append(int(m))
         else:
@@ -532,7 +536,7 @@ def _analyse_survey(exp: Experiment, phase: Phase) -> None:
 def survey_frequency(exp: Experiment, mode: int) -> float:
     """The survey-identified frequency of a flexible mode (Hz), or the model's if the survey missed it."""
     target = exp.modal_driven.flexible_index(mode)
-    f_model = exp.modal_driven.frequency_hz[target]
+    f_model = exp.modal_driven.peak_frequency_hz[target]
     peaks = exp.survey.get("peaks", np.zeros(0))
     if len(peaks):
         nearest = peaks[np.argmin(np.abs(np.log(peaks / f_model)))]
@@ -569,8 +573,8 @@ def run_dwell_and_decay(exp: Experiment, mode: int, index: int, progress=None) -
         # The survey ran on the survey's model; the dwell is tuned on the mode's own: its frequency, moved by
         # the survey's own error against the survey's model (what a tester's survey would have found).
         main = exp.modal_driven
-        f_survey *= float(own.modal_driven.frequency_hz[own.modal_driven.flexible_index(mode)]
-                          / main.frequency_hz[main.flexible_index(mode)])
+        f_survey *= float(own.modal_driven.peak_frequency_hz[own.modal_driven.flexible_index(mode)]
+                          / main.peak_frequency_hz[main.flexible_index(mode)])
     with exp.measuring(mode):
         return _dwell_and_decay(exp, mode, index, f_survey, progress)
 

@@ -123,6 +123,15 @@ class ModalModel:
         """Natural frequencies ωₙ/2π, in Hz."""
         return self.omega / (2 * np.pi)
 
+    @property
+    def peak_frequency_hz(self) -> np.ndarray:
+        """|λ|/2π of each mode's complex mode, in Hz: where its mobility (velocity) FRF peaks.
+
+        Equal to :attr:`frequency_hz` for proportional damping; apart from it where the damping or the speed
+        terms couple modes (the uniform hull's heave–pitch pair at speed sits a few per cent away).
+        """
+        return np.where(np.isfinite(self.damped_omega), self.damped_omega, self.omega) / (2 * np.pi)
+
     def __len__(self) -> int:
         return len(self.omega)
 

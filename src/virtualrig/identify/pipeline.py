@@ -156,9 +156,18 @@ def _decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float
         shapes = np.array([m["deflection_at_stations"] for m in basis]).T
         eta, cond = modal_filter(shapes, data.block(f"decay_{mode}", "disp_"))
         source = "displacements"
-    t, y = phase["time"], eta[:, 0]
+    t, y = _decay_window(phase["time"], eta[:, 0], omega_n)
+    ld, fit = _fit_decay(t, y, omega_n)
+    return [ld, fit], {"condition": cond, "times": t, "eta": y, "fit": fit, "source": source}
+
+
+def _decay_window(t: np.ndarray, y: np.ndarray, omega_n: float) -> tuple[np.ndarray, np.ndarray]:
+    """The part of a modal decay the methods analyse: after its first cycle (the release's transient), turned
+    to start with a positive crest, and ended where the amplitude falls below :data:`DECAY_FLOOR` of its
+    first peak (below that, other modes and noise take over; a heavily damped mode gets there in a few
+    cycles)."""
     period = 2 * np.pi / omega_n
-    start = t >= period  # skip the first cycle after the stop
+    start = t >= period
     t, y = t[start], y[start]
     one_cycle = max(2, int(period / (t[1] - t[0])))
     if y[np.argmax(np.abs(y[:one_cycle]))] < 0:
@@ -169,8 +178,7 @@ def _decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float
         if low.size:
             keep = t <= t_peaks[low[0]]
             t, y = t[keep], y[keep]
-    ld, fit = _fit_decay(t, y, omega_n)
-    return [ld, fit], {"condition": cond, "times": t, "eta": y, "fit": fit, "source": source}
+    return t, y
 
 
 def _fit_decay(t: np.ndarray, y: np.ndarray, omega_n: float) -> tuple[Estimate, Estimate]:
@@ -203,10 +211,7 @@ def rigid_body_estimates(data: RunData) -> list[dict]:
         y = eta[:, [m["label"] for m in basis].index(label)]
         t = data.phase(item["phase"])["time"]
         omega = 2 * np.pi * item["frequency_hz"]
-        start = t >= 2 * np.pi / omega
-        if y[start][0] < 0:
-            y = -y
-        estimates = _fit_decay(t[start], y[start], omega)
+        estimates = _fit_decay(*_decay_window(t, y, omega), omega)
         z_true = truth.get(label, {}).get("zeta")
         out.append({"label": label, "frequency_hz": item["frequency_hz"], "truth_zeta": z_true,
                     "modal_filter_condition_number": cond, "methods": [e.as_dict(z_true) for e in estimates],
