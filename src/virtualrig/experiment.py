@@ -8,6 +8,12 @@
 3. **Stop and decay**: the excitation stops at a stroke turning point, the moving masses are held, and the
    free decay is recorded at the same stations.
 
+Where the water is evaluated per mode (``[condition.water] per_mode``: radiation coefficients at the mode's
+own frequency, its own J-factor), each dwell-and-decay and each rigid-body decay runs on that mode's own model
+(:class:`ModeModel`, built at the frequency fixed point); the survey, a sweep, runs on the model evaluated at
+the J-factor's mode, and each dwell is tuned to the survey's peak moved by the ratio of its own model's
+frequency to the survey model's.  The truth of each mode is its own model's.
+
 Each dwell starts from rest, as if the hull had settled between tests.  Ground truth (modal coordinates,
 power dissipated by each damping mechanism, the true damping of each mode) is kept apart from the measured
 channels; identification may use only the latter.
@@ -111,7 +117,9 @@ class Experiment:
     """Per-mode models (:class:`ModeModel`) by flexible mode number or rigid-body kind, where the water is
     evaluated per mode; the survey and every other mode use the fields above."""
     survey_model: dict | None = None
-    """Where the survey's model has its water evaluated (with radiation)."""
+    """Where the survey's model has its water evaluated (with radiation or BEM J-factors)."""
+    bem: object = None
+    """The capytaine segment added-mass matrices (:class:`virtualrig.bem.SegmentAddedMass`), where used."""
 
     def model_for(self, key: int | str | None) -> tuple[Hull, HullModel, ModalModel, ModalModel]:
         """(hull, hull_model, modal, modal_driven) that mode ``key`` was measured on."""
@@ -202,9 +210,10 @@ def _exciter_template(scenario: Scenario, hull: Hull):
     return replace(template, **overrides)
 
 
-def condition_hull(scenario: Scenario, omega: float | None = None, nodes: int | None = None) -> tuple[Hull, str]:
-    """The hull as tested (``omega``, ``nodes``: where the water's coefficients are evaluated, see
-    :func:`virtualrig.water.water_lines`).
+def condition_hull(scenario: Scenario, omega: float | None = None, nodes: int | None = None,
+                   j: float | None = None) -> tuple[Hull, str]:
+    """The hull as tested (``omega``, ``nodes``, ``j``: where the water's coefficients are evaluated and how
+    they are reduced, see :func:`virtualrig.water.water_lines`).
 
     A rigid hull keeps no structural damping.  In air the water's damping is gone, the added mass rides as
     weights and the support springs get their damping.  The Lewis-form model, where the scenario asks for
@@ -222,7 +231,7 @@ def condition_hull(scenario: Scenario, omega: float | None = None, nodes: int | 
         # hull's structural damping (C_v of eq. 2-25 acts on absolute velocity) is not carried over to it.
         hull = hull.with_damping(structural_viscous=0.0)
     if scenario.water is not None:  # in air: the weights are sized from the same water model
-        hull = with_water(hull, scenario.water, omega, nodes)
+        hull = with_water(hull, scenario.water, omega, nodes, j)
     if scenario.medium == "air":
         return hull.with_damping(hydrodynamic_viscous=0.0, hydrodynamic_radiation=0.0,
                                  support_viscous=scenario.support_damping), "weights"
@@ -318,8 +327,11 @@ class ModeModel:
         As in :class:`Experiment`, for this mode.
     omega
         Circular frequency the water's coefficients are evaluated at, in rad/s (None without radiation).
-    nodes
-        Node count of the J-factor used (0: none, J = 1).
+    j_factor
+        The 3-D reduction of the added mass (1 for none).
+    j_source
+        Where it came from: ``"townsin"`` (Jₙ of the mode's node count), ``"bem"`` (this mode's shape on the
+        capytaine matrix) or ``"none"``.
     iterations
         Model builds the frequency fixed point took.
     """
@@ -330,13 +342,14 @@ class ModeModel:
     modal: ModalModel
     modal_driven: ModalModel
     omega: float | None
-    nodes: int
+    j_factor: float
+    j_source: str
     iterations: int
 
     def describe(self) -> dict:
         """The facts a results file keeps about this model."""
-        return {"evaluated_at_hz": None if self.omega is None else self.omega / (2 * np.pi), "j_factor_nodes": self.nodes,
-                "iterations": self.iterations}
+        return {"evaluated_at_hz": None if self.omega is None else self.omega / (2 * np.pi),
+                "j_factor": self.j_factor, "j_factor_source": self.j_source, "iterations": self.iterations}
 
 
 #: Relative change of the evaluation frequency at which the fixed point is taken as reached.
@@ -354,11 +367,14 @@ def _build_condition(scenario: Scenario, hull: Hull, added_mass_as: str) -> Hull
 
 
 def _modal_pair(hull_model: HullModel) -> tuple[ModalModel, ModalModel]:
-    n_modes = SURVEY_MODES + 4 + len(hull_model.exciters) + len(hull_model.cargo_dofs)  # cargo modes take slots
-    modal = modal_analysis(hull_model, n_modes)
-    modal_driven = modal_analysis(hull_model, n_modes, exciter_state="driven")
+    modal = modal_analysis(hull_model, _mode_count(hull_model))
+    modal_driven = modal_analysis(hull_model, _mode_count(hull_model), exciter_state="driven")
     hull_model.set_exciter_state("driven")
     return modal, modal_driven
+
+
+def _mode_count(hull_model: HullModel) -> int:
+    return SURVEY_MODES + 4 + len(hull_model.exciters) + len(hull_model.cargo_dofs)  # cargo modes take slots
 
 
 def mode_index(modal: ModalModel, key: int | str) -> int:
@@ -368,21 +384,48 @@ def mode_index(modal: ModalModel, key: int | str) -> int:
     return modal.flexible_index(key)
 
 
-def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = None) -> ModeModel:
+def bem_added_mass(scenario: Scenario):
+    """The capytaine segment added-mass matrices of the condition's hull (:mod:`virtualrig.bem`), or None
+    where the scenario's J-factors are Townsin's."""
+    water = scenario.water
+    if water is None or water.j_factor != "bem":
+        return None
+    from .bem import segment_added_mass
+
+    hull = condition_hull(replace(scenario, water=None))[0]
+    return segment_added_mass(hull, water, np.linspace(0.0, hull.length, scenario.segments + 1))
+
+
+def _bem_j_factor(scenario: Scenario, bem, key: int | str) -> float:
+    """Mode ``key``'s J on the BEM matrix, with its shape from the unreduced (J = 1) high-frequency model."""
+    water = replace(scenario.water, radiation=False)
+    sc = replace(scenario, water=water)
+    modal = modal_analysis(_build_condition(sc, *condition_hull(sc, None, 0)), SURVEY_MODES + 4)
+    n = mode_index(modal, key)
+    return float(bem.j_factors(modal.centre_jac_w @ modal.shapes[:, [n]],
+                               modal.centre_jac_slope @ modal.shapes[:, [n]])[0])
+
+
+def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = None, bem=None) -> ModeModel:
     """The condition's model with the water evaluated at mode ``key``'s own frequency (a fixed point).
 
     The coefficients depend on ω and the mode's frequency on the coefficients: starting from the
     high-frequency model's frequency, the model is rebuilt at the frequency it gives (held masses, the
     decay's state) until that changes by less than :data:`FREQUENCY_FIXED_POINT`.  Without radiation the
-    coefficients do not depend on ω and one build (with the mode's J) is all.
+    coefficients do not depend on ω and one build (with the mode's J) is all.  ``nodes`` picks Townsin's J
+    (None: the scenario's ``j_factor_nodes``; 0: none); with ``bem`` (:func:`bem_added_mass`) the J is
+    the mode's own from the BEM instead.
     """
     water = scenario.water
     omega = None
     iterations = 0
+    j, source = None, "townsin"
+    if bem is not None:
+        j, source = _bem_j_factor(scenario, bem, key), "bem"
     if water is not None and water.radiation:
         def mode_omega(sc: Scenario, at: float | None) -> float:
-            hull_model = _build_condition(sc, *condition_hull(sc, at, nodes))
-            modal = modal_analysis(hull_model, SURVEY_MODES + 4 + len(hull_model.exciters) + len(hull_model.cargo_dofs))
+            hull_model = _build_condition(sc, *condition_hull(sc, at, nodes, j))
+            modal = modal_analysis(hull_model, _mode_count(hull_model))
             return float(modal.omega[mode_index(modal, key)])
 
         omega = mode_omega(replace(scenario, water=replace(water, radiation=False)), None)
@@ -396,12 +439,17 @@ def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = 
         else:
             raise SimulationError(f"{scenario.source}: the water's coefficients for mode {key} found no frequency "
                                   f"fixed point in {MAX_FIXED_POINT_ITERATIONS} builds (last {omega:.6g} rad/s)")
-    hull, how = condition_hull(scenario, omega, nodes)
+    hull, how = condition_hull(scenario, omega, nodes, j)
     hull_model = _build_condition(scenario, hull, how)
     check_timestep(hull_model, scenario.source)
     modal, modal_driven = _modal_pair(hull_model)
-    used = nodes if nodes is not None else (water.j_factor_nodes if water is not None else 0)
-    return ModeModel(key, hull, hull_model, modal, modal_driven, omega, used, iterations)
+    if j is None:
+        from .water import townsin_j_factor
+
+        used = nodes if nodes is not None else (water.j_factor_nodes if water is not None else 0)
+        beam = float(np.max(hull.buoyancy_spring.values)) / ((water.density if water else 1025.0) * STANDARD_GRAVITY)
+        j, source = (1.0, "none") if used == 0 or water is None else (townsin_j_factor(used, beam, hull.length), source)
+    return ModeModel(key, hull, hull_model, modal, modal_driven, omega, float(j), source, iterations)
 
 
 def _survey_key(scenario: Scenario) -> int | str:
@@ -411,7 +459,8 @@ def _survey_key(scenario: Scenario) -> int | str:
 
 def setup_experiment(scenario: Scenario) -> Experiment:
     """Build the model of a scenario and its modal models, before any phase runs."""
-    main = evaluated_condition(scenario, _survey_key(scenario))
+    bem = bem_added_mass(scenario)
+    main = evaluated_condition(scenario, _survey_key(scenario), bem=bem)
     hull, hull_model, modal, modal_driven = main.hull, main.hull_model, main.modal, main.modal_driven
     exciters = [e.spec for e in hull_model.exciters]
     from .instruments import channel_list
@@ -424,8 +473,9 @@ def setup_experiment(scenario: Scenario) -> Experiment:
     warnings = local_resonance_warnings(exciters, (distinct[0][0], distinct[-1][0]))
     exp = Experiment(scenario=scenario, hull=hull, hull_model=hull_model, modal=modal, modal_driven=modal_driven,
                      channels=channel_list(hull_model), sample_rate=chain.sample_rate, warnings=warnings)
-    if scenario.water is not None and scenario.water.radiation:
+    if scenario.water is not None and (scenario.water.radiation or bem is not None):
         exp.survey_model = main.describe()
+    exp.bem = bem
     return exp
 
 
@@ -550,7 +600,8 @@ def survey_frequency(exp: Experiment, mode: int) -> float:
 def prepare_mode_model(exp: Experiment, key: int | str) -> None:
     """Give mode ``key`` its own model where the water is evaluated per mode (its J, its frequency).
 
-    Flexible modes get the J-factor of their node count; rigid-body modes none (J = 1, strip theory).  The
+    Flexible modes get the J-factor of their node count (Townsin) or of their shape (BEM); rigid-body modes none
+    with Townsin (J = 1, strip theory) and their own with the BEM.  The
     model keeps the survey model's time step, so every phase has the same sample clock.
     """
     water = exp.scenario.water
@@ -558,7 +609,7 @@ def prepare_mode_model(exp: Experiment, key: int | str) -> None:
         return
     nodes = 0 if isinstance(key, str) else key + 1
     sc = replace(exp.scenario, timestep=float(exp.hull_model.model.opt.timestep))
-    exp.mode_models[key] = evaluated_condition(sc, key, nodes)
+    exp.mode_models[key] = evaluated_condition(sc, key, nodes, bem=exp.bem)
 
 
 def run_dwell_and_decay(exp: Experiment, mode: int, index: int, progress=None) -> tuple[Phase, Phase]:
@@ -646,7 +697,8 @@ def _dwell_and_decay(exp: Experiment, mode: int, index: int, f_survey: float, pr
     info = {"frequency_hz": f_dwell, "model_frequency_hz": float(exp.modal_driven.frequency_hz[plan.mode_index]),
             "modal_purity": plan.modal_purity, "steady_state_reached_s": steady_at,
             "record_start_s": (steady_at if steady_at is not None else max(0.0, t_stop - record_steps * dt)),
-            "stop_s": t_stop, "forces_N": plan.forces.tolist(), "stations_m": plan.stations.tolist()}
+            "stop_s": t_stop, "forces_N": plan.forces.tolist(), "stations_m": plan.stations.tolist(),
+            "survey_frequency_hz": f_survey}
     dwell = _make_phase(exp, f"dwell_{mode}", "dwell", mode, chain, dwell_traj, 0.0, events, info, 2 * index + 1)
     # Decay: hold the masses where they are, no command.
     strokes = [state[1 + e.stroke_qpos] for e in hm.exciters if e.is_moving_mass]

@@ -115,7 +115,7 @@ def results_dict(exp: Experiment) -> dict:
             dwell.append({"mode": p.mode, **{k: p.info[k] for k in ("frequency_hz", "model_frequency_hz",
                                                                     "modal_purity", "steady_state_reached_s",
                                                                     "record_start_s", "stop_s", "forces_N",
-                                                                    "stations_m")},
+                                                                    "stations_m", "survey_frequency_hz")},
                           "force_tracking_error": force_tracking(amplitudes, p.info["forces_N"]),
                           "amplitudes": amplitudes})
             truth_dwell.append({"mode": p.mode, "purity": truth_purity(exp, p)})
@@ -137,7 +137,9 @@ def results_dict(exp: Experiment) -> dict:
                   "zeta_uncoupled": float(m.zeta_modal[k]),
                   "zeta_by_mechanism": {name: float(v[k]) for name, v in m.zeta_by_mechanism.items()}}
         if own is not None:
+            # The survey ran on the survey's model: what its FRF methods can see of this mode is that model's.
             record["own_model"] = own.describe()
+            record["survey_model"] = {"frequency_hz": float(modal.frequency_hz[n]), "zeta": float(modal.zeta[n])}
         truth_modes.append(record)
     return {
         "schema_version": RESULTS_VERSION,
@@ -224,8 +226,7 @@ def _mode_records_with_own(exp: Experiment, driven: bool, grid, stations, excite
         # A copy of the own model's modal model restricted to this mode, as one record.
         record = _mode_records(own_modal, own.hull_model, own.hull, grid, stations, exciters,
                                only=[index])[0]
-        records[k] = record | {"index": records[k]["index"], "own_model": own.describe(),
-                               "mass_per_length_kg_m": own.hull.total_mass(grid).tolist()}
+        records[k] = record | {"index": records[k]["index"], "own_model": own.describe()}
     return records
 
 
@@ -244,6 +245,12 @@ def modal_model_dict(exp: Experiment) -> dict:
     exciters = np.array([e.spec.x for e in hm.exciters])
     modes = _mode_records_with_own(exp, True, grid, stations, exciters)
     held = _mode_records_with_own(exp, False, grid, stations, exciters)
+    # Each per-mode model's own modes (no grid): the modal filter of that mode's dwell and decay needs the
+    # other modes as they were in that model.
+    own_models = {str(key): {"modes": _mode_records(own.modal_driven, own.hull_model, own.hull, grid, stations, exciters),
+                             "held_modes": _mode_records(own.modal, own.hull_model, own.hull, grid, stations, exciters),
+                             "mass_per_length_kg_m": own.hull.total_mass(grid).tolist(), **own.describe()}
+                  for key, own in exp.mode_models.items()}
     mass = hull.total_mass  # structural plus added (in air the weights carry the added mass)
     return {"normalisation": "mass-normalised: phi^T M phi = 1 (deflection in m per unit modal coordinate)",
             "stations_m": stations.tolist(), "exciters_m": exciters.tolist(),
@@ -252,7 +259,8 @@ def modal_model_dict(exp: Experiment) -> dict:
             "joints_m": hm.segmented.joints.tolist(), "joint_stiffness_N_m_per_rad": hm.segmented.joint_stiffness.tolist(),
             "grid_m": grid.tolist(), "mass_per_length_kg_m": mass(grid).tolist(),
             "buoyancy_spring_N_m2": hull.buoyancy_spring(grid).tolist(), "modes": modes,
-            "held_modes": held, "held_note": "the decay's modes: the same hull with the moving masses held"}
+            "held_modes": held, "held_note": "the decay's modes: the same hull with the moving masses held",
+            "own_models": own_models}
 
 
 def _mode_records(modal, hm, hull, grid, stations, exciters, only=None) -> list[dict]:

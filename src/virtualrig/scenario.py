@@ -26,6 +26,7 @@ Schema version 1::
     radiation = true                          # frequency-dependent added mass and wave damping (Ursell–Tasai)
     per_mode = true                           # each mode on its own model: its J, its frequency (default:
                                               # as radiation)
+    j_factor = "bem"                          # 3-D reduction: "townsin" (default) or "bem" (capytaine)
 
     [[cargo]]                                 # any number; mass taken out of the loaded hull (same draft)
     kind = "bulk"                             # solid, bulk, liquid, equipment, empty
@@ -94,7 +95,7 @@ _TABLES = {
     "hull": {"file", "segments", "rigid", "timestep"},
     "condition": {"medium", "support_damping", "water", "speed", "froude_number"},
     "condition.water": {"added_mass", "density", "area_coefficient", "draught", "depth", "j_factor_nodes",
-                        "radiation", "per_mode"},
+                        "radiation", "per_mode", "j_factor"},
     "exciters": {"kind", "stations", "moving_mass", "stroke", "force_rating", "frame_mass", "mount_stiffness",
                  "mount_damping", "survey_exciter", "placement"},
     "instruments": {"stations", "sample_rate", "snr_db", "acceleration_noise_density",
@@ -481,10 +482,17 @@ def _water(r: _Reader, medium: str) -> WaterSetup | None:
         if not isinstance(value, bool):
             raise r.err(f"must be true or false, got {value!r}", f"condition.water.{key}")
         switches[key] = value
+    j_factor = table.get("j_factor", "townsin")
+    if j_factor not in ("townsin", "bem"):
+        raise r.err(f"must be 'townsin' or 'bem', got {j_factor!r}", "condition.water.j_factor")
+    if j_factor == "bem" and "depth" in table:
+        raise r.err("BEM J-factors are computed in deep water; leave depth out or use j_factor = 'townsin'",
+                    "condition.water.j_factor")
     return WaterSetup(density=r.quantity("condition.water.density", "density", WaterSetup.density),
                       area_coefficient=float(sigma), draught=r.quantity("condition.water.draught", "length"),
                       depth=r.quantity("condition.water.depth", "length"),
-                      j_factor_nodes=r.integer("condition.water.j_factor_nodes", 2, minimum=2), **switches)
+                      j_factor_nodes=r.integer("condition.water.j_factor_nodes", 2, minimum=2), j_factor=j_factor,
+                      **switches)
 
 
 def _entry_quantity(r: _Reader, entry: dict, key: str, k: str, dimension: str, default=None, positive=True):

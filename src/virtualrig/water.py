@@ -22,10 +22,11 @@ Model and its limits
   and decay is then exact at its frequency, and the survey (a sweep) runs on the model evaluated at the
   J-factor's mode.  The J-factor reduces the added mass only; the damping is strip theory's own.
 * **3-D reduction** (J-factor): Townsin's fit for ship forms, as quoted in ship-vibration texts,
-  Jₙ = 1.02 − 3 (1.2 − 1/n) B/L for the n-node mode.  One segmented model carries one added-mass
-  distribution, so one mode's J is applied to all (the scenario chooses which; the 2-node mode by
-  default).  Each run reports, in ``results.json`` (``water_j_check``), every dwelt mode's frequency in a
-  model carrying that mode's own J, beside the run's: the size of this simplification, mode by mode.
+  Jₙ = 1.02 − 3 (1.2 − 1/n) B/L for the n-node mode, or (``j_factor = "bem"``) each mode's own from a
+  boundary-element solution of the hull (:mod:`virtualrig.bem`).  One segmented model carries one
+  added-mass distribution, so one mode's J is applied to all, unless ``per_mode`` gives every measured mode
+  its own model.  A single-J run reports, in ``results.json`` (``water_j_check``), every dwelt mode's
+  frequency in a model carrying that mode's own J, beside the run's: the size of that simplification.
 * **Finite depth**: water of depth h under the free surface raises the added mass.  With φ = 0 on the
   free surface and no flow through the bottom, the section's far-field dipole has images of alternating
   sign at ±2kh (k = 1, 2, …); their induced flow at the section, summed with Σ(−1)^{k+1}/k² = π²/12, gives
@@ -167,6 +168,9 @@ class WaterSetup:
     per_mode
         Each dwelt or decayed mode runs on its own model: its own J-factor, and (with ``radiation``) the
         coefficients at its own frequency.
+    j_factor
+        Where the 3-D reduction comes from: ``"townsin"`` (the empirical Jₙ, flexible modes only) or
+        ``"bem"`` (computed for this hull by capytaine, every mode, :mod:`virtualrig.bem`).
     """
 
     density: float = SEA_WATER_DENSITY
@@ -176,10 +180,11 @@ class WaterSetup:
     j_factor_nodes: int = 2
     radiation: bool = False
     per_mode: bool = False
+    j_factor: str = "townsin"
 
 
-def water_lines(hull: Hull, setup: WaterSetup, omega: float | None = None,
-                nodes: int | None = None) -> tuple[LineProperty, LineProperty]:
+def water_lines(hull: Hull, setup: WaterSetup, omega: float | None = None, nodes: int | None = None,
+                j: float | None = None) -> tuple[LineProperty, LineProperty]:
     """Added mass m_a(x) in kg/m and radiation damping b(x) in N·s/m² of the hull's sections in this water.
 
     The beam at each station comes from the buoyancy spring (eq. 3-7 read backwards), so the added mass and
@@ -197,6 +202,8 @@ def water_lines(hull: Hull, setup: WaterSetup, omega: float | None = None,
     nodes
         Node count of the mode whose J-factor reduces the added mass (default ``setup.j_factor_nodes``); 0 for
         none (J = 1, strip theory's 2-D values: the rigid-body modes).
+    j
+        The J-factor itself, where it is known (a BEM value); overrides ``nodes``.
     """
     from .errors import ModelError
     from .radiation import section_radiation
@@ -209,7 +216,8 @@ def water_lines(hull: Hull, setup: WaterSetup, omega: float | None = None,
     x = hull.buoyancy_spring.x
     beams = hull.buoyancy_spring.values / (setup.density * STANDARD_GRAVITY)
     nodes = setup.j_factor_nodes if nodes is None else nodes
-    j = 1.0 if nodes == 0 else townsin_j_factor(nodes, float(np.max(beams)), hull.length)
+    if j is None:
+        j = 1.0 if nodes == 0 else townsin_j_factor(nodes, float(np.max(beams)), hull.length)
     if setup.radiation and setup.depth is not None:
         nu_h = omega**2 / STANDARD_GRAVITY * setup.depth
         if nu_h < np.pi:
@@ -231,10 +239,11 @@ def water_lines(hull: Hull, setup: WaterSetup, omega: float | None = None,
     return LineProperty(x, np.array(added)), LineProperty(x, np.array(damping))
 
 
-def with_water(hull: Hull, setup: WaterSetup, omega: float | None = None, nodes: int | None = None) -> Hull:
+def with_water(hull: Hull, setup: WaterSetup, omega: float | None = None, nodes: int | None = None,
+               j: float | None = None) -> Hull:
     """The hull with its added mass (and, with radiation, its wave damping) from the water model.
 
-    See :func:`water_lines` for ``omega`` and ``nodes``.
+    See :func:`water_lines` for ``omega``, ``nodes`` and ``j``.
     """
-    added, wave = water_lines(hull, setup, omega, nodes)
+    added, wave = water_lines(hull, setup, omega, nodes, j)
     return replace(hull, added_mass=added).with_damping(hydrodynamic_radiation=wave)

@@ -42,7 +42,7 @@ def bending_moment_method(data: RunData, dwell: dict, ctx: dict, basis: list[dic
     basis
         The modes of the modal filter.
     """
-    mm = data.modal_model
+    mm = data.modal_model_for(dwell["mode"])
     grid = np.array(mm["grid_m"])
     mu = np.array(mm["mass_per_length_kg_m"])
     k = np.array(mm["buoyancy_spring_N_m2"])

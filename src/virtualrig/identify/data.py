@@ -58,14 +58,25 @@ class RunData:
         """The model's mode shapes (see :func:`virtualrig.results.modal_model_dict`)."""
         return self.results["modal_model"]
 
-    def mode_record(self, flexible_mode: int, held: bool = False) -> dict:
-        """The modal-model entry of a flexible mode (1 = 2-node).
+    def records(self, flexible_mode: int | str | None = None, held: bool = False) -> list[dict]:
+        """The modal model's mode records that a measurement of ``flexible_mode`` was made on: its own model's
+        where the run had one per mode (``own_models``, per-mode water), the run's otherwise.
 
         ``held=True`` asks for the decay's modes (moving masses held) where the file has them, and falls back
         to the dwell's modes otherwise (a model without exciter masses has only one set).
         """
-        records = self.modal_model.get("held_modes") if held else None
-        for m in records or self.modal_model["modes"]:
+        source = self.modal_model_for(flexible_mode)
+        return (source.get("held_modes") if held else None) or source["modes"]
+
+    def modal_model_for(self, flexible_mode: int | str | None) -> dict:
+        """The modal model as the measurement of ``flexible_mode`` saw it: the run's, with its own model's
+        modes and mass distribution in place where the run had one model per mode."""
+        own = self.modal_model.get("own_models", {}).get(str(flexible_mode))
+        return self.modal_model if own is None else self.modal_model | own
+
+    def mode_record(self, flexible_mode: int, held: bool = False) -> dict:
+        """The modal-model entry of a flexible mode (1 = 2-node), from the model it was measured on."""
+        for m in self.records(flexible_mode, held):
             if m.get("flexible_mode") == flexible_mode:
                 return m
         raise InputError(f"flexible mode {flexible_mode} is not in the run's modal model")

@@ -30,15 +30,12 @@ TOLERANCES = {"response": 0.05, "energy": 0.10, "transient_vs_steady": 0.10, "fr
 """Consistency tolerances (section 3.6.5): relative differences that pass."""
 
 
-def _modes(data: RunData) -> list[dict]:
-    return data.modal_model["modes"]
-
-
 def _basis(data: RunData, target: dict, n_stations: int, key: str = "deflection_at_stations",
            most: int = FILTER_MODES) -> list[dict]:
     """The target and, nearest in frequency first, each further mode that keeps the filter well conditioned
-    (condition number below FILTER_CONDITION), no more modes than stations."""
-    others = sorted((m for m in _modes(data) if m is not target and m[key]),
+    (condition number below FILTER_CONDITION), no more modes than stations; all from the model the target
+    was measured on."""
+    others = sorted((m for m in data.records(target.get("flexible_mode")) if m is not target and m[key]),
                     key=lambda m: abs(np.log(m["frequency_hz"] / target["frequency_hz"])))
     basis = [target]
     for m in others:
@@ -57,10 +54,12 @@ def _survey_frequency(data: RunData, flexible: int, fallback: float) -> float:
     return fallback
 
 
-def _truth(data: RunData, flexible: int) -> float | None:
+def _truth(data: RunData, flexible: int, survey: bool = False) -> float | None:
+    """The true ζ of a flexible mode; with ``survey``, of the model the survey ran on, where the mode was
+    measured on its own model (per-mode water) and the survey's FRF methods saw another."""
     for m in data.results.get("ground_truth", {}).get("modes", []):
         if m["flexible_mode"] == flexible:
-            return float(m["zeta"])
+            return float(m["survey_model"]["zeta"] if survey and "survey_model" in m else m["zeta"])
     return None
 
 
@@ -200,11 +199,11 @@ def rigid_body_estimates(data: RunData) -> list[dict]:
     stations: well conditioned); each decay's own coordinate is fitted after its first cycle.
     """
     out = []
-    records = {m["label"]: m for m in data.modal_model["held_modes" if "held_modes" in data.modal_model else "modes"]
-               if m["label"] in ("heave", "pitch")}
     truth = {t["label"]: t for t in data.results.get("ground_truth", {}).get("modes", [])}
     for item in data.results.get("rigid_decays", []):
         label = item["label"]
+        # The pair as it was in the model this decay ran on (its own, with per-mode water).
+        records = {m["label"]: m for m in data.records(label, held=True) if m["label"] in ("heave", "pitch")}
         basis = [records[k] for k in ("heave", "pitch") if k in records]
         shapes = np.array([m["deflection_at_stations"] for m in basis]).T
         eta, cond = modal_filter(shapes, data.block(item["phase"], "disp_"))
@@ -266,14 +265,19 @@ def identify_run(data: RunData) -> dict:
     for dwell in data.results["dwell"]:
         mode = dwell["mode"]
         rec = data.mode_record(mode)
-        f_survey = _survey_frequency(data, mode, dwell["frequency_hz"])
+        f_table = _survey_frequency(data, mode, dwell["frequency_hz"])
+        # The resonance the dwell was tuned to: the survey's, carried to the dwell's own model where each mode
+        # had one (per-mode water); the survey's peak itself otherwise.
+        f_survey = dwell.get("survey_frequency_hz", f_table)
         omega_n = 2 * np.pi * f_survey
         basis = _basis(data, rec, len(stations))
         truth = _truth(data, mode)
         steady, ctx = _steady_estimates(data, dwell, basis, omega_n)
         decay, dctx = _decay_estimates(data, mode, basis, omega_n)
-        hp = _half_power(data, rec, f_survey, survey)
+        hp = _half_power(data, rec, f_table, survey)  # on the survey's FRF, round its own peak
         estimates = decay + steady + [hp, poles[mode]]
+        from_survey = {hp.method, poles[mode].method}  # FRF methods: they see the survey's model
+        survey_truth = _truth(data, mode, survey=True)
         by_method = {e.method: e for e in estimates}
         fit = by_method["decaying_cosine"]
         mu[mode] = (2 * fit.zeta * omega_n, omega_n)
@@ -287,7 +291,7 @@ def identify_run(data: RunData) -> dict:
             "mode": mode, "label": rec["label"], "frequency_hz": f_survey, "truth_zeta": truth,
             "modal_filter": {"steady_modes": [m["label"] for m in basis], "decay_channels": dctx["source"],
                              "decay_condition_number": dctx["condition"]},
-            "methods": [e.as_dict(truth) for e in estimates],
+            "methods": [e.as_dict(survey_truth if e.method in from_survey else truth) for e in estimates],
             "consistency": checks,
         })
     result = {"modes": out_modes, "rigid_body": rigid_body_estimates(data), "tolerances": TOLERANCES,

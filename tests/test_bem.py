@@ -1,0 +1,94 @@
+"""3-D added mass from capytaine (virtualrig.bem): checked against strip theory where it must hold, against
+capytaine's own rigid-body heave, and against Townsin's empirical J-factors."""
+
+import tomllib
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from virtualrig.bem import segment_added_mass, strip_matrix
+from virtualrig.hull import Hull, load_hull
+from virtualrig.lines import LineProperty
+from virtualrig.paths import hull_file
+from virtualrig.units import STANDARD_GRAVITY as G
+from virtualrig.water import WaterSetup, lewis_added_mass
+
+pytest.importorskip("capytaine")
+RHO = 1025.0
+
+
+def _prism(length: float, beam: float, draught: float) -> Hull:
+    """A uniform hull whose buoyancy springs say beam ``beam`` (only the geometry matters here)."""
+    return replace(load_hull(hull_file("cort-model")), length=length, draught=draught,
+                   buoyancy_spring=LineProperty.uniform(RHO * G * beam),
+                   structural_mass=LineProperty.uniform(1.0), added_mass=LineProperty.uniform(0.0))
+
+
+def test_a_long_prism_has_strip_theorys_added_mass_amidships():
+    """Far from the ends of a prism 60 beams long the flow is two-dimensional: the heave force per length on
+    the middle segment under uniform heave is the Lewis section's πρB²/8 (semicircle) within 0.5 % (after
+    the two-mesh extrapolation; one mesh of 8 panels per half section alone is 3.8 % high)."""
+    beam, draught, length = 1.0, 0.5, 60.0
+    setup = WaterSetup(density=RHO, area_coefficient=np.pi / 4)
+    bem = segment_added_mass(_prism(length, beam, draught), setup, np.linspace(0.0, length, 21), along=60)
+    heave = np.arange(0, 40, 2)
+    middle = heave[10]
+    per_length = bem.three_d[middle, heave].sum() / (length / 20)
+    assert per_length == pytest.approx(lewis_added_mass(beam, draught, np.pi / 4, RHO), rel=0.005)
+    # and strip theory's own matrix carries exactly that section value
+    assert bem.strip[middle, middle] / (length / 20) == pytest.approx(np.pi * RHO * beam**2 / 8, rel=1e-9)
+
+
+def test_segment_freedoms_add_up_to_capytaines_rigid_heave():
+    """The segment heaves together are the rigid-body heave: vᵀAv equals capytaine's own Heave added mass."""
+    import capytaine as cpt
+
+    from virtualrig.bem import lewis_hull_mesh, solve_segment_added_mass
+
+    hull = _prism(10.0, 1.0, 0.4)
+    setup = WaterSetup(density=RHO, area_coefficient=0.9)
+    matrix, _ = solve_segment_added_mass(hull, setup, np.linspace(0.0, 10.0, 11), along=30, around=8)
+    v = np.zeros(20)
+    v[0::2] = 1.0
+    body = cpt.FloatingBody(mesh=lewis_hull_mesh(hull, setup, 30, 8), dofs=cpt.rigid_body_dofs(), name="prism")
+    result = cpt.BEMSolver().solve(cpt.RadiationProblem(body=body, radiating_dof="Heave", omega=np.inf, rho=RHO, g=G))
+    assert v @ matrix @ v == pytest.approx(result.added_masses["Heave"], rel=1e-6)
+
+
+def test_strip_matrix_moments_are_exact_for_a_linear_distribution():
+    line = LineProperty(np.array([0.0, 4.0]), np.array([2.0, 6.0]))  # m_a = 2 + x
+    matrix = strip_matrix(line, np.array([0.0, 2.0, 4.0]))
+    # segment [0, 2], centre 1: ∫(2+x) = 6, ∫(2+x)(x−1) = 2/3, ∫(2+x)(x−1)² = 2
+    np.testing.assert_allclose(matrix[:2, :2], [[6.0, 2 / 3], [2 / 3, 2.0]], rtol=1e-12)
+    assert not matrix[:2, 2:].any()
+
+
+def test_bem_j_factors_of_the_cort_model_meet_townsin_for_the_low_modes():
+    """Through the experiment's own path (per-mode models): the capytaine J of the 2- and 3-node modes within
+    5 % of Townsin's empirical Jₙ (an independent fit to ship data; this hull is a prism with flat ends, and
+    measured 3.7 % and 2.1 % below it), and falling with every extra node, as 3-D flow says (Townsin's fit
+    flattens out above 4 nodes, the BEM goes on falling: 15 % below it at 6 nodes)."""
+    from virtualrig.experiment import prepare_mode_model, setup_experiment
+    from virtualrig.paths import scenarios_dir
+    from virtualrig.program import merge
+    from virtualrig.scenario import scenario_from_dict
+
+    base = scenarios_dir() / "cort-model-air.toml"
+    overrides = {"condition": {"medium": "water", "water": {"area_coefficient": 0.926, "per_mode": True,
+                                                               "j_factor": "bem"}}}
+    scenario = scenario_from_dict(merge(tomllib.loads(base.read_text(encoding="utf-8")), overrides), source="test",
+                                  base_dir=base.parent)
+    exp = setup_experiment(scenario)
+    from virtualrig.water import townsin_j_factor
+
+    beam = 0.3041  # the model's waterline beam, m
+    j = []
+    for mode in (1, 2, 3, 4):
+        prepare_mode_model(exp, mode)
+        own = exp.mode_models[mode]
+        assert own.j_source == "bem"
+        j.append(own.j_factor)
+    assert j[0] == pytest.approx(townsin_j_factor(2, beam, exp.hull.length), rel=0.05)
+    assert j[1] == pytest.approx(townsin_j_factor(3, beam, exp.hull.length), rel=0.05)
+    assert np.all(np.diff(j) < 0) and 0.5 < j[-1] < j[0] < 1.0
