@@ -116,3 +116,23 @@ def test_rigid_heave_model_sits_at_its_own_frequency_with_the_sections_wave_damp
     zeta_radiation = own.modal.zeta_by_mechanism["hydrodynamic_radiation"][heave]
     assert zeta_radiation == pytest.approx(length * section.damping / (2 * omega * inertia), rel=2e-3)
     assert zeta_radiation > 0.1  # the waves matter at a ship model's heave frequency
+
+
+def test_water_command_tabulates_each_modes_own_model_and_draws_the_section(tmp_path, capsys):
+    """`virtualrig water`: the waves damp the model's rigid-body modes and not its vibration; the survey's
+    model, evaluated at the 2-node mode with the scenario's (BEM) J, is that mode's own model exactly."""
+    import json
+
+    from virtualrig.cli import main
+    from virtualrig.paths import scenarios_dir
+
+    pytest.importorskip("capytaine")
+    assert main(["water", str(scenarios_dir() / "cort-model-water.toml"), "--out", str(tmp_path)]) == 0
+    assert "J BEM" in capsys.readouterr().out
+    study = json.loads((tmp_path / "water.json").read_text())
+    rows = {r["label"]: r for r in study["modes"]}
+    assert rows["heave"]["zeta_radiation"] > 0.1 and rows["2-node"]["zeta_radiation"] < 1e-3
+    shares = [rows[f"{k}-node"]["zeta_radiation"] for k in range(2, 7)]
+    assert shares == sorted(shares, reverse=True)
+    assert rows["2-node"]["frequency_hz_bem"] == pytest.approx(rows["2-node"]["survey_model_frequency_hz"], rel=1e-9)
+    assert (tmp_path / "water.png").stat().st_size > 10_000

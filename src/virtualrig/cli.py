@@ -74,6 +74,15 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--modes", type=int, default=5, metavar="K", help="flexible modes (default 5)")
     p.add_argument("--out", type=Path, default=None, metavar="DIR", help="write speed_sweep.json and a figure here")
 
+    p = sub.add_parser("water", help="what the water does to each mode of a condition (no run)",
+                       description="For a scenario in water: each mode's own model (radiation coefficients at its "
+                                   "frequency, its J-factor), the wave and viscous shares of its damping, Townsin's "
+                                   "J beside the BEM's, and the midship section's added mass and wave damping over "
+                                   "frequency.")
+    p.add_argument("scenario", type=Path, help="scenario file (medium = 'water', with a [condition.water] table)")
+    p.add_argument("--bem", action="store_true", help="also compute the BEM J-factors (needs the bem extra)")
+    p.add_argument("--out", type=Path, default=None, metavar="DIR", help="write water.json and water.png here")
+
     p = sub.add_parser("size-exciter", help="size an electrohydraulic exciter (eqs. 3-8 to 3-11)",
                        description="Size an electrohydraulic moving-mass exciter by SSC-306 section 3.7.3.2: "
                                    "moving weight, piston area, servo-valve and supply flows. Values take units.",
@@ -205,6 +214,31 @@ def _cmd_speed_sweep(args) -> int:
         write_json_atomic(args.out / "speed_sweep.json", sweep)
         speed_sweep_figure(sweep, args.out / "speed_sweep.png")
         print(f"wrote {args.out / 'speed_sweep.json'} and {args.out / 'speed_sweep.png'}")
+    return 0
+
+
+def _cmd_water(args) -> int:
+    from .scenario import load_scenario
+    from .water_study import water_study
+
+    study = water_study(load_scenario(args.scenario), bem=True if args.bem else None)
+    bem = all("j_bem" in r for r in study["modes"])
+    print(f"{study['hull']} in water: each mode on its own model (coefficients at its frequency)")
+    print("mode       f (Hz)   survey model   J Townsin" + ("   J BEM   f BEM (Hz)" if bem else "")
+          + "   zeta (%)   waves (%)   viscous (%)")
+    for r in study["modes"]:
+        extra = f"   {r['j_bem']:5.3f}   {r['frequency_hz_bem']:10.4g}" if bem else ""
+        print(f"{r['label']:<9}{r['frequency_hz']:9.4g}   {r['survey_model_frequency_hz']:12.4g}   {r['j_townsin']:9.3f}"
+              f"{extra}   {100 * r['zeta']:8.3f}   {100 * r['zeta_radiation']:9.3f}   "
+              f"{100 * r['zeta_hydrodynamic_viscous']:11.3f}")
+    if args.out is not None:
+        from .figures import water_figure
+        from .io import write_json_atomic
+
+        args.out.mkdir(parents=True, exist_ok=True)
+        write_json_atomic(args.out / "water.json", study)
+        water_figure(study, args.out / "water.png")
+        print(f"wrote {args.out / 'water.json'} and {args.out / 'water.png'}")
     return 0
 
 
@@ -376,7 +410,7 @@ def _cmd_identify(args) -> int:
 
 _COMMANDS = {"identify": _cmd_identify, "run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes,
              "size-exciter": _cmd_size_exciter, "plan": _cmd_plan, "speed-sweep": _cmd_speed_sweep,
-             "program": _cmd_program}
+             "program": _cmd_program, "water": _cmd_water}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -121,3 +121,34 @@ def speed_sweep_figure(sweep: dict, path: Path) -> Path:
         ax.grid(True, alpha=0.3)
     ax_z.legend(fontsize=8)
     return write_figure_atomic(fig, path)
+
+
+def water_figure(study: dict, path: Path) -> Path:
+    """The midship section's added mass and wave damping over frequency with the modes marked, and each mode's
+    J-factor (Townsin's, and the BEM's where computed), from :func:`virtualrig.water_study.water_study`."""
+    section = study["section"]
+    x = np.array(section["nondimensional_frequency"])
+    m_inf = section["high_frequency_added_mass_kg_m"]
+    omega = np.array(section["omega_rad_s"])
+    fig, (ax, ax_j) = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
+    ax.semilogx(x, np.array(section["added_mass_kg_m"]) / m_inf, "C0-", label="m₃₃(ω) / m₃₃(∞)")
+    ax.semilogx(x, np.array(section["damping_N_s_m2"]) / (omega * m_inf), "C3-", label="b₃₃(ω) / (ω m₃₃(∞))")
+    scale = study["midship_beam_m"] / (2 * 9.80665)
+    for row in study["modes"]:
+        at = (2 * np.pi * row["evaluated_at_hz"]) ** 2 * scale
+        ax.axvline(at, color="0.6", lw=0.8, ls=":")
+        ax.text(at, 0.35, f" {row['label']}", rotation=90, fontsize=7, va="bottom", ha="right", color="0.4",
+                transform=ax.get_xaxis_transform())
+    ax.set(xlabel="ω²B/2g (midship section)", ylabel="per unit of the high-frequency added mass",
+           title=f"{study['hull']}: Lewis section (σ = {study['area_coefficient']:.3g}), Ursell–Tasai")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8, loc="upper right")
+    rows = study["modes"]
+    k = np.arange(len(rows))
+    ax_j.bar(k - 0.2, [r["j_townsin"] for r in rows], 0.4, label="Townsin (strip theory: 1 for rigid modes)")
+    if all("j_bem" in r for r in rows):
+        ax_j.bar(k + 0.2, [r["j_bem"] for r in rows], 0.4, label=f"BEM (capytaine, {study['bem_panels']} panels)")
+    ax_j.set_xticks(k, [r["label"] for r in rows])
+    ax_j.set(ylabel="J (3-D reduction of the added mass)", ylim=(0, 1.1), title="J-factor per mode")
+    ax_j.legend(fontsize=8, loc="lower left")
+    return _save(fig, path)
