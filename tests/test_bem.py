@@ -92,3 +92,45 @@ def test_bem_j_factors_of_the_cort_model_meet_townsin_for_the_low_modes():
     assert j[0] == pytest.approx(townsin_j_factor(2, beam, exp.hull.length), rel=0.05)
     assert j[1] == pytest.approx(townsin_j_factor(3, beam, exp.hull.length), rel=0.05)
     assert np.all(np.diff(j) < 0) and 0.5 < j[-1] < j[0] < 1.0
+
+
+def _write_nemoh_mesh(mesh, path, shift=0.0):
+    """A mesh in Nemoh's .mar format (nodes, then quadrilateral panels, each list closed by a zero line)."""
+    lines = ["2 0"]
+    lines += [f"{i + 1} {x + shift:.9g} {y:.9g} {z:.9g}" for i, (x, y, z) in enumerate(mesh.vertices)]
+    lines.append("0 0. 0. 0.")
+    lines += [" ".join(str(int(k) + 1) for k in face) for face in mesh.faces]
+    lines.append("0 0 0 0")
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+
+
+def test_an_imported_hull_mesh_gives_the_bem_matrix_of_that_mesh(tmp_path):
+    """[condition.water] mesh: the file is read by capytaine and solved once; written from the rig's own
+    Lewis mesh it gives that mesh's matrix to 10⁻⁶, and a mesh outside the hull's frame is refused."""
+    from virtualrig.bem import lewis_hull_mesh, solve_segment_added_mass
+    from virtualrig.errors import InputError
+
+    hull = _prism(10.0, 1.0, 0.4)
+    setup = WaterSetup(density=RHO, area_coefficient=0.9)
+    edges = np.linspace(0.0, 10.0, 11)
+    _write_nemoh_mesh(lewis_hull_mesh(hull, setup, 30, 8), tmp_path / "hull.mar")
+    imported = segment_added_mass(hull, replace(setup, mesh=str(tmp_path / "hull.mar")), edges)
+    own, _ = solve_segment_added_mass(hull, setup, edges, 30, 8)
+    np.testing.assert_allclose(imported.three_d, own, rtol=1e-6, atol=1e-9 * np.abs(own).max())
+    _write_nemoh_mesh(lewis_hull_mesh(hull, setup, 30, 8), tmp_path / "shifted.mar", shift=-5.0)
+    with pytest.raises(InputError, match="aft end"):
+        segment_added_mass(hull, replace(setup, mesh=str(tmp_path / "shifted.mar")), edges)
+
+
+def test_mesh_key_is_checked_where_the_scenario_is_read(tmp_path):
+    from scenario_files import scenario_file
+    from virtualrig.errors import InputError
+    from virtualrig.paths import scenarios_dir
+    from virtualrig.scenario import load_scenario
+
+    text = (scenarios_dir() / "cort-model-water.toml").read_text(encoding="utf-8").replace(
+        'j_factor = "bem"', 'mesh = "missing.gdf"')
+    path = scenario_file(tmp_path, text)
+    with pytest.raises(InputError) as info:
+        load_scenario(path)
+    assert str(path) in str(info.value) and "condition.water.mesh" in str(info.value)

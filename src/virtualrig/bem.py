@@ -6,7 +6,8 @@ mode has.  Townsin's empirical Jₙ (:func:`virtualrig.water.townsin_j_factor`) 
 module computes the reduction instead, for the hull as the rig models it:
 
 1. **Mesh** (:func:`lewis_hull_mesh`): the immersed hull made of the same Lewis sections the strip theory
-   uses (beam from the buoyancy springs, the scenario's draught and area coefficient), closed by flat ends.
+   uses (beam from the buoyancy springs, the scenario's draught and area coefficient), closed by flat ends;
+   or the user's own hull mesh file (:func:`imported_mesh`), solved once at its own resolution.
 2. **Generalised modes**: for each rigid segment of the chain, a unit heave and a unit slope of that segment
    alone (vertical displacement w = 1 and w = x − x_c on its panels, zero elsewhere): the chain's own
    kinematics, so every model mode is a combination of them.
@@ -182,20 +183,50 @@ def segment_added_mass(hull: Hull, setup: WaterSetup, edges: np.ndarray, along: 
     if setup.depth is not None:
         raise InputError("BEM J-factors are computed in deep water; leave [condition.water].depth out or use "
                          "j_factor = \"townsin\"")
-    coarse, _ = solve_segment_added_mass(hull, setup, edges, along, around)
-    fine, panels = solve_segment_added_mass(hull, setup, edges, along, 2 * around)
     strip_line, _ = water_lines(hull, WaterSetup(density=setup.density, area_coefficient=setup.area_coefficient,
                                                  draught=setup.draught), nodes=0)
-    return SegmentAddedMass(np.asarray(edges, dtype=float), 2.0 * fine - coarse, strip_matrix(strip_line, edges),
-                            panels)
+    strip = strip_matrix(strip_line, edges)
+    if setup.mesh is not None:  # the user's own mesh, at its own resolution: one solve
+        mesh = imported_mesh(setup.mesh, hull)
+        matrix = _solve(mesh, hull, setup, edges)
+        return SegmentAddedMass(np.asarray(edges, dtype=float), matrix, strip, mesh.nb_faces)
+    coarse, _ = solve_segment_added_mass(hull, setup, edges, along, around)
+    fine, panels = solve_segment_added_mass(hull, setup, edges, along, 2 * around)
+    return SegmentAddedMass(np.asarray(edges, dtype=float), 2.0 * fine - coarse, strip, panels)
+
+
+#: Largest mismatch between an imported mesh's length and the hull's, relative.
+MESH_LENGTH_TOLERANCE = 0.02
+
+
+def imported_mesh(path: str, hull: Hull):
+    """A hull mesh file read by capytaine, clipped to its immersed part, checked against the hull's frame
+    (x from the aft end over the hull's length, z up from the waterline)."""
+    cpt = _capytaine()
+    try:
+        mesh = cpt.load_mesh(path)
+    except Exception as exc:  # capytaine raises several kinds on a bad file
+        raise InputError(f"hull mesh {path}: capytaine could not read it ({type(exc).__name__}: {exc})") from None
+    mesh = mesh.immersed_part()
+    x = mesh.vertices[:, 0]
+    if abs(x.min()) > MESH_LENGTH_TOLERANCE * hull.length or \
+            abs(x.max() - hull.length) > MESH_LENGTH_TOLERANCE * hull.length:
+        raise InputError(f"hull mesh {path}: x must run from the aft end (0) to the hull's length "
+                         f"({hull.length:.4g} m) within {100 * MESH_LENGTH_TOLERANCE:g} %, got {x.min():.4g} to "
+                         f"{x.max():.4g} m")
+    return mesh
 
 
 def solve_segment_added_mass(hull: Hull, setup: WaterSetup, edges: np.ndarray, along: int,
                              around: int) -> tuple[np.ndarray, int]:
     """One capytaine solution on one mesh: the segment freedoms' infinite-frequency added mass (interleaved
     w₀, s₀, …) and the number of panels."""
-    cpt = _capytaine()
     mesh = lewis_hull_mesh(hull, setup, along, around)
+    return _solve(mesh, hull, setup, edges), mesh.nb_faces
+
+
+def _solve(mesh, hull: Hull, setup: WaterSetup, edges: np.ndarray) -> np.ndarray:
+    cpt = _capytaine()
     dofs = segment_dofs(mesh, edges)
     body = cpt.FloatingBody(mesh=mesh, dofs=dofs, name=hull.name)
     problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=np.inf, rho=setup.density,
@@ -204,4 +235,4 @@ def solve_segment_added_mass(hull: Hull, setup: WaterSetup, edges: np.ndarray, a
     data = cpt.assemble_dataset(results, hydrostatics=False)
     names = list(dofs)
     matrix = data["added_mass"].sel(radiating_dof=names, influenced_dof=names).values.squeeze()
-    return 0.5 * (matrix + matrix.T), mesh.nb_faces  # symmetric in theory; the panel method is so to rounding
+    return 0.5 * (matrix + matrix.T)  # symmetric in theory; the panel method is so to rounding

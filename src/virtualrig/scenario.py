@@ -27,6 +27,7 @@ Schema version 1::
     per_mode = true                           # each mode on its own model: its J, its frequency (default:
                                               # as radiation)
     j_factor = "bem"                          # 3-D reduction: "townsin" (default) or "bem" (capytaine)
+    mesh = "hull.gdf"                         # optional, for the BEM: the immersed hull, x from aft, z up
 
     [[cargo]]                                 # any number; mass taken out of the loaded hull (same draft)
     kind = "bulk"                             # solid, bulk, liquid, equipment, empty
@@ -95,7 +96,7 @@ _TABLES = {
     "hull": {"file", "segments", "rigid", "timestep"},
     "condition": {"medium", "support_damping", "water", "speed", "froude_number"},
     "condition.water": {"added_mass", "density", "area_coefficient", "draught", "depth", "j_factor_nodes",
-                        "radiation", "per_mode", "j_factor"},
+                        "radiation", "per_mode", "j_factor", "mesh"},
     "exciters": {"kind", "stations", "moving_mass", "stroke", "force_rating", "frame_mass", "mount_stiffness",
                  "mount_damping", "survey_exciter", "placement"},
     "instruments": {"stations", "sample_rate", "snr_db", "acceleration_noise_density",
@@ -337,7 +338,7 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
     support_damping = r.quantity("condition.support_damping", "damping_per_length", 0.0, positive=False)
     if support_damping and medium != "air":
         raise r.err(f"is for the in-air test on springs; must be left out in {medium}", "condition.support_damping")
-    water = _water(r, medium)
+    water = _water(r, medium, Path(base_dir))
     speed = _speed(r, medium, hull.length)
     cargo = _cargo(r, data.get("cargo", []), hull.length)
     if cargo:
@@ -458,7 +459,7 @@ def _speed(r: _Reader, medium: str, length: float) -> float:
     return speed
 
 
-def _water(r: _Reader, medium: str) -> WaterSetup | None:
+def _water(r: _Reader, medium: str, base_dir: Path) -> WaterSetup | None:
     table = r.table("condition.water")
     if not table:
         return None
@@ -482,9 +483,19 @@ def _water(r: _Reader, medium: str) -> WaterSetup | None:
         if not isinstance(value, bool):
             raise r.err(f"must be true or false, got {value!r}", f"condition.water.{key}")
         switches[key] = value
-    j_factor = table.get("j_factor", "townsin")
+    mesh = None
+    if "mesh" in table:
+        mesh = (base_dir / str(table["mesh"])).resolve()
+        if not mesh.is_file():
+            raise r.err(f"must be a hull mesh file for the BEM (Nemoh .mar/.dat, WAMIT .gdf, …), relative to the "
+                        f"scenario; {mesh} does not exist", "condition.water.mesh")
+        mesh = str(mesh)
+    j_factor = table.get("j_factor", "bem" if mesh else "townsin")
     if j_factor not in ("townsin", "bem"):
         raise r.err(f"must be 'townsin' or 'bem', got {j_factor!r}", "condition.water.j_factor")
+    if mesh and j_factor != "bem":
+        raise r.err("a mesh is for the BEM J-factors; must be 'bem' (or leave the mesh out), got 'townsin'",
+                    "condition.water.j_factor")
     if j_factor == "bem" and "depth" in table:
         raise r.err("BEM J-factors are computed in deep water; leave depth out or use j_factor = 'townsin'",
                     "condition.water.j_factor")
@@ -492,7 +503,7 @@ def _water(r: _Reader, medium: str) -> WaterSetup | None:
                       area_coefficient=float(sigma), draught=r.quantity("condition.water.draught", "length"),
                       depth=r.quantity("condition.water.depth", "length"),
                       j_factor_nodes=r.integer("condition.water.j_factor_nodes", 2, minimum=2), j_factor=j_factor,
-                      **switches)
+                      mesh=mesh, **switches)
 
 
 def _entry_quantity(r: _Reader, entry: dict, key: str, k: str, dimension: str, default=None, positive=True):

@@ -171,6 +171,8 @@ class WaterSetup:
     j_factor
         Where the 3-D reduction comes from: ``"townsin"`` (the empirical Jₙ, flexible modes only) or
         ``"bem"`` (computed for this hull by capytaine, every mode, :mod:`virtualrig.bem`).
+    mesh
+        A hull mesh file for the BEM (any format capytaine reads), or None to mesh the Lewis sections.
     """
 
     density: float = SEA_WATER_DENSITY
@@ -181,6 +183,7 @@ class WaterSetup:
     radiation: bool = False
     per_mode: bool = False
     j_factor: str = "townsin"
+    mesh: str | None = None
 
 
 def water_lines(hull: Hull, setup: WaterSetup, omega: float | None = None, nodes: int | None = None,
