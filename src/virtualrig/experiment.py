@@ -400,7 +400,8 @@ def _bem_j_factor(scenario: Scenario, bem, key: int | str) -> float:
     """Mode ``key``'s J on the BEM matrix, with its shape from the unreduced (J = 1) high-frequency model."""
     water = replace(scenario.water, radiation=False)
     sc = replace(scenario, water=water)
-    modal = modal_analysis(_build_condition(sc, *condition_hull(sc, None, 0)), SURVEY_MODES + 4)
+    hull_model = _build_condition(sc, *condition_hull(sc, None, 0))
+    modal = modal_analysis(hull_model, _mode_count(hull_model))
     n = mode_index(modal, key)
     return float(bem.j_factors(modal.centre_jac_w @ modal.shapes[:, [n]],
                                modal.centre_jac_slope @ modal.shapes[:, [n]])[0])
@@ -452,7 +453,7 @@ def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = 
     return ModeModel(key, hull, hull_model, modal, modal_driven, omega, float(j), source, iterations)
 
 
-def _survey_key(scenario: Scenario) -> int | str:
+def survey_key(scenario: Scenario) -> int | str:
     """The mode the survey's (single) model is evaluated at: the J-factor's mode, or heave for a rigid hull."""
     return "heave" if scenario.rigid or scenario.water is None else scenario.water.j_factor_nodes - 1
 
@@ -460,7 +461,7 @@ def _survey_key(scenario: Scenario) -> int | str:
 def setup_experiment(scenario: Scenario) -> Experiment:
     """Build the model of a scenario and its modal models, before any phase runs."""
     bem = bem_added_mass(scenario)
-    main = evaluated_condition(scenario, _survey_key(scenario), bem=bem)
+    main = evaluated_condition(scenario, survey_key(scenario), bem=bem)
     hull, hull_model, modal, modal_driven = main.hull, main.hull_model, main.modal, main.modal_driven
     exciters = [e.spec for e in hull_model.exciters]
     from .instruments import channel_list

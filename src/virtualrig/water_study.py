@@ -14,7 +14,7 @@ from dataclasses import replace
 import numpy as np
 
 from .errors import InputError
-from .experiment import _survey_key, bem_added_mass, evaluated_condition, mode_index
+from .experiment import bem_added_mass, evaluated_condition, mode_index, survey_key
 from .radiation import section_radiation
 from .scenario import Scenario
 from .units import STANDARD_GRAVITY
@@ -42,7 +42,7 @@ def water_study(scenario: Scenario, bem: bool | None = None) -> dict:
     table = bem_added_mass(replace(with_radiation, water=replace(with_radiation.water, j_factor="bem"))) if use_bem \
         else None
     # The survey's model as the scenario would run it (its J source), beside each mode's own.
-    survey = evaluated_condition(with_radiation, _survey_key(scenario),
+    survey = evaluated_condition(with_radiation, survey_key(scenario),
                                  bem=table if water.j_factor == "bem" else None)
     keys: list[int | str] = ["heave", "pitch"] + ([] if scenario.rigid else list(scenario.sequence.dwell_modes))
     rows = []
