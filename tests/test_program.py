@@ -237,6 +237,9 @@ def test_in_water_modal_model_and_simulation_agree(reduced):
         condition = next(c for c in doc["conditions"] if c["name"] == name)
         for mode in condition["modes"]:
             assert mode["zeta_by_method"]["decaying_cosine"] == pytest.approx(mode["truth_zeta"], rel=0.01), (name, mode)
+            if name != "rigid":  # the dwell on the mode's own model, tuned there: eq. 2-21 holds too
+                assert mode["zeta_by_method"]["magnification_displacement"] == pytest.approx(mode["truth_zeta"],
+                                                                                         rel=0.02), (name, mode)
         survey = json.loads((out / "conditions" / name / "results.json").read_text())["survey"]["modes"]
         # Every peak, heave and pitch included: at speed that pair is coupled by the speed terms and its peaks
         # sit at the complex modes' |λ|/2π, which is what the survey lists beside them.
