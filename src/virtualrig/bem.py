@@ -24,8 +24,8 @@ The rig then multiplies strip theory's m_a(x, ω) by the mode's own Jₙ (with `
 its own model).  The radiation damping stays strip theory's: at vibration frequencies it is
 exponentially small, and where it is not (rigid-body modes) strip theory is the standard.
 
-capytaine is an optional dependency (``pip install "virtualrig[bem]"``); it is imported only here, and
-only when a BEM factor is asked for.
+capytaine is an optional dependency (``pip install ".[bem]"`` from a checkout; the test extras include
+it); it is imported only here, and only when a BEM factor is asked for.
 """
 
 from __future__ import annotations
@@ -51,7 +51,7 @@ def _capytaine():
     try:
         import capytaine
     except ImportError:  # pragma: no cover - exercised only without the extra
-        raise InputError("J-factors from a BEM need capytaine: pip install \"virtualrig[bem]\" (or choose "
+        raise InputError("J-factors from a BEM need capytaine: pip install \".[bem]\" (or choose "
                          "[condition.water] j_factor = \"townsin\")") from None
     # Its progress notes (tabulation, mesh-resolution hints that concern finite frequencies) are not ours
     # to print: the rig solves at infinite frequency only.
