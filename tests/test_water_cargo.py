@@ -174,16 +174,18 @@ def test_damping_by_mechanism_adds_up():
     np.testing.assert_allclose(sum(modal.zeta_by_mechanism.values()), modal.zeta_modal, rtol=1e-4)
 
 
-def test_per_mode_j_check_reports_the_single_j_simplification():
+@pytest.mark.parametrize("radiation", [False, True])
+def test_per_mode_j_check_reports_the_single_j_simplification(radiation):
     """The run carries the 2-node J; each dwelt mode is also computed with its own Jₙ.  For the uniform CORT
     every frequency scales as 1/√μ, so the own-J frequency must be the single-J one times
-    √((m_s + J₂ m₂D)/(m_s + Jₙ m₂D)) (closed form); and higher modes, with smaller J, come out higher."""
+    √((m_s + J₂ m₂D)/(m_s + Jₙ m₂D)) (closed form); and higher modes, with smaller J, come out higher.  With
+    radiation on a single model (per_mode = false) the check compares the J alone, at high frequency."""
     from virtualrig.experiment import per_mode_j_check, setup_experiment
     from virtualrig.paths import scenarios_dir
     from virtualrig.scenario import load_scenario
 
     scenario = dataclasses.replace(load_scenario(scenarios_dir() / "cort-full-scale.toml"),
-                                   water=WaterSetup(area_coefficient=0.926))
+                                   water=WaterSetup(area_coefficient=0.926, radiation=radiation))
     rows = per_mode_j_check(setup_experiment(scenario))
     cort = scenario.hull
     beam = cort.buoyancy_spring.values[0] / (RHO * 9.80665)

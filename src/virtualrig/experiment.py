@@ -36,7 +36,6 @@ from .plan import ForcePlan, make_plan, optimise_stations
 from .scenario import Scenario
 from .simulate import LimitEvent, SineCommand, Trajectory, initial_state, limit_events, ramp, run, sine_coefficients
 from .survey import h1_estimate, mobility_from_accelerance, operating_shapes, pick_peaks
-from .units import STANDARD_GRAVITY
 
 SURVEY_MODES = 10
 EDGE_MARGIN = 0.1
@@ -243,23 +242,24 @@ def per_mode_j_check(exp: Experiment) -> list[dict]:
 
     The run's model carries one J (``j_factor_nodes``); a mode with n + 1 nodes would have J_{n+1}.  This
     builds the bare hull (no exciters) once per dwelt mode with that mode's J and reports both frequencies,
-    so a reader sees how much the single-J simplification moves each mode.
+    so a reader sees how much the single-J simplification moves each mode.  Townsin's J and the
+    high-frequency coefficients (with radiation the comparison is of the J alone); none with BEM J-factors.
     """
-    from .water import townsin_j_factor, with_water
+    from .water import townsin_j_for, with_water
 
     sc = exp.scenario
-    if sc.water is None or sc.medium != "water" or sc.rigid or sc.water.per_mode:
+    if sc.water is None or sc.medium != "water" or sc.rigid or sc.water.per_mode or sc.water.j_factor == "bem":
         return []  # (with per-mode models every dwell already has its own J)
+    water = replace(sc.water, radiation=False)
     base_hull = condition_hull(replace(sc, water=None))[0]
-    own = modal_analysis(build(with_water(base_hull, sc.water), sc.segments, rigid=sc.rigid), SURVEY_MODES + 4)
+    own = modal_analysis(build(with_water(base_hull, water), sc.segments, rigid=sc.rigid), SURVEY_MODES + 4)
     out = []
     for mode in sc.sequence.dwell_modes:
         nodes = mode + 1
-        model = modal_analysis(build(with_water(base_hull, replace(sc.water, j_factor_nodes=nodes)), sc.segments,
-                                     rigid=sc.rigid), SURVEY_MODES + 4)
-        beam = float(np.max(base_hull.buoyancy_spring.values)) / (sc.water.density * STANDARD_GRAVITY)
-        out.append({"mode": mode, "j_factor": townsin_j_factor(nodes, beam, base_hull.length),
-                    "j_factor_used": townsin_j_factor(sc.water.j_factor_nodes, beam, base_hull.length),
+        model = modal_analysis(build(with_water(base_hull, water, nodes=nodes), sc.segments, rigid=sc.rigid),
+                               SURVEY_MODES + 4)
+        out.append({"mode": mode, "j_factor": townsin_j_for(base_hull, water, nodes),
+                    "j_factor_used": townsin_j_for(base_hull, water),
                     "frequency_hz_single_j": float(own.frequency_hz[own.flexible_index(mode)]),
                     "frequency_hz_own_j": float(model.frequency_hz[model.flexible_index(mode)])})
     return out
@@ -445,11 +445,10 @@ def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = 
     check_timestep(hull_model, scenario.source)
     modal, modal_driven = _modal_pair(hull_model)
     if j is None:
-        from .water import townsin_j_factor
+        from .water import townsin_j_for
 
-        used = nodes if nodes is not None else (water.j_factor_nodes if water is not None else 0)
-        beam = float(np.max(hull.buoyancy_spring.values)) / ((water.density if water else 1025.0) * STANDARD_GRAVITY)
-        j, source = (1.0, "none") if used == 0 or water is None else (townsin_j_factor(used, beam, hull.length), source)
+        j = 1.0 if water is None else townsin_j_for(hull, water, nodes)
+        source = "none" if j == 1.0 else source
     return ModeModel(key, hull, hull_model, modal, modal_driven, omega, float(j), source, iterations)
 
 

@@ -218,9 +218,8 @@ def water_lines(hull: Hull, setup: WaterSetup, omega: float | None = None, nodes
         raise ModelError("water model with radiation: the coefficients need the frequency they are evaluated at")
     x = hull.buoyancy_spring.x
     beams = hull.buoyancy_spring.values / (setup.density * STANDARD_GRAVITY)
-    nodes = setup.j_factor_nodes if nodes is None else nodes
     if j is None:
-        j = 1.0 if nodes == 0 else townsin_j_factor(nodes, float(np.max(beams)), hull.length)
+        j = townsin_j_for(hull, setup, nodes)
     if setup.radiation and setup.depth is not None:
         nu_h = omega**2 / STANDARD_GRAVITY * setup.depth
         if nu_h < np.pi:
@@ -240,6 +239,16 @@ def water_lines(hull: Hull, setup: WaterSetup, omega: float | None = None, nodes
         added.append(j * deep)
         damping.append(wave)
     return LineProperty(x, np.array(added)), LineProperty(x, np.array(damping))
+
+
+def townsin_j_for(hull: Hull, setup: WaterSetup, nodes: int | None = None) -> float:
+    """Townsin's J of the ``nodes``-node mode for this hull (widest waterline beam from its buoyancy springs);
+    ``nodes`` None: the setup's ``j_factor_nodes``; 0: no reduction (J = 1)."""
+    nodes = setup.j_factor_nodes if nodes is None else nodes
+    if nodes == 0:
+        return 1.0
+    beam = float(np.max(hull.buoyancy_spring.values)) / (setup.density * STANDARD_GRAVITY)
+    return townsin_j_factor(nodes, beam, hull.length)
 
 
 def with_water(hull: Hull, setup: WaterSetup, omega: float | None = None, nodes: int | None = None,
