@@ -266,3 +266,19 @@ cycles = 20
     assert aft_c == pytest.approx(c_aft, rel=0.05)
     assert abs(mid_c) < 0.05 * c_aft and abs(fwd_c) < 0.05 * c_aft
     assert min(out["resolution"]) > 0.9
+
+
+def test_a_mode_the_stations_hardly_see_is_flagged_poorly_observed():
+    """sin(2πx/L) sampled at 0.1, 0.3, 0.5, 0.7, 0.9 L reaches sin(0.6π) = 0.951 of its peak: seen; sampled at
+    0, 0.5 and 0.98 L (its nodes and near one) it is not."""
+    from virtualrig.identify.pipeline import observability
+
+    grid = np.linspace(0.0, 1.0, 201)
+    shape = np.sin(2 * np.pi * grid)
+    seen = observability({"deflection_on_grid": shape.tolist(),
+                          "deflection_at_stations": np.sin(2 * np.pi * np.array([0.1, 0.3, 0.5, 0.7, 0.9])).tolist()})
+    assert seen["largest_station_share"] == pytest.approx(np.sin(0.6 * np.pi) / shape.max(), rel=1e-9)
+    assert not seen["poorly_observed"]
+    blind = observability({"deflection_on_grid": shape.tolist(),
+                           "deflection_at_stations": np.sin(2 * np.pi * np.array([0.0, 0.5, 0.98])).tolist()})
+    assert blind["poorly_observed"] and blind["largest_station_share"] < 0.2

@@ -395,7 +395,11 @@ def _print_identification(ident: dict) -> None:
         parts = [f"{e['method'].replace('magnification_', 'mag_')} {100 * e['zeta']:.3f}"
                  + (f" ({100 * e['error']:+.1f}%)" if "error" in e else "") for e in m["methods"]]
         truth = "" if m["truth_zeta"] is None else f" truth {100 * m['truth_zeta']:.3f}"
-        print(f"    mode {m['mode']} {m['label']}:{truth}; consistency {'pass' if m['consistency']['pass'] else 'FAIL'}")
+        seen = m.get("observability", {})
+        note = (f"; poorly observed (the stations see {100 * seen['largest_station_share']:.0f} % of its peak: "
+                "displacement-based steady methods unreliable)" if seen.get("poorly_observed") else "")
+        print(f"    mode {m['mode']} {m['label']}:{truth}; consistency {'pass' if m['consistency']['pass'] else 'FAIL'}"
+              f"{note}")
         print("      " + "; ".join(parts))
 
 

@@ -160,6 +160,24 @@ def _decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float
     return [ld, fit], {"condition": cond, "times": t, "eta": y, "fit": fit, "source": source}
 
 
+POORLY_OBSERVED = 0.5
+"""A mode whose largest deflection at the displacement stations is below this share of its peak is poorly
+observed there: its displacement-based steady estimates take in the neighbouring modes."""
+
+
+def observability(record: dict) -> dict:
+    """How well the displacement stations see a mode: its largest |deflection| at them over its peak on the hull.
+
+    Near the mode's nodes the stations see little of it, and the modal filter's small errors in the other
+    modes' shapes become a large share of it (the 1/100 CORT's 5-node mode at stations 0.1 to 0.9 L: 0.32,
+    and its displacement-based magnification reads 6 % low).  A test planner moves stations towards the
+    antinodes; the dynamometers (every joint) are unaffected.
+    """
+    grid = np.abs(np.asarray(record.get("deflection_on_grid") or [np.nan]))
+    share = float(np.max(np.abs(record["deflection_at_stations"])) / np.max(grid))
+    return {"largest_station_share": share, "poorly_observed": bool(share < POORLY_OBSERVED)}
+
+
 def _decay_window(t: np.ndarray, y: np.ndarray, omega_n: float) -> tuple[np.ndarray, np.ndarray]:
     """The part of a modal decay the methods analyse: after its first cycle (the release's transient), turned
     to start with a positive crest, and ended where the amplitude falls below :data:`DECAY_FLOOR` of its
@@ -289,6 +307,7 @@ def identify_run(data: RunData) -> dict:
             bending.append(bending_moment_method(data, dwell, ctx, basis))
         out_modes.append({
             "mode": mode, "label": rec["label"], "frequency_hz": f_survey, "truth_zeta": truth,
+            "observability": observability(rec),
             "modal_filter": {"steady_modes": [m["label"] for m in basis], "decay_channels": dctx["source"],
                              "decay_condition_number": dctx["condition"]},
             "methods": [e.as_dict(survey_truth if e.method in from_survey else truth) for e in estimates],
