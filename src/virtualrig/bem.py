@@ -39,7 +39,7 @@ from .errors import InputError
 from .hull import Hull
 from .lines import LineProperty
 from .units import STANDARD_GRAVITY
-from .water import WaterSetup, lewis_coefficients
+from .water import LewisMap, WaterSetup, water_lines
 
 PANELS_ALONG = 80
 """Panels along the hull (the 6-node J moves by under 1.5 % from 40 to 80)."""
@@ -61,10 +61,7 @@ def _capytaine():
 
 def _section_contour(half_beam: float, draught: float, area_coefficient: float, points: int) -> np.ndarray:
     """(y, z) of a Lewis section from the port to the starboard waterline through the keel, z up."""
-    a1, a3 = lewis_coefficients(half_beam, draught, area_coefficient)
-    scale = half_beam / (1.0 + a1 + a3)
-    zeta = np.exp(1j * np.linspace(-np.pi, 0.0, 2 * points + 1))
-    z = scale * (zeta + a1 / zeta + a3 / zeta**3)
+    z = LewisMap.of(half_beam, draught, area_coefficient).z(np.exp(1j * np.linspace(-np.pi, 0.0, 2 * points + 1)))
     y, height = z.real.copy(), z.imag.copy()
     height[[0, -1]] = 0.0
     return np.column_stack([y, height])
@@ -178,8 +175,6 @@ def segment_added_mass(hull: Hull, setup: WaterSetup, edges: np.ndarray, along: 
     along, around
         Mesh resolution.
     """
-    from .water import water_lines
-
     if setup.depth is not None:
         raise InputError("BEM J-factors are computed in deep water; leave [condition.water].depth out or use "
                          "j_factor = \"townsin\"")

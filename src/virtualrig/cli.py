@@ -208,13 +208,19 @@ def _cmd_speed_sweep(args) -> int:
         print(f"{row['label']:<10}{cells}")
     if args.out is not None:
         from .figures import speed_sweep_figure
-        from .io import write_json_atomic
 
-        args.out.mkdir(parents=True, exist_ok=True)
-        write_json_atomic(args.out / "speed_sweep.json", sweep)
-        speed_sweep_figure(sweep, args.out / "speed_sweep.png")
-        print(f"wrote {args.out / 'speed_sweep.json'} and {args.out / 'speed_sweep.png'}")
+        _write_study(args.out, "speed_sweep", sweep, speed_sweep_figure)
     return 0
+
+
+def _write_study(out: Path, name: str, doc: dict, figure) -> None:
+    """OUT/NAME.json and OUT/NAME.png (``figure(doc, path)``), each written whole."""
+    from .io import write_json_atomic
+
+    out.mkdir(parents=True, exist_ok=True)
+    write_json_atomic(out / f"{name}.json", doc)
+    figure(doc, out / f"{name}.png")
+    print(f"wrote {out / f'{name}.json'} and {out / f'{name}.png'}")
 
 
 def _cmd_water(args) -> int:
@@ -233,12 +239,8 @@ def _cmd_water(args) -> int:
               f"{100 * r['zeta_hydrodynamic_viscous']:11.3f}")
     if args.out is not None:
         from .figures import water_figure
-        from .io import write_json_atomic
 
-        args.out.mkdir(parents=True, exist_ok=True)
-        write_json_atomic(args.out / "water.json", study)
-        water_figure(study, args.out / "water.png")
-        print(f"wrote {args.out / 'water.json'} and {args.out / 'water.png'}")
+        _write_study(args.out, "water", study, water_figure)
     return 0
 
 

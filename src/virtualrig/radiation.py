@@ -40,7 +40,7 @@ from scipy.special import exp1
 
 from .errors import InputError
 from .units import STANDARD_GRAVITY
-from .water import SEA_WATER_DENSITY, lewis_added_mass, lewis_coefficients
+from .water import SEA_WATER_DENSITY, LewisMap, lewis_added_mass
 
 MULTIPOLES = 16
 """Number of wave-free multipoles; the coefficients converge to better than 10⁻⁴ well before this."""
@@ -76,16 +76,6 @@ class SectionRadiation:
     damping_far_field: float
     wave_amplitude_ratio: float
     residual: float
-
-
-def _lewis_map(a1: float, a3: float, scale: float):
-    def z_of(zeta):
-        return scale * (zeta + a1 / zeta + a3 / zeta**3)
-
-    def dz_dzeta(zeta):
-        return scale * (1.0 - a1 / zeta**2 - 3.0 * a3 / zeta**4)
-
-    return z_of, dz_dzeta
 
 
 def _multipole_gradients(zeta, nu: float, a1: float, a3: float, scale: float, count: int):
@@ -154,9 +144,9 @@ def section_radiation(beam: float, draught: float, area_coefficient: float, omeg
         m_inf = lewis_added_mass(beam, draught, area_coefficient, density)
         added = m_inf + (at_threshold.added_mass - m_inf) * nu_c / nu
         return SectionRadiation(float(omega), float(added), 0.0, 0.0, 0.0, at_threshold.residual)
-    a1, a3 = lewis_coefficients(0.5 * beam, draught, area_coefficient)
-    scale = 0.5 * beam / (1.0 + a1 + a3)
-    z_of, dz = _lewis_map(a1, a3, scale)
+    lewis = LewisMap.of(0.5 * beam, draught, area_coefficient)
+    a1, a3, scale = lewis.a1, lewis.a3, lewis.scale
+    z_of, dz = lewis.z, lewis.dz
     # Collocation on the half contour ζ = e^{iθ}, θ ∈ (−π/2, 0): keel to waterline, ends excluded.
     theta = -0.5 * np.pi + (np.arange(points) + 0.5) * 0.5 * np.pi / points
     zeta = np.exp(1j * theta)

@@ -212,21 +212,14 @@ def _own_index(modal, key) -> int:
     return mode_index(modal, key)
 
 
-def _mode_records_with_own(exp: Experiment, driven: bool, grid, stations, exciters) -> list[dict]:
-    """The hull modes' records, each from the model its mode was measured on (its own, where it had one)."""
-    modal = exp.modal_driven if driven else exp.modal
-    records = _mode_records(modal, exp.hull_model, exp.hull, grid, stations, exciters)
-    for k, n in enumerate(modal.hull_modes):
-        key = own_model_key(exp, modal, n)
-        own = exp.mode_models.get(key)
-        if own is None:
-            continue
-        own_modal = own.modal_driven if driven else own.modal
-        index = _own_index(own_modal, key)
-        # A copy of the own model's modal model restricted to this mode, as one record.
-        record = _mode_records(own_modal, own.hull_model, own.hull, grid, stations, exciters,
-                               only=[index])[0]
-        records[k] = record | {"index": records[k]["index"], "own_model": own.describe()}
+def _with_own(exp: Experiment, records: list[dict], own_models: dict, which: str) -> list[dict]:
+    """The run's mode records (``which``: ``modes`` or ``held_modes``), each replaced by its own model's record
+    where its mode was measured on one."""
+    for k, record in enumerate(records):
+        key = record["flexible_mode"] if record["flexible_mode"] is not None else record["label"]
+        if key in exp.mode_models:
+            mine = next(r for r in own_models[str(key)][which] if r["label"] == record["label"])
+            records[k] = mine | {"index": record["index"], "own_model": exp.mode_models[key].describe()}
     return records
 
 
@@ -243,14 +236,14 @@ def modal_model_dict(exp: Experiment) -> dict:
     grid = np.union1d(np.linspace(0.0, hull.length, GRID_POINTS), hm.segmented.edges)
     stations = np.array(hm.stations)
     exciters = np.array([e.spec.x for e in hm.exciters])
-    modes = _mode_records_with_own(exp, True, grid, stations, exciters)
-    held = _mode_records_with_own(exp, False, grid, stations, exciters)
-    # Each per-mode model's own modes (no grid): the modal filter of that mode's dwell and decay needs the
-    # other modes as they were in that model.
+    # Each per-mode model's own modes: the modal filter of that mode's dwell and decay needs the other modes
+    # as they were in that model.
     own_models = {str(key): {"modes": _mode_records(own.modal_driven, own.hull_model, own.hull, grid, stations, exciters),
                              "held_modes": _mode_records(own.modal, own.hull_model, own.hull, grid, stations, exciters),
                              "mass_per_length_kg_m": own.hull.total_mass(grid).tolist(), **own.describe()}
                   for key, own in exp.mode_models.items()}
+    modes = _with_own(exp, _mode_records(exp.modal_driven, hm, hull, grid, stations, exciters), own_models, "modes")
+    held = _with_own(exp, _mode_records(exp.modal, hm, hull, grid, stations, exciters), own_models, "held_modes")
     mass = hull.total_mass  # structural plus added (in air the weights carry the added mass)
     return {"normalisation": "mass-normalised: phi^T M phi = 1 (deflection in m per unit modal coordinate)",
             "stations_m": stations.tolist(), "exciters_m": exciters.tolist(),
@@ -269,7 +262,7 @@ def _mode_records(modal, hm, hull, grid, stations, exciters, only=None) -> list[
     seg = np.clip(np.searchsorted(hm.segmented.edges, grid, side="right") - 1, 0, hm.n_segments - 1)
     slopes_grid = modal.centre_jac_slope[seg] @ modal.shapes
     modes = []
-    for n in (modal.hull_modes if only is None else only):
+    for n in modal.hull_modes:
         modes.append({"index": int(n) + 1, "label": modal.label(n), "flexible_mode": _flexible(modal, n),
                       "frequency_hz": float(modal.frequency_hz[n]),
                       "deflection_at_stations": modal.deflection_at(stations)[:, n].tolist(),

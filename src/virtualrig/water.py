@@ -94,6 +94,38 @@ def lewis_coefficients(half_beam: float, draught: float, area_coefficient: float
     return float(a1), float(a3)
 
 
+@dataclass(frozen=True)
+class LewisMap:
+    """The Lewis map z = M(ζ + a₁/ζ + a₃/ζ³) of a section (z = y + i·height, height up from the waterline):
+    the unit circle's lower half goes to the hull contour, ζ = 1 to the starboard waterline.
+
+    Parameters
+    ----------
+    a1, a3
+        Lewis coefficients (:func:`lewis_coefficients`).
+    scale
+        M = b/(1 + a₁ + a₃), in m.
+    """
+
+    a1: float
+    a3: float
+    scale: float
+
+    @classmethod
+    def of(cls, half_beam: float, draught: float, area_coefficient: float) -> LewisMap:
+        """The map of a section of half-beam b (m), draught T (m) and area coefficient σ."""
+        a1, a3 = lewis_coefficients(half_beam, draught, area_coefficient)
+        return cls(a1, a3, half_beam / (1.0 + a1 + a3))
+
+    def z(self, zeta: np.ndarray) -> np.ndarray:
+        """The section-plane point (m, complex) of ζ."""
+        return self.scale * (zeta + self.a1 / zeta + self.a3 / zeta**3)
+
+    def dz(self, zeta: np.ndarray) -> np.ndarray:
+        """dz/dζ (m)."""
+        return self.scale * (1.0 - self.a1 / zeta**2 - 3.0 * self.a3 / zeta**4)
+
+
 def lewis_added_mass(beam: float, draught: float, area_coefficient: float,
                      density: float = SEA_WATER_DENSITY) -> float:
     """Deep-water, high-frequency heave added mass per length of a Lewis section, in kg/m.
