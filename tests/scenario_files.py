@@ -14,3 +14,14 @@ def scenario_file(tmp: Path, text: str, name: str = "test.toml") -> Path:
     path = tmp / name
     path.write_text(text, encoding="utf-8")
     return path
+
+
+def shipped_scenario_document(name: str, overrides: dict | None = None) -> dict:
+    """A shipped scenario's document (``scenarios/NAME.toml``) with ``overrides`` merged in, key by key
+    (tables merge, anything else replaces), as a programme condition would.  Relative paths stay relative to
+    ``scenarios/``."""
+    from virtualrig.io import read_toml
+    from virtualrig.program import merge
+
+    doc = read_toml(scenarios_dir() / f"{name}.toml", "scenario file")
+    return merge(doc, overrides or {})
