@@ -20,12 +20,12 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from virtualrig.build import build
-from virtualrig.exciters import seed_exciter
-from virtualrig.hull import load_hull
-from virtualrig.instruments import SensorChain
+from virtualrig.description.exciters import seed_exciter
+from virtualrig.description.hull_file import load_hull
+from virtualrig.model.assembly import build
 from virtualrig.paths import hull_file, scenarios_dir
-from virtualrig.simulate import SineCommand, initial_state, run
+from virtualrig.rig.instruments import SensorChain
+from virtualrig.rig.simulate import SineCommand, initial_state, run
 
 
 def best_of(fn, repeats: int = 3) -> float:
@@ -73,7 +73,7 @@ def bench_segments(n_segments: int, steps: int) -> dict:
 
 def bench_speed(n_segments: int, steps: int, froude: float = 0.15) -> dict:
     """The forward-speed callback's cost: bare rollout of the same model with and without it installed."""
-    from virtualrig.speed import speed_from_froude
+    from virtualrig.units import speed_from_froude
 
     hull = load_hull(hull_file("cort"))
     hm = build(hull, n_segments, speed=speed_from_froude(froude, hull.length))
@@ -105,8 +105,8 @@ def main() -> None:
         print(f"{r['segments']:>4} {r['dof']:>4} bare {r['bare_steps_per_s']:>9.0f} steps/s, with speed "
               f"{r['speed_steps_per_s']:>9.0f} steps/s, ratio {r['ratio']:.3f}")
     if args.scenarios:
-        from virtualrig.experiment import run_experiment
-        from virtualrig.scenario import load_scenario
+        from virtualrig.description.scenario import load_scenario
+        from virtualrig.rig.experiment import run_experiment
 
         for path in sorted(scenarios_dir().glob("*.toml")):
             t = time.perf_counter()

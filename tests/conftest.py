@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from virtualrig.hull import load_hull
+from virtualrig.description.hull_file import load_hull
 from virtualrig.paths import scenarios_dir
 
 HULLS_DIR = scenarios_dir() / "hulls"

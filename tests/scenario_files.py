@@ -21,7 +21,7 @@ def shipped_scenario_document(name: str, overrides: dict | None = None) -> dict:
     (tables merge, anything else replaces), as a programme condition would.  Relative paths stay relative to
     ``scenarios/``."""
     from virtualrig.io import read_toml
-    from virtualrig.program import merge
+    from virtualrig.studies.program import merge
 
     doc = read_toml(scenarios_dir() / f"{name}.toml", "scenario file")
     return merge(doc, overrides or {})

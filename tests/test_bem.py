@@ -7,12 +7,14 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from virtualrig.bem import segment_added_mass, strip_matrix
-from virtualrig.hull import Hull, load_hull
-from virtualrig.lines import LineProperty
+from virtualrig.constants import STANDARD_GRAVITY as G
+from virtualrig.description.hull import Hull
+from virtualrig.description.hull_file import load_hull
+from virtualrig.description.lines import LineProperty
+from virtualrig.description.water_setup import WaterSetup
 from virtualrig.paths import hull_file
-from virtualrig.units import STANDARD_GRAVITY as G
-from virtualrig.water import WaterSetup, lewis_added_mass
+from virtualrig.physics.bem import segment_added_mass, strip_matrix
+from virtualrig.physics.lewis import lewis_added_mass
 
 pytest.importorskip("capytaine")
 RHO = 1025.0
@@ -44,7 +46,7 @@ def test_segment_freedoms_add_up_to_capytaines_rigid_heave():
     """The segment heaves together are the rigid-body heave: vᵀAv equals capytaine's own Heave added mass."""
     import capytaine as cpt
 
-    from virtualrig.bem import lewis_hull_mesh, solve_segment_added_mass
+    from virtualrig.physics.bem import lewis_hull_mesh, solve_segment_added_mass
 
     hull = _prism(10.0, 1.0, 0.4)
     setup = WaterSetup(density=RHO, area_coefficient=0.9)
@@ -69,10 +71,11 @@ def test_bem_j_factors_of_the_cort_model_meet_townsin_for_the_low_modes():
     5 % of Townsin's empirical Jₙ (an independent fit to ship data; this hull is a prism with flat ends, and
     measured 3.7 % and 2.1 % below it), and falling with every extra node, as 3-D flow says (Townsin's fit
     flattens out above 4 nodes, the BEM goes on falling: 15 % below it at 6 nodes)."""
-    from virtualrig.experiment import prepare_mode_model, setup_experiment
+    from virtualrig.description.scenario import scenario_from_dict
     from virtualrig.paths import scenarios_dir
-    from virtualrig.program import merge
-    from virtualrig.scenario import scenario_from_dict
+    from virtualrig.rig.dwell import prepare_mode_model
+    from virtualrig.rig.experiment import setup_experiment
+    from virtualrig.studies.program import merge
 
     base = scenarios_dir() / "cort-model-air.toml"
     overrides = {"condition": {"medium": "water", "water": {"area_coefficient": 0.926, "per_mode": True,
@@ -80,7 +83,7 @@ def test_bem_j_factors_of_the_cort_model_meet_townsin_for_the_low_modes():
     scenario = scenario_from_dict(merge(tomllib.loads(base.read_text(encoding="utf-8")), overrides), source="test",
                                   base_dir=base.parent)
     exp = setup_experiment(scenario)
-    from virtualrig.water import townsin_j_factor
+    from virtualrig.physics.water import townsin_j_factor
 
     beam = 0.3041  # the model's waterline beam, m
     j = []
@@ -107,8 +110,8 @@ def _write_nemoh_mesh(mesh, path, shift=0.0):
 def test_an_imported_hull_mesh_gives_the_bem_matrix_of_that_mesh(tmp_path):
     """[condition.water] mesh: the file is read by capytaine and solved once; written from the rig's own
     Lewis mesh it gives that mesh's matrix to 10⁻⁶, and a mesh outside the hull's frame is refused."""
-    from virtualrig.bem import lewis_hull_mesh, solve_segment_added_mass
     from virtualrig.errors import InputError
+    from virtualrig.physics.bem import lewis_hull_mesh, solve_segment_added_mass
 
     hull = _prism(10.0, 1.0, 0.4)
     setup = WaterSetup(density=RHO, area_coefficient=0.9)
@@ -124,9 +127,9 @@ def test_an_imported_hull_mesh_gives_the_bem_matrix_of_that_mesh(tmp_path):
 
 def test_mesh_key_is_checked_where_the_scenario_is_read(tmp_path):
     from scenario_files import scenario_file
+    from virtualrig.description.scenario import load_scenario
     from virtualrig.errors import InputError
     from virtualrig.paths import scenarios_dir
-    from virtualrig.scenario import load_scenario
 
     text = (scenarios_dir() / "cort-model-water.toml").read_text(encoding="utf-8").replace(
         'j_factor = "bem"', 'mesh = "missing.gdf"')

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from conftest import HULLS_DIR, SHIPPED_HULLS
-from virtualrig.build import build
-from virtualrig.hull import load_hull
-from virtualrig.lines import LineProperty
-from virtualrig.modal import modal_analysis
+from virtualrig.description.hull_file import load_hull
+from virtualrig.description.lines import LineProperty
+from virtualrig.model.assembly import build
+from virtualrig.model.modal import modal_analysis
 
 
 def simulate(hull_model, q0, seconds):
@@ -101,12 +101,12 @@ def test_rigid_heave_with_viscous_damping_is_a_single_dof_oscillator(cort):
 
 def test_a_diverging_run_raises_instead_of_returning_garbage(cort):
     from virtualrig.errors import SimulationError
-    from virtualrig.simulate import run
+    from virtualrig.rig.simulate import run
 
     hull_model = build(cort, 20, timestep=0.5)  # far beyond RK4's limit for the highest chain mode
     q0 = np.zeros(hull_model.model.nq)
     q0[2] = 1e-3
     with pytest.raises(SimulationError, match=r"diverged|warnings"):
-        from virtualrig.simulate import initial_state
+        from virtualrig.rig.simulate import initial_state
 
         run(hull_model, lambda s: np.zeros((len(s), hull_model.model.nu)), 400, start=initial_state(hull_model, q0))

@@ -4,8 +4,7 @@ import math
 
 import pytest
 
-from virtualrig.errors import InputError
-from virtualrig.exciters import (
+from virtualrig.description.exciters import (
     CATALOGUE,
     GALLON_PER_MINUTE,
     INCH,
@@ -16,6 +15,7 @@ from virtualrig.exciters import (
     local_resonance_warnings,
     size_electrohydraulic,
 )
+from virtualrig.errors import InputError
 
 
 def test_sizing_reproduces_the_seeds_cort_example():

@@ -7,12 +7,12 @@ import pytest
 
 from scenario_files import scenario_file
 from virtualrig.cli import main
+from virtualrig.description.scenario import load_scenario
 from virtualrig.errors import InputError, SimulationError
-from virtualrig.experiment import run_experiment
-from virtualrig.instruments import NoiseModel, channel_list
+from virtualrig.output.results import results_dict, validate_results, write_run
 from virtualrig.paths import scenarios_dir
-from virtualrig.results import results_dict, validate_results, write_run
-from virtualrig.scenario import load_scenario
+from virtualrig.rig.experiment import run_experiment
+from virtualrig.rig.instruments import NoiseModel, channel_list
 
 BASE = (scenarios_dir() / "cort-model-air.toml").read_text(encoding="utf-8")
 
@@ -94,7 +94,7 @@ def test_results_validate_and_files_are_written(clean_run, tmp_path):
 def test_rerun_recording_reads_back(clean_run, tmp_path):
     from rerun.chunk import RrdReader
 
-    from virtualrig.recording import MAX_SAMPLES_PER_PHASE, record
+    from virtualrig.output.recording import MAX_SAMPLES_PER_PHASE, record
 
     path = record(clean_run, tmp_path / "run.rrd")
     rows: dict[str, int] = {}

@@ -4,8 +4,9 @@ import pytest
 
 from conftest import HULLS_DIR, SHIPPED_HULLS
 from virtualrig.cli import main
+from virtualrig.description.hull import segment
+from virtualrig.description.hull_file import load_hull
 from virtualrig.errors import InputError
-from virtualrig.hull import load_hull, segment
 
 GOOD = """
 schema_version = 1

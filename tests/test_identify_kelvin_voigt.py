@@ -11,11 +11,11 @@ from pathlib import Path
 
 import pytest
 
-from virtualrig.experiment import run_experiment
+from virtualrig.description.scenario import load_scenario
 from virtualrig.identify.pipeline import identify_folder
+from virtualrig.output.results import write_run
 from virtualrig.paths import scenarios_dir
-from virtualrig.results import write_run
-from virtualrig.scenario import load_scenario
+from virtualrig.rig.experiment import run_experiment
 
 OMEGA_1, OMEGA_B1_SQ = 22.31, 452.0  # the 1/100 CORT model's 2-node ω (rad/s) and its bending part ω_b²
 

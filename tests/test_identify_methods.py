@@ -106,8 +106,8 @@ def test_modal_filter_recovers_known_coordinates():
 def test_eq_2_28_separates_kelvin_voigt_and_viscous(cort):
     """Modal-model μₙ of hulls with known damping: viscous makes ζ fall as 1/ω, Kelvin–Voigt makes it rise,
     and the fit separates a mix within 10 %."""
-    from virtualrig.build import build
-    from virtualrig.modal import modal_analysis
+    from virtualrig.model.assembly import build
+    from virtualrig.model.modal import modal_analysis
 
     mass, restoring = cort.total_mass(0.0), cort.buoyancy_spring(0.0) / cort.total_mass(0.0)
 
@@ -131,7 +131,7 @@ def test_distribution_on_a_symmetric_hull_sees_only_the_symmetric_part(cort):
     the aft third cannot be told from the same damping forward.  The method must say so (the end thirds' resolution
     falls well below 1, ½ in the limit, and the system is ill-conditioned) and recover their sum and the empty
     middle."""
-    from virtualrig.lines import LineProperty
+    from virtualrig.description.lines import LineProperty
 
     length = cort.length
     c_aft = 6.0e4
@@ -170,10 +170,10 @@ def test_a_frictional_joint_in_mujoco_decays_linearly_and_is_flagged():
 
 
 def _distribution_from_modal_model(hull, n_segments=30):
-    from virtualrig.build import build
     from virtualrig.identify.distribution import damping_distribution
-    from virtualrig.modal import modal_analysis
-    from virtualrig.report import flexible_mode_number
+    from virtualrig.model.assembly import build
+    from virtualrig.model.modal import modal_analysis
+    from virtualrig.output.report import flexible_mode_number
 
     hm = build(hull, n_segments)
     modal = modal_analysis(hm, 12)
@@ -200,8 +200,8 @@ def _distribution_from_modal_model(hull, n_segments=30):
 def test_distribution_on_an_asymmetric_hull_puts_aft_damping_aft():
     """The illustrative (non-uniform, fore-aft asymmetric) hull with hydrodynamic damping in its aft third only:
     eqs. 2-22 to 2-24 recover it in place, within 5 %, and nothing elsewhere (under 5 % of it)."""
-    from virtualrig.hull import load_hull
-    from virtualrig.lines import LineProperty
+    from virtualrig.description.hull_file import load_hull
+    from virtualrig.description.lines import LineProperty
     from virtualrig.paths import hull_file
 
     hull = load_hull(hull_file("illustrative-bulker"))
@@ -224,12 +224,12 @@ def test_distribution_from_a_rig_run_puts_aft_damping_aft(tmp_path):
     the step exactly."""
     import dataclasses
 
-    from virtualrig.experiment import run_experiment
+    from virtualrig.description.lines import LineProperty
+    from virtualrig.description.scenario import load_scenario
     from virtualrig.identify.pipeline import identify_folder
-    from virtualrig.lines import LineProperty
+    from virtualrig.output.results import write_run
     from virtualrig.paths import hull_file
-    from virtualrig.results import write_run
-    from virtualrig.scenario import load_scenario
+    from virtualrig.rig.experiment import run_experiment
 
     path = tmp_path / "aft.toml"
     path.write_text(f"""schema_version = 1

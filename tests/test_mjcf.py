@@ -6,9 +6,9 @@ import mujoco
 import pytest
 
 from conftest import HULLS_DIR, SHIPPED_HULLS
-from virtualrig import names
-from virtualrig.build import build
-from virtualrig.hull import load_hull
+from virtualrig.description.hull_file import load_hull
+from virtualrig.model import names
+from virtualrig.model.assembly import build
 from virtualrig.paths import mjcf_dir
 
 

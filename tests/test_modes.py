@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from virtualrig.beam import UniformBeam
-from virtualrig.build import build
-from virtualrig.hull import load_hull
-from virtualrig.modal import modal_analysis
+from virtualrig.description.hull_file import load_hull
+from virtualrig.model.assembly import build
+from virtualrig.model.modal import modal_analysis
 from virtualrig.paths import hull_file
+from virtualrig.physics.beam import UniformBeam
 
 # Free-free Euler–Bernoulli roots βL (cos βL cosh βL = 1), literal, for independence from the code.
 BETA_L = np.array([4.7300408, 7.8532046, 10.9956078, 14.1371655, 17.2787597])
@@ -91,7 +91,7 @@ def test_weights_give_the_same_modes_as_inertia(cort):
 def test_timoshenko_chain_matches_transfer_matrix(cort):
     from dataclasses import replace
 
-    from virtualrig.lines import LineProperty
+    from virtualrig.description.lines import LineProperty
 
     shear = 4.0e10  # κGA in N: soft enough that shear lowers the 6-node mode by several per cent
     hull = replace(cort, shear_stiffness=LineProperty.uniform(shear))

@@ -3,12 +3,13 @@
 import numpy as np
 import pytest
 
-from virtualrig.build import build
+from virtualrig.description.exciters import seed_exciter
 from virtualrig.errors import InputError
-from virtualrig.exciters import seed_exciter
-from virtualrig.modal import linearise, modal_analysis
-from virtualrig.plan import default_stations, make_plan, optimise_stations, plan_on_hull
-from virtualrig.simulate import harmonic_amplitudes, hull_forces, limit_events, plan_command, run
+from virtualrig.excitation.plan import default_stations, make_plan, optimise_stations, plan_on_hull
+from virtualrig.model.assembly import build
+from virtualrig.model.modal import linearise, modal_analysis
+from virtualrig.rig.simulate import hull_forces, limit_events, plan_command, run
+from virtualrig.spectral import harmonic_amplitudes
 
 
 def setup(hull, n_exciters=3, stations=None, **exciter):

@@ -9,7 +9,7 @@ from scenario_files import scenario_file
 from virtualrig.cli import main
 from virtualrig.errors import InputError
 from virtualrig.paths import scenarios_dir
-from virtualrig.program import load_program, merge, run_program
+from virtualrig.studies.program import load_program, merge, run_program
 
 MODEL_BASE = (scenarios_dir() / "cort-model-air.toml").read_text(encoding="utf-8")
 FULL_BASE = (scenarios_dir() / "cort-full-scale.toml").read_text(encoding="utf-8")

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
+from virtualrig.constants import STANDARD_GRAVITY as G
 from virtualrig.errors import InputError
-from virtualrig.radiation import section_radiation, wave_source
-from virtualrig.units import STANDARD_GRAVITY as G
-from virtualrig.water import lewis_added_mass
+from virtualrig.physics.lewis import lewis_added_mass
+from virtualrig.physics.radiation import section_radiation, wave_source
 
 RHO = 1025.0
 SECTIONS = [(2.0, 1.0, np.pi / 4), (32.0, 9.0, 0.98), (20.0, 10.0, 0.7), (10.0, 10.0, 0.9)]
@@ -93,10 +93,11 @@ def test_rigid_heave_model_sits_at_its_own_frequency_with_the_sections_wave_damp
     oscillator of the uniform hull: ω² = ρgB L/(M + L m₃₃(ω)), ζ_rad = L b₃₃(ω)/(2ω(M + L m₃₃(ω)))."""
     import tomllib
 
-    from virtualrig.experiment import evaluated_condition, mode_index
+    from virtualrig.description.scenario import scenario_from_dict
+    from virtualrig.model.condition_model import evaluated_condition
+    from virtualrig.model.modal import mode_index
     from virtualrig.paths import scenarios_dir
-    from virtualrig.program import merge
-    from virtualrig.scenario import scenario_from_dict
+    from virtualrig.studies.program import merge
 
     base = scenarios_dir() / "cort-model-air.toml"
     overrides = {"hull": {"rigid": True},

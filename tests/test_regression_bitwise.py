@@ -24,9 +24,9 @@ import numpy as np
 import pytest
 
 from scenario_files import shipped_scenario_document
+from virtualrig.description.scenario import scenario_from_dict
 from virtualrig.paths import scenarios_dir
-from virtualrig.program import run_and_write
-from virtualrig.scenario import scenario_from_dict
+from virtualrig.studies.program import run_and_write
 
 HASHES = Path(__file__).parent / "data" / "regression_hashes.json"
 

@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from virtualrig.build import build
-from virtualrig.hull import load_hull
-from virtualrig.modal import modal_analysis
+from virtualrig.description.hull_file import load_hull
+from virtualrig.description.scaling import Similitude, scale_hull
+from virtualrig.model.assembly import build
+from virtualrig.model.modal import modal_analysis
 from virtualrig.paths import hull_file
-from virtualrig.scaling import Similitude, scale_hull
 
 E_VINYL = 500000 * 6894.757293168  # Pa
 LAMBDA = 0.01

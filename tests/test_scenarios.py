@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from virtualrig.experiment import run_experiment
+from virtualrig.description.scenario import load_scenario
+from virtualrig.output.results import results_dict, validate_results
 from virtualrig.paths import scenarios_dir
-from virtualrig.results import results_dict, validate_results
-from virtualrig.scenario import load_scenario
+from virtualrig.rig.experiment import run_experiment
 
 SCENARIOS = sorted(scenarios_dir().glob("*.toml"))
 

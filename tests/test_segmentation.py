@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
-from virtualrig.hull import load_hull, segment
-from virtualrig.lines import LineProperty, two_point_equivalent
+from virtualrig.description.hull import segment
+from virtualrig.description.hull_file import load_hull
+from virtualrig.description.lines import LineProperty, two_point_equivalent
 from virtualrig.paths import hull_file
 
 

@@ -7,14 +7,15 @@ import mujoco
 import numpy as np
 import pytest
 
-from virtualrig.build import build
 from virtualrig.cli import main
-from virtualrig.hull import load_hull
+from virtualrig.description.hull_file import load_hull
+from virtualrig.description.lines import LineProperty
 from virtualrig.identify.methods import decaying_cosine_fit
-from virtualrig.lines import LineProperty
-from virtualrig.modal import modal_analysis, station_jacobians
+from virtualrig.model.assembly import build
+from virtualrig.model.modal import modal_analysis, station_jacobians
+from virtualrig.model.speed_forces import SpeedForces, speed_matrices
 from virtualrig.paths import hull_file
-from virtualrig.speed import SpeedForces, speed_from_froude, speed_matrices
+from virtualrig.units import speed_from_froude
 
 
 @pytest.fixture(scope="module")

@@ -6,20 +6,15 @@ import mujoco
 import numpy as np
 import pytest
 
-from virtualrig.build import build
-from virtualrig.cargo import Cargo, make_room, total_mass
+from virtualrig.description.cargo import Cargo, make_room, total_mass
+from virtualrig.description.hull_file import load_hull
+from virtualrig.description.water_setup import WaterSetup
 from virtualrig.errors import InputError
-from virtualrig.hull import load_hull
-from virtualrig.modal import modal_analysis
+from virtualrig.model.assembly import build
+from virtualrig.model.modal import modal_analysis
 from virtualrig.paths import hull_file
-from virtualrig.water import (
-    WaterSetup,
-    lewis_added_mass,
-    lewis_coefficients,
-    shallow_water_added_mass,
-    townsin_j_factor,
-    with_water,
-)
+from virtualrig.physics.lewis import lewis_added_mass, lewis_coefficients
+from virtualrig.physics.water import shallow_water_added_mass, townsin_j_factor, with_water
 
 RHO = 1025.0
 
@@ -180,9 +175,10 @@ def test_per_mode_j_check_reports_the_single_j_simplification(radiation):
     every frequency scales as 1/√μ, so the own-J frequency must be the single-J one times
     √((m_s + J₂ m₂D)/(m_s + Jₙ m₂D)) (closed form); and higher modes, with smaller J, come out higher.  With
     radiation on a single model (per_mode = false) the check compares the J alone, at high frequency."""
-    from virtualrig.experiment import per_mode_j_check, setup_experiment
+    from virtualrig.description.scenario import load_scenario
+    from virtualrig.model.condition_model import per_mode_j_check
     from virtualrig.paths import scenarios_dir
-    from virtualrig.scenario import load_scenario
+    from virtualrig.rig.experiment import setup_experiment
 
     scenario = dataclasses.replace(load_scenario(scenarios_dir() / "cort-full-scale.toml"),
                                    water=WaterSetup(area_coefficient=0.926, radiation=radiation))
@@ -201,8 +197,8 @@ def test_per_mode_j_check_reports_the_single_j_simplification(radiation):
 
 def test_radiation_switch_must_be_a_boolean_and_per_mode_follows_it(tmp_path):
     from scenario_files import scenario_file
+    from virtualrig.description.scenario import load_scenario
     from virtualrig.paths import scenarios_dir
-    from virtualrig.scenario import load_scenario
 
     base = (scenarios_dir() / "cort-model-air.toml").read_text(encoding="utf-8")
     water = base.replace('medium = "air"', 'medium = "water"') + "\n[condition.water]\narea_coefficient = 0.926\n"
@@ -218,7 +214,7 @@ def test_radiation_switch_must_be_a_boolean_and_per_mode_follows_it(tmp_path):
 
 def test_radiation_where_the_waves_feel_the_bottom_is_refused():
     """Deep-water radiation damping with a depth correction only where the waves do not feel the bottom."""
-    from virtualrig.water import water_lines
+    from virtualrig.physics.water import water_lines
 
     hull = load_hull(hull_file("cort"))
     setup = WaterSetup(area_coefficient=0.926, depth=40.0, radiation=True)

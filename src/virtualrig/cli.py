@@ -7,9 +7,9 @@ import json
 import sys
 from pathlib import Path
 
-from .errors import VirtualrigError
-from .hull import DEFAULT_SEGMENTS
-from .paths import hull_file
+from virtualrig.constants import DEFAULT_SEGMENTS
+from virtualrig.errors import VirtualrigError
+from virtualrig.paths import hull_file
 
 DEFAULT_HULL = "cort"
 DEFAULT_SCENARIO = "cort-model-air"
@@ -145,15 +145,15 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _load(args):
-    from .build import build
-    from .hull import load_hull
+    from virtualrig.description.hull_file import load_hull
+    from virtualrig.model.assembly import build
 
     hull = load_hull(args.hull if args.hull is not None else hull_file(DEFAULT_HULL))
     return build(hull, args.segments, rigid=args.rigid, added_mass_as=args.added_mass)
 
 
 def _cmd_build(args) -> int:
-    from .io import write_text_atomic
+    from virtualrig.io import write_text_atomic
 
     hull_model = _load(args)
     write_text_atomic(args.output, hull_model.xml())
@@ -163,8 +163,8 @@ def _cmd_build(args) -> int:
 
 
 def _cmd_modes(args) -> int:
-    from .modal import modal_analysis
-    from .report import modes_dict, modes_table
+    from virtualrig.model.modal import modal_analysis
+    from virtualrig.output.report import modes_dict, modes_table
 
     hull_model = _load(args)
     doc = modes_dict(hull_model, modal_analysis(hull_model, args.modes))
@@ -173,13 +173,13 @@ def _cmd_modes(args) -> int:
 
 
 def _quantity(text: str, dimension: str, option: str) -> float:
-    from .units import to_si
+    from virtualrig.units import to_si
 
     return to_si(text, dimension, source="command line", key=option)
 
 
 def _cmd_program(args) -> int:
-    from .program import load_program, run_program
+    from virtualrig.studies.program import load_program, run_program
 
     program = load_program(args.program)
     out = args.out or Path("out") / program.name
@@ -195,8 +195,8 @@ def _cmd_program(args) -> int:
 
 
 def _cmd_speed_sweep(args) -> int:
-    from .hull import load_hull
-    from .speed import speed_sweep
+    from virtualrig.description.hull_file import load_hull
+    from virtualrig.studies.speed_sweep import speed_sweep
 
     hull = load_hull(args.hull if args.hull is not None else hull_file(DEFAULT_HULL))
     sweep = speed_sweep(hull, args.froude, args.segments, args.modes)
@@ -207,7 +207,7 @@ def _cmd_speed_sweep(args) -> int:
         cells = "".join(f"  {f:8.4f} {100 * z:5.2f}" for f, z in zip(row["frequency_hz"], row["zeta"], strict=True))
         print(f"{row['label']:<10}{cells}")
     if args.out is not None:
-        from .figures import speed_sweep_figure
+        from virtualrig.output.figures import speed_sweep_figure
 
         _write_study(args.out, "speed_sweep", sweep, speed_sweep_figure)
     return 0
@@ -215,7 +215,7 @@ def _cmd_speed_sweep(args) -> int:
 
 def _write_study(out: Path, name: str, doc: dict, figure) -> None:
     """OUT/NAME.json and OUT/NAME.png (``figure(doc, path)``), each written whole."""
-    from .io import write_json_atomic
+    from virtualrig.io import write_json_atomic
 
     out.mkdir(parents=True, exist_ok=True)
     write_json_atomic(out / f"{name}.json", doc)
@@ -224,8 +224,8 @@ def _write_study(out: Path, name: str, doc: dict, figure) -> None:
 
 
 def _cmd_water(args) -> int:
-    from .scenario import load_scenario
-    from .water_study import water_study
+    from virtualrig.description.scenario import load_scenario
+    from virtualrig.studies.water_study import water_study
 
     study = water_study(load_scenario(args.scenario), bem=True if args.bem else None)
     bem = all("j_bem" in r for r in study["modes"])
@@ -238,14 +238,14 @@ def _cmd_water(args) -> int:
               f"{extra}   {100 * r['zeta']:8.3f}   {100 * r['zeta_radiation']:9.3f}   "
               f"{100 * r['zeta_hydrodynamic_viscous']:11.3f}")
     if args.out is not None:
-        from .figures import water_figure
+        from virtualrig.output.figures import water_figure
 
         _write_study(args.out, "water", study, water_figure)
     return 0
 
 
 def _cmd_size_exciter(args) -> int:
-    from .exciters import size_electrohydraulic
+    from virtualrig.description.exciters import size_electrohydraulic
 
     sizing = size_electrohydraulic(_quantity(args.force, "force", "--force"),
                                    _quantity(args.frequency, "frequency", "--frequency"),
@@ -276,9 +276,9 @@ def _split(text: str, option: str) -> list[str]:
 def _cmd_plan(args) -> int:
     from dataclasses import replace
 
-    from .exciters import catalogue_exciter, seed_exciter
-    from .hull import load_hull
-    from .plan import plan_on_hull
+    from virtualrig.description.exciters import catalogue_exciter, seed_exciter
+    from virtualrig.description.hull_file import load_hull
+    from virtualrig.excitation.plan import plan_on_hull
 
     hull = load_hull(args.hull if args.hull is not None else hull_file(DEFAULT_HULL))
     if args.rotating:
@@ -359,9 +359,9 @@ class _Progress:
 
 
 def _cmd_run(args) -> int:
-    from .paths import scenarios_dir
-    from .program import run_and_write
-    from .scenario import load_scenario
+    from virtualrig.description.scenario import load_scenario
+    from virtualrig.paths import scenarios_dir
+    from virtualrig.studies.program import run_and_write
 
     path = args.scenario if args.scenario is not None else scenarios_dir() / f"{DEFAULT_SCENARIO}.toml"
     scenario = load_scenario(path)
@@ -406,7 +406,7 @@ def _print_identification(ident: dict) -> None:
 
 
 def _cmd_identify(args) -> int:
-    from .identify.pipeline import identify_folder
+    from virtualrig.identify.pipeline import identify_folder
 
     ident = identify_folder(args.folder)
     if not args.quiet:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+import json
 import os
 import tempfile
 import tomllib
@@ -10,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InputError
+from virtualrig.errors import InputError
 
 
 def write_bytes_atomic(path: str | Path, payload: bytes) -> Path:
@@ -41,8 +42,6 @@ def write_text_atomic(path: str | Path, text: str) -> Path:
 
 def write_json_atomic(path: str | Path, document) -> Path:
     """Write a JSON document (numpy values allowed) whole or not at all."""
-    import json
-
     return write_text_atomic(path, json.dumps(document, indent=2, default=json_default))
 
 

@@ -19,10 +19,8 @@ from functools import lru_cache
 import numpy as np
 import pint
 
-from .errors import InputError
-
-STANDARD_GRAVITY = 9.80665
-"""Standard acceleration of gravity g₀, in m/s²."""
+from virtualrig.constants import STANDARD_GRAVITY
+from virtualrig.errors import InputError
 
 #: Named physical dimensions used by hull and scenario files, with their SI unit.
 DIMENSIONS: dict[str, str] = {
@@ -130,3 +128,13 @@ def from_si(value: float, unit: str) -> float:
     target = ureg.Unit(unit)
     base = ureg.Quantity(1.0, target).to_base_units()
     return float(value / base.magnitude)
+
+
+def froude_number(speed: float, length: float) -> float:
+    """Fn = U/√(gL) (dimensionless) for a speed in m/s and a length in m."""
+    return float(speed / np.sqrt(STANDARD_GRAVITY * length))
+
+
+def speed_from_froude(froude: float, length: float) -> float:
+    """The speed U = Fn √(gL), in m/s."""
+    return float(froude * np.sqrt(STANDARD_GRAVITY * length))

@@ -6,16 +6,9 @@ real test data written in the same format.  :func:`identify_run` applies every m
 each against the ground truth when it is there.
 """
 
-from .data import RunData, load_run
-from .methods import (
-    Estimate,
-    decaying_cosine_fit,
-    descriptors,
-    half_power,
-    log_decrement,
-    modal_filter,
-)
-from .pipeline import identify_run
+from virtualrig.identify.data import RunData, load_run
+from virtualrig.identify.methods import Estimate, decaying_cosine_fit, descriptors, half_power, log_decrement, modal_filter
+from virtualrig.identify.pipeline import identify_run
 
 __all__ = ["Estimate", "RunData", "decaying_cosine_fit", "descriptors", "half_power", "identify_run", "load_run",
            "log_decrement", "modal_filter"]

@@ -19,8 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .data import RunData
-from .distribution import true_interval_means
+from virtualrig.identify.data import RunData
+from virtualrig.identify.distribution import true_interval_means
 
 INTERVALS = 3
 RELIABLE_RESIDUAL = 0.05

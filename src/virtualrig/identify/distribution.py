@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .data import RunData
+from virtualrig.identify.data import RunData
 
 INTERVALS = 3
 REGULARISATION = 1e-6

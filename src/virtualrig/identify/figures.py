@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..io import write_figure_atomic  # noqa: E402
+from virtualrig.io import write_figure_atomic
 
 _save = write_figure_atomic
 

@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
-from ..survey import h1_estimate, harmonic_amplitudes, mobility_from_accelerance
-from .data import RunData
-from .methods import (
+from virtualrig.identify.bending import bending_moment_method
+from virtualrig.identify.data import RunData, load_run
+from virtualrig.identify.distribution import damping_distribution, true_interval_means
+from virtualrig.identify.figures import damping_figure, decay_fit_figure
+from virtualrig.identify.methods import (
     Estimate,
     _bootstrap_mean,
     amplitude_dependence,
@@ -17,6 +21,8 @@ from .methods import (
     modal_filter,
     pole_fit,
 )
+from virtualrig.io import write_json_atomic
+from virtualrig.spectral import h1_estimate, harmonic_amplitudes, mobility_from_accelerance
 
 FILTER_MODES = 5
 """Largest number of modes in the modal filter (it needs no more modes than stations)."""
@@ -302,8 +308,6 @@ def identify_run(data: RunData) -> dict:
         checks = _consistency(data, dwell, ctx, dctx, fit, by_method, omega_n, f_survey)
         decay_traces.append((mode, dctx["times"], dctx["eta"], fit.zeta, omega_n))
         if "bm" in ctx["amplitudes"] and data.modal_model.get("exciters_m"):
-            from .bending import bending_moment_method
-
             bending.append(bending_moment_method(data, dwell, ctx, basis))
         out_modes.append({
             "mode": mode, "label": rec["label"], "frequency_hz": f_survey, "truth_zeta": truth,
@@ -320,8 +324,6 @@ def identify_run(data: RunData) -> dict:
     if len(mu) >= 2:
         result["frequency_dependence"] = _frequency_fit(data, mu)
     if len(mu) >= 3:
-        from .distribution import damping_distribution
-
         result["distribution"] = damping_distribution(data, mu)
     result["_decay_traces"] = decay_traces
     return result
@@ -330,12 +332,6 @@ def identify_run(data: RunData) -> dict:
 def identify_folder(folder) -> dict:
     """Identify a saved run (no simulation): add ``identification`` to its results.json and write the
     figures ``figures/damping.png`` and ``figures/decay_fits.png``."""
-    from pathlib import Path
-
-    from ..io import write_json_atomic
-    from .data import load_run
-    from .figures import damping_figure, decay_fit_figure
-
     folder = Path(folder)
     data = load_run(folder)
     ident = identify_run(data)
@@ -385,8 +381,6 @@ def _frequency_fit(data: RunData, mu: dict) -> dict:
     truth = data.results.get("ground_truth", {}).get("damping")
     if truth:
         ck_true = float(np.mean(truth["kelvin_voigt_s"]))
-        from .distribution import true_interval_means
-
         grid = np.array(truth["grid_m"])
         cv_true = true_interval_means(truth, np.array([grid[0], grid[-1]]))[0]
         out["truth"] = {"kelvin_voigt_s": ck_true, "viscous_N_s_m2": cv_true}

@@ -1,0 +1,36 @@
+"""Physical constants and the rig's defaults, each written once, with where it comes from (SI units).
+
+Everything that more than one stage needs lives here, at the bottom of the package, so that a default can
+not drift apart between, say, the builder and the sequence.
+"""
+
+from __future__ import annotations
+
+STANDARD_GRAVITY = 9.80665
+"""g₀, in m/s² (the conventional standard gravity, CGPM 1901).  Also the weight of a mass unit where SSC-306
+uses tons as units of force."""
+
+SEA_WATER_DENSITY = 1025.0
+"""ρ of sea water, in kg/m³ (the usual naval-architecture value at 15 °C)."""
+
+STEEL_DENSITY = 7850.0
+"""Density of steel, in kg/m³.  Only sizes the looks of weights and exciter masses in the 3-D views."""
+
+MIN_SEGMENTS = 10
+"""SSC-306 section 3.5.1: at least ten segments make a segmented model meaningful."""
+
+DEFAULT_SEGMENTS = 20
+"""Segments of a model when nothing says otherwise: the 2- to 6-node modes of a uniform hull within 0.05 % of
+the continuous beam (README, "measured against theory")."""
+
+SURVEY_MODES = 10
+"""How many natural frequencies the survey identifies (SSC-306 section 3.5.5.1: "the first ten")."""
+
+DEFAULT_LENGTH_TO_BEAM = 8.0
+"""L/B where a hull file gives no beam (only the looks and the inertia of roll use it)."""
+
+DEFAULT_LENGTH_TO_DEPTH = 15.0
+"""L/D where a hull file gives no depth."""
+
+DEFAULT_DRAUGHT_RATIO = 0.55
+"""Draught as a share of the depth where a hull file gives none (a loaded bulk carrier's)."""

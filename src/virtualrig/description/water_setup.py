@@ -1,0 +1,49 @@
+"""How the water of a test condition is described (density, area coefficient, depth, J-factor source,
+radiation): the ``[condition.water]`` table of a scenario, checked, no physics."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from virtualrig.constants import SEA_WATER_DENSITY
+
+
+@dataclass(frozen=True)
+class WaterSetup:
+    """How the water's added mass is made.
+
+    Parameters
+    ----------
+    density
+        ρ, in kg/m³.
+    area_coefficient
+        Section area coefficient σ, uniform along the hull.
+    draught
+        Draught, in m (default: the hull's).
+    depth
+        Water depth, in m, or None for deep water.
+    j_factor_nodes
+        The mode (by node count) whose J-factor reduces the whole distribution (of the survey's model; with
+        ``per_mode`` each mode's own model has its own).
+    radiation
+        Frequency-dependent added mass and radiation damping of the sections (Ursell–Tasai), instead of the
+        high-frequency added mass alone.
+    per_mode
+        Each dwelt or decayed mode runs on its own model: its own J-factor, and (with ``radiation``) the
+        coefficients at its own frequency.
+    j_factor
+        Where the 3-D reduction comes from: ``"townsin"`` (the empirical Jₙ, flexible modes only) or
+        ``"bem"`` (computed for this hull by capytaine, every mode, :mod:`virtualrig.bem`).
+    mesh
+        A hull mesh file for the BEM (any format capytaine reads), or None to mesh the Lewis sections.
+    """
+
+    density: float = SEA_WATER_DENSITY
+    area_coefficient: float = 0.95
+    draught: float | None = None
+    depth: float | None = None
+    j_factor_nodes: int = 2
+    radiation: bool = False
+    per_mode: bool = False
+    j_factor: str = "townsin"
+    mesh: str | None = None

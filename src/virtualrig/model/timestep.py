@@ -1,0 +1,66 @@
+"""The time-step rule: a step for RK4 chosen from the model's own fastest and tenth modes, and the check that a
+user-set step is stable.
+
+RK4 is the integrator because MuJoCo's others damp numerically: an undamped hull kept 2 % of its vibration
+energy after 10 s at dt = 2 ms with the ``discrete`` (implicit) integrator, 99.5 % with Euler and
+``implicitfast`` and 99.99 % with RK4 (docs/design.md).  Integrator damping would bias every identified ζ.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+
+from virtualrig.errors import SimulationError
+from virtualrig.model.mjcf import HullModel
+from virtualrig.model.modal import Linearisation, linearise
+
+MAX_OMEGA_STEP = 1.0
+"""ωₘₐₓ·h for the model's highest mode (see :func:`recommended_timestep`)."""
+
+
+KEPT_OMEGA_STEP = 0.3
+"""ω₁₀·h for the highest hull mode kept."""
+
+
+def recommended_timestep(hull_model: HullModel, kept_modes: int = 10) -> float:
+    """A time step for RK4 from the model's own frequencies, in s.
+
+    RK4 on an undamped mode of frequency ω amplifies each step by |R(iωh)|² = 1 − (ωh)⁶/72 + (ωh)⁸/576, a
+    numerical damping ratio ζ_num ≈ (ωh)⁵/144.  The step keeps ω₁₀·h ≤ 0.3 for the highest hull mode kept
+    (ζ_num ≤ 1.7 × 10⁻⁵: negligible against any structural damping to be identified) and ωₘₐₓ·h ≤ 1 for the
+    model's highest mode (stable, RK4's limit is 2.8, ζ_num ≤ 0.7 % on modes nobody measures).  The result is
+    rounded down to a 1-1.25-1.6-2-2.5-3.2-4-5-6.4-8 series.  ωₘₐₓ is the largest |λ| of the first-order
+    system, so that heavily damped (overdamped) high modes, whose real eigenvalues reach −C_k ω², are stable
+    too.
+    """
+    lin = linearise(hull_model)
+    omega_max = fastest_rate(lin)
+    keep = np.setdiff1d(np.arange(lin.mass.shape[0]), hull_model.exciter_dofs())
+    hull_omega = np.sqrt(np.maximum(scipy.linalg.eigh(lin.stiffness[np.ix_(keep, keep)],
+                                                      lin.mass[np.ix_(keep, keep)], eigvals_only=True), 0.0))
+    kept = hull_omega[min(kept_modes, len(hull_omega)) - 1]
+    dt = min(MAX_OMEGA_STEP / omega_max, KEPT_OMEGA_STEP / kept)
+    exponent = np.floor(np.log10(dt))
+    for mantissa in (8.0, 6.4, 5.0, 4.0, 3.2, 2.5, 2.0, 1.6, 1.25, 1.0):
+        if mantissa * 10**exponent <= dt * (1 + 1e-12):
+            return float(mantissa * 10**exponent)
+    return float(10**exponent)
+
+
+def fastest_rate(lin: Linearisation) -> float:
+    """Largest |λ| of the first-order system [[0, I], [−M⁻¹K, −M⁻¹C]], in 1/s."""
+    nv = lin.mass.shape[0]
+    minv = np.linalg.inv(lin.mass)
+    a = np.block([[np.zeros((nv, nv)), np.eye(nv)], [-minv @ lin.full_stiffness, -minv @ lin.full_damping]])
+    return float(np.max(np.abs(np.linalg.eigvals(a))))
+
+
+def check_timestep(hull_model: HullModel, source: str = "") -> None:
+    """Refuse a time step too coarse for the model's fastest mode, before running (RK4: |λ| h < 2.8)."""
+    dt = hull_model.model.opt.timestep
+    fastest = fastest_rate(linearise(hull_model))
+    if fastest * dt > 2.5:
+        raise SimulationError(f"{source}: time step {dt:g} s is too coarse for the model's fastest mode "
+                              f"(|λ| = {fastest:.4g} 1/s, |λ|·dt = {fastest * dt:.3g}; RK4 diverges above 2.8): use at "
+                              f"most {MAX_OMEGA_STEP / fastest:.3g} s, or leave hull.timestep out")

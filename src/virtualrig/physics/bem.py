@@ -1,0 +1,235 @@
+"""Three-dimensional added mass of the hull from a boundary-element solution (capytaine): per-mode J-factors.
+
+No mujoco here.  Strip theory gives each section its 2-D added mass; the water around a real hull also flows
+along it and round its ends, which lowers the added mass of every mode, and the more so the more nodes the
+mode has.  Townsin's empirical Jₙ (:func:`virtualrig.water.townsin_j_factor`) is the usual estimate.  This
+module computes the reduction instead, for the hull as the rig models it:
+
+1. **Mesh** (:func:`lewis_hull_mesh`): the immersed hull made of the same Lewis sections the strip theory
+   uses (beam from the buoyancy springs, the scenario's draught and area coefficient), closed by flat ends;
+   or the user's own hull mesh file (:func:`imported_mesh`), solved once at its own resolution.
+2. **Generalised modes**: for each rigid segment of the chain, a unit heave and a unit slope of that segment
+   alone (vertical displacement w = 1 and w = x − x_c on its panels, zero elsewhere): the chain's own
+   kinematics, so every model mode is a combination of them.
+3. **BEM at infinite frequency** (capytaine's ``omega = inf``: φ = 0 on the free surface, the limit the
+   J-factor belongs to; it has neither waves to resolve nor irregular frequencies): the 2N × 2N added-mass
+   matrix A₃D coupling all segments through the water.  Constant panels converge to first order in the
+   girth panel size (a long prism's mid-section is 3.8, 2.6 and 1.3 % high with 8, 12 and 24 panels per
+   half section), so A₃D is solved on two meshes, n and 2n panels around, and extrapolated
+   (Richardson: 2A₂ₙ − Aₙ, which leaves 0.04 % there).
+4. **Per-mode factor**: Jₙ = vₙᵀ A₃D vₙ / vₙᵀ A₂D vₙ, where vₙ are mode n's segment heaves and slopes and
+   A₂D is strip theory's (block-diagonal) matrix of the same sections in the same coordinates.
+
+The rig then multiplies strip theory's m_a(x, ω) by the mode's own Jₙ (with ``per_mode`` each mode runs on
+its own model).  The radiation damping stays strip theory's: at vibration frequencies it is
+exponentially small, and where it is not (rigid-body modes) strip theory is the standard.
+
+capytaine is an optional dependency (``pip install ".[bem]"`` from a checkout; the test extras include
+it); it is imported only here, and only when a BEM factor is asked for.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+
+from virtualrig.constants import STANDARD_GRAVITY
+from virtualrig.description.hull import Hull
+from virtualrig.description.lines import LineProperty
+from virtualrig.description.water_setup import WaterSetup
+from virtualrig.errors import InputError
+from virtualrig.physics.lewis import LewisMap
+from virtualrig.physics.water import water_lines
+
+PANELS_ALONG = 80
+"""Panels along the hull (the 6-node J moves by under 1.5 % from 40 to 80)."""
+PANELS_AROUND = 8
+"""Panels around each half section on the coarser of the two meshes (the finer has twice as many)."""
+
+
+def _capytaine():
+    try:
+        import capytaine
+    except ImportError:  # pragma: no cover - exercised only without the extra
+        raise InputError("J-factors from a BEM need capytaine: pip install \".[bem]\" (or choose "
+                         "[condition.water] j_factor = \"townsin\")") from None
+    # Its progress notes (tabulation, mesh-resolution hints that concern finite frequencies) are not ours
+    # to print: the rig solves at infinite frequency only.
+    logging.getLogger("capytaine").setLevel(logging.ERROR)
+    return capytaine
+
+
+def _section_contour(half_beam: float, draught: float, area_coefficient: float, points: int) -> np.ndarray:
+    """(y, z) of a Lewis section from the port to the starboard waterline through the keel, z up."""
+    z = LewisMap.of(half_beam, draught, area_coefficient).z(np.exp(1j * np.linspace(-np.pi, 0.0, 2 * points + 1)))
+    y, height = z.real.copy(), z.imag.copy()
+    height[[0, -1]] = 0.0
+    return np.column_stack([y, height])
+
+
+def lewis_hull_mesh(hull: Hull, setup: WaterSetup, along: int = PANELS_ALONG, around: int = PANELS_AROUND):
+    """The immersed hull as a capytaine mesh of Lewis sections, normals into the water.
+
+    Parameters
+    ----------
+    hull
+        The hull; its buoyancy springs give the waterline beam B(x) = k(x)/(ρg).
+    setup
+        The water (density, draught, area coefficient).
+    along, around
+        Panels along the hull and around each half section.
+    """
+    cpt = _capytaine()
+    draught = setup.draught if setup.draught is not None else hull.draught
+    if draught is None:
+        raise InputError(f"BEM mesh: hull {hull.name!r} has no draught; give [condition.water].draught")
+    stations = np.linspace(0.0, hull.length, along + 1)
+    beams = hull.buoyancy_spring(stations) / (setup.density * STANDARD_GRAVITY)
+    rings = [_section_contour(0.5 * b, draught, setup.area_coefficient, around) for b in beams]
+    per_ring = len(rings[0])
+    vertices = [[x, y, z] for x, ring in zip(stations, rings, strict=True) for y, z in ring]
+    faces = []
+    for i in range(along):
+        for j in range(per_ring - 1):
+            a = i * per_ring + j
+            faces.append([a, a + 1, a + 1 + per_ring, a + per_ring])
+    for i, aft in ((0, True), (along, False)):  # flat ends: a fan from the waterline centre
+        centre = len(vertices)
+        vertices.append([stations[i], 0.0, 0.0])
+        for j in range(per_ring - 1):
+            a = i * per_ring + j
+            faces.append([centre, a + 1, a, a] if aft else [centre, a, a + 1, a + 1])
+    return cpt.Mesh(np.array(vertices), np.array(faces), name=f"{hull.name} (Lewis sections)")
+
+
+def segment_dofs(mesh, edges: np.ndarray) -> dict[str, np.ndarray]:
+    """Unit heave ``w{i}`` and unit slope ``s{i}`` of each segment [edges[i], edges[i+1]] (m) on the mesh's
+    faces: vertical displacement 1 and x − x_c on the segment's panels, zero elsewhere."""
+    centres = mesh.faces_centers
+    n = len(edges) - 1
+    segment = np.clip(np.searchsorted(edges, centres[:, 0], side="right") - 1, 0, n - 1)
+    zero = np.zeros(len(centres))
+    dofs = {}
+    for i in range(n):
+        on = (segment == i).astype(float)
+        x_c = 0.5 * (edges[i] + edges[i + 1])
+        dofs[f"w{i}"] = np.column_stack([zero, zero, on])
+        dofs[f"s{i}"] = np.column_stack([zero, zero, on * (centres[:, 0] - x_c)])
+    return dofs
+
+
+@dataclass(frozen=True)
+class SegmentAddedMass:
+    """Infinite-frequency added mass of the segment freedoms, 3-D (BEM) and strip theory, interleaved
+    (w₀, s₀, w₁, s₁, …): entries in kg, kg·m and kg·m².
+
+    Parameters
+    ----------
+    edges
+        Segment boundaries, in m.
+    three_d
+        The BEM matrix.
+    strip
+        Strip theory's matrix of the same sections (J = 1), block-diagonal.
+    panels
+        Faces of the finer mesh.
+    """
+
+    edges: np.ndarray
+    three_d: np.ndarray
+    strip: np.ndarray
+    panels: int
+
+    def j_factors(self, heave: np.ndarray, slope: np.ndarray) -> np.ndarray:
+        """Jₙ = vₙᵀ A₃D vₙ / vₙᵀ A₂D vₙ for modes given by their segment-centre heave and slope (segments × modes,
+        in m and rad per unit modal coordinate)."""
+        v = np.empty((2 * heave.shape[0], heave.shape[1]))
+        v[0::2], v[1::2] = heave, slope
+        return np.einsum("in,ij,jn->n", v, self.three_d, v) / np.einsum("in,ij,jn->n", v, self.strip, v)
+
+
+def strip_matrix(added_mass: LineProperty, edges: np.ndarray) -> np.ndarray:
+    """Strip theory's added-mass matrix of the segment freedoms: per segment [[∫m, ∫m ξ], [∫m ξ, ∫m ξ²]] with
+    ξ = x − x_c (m_a in kg/m, exact integrals)."""
+    n = len(edges) - 1
+    out = np.zeros((2 * n, 2 * n))
+    for i in range(n):
+        a, b = edges[i], edges[i + 1]
+        x_c = 0.5 * (a + b)
+        m0, m1, m2 = added_mass.moments(a, b)
+        first, second = m1 - m0 * x_c, m2 - 2 * x_c * m1 + x_c**2 * m0
+        out[2 * i:2 * i + 2, 2 * i:2 * i + 2] = [[m0, first], [first, second]]
+    return out
+
+
+def segment_added_mass(hull: Hull, setup: WaterSetup, edges: np.ndarray, along: int = PANELS_ALONG,
+                       around: int = PANELS_AROUND) -> SegmentAddedMass:
+    """Solve the infinite-frequency radiation problems of every segment freedom with capytaine.
+
+    Parameters
+    ----------
+    hull, setup
+        The hull and its water (deep water: a finite depth is refused here).
+    edges
+        Segment boundaries of the model, in m.
+    along, around
+        Mesh resolution.
+    """
+    if setup.depth is not None:
+        raise InputError("BEM J-factors are computed in deep water; leave [condition.water].depth out or use "
+                         "j_factor = \"townsin\"")
+    strip_line, _ = water_lines(hull, WaterSetup(density=setup.density, area_coefficient=setup.area_coefficient,
+                                                 draught=setup.draught), nodes=0)
+    strip = strip_matrix(strip_line, edges)
+    if setup.mesh is not None:  # the user's own mesh, at its own resolution: one solve
+        mesh = imported_mesh(setup.mesh, hull)
+        matrix = _solve(mesh, hull, setup, edges)
+        return SegmentAddedMass(np.asarray(edges, dtype=float), matrix, strip, mesh.nb_faces)
+    coarse, _ = solve_segment_added_mass(hull, setup, edges, along, around)
+    fine, panels = solve_segment_added_mass(hull, setup, edges, along, 2 * around)
+    return SegmentAddedMass(np.asarray(edges, dtype=float), 2.0 * fine - coarse, strip, panels)
+
+
+#: Largest mismatch between an imported mesh's length and the hull's, relative.
+MESH_LENGTH_TOLERANCE = 0.02
+
+
+def imported_mesh(path: str, hull: Hull):
+    """A hull mesh file read by capytaine, clipped to its immersed part, checked against the hull's frame
+    (x from the aft end over the hull's length, z up from the waterline)."""
+    cpt = _capytaine()
+    try:
+        mesh = cpt.load_mesh(path)
+    except Exception as exc:  # capytaine raises several kinds on a bad file
+        raise InputError(f"hull mesh {path}: capytaine could not read it ({type(exc).__name__}: {exc})") from None
+    mesh = mesh.immersed_part()
+    x = mesh.vertices[:, 0]
+    if abs(x.min()) > MESH_LENGTH_TOLERANCE * hull.length or \
+            abs(x.max() - hull.length) > MESH_LENGTH_TOLERANCE * hull.length:
+        raise InputError(f"hull mesh {path}: x must run from the aft end (0) to the hull's length "
+                         f"({hull.length:.4g} m) within {100 * MESH_LENGTH_TOLERANCE:g} %, got {x.min():.4g} to "
+                         f"{x.max():.4g} m")
+    return mesh
+
+
+def solve_segment_added_mass(hull: Hull, setup: WaterSetup, edges: np.ndarray, along: int,
+                             around: int) -> tuple[np.ndarray, int]:
+    """One capytaine solution on one mesh: the segment freedoms' infinite-frequency added mass (interleaved
+    w₀, s₀, …) and the number of panels."""
+    mesh = lewis_hull_mesh(hull, setup, along, around)
+    return _solve(mesh, hull, setup, edges), mesh.nb_faces
+
+
+def _solve(mesh, hull: Hull, setup: WaterSetup, edges: np.ndarray) -> np.ndarray:
+    cpt = _capytaine()
+    dofs = segment_dofs(mesh, edges)
+    body = cpt.FloatingBody(mesh=mesh, dofs=dofs, name=hull.name)
+    problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=np.inf, rho=setup.density,
+                                     g=STANDARD_GRAVITY) for d in dofs]
+    results = cpt.BEMSolver().solve_all(problems, progress_bar=False)
+    data = cpt.assemble_dataset(results, hydrostatics=False)
+    names = list(dofs)
+    matrix = data["added_mass"].sel(radiating_dof=names, influenced_dof=names).values.squeeze()
+    return 0.5 * (matrix + matrix.T)  # symmetric in theory; the panel method is so to rounding

@@ -1,0 +1,73 @@
+"""Forward speed: the speed-dependent strip-theory forces of SSC-306 eq. 2-2 (pure; no mujoco).
+
+With D/Dt = ∂/∂t − U ∂/∂x (x from aft, the ship advancing at U towards +x), the sectional force
+F = −D/Dt[m_a Dw/Dt] − N Dw/Dt − ρgBw expands into the stationary terms the model already has
+(−m_a ẅ − N ẇ − ρgBw) plus the speed terms
+
+    F_U = 2U m_a ẇ' + U m_a' ẇ − U² (m_a w')' + U N w'.
+
+Written in weak form (virtual work ∫F_U δw dx) and integrated by parts:
+
+* U ∫ m_a (ẇ' δw − ẇ δw') dx — a **gyroscopic** (skew) force: it does no work;
+* −U m_a(0) ẇ(0) δw(0) — the **transom term**: momentum the flow carries off the stern; it dissipates,
+  −U m_a(0) ẇ(0)² of power;
+* U² ∫ m_a w' δw' dx + U² m_a(0) w'(0) δw(0) — a (negative) **speed stiffness**, the Munk-type term;
+* U ∫ N w' δw dx — a **circulatory** stiffness from the hydrodynamic damping.
+
+The bow's end terms are left out, as in Salvesen, Tuck & Faltinsen (1970): the sections' added mass is
+taken to vanish at a pointed stem, whatever the hull file's table says there; at the stern they are kept
+with the hull file's m_a(0) (a transom).  For rigid segments w is linear in x on each, so these integrals
+are exact per segment with the segment's first two moments of m_a and N.
+
+The forces are linear in the state: Q = C_U q̇ + K_U (q − q₀).  This module computes C_U and K_U from the
+segments' Jacobians (pure numpy); :mod:`virtualrig.model.speed_forces` adds them to a MuJoCo model.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from virtualrig.description.lines import LineProperty
+
+
+def strip_speed_matrices(speed: float, edges: np.ndarray, centres: np.ndarray, added_mass: LineProperty,
+                         hydrodynamic_damping: LineProperty, jac_w: np.ndarray, jac_slope: np.ndarray
+                         ) -> tuple[np.ndarray, np.ndarray]:
+    """C_U (N·s/m per DOF pair) and K_U (N/m per DOF pair) with Q_U = C_U q̇ + K_U (q − q₀).
+
+    Parameters
+    ----------
+    speed
+        Forward speed U, in m/s.
+    edges, centres
+        Segment edges (N + 1) and centres (N), in m from aft.
+    added_mass
+        The sections' added mass m_a(x), in kg/m.
+    hydrodynamic_damping
+        The sections' damping N(x) (viscous and radiation), in N·s/m².
+    jac_w, jac_slope
+        At each segment centre, ∂w/∂q (m per unit q) and ∂(dw/dx)/∂q (rad per unit q): N × nv.
+    """
+    nv = jac_w.shape[1]
+    damping = np.zeros((nv, nv))
+    stiffness = np.zeros((nv, nv))
+    stern = None
+    for i, (jw, js) in enumerate(zip(jac_w, jac_slope, strict=True)):
+        a, b = edges[i], edges[i + 1]
+        xc = centres[i]
+        m0 = added_mass.moments(a, b)[0]
+        n0, n1, _ = hydrodynamic_damping.moments(a, b)
+        n1c = n1 - n0 * xc  # first moment about the segment centre
+        # Gyroscopic: U ∫ m_a (J_wᵀJ_s − J_sᵀJ_w) dx; the (x − x_c) parts cancel in the skew combination.
+        damping += speed * m0 * (np.outer(jw, js) - np.outer(js, jw))
+        # Speed stiffness: U² ∫ m_a J_sᵀJ_s dx (a force along q: negative stiffness).
+        stiffness += speed**2 * m0 * np.outer(js, js)
+        # Circulatory: U ∫ N J_w(x)ᵀ J_s dx with J_w(x) = J_w + (x − x_c) J_s.
+        stiffness += speed * (n0 * np.outer(jw, js) + n1c * np.outer(js, js))
+        if i == 0:
+            stern = jw + (a - xc) * js, js
+    jw0, js0 = stern
+    m_stern = float(added_mass(np.array([0.0]))[0])
+    damping -= speed * m_stern * np.outer(jw0, jw0)
+    stiffness += speed**2 * m_stern * np.outer(jw0, js0)
+    return damping, stiffness

@@ -1,0 +1,245 @@
+"""Phases 2 and 3 of the sequence: the steady-state dwell on one flexible mode (a mode-tuned force plan at
+the survey-identified frequency, eq. 3-6), the stop at a stroke turning point and the free decay; and the
+rigid-body decays of a rigid hull (section 3.3.4)."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from virtualrig.excitation.plan import make_plan, optimise_stations
+from virtualrig.model.condition_model import ModeModel, evaluated_condition
+from virtualrig.model.modal import linearise, mode_index
+from virtualrig.rig.instruments import SensorChain
+from virtualrig.rig.recorder import PhaseRecorder, make_phase
+from virtualrig.rig.records import Experiment, Phase
+from virtualrig.rig.simulate import (
+    SineCommand,
+    Trajectory,
+    initial_state,
+    limit_events,
+)
+from virtualrig.rig.survey import survey_frequency
+
+STEADY_CYCLES = 3
+"""Fewest cycles of a build-up examined by the steady-state test (:func:`steady_remaining`)."""
+
+
+def prepare_mode_model(exp: Experiment, key: int | str) -> None:
+    """Give mode ``key`` its own model where the water is evaluated per mode (its J, its frequency).
+
+    Flexible modes get the J-factor of their node count (Townsin) or of their shape (BEM); rigid-body modes none
+    with Townsin (J = 1, strip theory) and their own with the BEM.  The
+    model keeps the survey model's time step, so every phase has the same sample clock.
+    """
+    water = exp.scenario.water
+    if water is None or not water.per_mode or key in exp.mode_models:
+        return
+    nodes = 0 if isinstance(key, str) else key + 1
+    sc = replace(exp.scenario, timestep=float(exp.hull_model.model.opt.timestep))
+    exp.mode_models[key] = evaluated_condition(sc, key, nodes, bem=exp.bem)
+
+
+def run_dwell_and_decay(exp: Experiment, mode: int, index: int, progress=None) -> tuple[Phase, Phase]:
+    """Dwell on one flexible mode until steady, record, stop at a turning point, record the decay.
+
+    Where the water is evaluated per mode, both run on the mode's own model (:func:`prepare_mode_model`).
+    """
+    prepare_mode_model(exp, mode)
+    f_survey = survey_frequency(exp, mode)
+    own = exp.mode_models.get(mode)
+    if own is not None:
+        # The survey ran on the survey's model; the dwell is tuned on the mode's own: its frequency, moved by
+        # the survey's own error against the survey's model (what a tester's survey would have found).
+        main = exp.modal_driven
+        f_survey *= float(own.modal_driven.peak_frequency_hz[own.modal_driven.flexible_index(mode)]
+                          / main.peak_frequency_hz[main.flexible_index(mode)])
+    return _dwell_and_decay(exp, exp.model_for(mode), mode, index, f_survey, progress)
+
+
+def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f_survey: float, progress
+                     ) -> tuple[Phase, Phase]:
+    sc, hm = exp.scenario, bench.hull_model
+    hm.set_exciter_state("driven")
+    lin = linearise(hm)
+    exciters = [e.spec for e in hm.exciters]
+    if sc.exciters.placement == "optimise":
+        stations = optimise_stations(bench.modal_driven, lin, mode, len(exciters), [(0.0, bench.hull.length)])
+        exp.warnings.append(f"mode {mode}: optimised stations {np.round(stations, 3).tolist()} m are reported; "
+                            "the model keeps its exciters at the scenario's stations")
+    plan = make_plan(bench.modal_driven, lin, mode, exciters, amplitude=sc.sequence.dwell_amplitude,
+                     level=sc.sequence.dwell_drive_level)
+    f_dwell = f_survey
+    omega = 2 * np.pi * f_dwell
+    plan = replace(plan, omega=omega)
+    exp.plans[mode] = plan
+    period = 2 * np.pi / omega
+    dt = hm.model.opt.timestep
+    command = SineCommand(omega, np.asarray(plan.forces), 10 * period)
+    zeta = max(float(bench.modal_driven.zeta[plan.mode_index]), 1e-4)
+    max_duration = sc.sequence.dwell_max_duration or command.rise + 12.0 / (zeta * omega) + 40 * period
+    chunk = max(1, int(round(4 * period / dt)))
+    chain = SensorChain(hm, exp.sample_rate)
+    state = initial_state(hm)
+    trajs = []
+    done, steady_at, amplitudes = 0, None, []
+    acc = [i for i, c in enumerate(exp.channels) if c.kind == "acc"]
+    record_steps = int(np.ceil(sc.sequence.dwell_record_cycles * period / dt))
+    while done * dt < max_duration:
+        steps = chunk if steady_at is None else record_steps
+        start_step = done
+        traj, state = PhaseRecorder(bench).run(lambda s, k0=start_step: command.controls(hm, (s + k0 + 0.5) * dt),
+                                         steps, state, chain, progress)
+        trajs.append(traj)
+        done += steps
+        if steady_at is not None:
+            break
+        times, values = chain.result()
+        t_end = done * dt
+        # Amplitude of the strongest accelerometer over each whole cycle since the ramp.
+        reference = acc[int(np.argmax(np.abs(values[-int(period * exp.sample_rate):, acc]).max(axis=0)))]
+        amplitudes = _cycle_amplitudes(times, values[:, reference], omega, command.rise, t_end)
+        if steady_remaining(amplitudes) < sc.sequence.dwell_tolerance:
+            steady_at = t_end
+    if steady_at is None:
+        exp.warnings.append(f"mode {mode}: no steady state within {max_duration:.4g} s (amplitude still changing "
+                            f"by more than {100 * sc.sequence.dwell_tolerance:g} % per cycle); the last "
+                            f"{sc.sequence.dwell_record_cycles} cycles are recorded as the dwell")
+    # Stop at the next turning point of the largest stroke: that moving mass is at rest on its frame when
+    # it is held, so the hold adds the least shock.
+    t_now = done * dt
+    times, values = chain.result()
+    phase_at_stop = _turning_phase(exp, times, values, omega, t_now - 2 * period)
+    cycles = (t_now - command.start) * omega / (2 * np.pi)
+    t_stop = command.start + (np.ceil(cycles - phase_at_stop) + phase_at_stop) * period
+    extra = int(round((t_stop - t_now) / dt))
+    if extra > 0:
+        traj, state = PhaseRecorder(bench).run(lambda s, k0=done: command.controls(hm, (s + k0 + 0.5) * dt), extra,
+                                         state, chain)
+        trajs.append(traj)
+        done += extra
+    t_stop = done * dt
+    dwell_traj = join_trajectories(trajs)
+    events = limit_events(hm, dwell_traj)
+    times, values = chain.result()
+    info = {"frequency_hz": f_dwell, "model_frequency_hz": float(bench.modal_driven.frequency_hz[plan.mode_index]),
+            "modal_purity": plan.modal_purity, "steady_state_reached_s": steady_at,
+            "record_start_s": (steady_at if steady_at is not None else max(0.0, t_stop - record_steps * dt)),
+            "stop_s": t_stop, "forces_N": plan.forces.tolist(), "stations_m": plan.stations.tolist(),
+            "survey_frequency_hz": f_survey}
+    dwell = make_phase(exp, bench, f"dwell_{mode}", "dwell", mode, chain, dwell_traj, 0.0, events, info, 2 * index + 1)
+    # Decay: hold the masses where they are, no command.
+    strokes = [state[1 + e.stroke_qpos] for e in hm.exciters if e.is_moving_mass]
+    hm.set_exciter_state("held", np.array(strokes))
+    decay_duration = min(sc.sequence.decay_cycles * period, sc.sequence.decay_max_duration or np.inf)
+    chain = SensorChain(hm, exp.sample_rate)
+    nstep = int(round(decay_duration / dt))
+    traj, state = PhaseRecorder(bench).run(lambda s: np.zeros((len(s), hm.model.nu)), nstep, state, chain, progress)
+    events = limit_events(hm, traj)
+    decay = make_phase(exp, bench, f"decay_{mode}", "decay", mode, chain, traj, t_stop, events,
+                        {"frequency_hz": f_dwell, "duration_s": decay_duration, "stop_s": t_stop}, 2 * index + 2)
+    hm.set_exciter_state("driven")
+    exp.phases += [dwell, decay]
+    return dwell, decay
+
+
+#: Initial peak deflection of a rigid-body decay, as a share of the draught.
+RIGID_DECAY_DISPLACEMENT = 0.01
+
+
+def run_rigid_decay(exp: Experiment, n: int, index: int, progress=None) -> Phase:
+    """A free decay of the rigid-body mode ``n`` (heave or pitch): displaced along its held-mass shape by
+    :data:`RIGID_DECAY_DISPLACEMENT` of the draught at its largest, released, masses held.
+
+    This is how a rigid model's heave and pitch damping are measured in a tank (section 3.3.4: "rigid-model
+    values for rigid-body modes"); the exciters' moving masses stay held, so they add their mass only.
+    """
+    key = exp.modal.kinds[n]
+    prepare_mode_model(exp, key)
+    bench = exp.model_for(key)
+    return _rigid_decay(exp, bench, mode_index(bench.modal, key), index, progress)
+
+
+def _rigid_decay(exp: Experiment, bench: ModeModel, n: int, index: int, progress) -> Phase:
+    sc, hm, modal = exp.scenario, bench.hull_model, bench.modal
+    label = modal.label(n)
+    hm.set_exciter_state("held", np.zeros(sum(e.is_moving_mass for e in hm.exciters)))
+    peak = float(np.max(np.abs(modal.deflection[:, n])))
+    draught = bench.hull.draught or 0.05 * bench.hull.length
+    model = hm.model
+    qpos = model.qpos0.copy()
+    for dof in range(model.nv):
+        qpos[model.jnt_qposadr[model.dof_jntid[dof]]] += RIGID_DECAY_DISPLACEMENT * draught * modal.shapes[dof, n] / peak
+    state = initial_state(hm, qpos=qpos)
+    period = 2 * np.pi / modal.omega[n]
+    duration = min(sc.sequence.decay_cycles * period, sc.sequence.decay_max_duration or np.inf)
+    dt = model.opt.timestep
+    chain = SensorChain(hm, exp.sample_rate)
+    traj, _ = PhaseRecorder(bench).run(lambda s: np.zeros((len(s), model.nu)), int(round(duration / dt)), state, chain,
+                                 progress)
+    phase = make_phase(exp, bench, f"decay_{label}", "rigid_decay", None, chain, traj, 0.0, limit_events(hm, traj),
+                        {"label": label, "frequency_hz": float(modal.frequency_hz[n]), "duration_s": duration,
+                         "initial_deflection_m": RIGID_DECAY_DISPLACEMENT * draught}, 100 + index)
+    hm.set_exciter_state("driven")
+    exp.phases.append(phase)
+    return phase
+
+
+def _turning_phase(exp: Experiment, times, values, omega, since) -> float:
+    """Fraction of a cycle, after a zero of the command's sine, where the largest stroke turns."""
+    strokes = [i for i, c in enumerate(exp.channels) if c.kind == "stroke"]
+    if not strokes:
+        return 0.25
+    w = times >= since
+    s, c = np.sin(omega * times[w]), np.cos(omega * times[w])
+    basis = np.column_stack([s, c, np.ones_like(s)])
+    coeff, *_ = np.linalg.lstsq(basis, values[w][:, strokes], rcond=None)
+    k = int(np.argmax(np.hypot(coeff[0], coeff[1])))
+    # x = a sin θ + b cos θ turns where tan θ = a / b.
+    theta = np.arctan2(coeff[0, k], coeff[1, k])
+    return float((theta / (2 * np.pi)) % 0.5)
+
+
+def steady_remaining(amplitudes: np.ndarray, window: int = 8) -> float:
+    """The share of the response still to come, from the cycle-by-cycle amplitudes of a build-up.
+
+    A linear build-up approaches its steady amplitude geometrically, aₖ = A − B qᵏ, so the steps
+    dₖ = aₖ₊₁ − aₖ shrink by q per cycle and the rest to come is d q/(1 − q).  q is fitted to the last
+    ``window`` steps.  Where the steps change sign (noise or beating), the rest is taken as the largest of
+    the last steps.  Returns inf until enough cycles are in.
+    """
+    if len(amplitudes) < STEADY_CYCLES + 2:
+        return np.inf
+    a = np.asarray(amplitudes[-(window + 1):])
+    d = np.diff(a)
+    last = abs(a[-1])
+    if last == 0:
+        return np.inf
+    if np.all(d > 0) or np.all(d < 0):
+        q = float(np.exp(np.polyfit(np.arange(len(d)), np.log(np.abs(d)), 1)[0]))
+        if q >= 1.0:
+            return np.inf
+        return abs(d[-1]) * q / (1 - q) / last
+    return float(np.max(np.abs(d[-STEADY_CYCLES:]))) / last
+
+
+def _cycle_amplitudes(times, signal, omega, start, t_end) -> np.ndarray:
+    period = 2 * np.pi / omega
+    n = int(np.floor((t_end - start) / period))
+    out = []
+    for k in range(n):
+        a, b = start + k * period, start + (k + 1) * period
+        w = (times >= a) & (times < b)
+        if w.sum() < 8:
+            continue
+        s, c = np.sin(omega * times[w]), np.cos(omega * times[w])
+        basis = np.column_stack([s, c, np.ones_like(s)])
+        coeff, *_ = np.linalg.lstsq(basis, signal[w], rcond=None)
+        out.append(np.hypot(coeff[0], coeff[1]))
+    return np.array(out)
+
+
+def join_trajectories(trajs: list[Trajectory]) -> Trajectory:
+    return Trajectory(np.concatenate([t.times for t in trajs]), np.concatenate([t.qpos for t in trajs]),
+                      np.concatenate([t.qvel for t in trajs]), np.concatenate([t.ctrl for t in trajs]))

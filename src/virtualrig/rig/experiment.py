@@ -1,0 +1,83 @@
+"""The SSC-306 measurement sequence on the MuJoCo model (sections 3.5.5.1 and 3.7.6).
+
+1. **Frequency survey**: a logarithmic swept sine from one exciter; H1 frequency responses from its load
+   cell to every accelerometer; the first ten natural frequencies and the operating deflection shapes.
+2. **Steady-state dwell** on each of the first five flexible modes: a mode-tuned force plan at the
+   survey-identified frequency, run until the response is steady (detected, cycle by cycle) and then
+   recorded at every station.
+3. **Stop and decay**: the excitation stops at a stroke turning point, the moving masses are held, and the
+   free decay is recorded at the same stations.
+
+Where the water is evaluated per mode (``[condition.water] per_mode``: radiation coefficients at the mode's
+own frequency, its own J-factor), each dwell-and-decay and each rigid-body decay runs on that mode's own model
+(:class:`ModeModel`, built at the frequency fixed point); the survey, a sweep, runs on the model evaluated at
+the J-factor's mode, and each dwell is tuned to the survey's peak moved by the ratio of its own model's
+frequency to the survey model's.  The truth of each mode is its own model's.
+
+Each dwell starts from rest, as if the hull had settled between tests.  Ground truth (modal coordinates,
+power dissipated by each damping mechanism, the true damping of each mode) is kept apart from the measured
+channels; identification may use only the latter.
+"""
+
+from __future__ import annotations
+
+from virtualrig.constants import SURVEY_MODES
+from virtualrig.description.exciters import local_resonance_warnings
+from virtualrig.description.scenario import Scenario
+from virtualrig.errors import ModelError, SimulationError
+from virtualrig.model.condition_model import bem_added_mass, evaluated_condition, per_mode_j_check, survey_key
+from virtualrig.rig.dwell import run_dwell_and_decay, run_rigid_decay
+from virtualrig.rig.instruments import SensorChain, channel_list
+from virtualrig.rig.records import Experiment
+from virtualrig.rig.survey import distinct_frequencies, run_survey
+
+
+def setup_experiment(scenario: Scenario) -> Experiment:
+    """Build the model of a scenario and its modal models, before any phase runs."""
+    bem = bem_added_mass(scenario)
+    main = evaluated_condition(scenario, survey_key(scenario), bem=bem)
+    hull_model, modal = main.hull_model, main.modal
+    exciters = [e.spec for e in hull_model.exciters]
+    rate = scenario.instruments.sample_rate or 5.0 * distinct_frequencies(modal, SURVEY_MODES)[-1][0]
+    chain = SensorChain(hull_model, rate)
+    distinct = distinct_frequencies(modal, SURVEY_MODES)
+    warnings = local_resonance_warnings(exciters, (distinct[0][0], distinct[-1][0]))
+    exp = Experiment(scenario=scenario, main=main, channels=channel_list(hull_model), sample_rate=chain.sample_rate,
+                     warnings=warnings)
+    if scenario.water is not None and (scenario.water.radiation or bem is not None):
+        exp.survey_model = main.describe()
+    exp.bem = bem
+    return exp
+
+
+def run_experiment(scenario: Scenario, progress=None) -> Experiment:
+    """Run the whole sequence of a scenario: survey, then dwell and decay on each mode.
+
+    Parameters
+    ----------
+    scenario
+        The test condition.
+    progress
+        Optional callable ``progress(label, done_steps, total_steps)`` for a progress display.
+    """
+    exp = setup_experiment(scenario)
+
+    def reporter(label):
+        if progress is None:
+            return None
+        return lambda done, total: progress(label, done, total)
+
+    run_survey(exp, reporter("survey"))
+    if scenario.rigid:
+        # A rigid hull has no flexible modes to dwell on: its heave and pitch are measured by free decays.
+        for index, n in enumerate(n for n in exp.modal.hull_modes if exp.modal.kinds[n] in ("heave", "pitch")):
+            run_rigid_decay(exp, int(n), index, reporter(exp.modal.label(n)))
+        return exp
+    for index, mode in enumerate(scenario.sequence.dwell_modes):
+        try:
+            exp.modal_driven.flexible_index(mode)
+        except ModelError as exc:
+            raise SimulationError(f"{scenario.source}: dwell mode {mode} is not in the model: {exc}") from None
+        run_dwell_and_decay(exp, mode, index, reporter(f"mode {mode}"))
+    exp.water_j_check = per_mode_j_check(scenario)
+    return exp

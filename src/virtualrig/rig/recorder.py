@@ -1,0 +1,65 @@
+"""Running one phase: rollout, the sensor chain, the noise, the truth (modal coordinates, power per
+mechanism) and the phase record."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from virtualrig.description.scenario import Scenario
+from virtualrig.model.condition_model import ModeModel
+from virtualrig.model.modal import mechanism_damping_matrices
+from virtualrig.rig.instruments import NoiseModel, SensorChain
+from virtualrig.rig.records import Experiment, Phase
+from virtualrig.rig.simulate import (
+    Trajectory,
+    run,
+)
+
+
+def modal_projector(bench: ModeModel) -> np.ndarray:
+    """Matrix P with η = P q: the hull's modal coordinates (held-mass modes) of a configuration q.
+
+    Exciter freedoms are left out (a driven moving mass is not part of the hull's shape): η is the
+    mass-weighted least-squares fit of the hull freedoms by the retained hull modes.
+    """
+    modal, hm = bench.modal, bench.hull_model
+    hull_dofs = np.setdiff1d(np.arange(hm.model.nv), hm.attached_dofs())
+    phi = modal.shapes[np.ix_(hull_dofs, modal.hull_modes)]
+    m_hh = modal.linear.mass[np.ix_(hull_dofs, hull_dofs)]
+    p_h = np.linalg.solve(phi.T @ m_hh @ phi, phi.T @ m_hh)
+    projector = np.zeros((len(modal.hull_modes), hm.model.nv))
+    projector[:, hull_dofs] = p_h
+    return projector
+
+
+class PhaseRecorder:
+    """Runs one phase on a bench (the model it is measured on): stepping, sensor chain, truth, limits."""
+
+    def __init__(self, bench: ModeModel):
+        self.bench = bench
+        self.projector = modal_projector(bench)
+
+    def run(self, control, nstep: int, start, chain: SensorChain, progress=None):
+        hm = self.bench.hull_model
+        traj, final = run(hm, control, nstep, start=start, record_every=chain.q, sensor_sink=chain,
+                          progress=progress)
+        return traj, final
+
+    def truth(self, traj: Trajectory, t0: float) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+        matrices = mechanism_damping_matrices(self.bench.hull_model)
+        power = {k: np.einsum("ti,ij,tj->t", traj.qvel, c, traj.qvel) for k, c in matrices.items() if np.any(c)}
+        return traj.times - t0, traj.qpos @ self.projector.T, power
+
+
+def noise_model(scenario: Scenario) -> NoiseModel:
+    ins = scenario.instruments
+    return NoiseModel(seed=scenario.seed, snr_db=ins.snr_db, density=dict(ins.noise_density),
+                      quantisation_bits=ins.quantisation_bits)
+
+
+def make_phase(exp: Experiment, bench: ModeModel, name, kind, mode, chain: SensorChain, traj: Trajectory, t0,
+               events, info, index) -> Phase:
+    times, values = chain.result()
+    noisy, sigma = noise_model(exp.scenario).apply(values, exp.channels, chain.sample_rate, index)
+    truth_t, eta, power = PhaseRecorder(bench).truth(traj, t0)
+    return Phase(name, kind, mode, times - t0, noisy, sigma, truth_t, eta, power, events, info)

@@ -1,0 +1,139 @@
+"""What a run produces: one record per phase (measured channels kept apart from the truth) and the run."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from virtualrig.description.hull import Hull
+from virtualrig.description.scenario import Scenario
+from virtualrig.errors import ModelError
+from virtualrig.excitation.plan import ForcePlan
+from virtualrig.model.condition_model import ModeModel
+from virtualrig.model.mjcf import HullModel
+from virtualrig.model.modal import ModalModel
+from virtualrig.rig.simulate import (
+    LimitEvent,
+)
+
+
+@dataclass(eq=False)
+class Phase:
+    """One recorded phase of the sequence.
+
+    Parameters
+    ----------
+    name
+        ``survey``, ``dwell_N`` or ``decay_N``.
+    kind
+        ``survey``, ``dwell`` or ``decay``.
+    mode
+        Flexible mode number of a dwell or decay.
+    times
+        Sample times, in s (each phase has its own clock, starting at 0).
+    values
+        Measured channels (samples × channels), noise included.
+    noise_rms
+        Rms of the noise added to each channel.
+    truth_times
+        Times of the ground-truth records, in s.
+    modal_coordinates
+        Modal coordinates of the hull modes at ``truth_times`` (truth), mass-normalised.
+    dissipated_power
+        Power dissipated by each mechanism at ``truth_times`` (truth), in W.
+    events
+        Exciter limits reached.
+    info
+        Phase facts (frequency, forces, steady-state time …).
+    """
+
+    name: str
+    kind: str
+    mode: int | None
+    times: np.ndarray
+    values: np.ndarray
+    noise_rms: np.ndarray
+    truth_times: np.ndarray
+    modal_coordinates: np.ndarray
+    dissipated_power: dict[str, np.ndarray]
+    events: list[LimitEvent] = field(default_factory=list)
+    info: dict = field(default_factory=dict)
+
+
+def phase_key(phase: Phase) -> int | str | None:
+    """The mode a phase measures: flexible mode number, rigid-body kind, or None (the survey)."""
+    return phase.mode if phase.mode is not None else phase.info.get("label")
+
+
+@dataclass(eq=False)
+class Experiment:
+    """Everything a run produced.
+
+    Parameters
+    ----------
+    scenario
+        The scenario it ran.
+    main
+        The model the survey ran on, and every mode without a model of its own.
+    channels
+        The measured channels (:class:`virtualrig.rig.instruments.Channel`), in the order of each phase's
+        ``values`` columns.
+    sample_rate
+        Sample rate of the measured channels, in Hz.
+    """
+
+    scenario: Scenario
+    main: ModeModel
+    channels: list
+    sample_rate: float
+    phases: list[Phase] = field(default_factory=list)
+    survey: dict = field(default_factory=dict)
+    plans: dict[int, ForcePlan] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)
+    water_j_check: list[dict] = field(default_factory=list)
+    mode_models: dict = field(default_factory=dict)
+    """Per-mode models (:class:`ModeModel`) by flexible mode number or rigid-body kind, where the water is
+    evaluated per mode; the survey and every other mode use :attr:`main`."""
+    survey_model: dict | None = None
+    """Where the survey's model has its water evaluated (with radiation or BEM J-factors)."""
+    bem: object = None
+    """The capytaine segment added-mass matrices (:class:`virtualrig.physics.bem.SegmentAddedMass`), where used."""
+
+    @property
+    def hull(self) -> Hull:
+        """The survey model's hull as tested."""
+        return self.main.hull
+
+    @property
+    def hull_model(self) -> HullModel:
+        """The survey model's MuJoCo model."""
+        return self.main.hull_model
+
+    @property
+    def modal(self) -> ModalModel:
+        """The survey model's modes with the moving masses held."""
+        return self.main.modal
+
+    @property
+    def modal_driven(self) -> ModalModel:
+        """The survey model's modes with the moving masses driven."""
+        return self.main.modal_driven
+
+    def model_for(self, key: int | str | None) -> ModeModel:
+        """The model mode ``key`` was measured on: its own where it has one, else :attr:`main`."""
+        return self.mode_models.get(key, self.main)
+
+    def phase(self, name: str) -> Phase:
+        """A phase by name."""
+        for p in self.phases:
+            if p.name == name:
+                return p
+        raise ModelError(f"no phase {name!r} in this run; it has {[p.name for p in self.phases]}")
+
+    def channel_index(self, name: str) -> int:
+        """Column of a channel in the phases' values."""
+        names = [c.name for c in self.channels]
+        if name not in names:
+            raise ModelError(f"no channel {name!r} in this run; it has {names}")
+        return names.index(name)

@@ -1,0 +1,285 @@
+"""Open-loop simulation of a hull model: exciter commands, chunked ``mujoco.rollout``, limits.
+
+Every exciter command is known in advance (a dwell's sine, a survey's sweep), so the control arrays are
+built with numpy and the stepping runs in MuJoCo's C rollout, with no Python on the per-step path.  A run
+that diverges (NaN, MuJoCo warnings) raises :class:`~virtualrig.errors.SimulationError`; a run that breaks an
+exciter's stroke or force limit returns the events, which callers report loudly.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+from virtualrig.errors import SimulationError
+from virtualrig.excitation.plan import ForcePlan
+from virtualrig.model.mjcf import HullModel, InstalledExciter
+
+CHUNK_STEPS = 20000
+_STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+
+
+@dataclass(frozen=True, eq=False)
+class Trajectory:
+    """Recorded states of a run, every ``record_every`` steps.
+
+    Parameters
+    ----------
+    times
+        Time of each record, in s.
+    qpos, qvel
+        Generalised positions (m, rad) and velocities (m/s, rad/s) at those times.
+    ctrl
+        The control at each record's time (N for exciters): the mean of the steps either side, since each
+        step holds its control (sampled at the step's midpoint) constant.
+    """
+
+    times: np.ndarray
+    qpos: np.ndarray
+    qvel: np.ndarray
+    ctrl: np.ndarray
+
+
+@dataclass(frozen=True)
+class LimitEvent:
+    """An exciter limit reached during a run.
+
+    Parameters
+    ----------
+    exciter
+        Index k of the exciter.
+    kind
+        ``"stroke"`` or ``"force"``.
+    time
+        First time the limit was reached, in s.
+    peak
+        Largest value reached (double-amplitude stroke in m, or force amplitude in N).
+    limit
+        The limit, same unit.
+    """
+
+    exciter: int
+    kind: str
+    time: float
+    peak: float
+    limit: float
+
+    @property
+    def margin(self) -> float:
+        """1 − peak/limit: negative when exceeded."""
+        return 1.0 - self.peak / self.limit
+
+    def as_dict(self) -> dict:
+        """JSON form."""
+        return {"exciter": self.exciter, "kind": self.kind, "time_s": self.time, "peak": self.peak,
+                "limit": self.limit, "margin": self.margin}
+
+    def message(self) -> str:
+        """A loud one-line description."""
+        unit = "m" if self.kind == "stroke" else "N"
+        what = "double-amplitude stroke" if self.kind == "stroke" else "force"
+        return (f"exciter {self.exciter} {what} limit reached at t = {self.time:.4g} s: peak {self.peak:.4g} {unit} "
+                f"against a limit of {self.limit:.4g} {unit} (margin {100 * self.margin:+.1f} %)")
+
+
+def _state_slices(model: mujoco.MjModel) -> tuple[slice, slice]:
+    start = 1  # mjSTATE_TIME comes first
+    return slice(start, start + model.nq), slice(start + model.nq, start + model.nq + model.nv)
+
+
+def initial_state(hull_model: HullModel, qpos: np.ndarray | None = None, qvel: np.ndarray | None = None
+                  ) -> np.ndarray:
+    """A full-physics state vector at rest (or at given qpos, qvel)."""
+    model = hull_model.model
+    data = mujoco.MjData(model)
+    if qpos is not None:
+        data.qpos[:] = qpos
+    if qvel is not None:
+        data.qvel[:] = qvel
+    state = np.empty(mujoco.mj_stateSize(model, _STATE))
+    mujoco.mj_getState(model, data, state, _STATE)
+    return state
+
+
+def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None = None, record_every: int = 1,
+        progress=None, sensor_sink=None) -> tuple[Trajectory, np.ndarray]:
+    """Step the model open-loop.
+
+    Parameters
+    ----------
+    hull_model
+        The model (its exciter state as set).
+    control
+        A function ``control(step_indices) -> array (len, nu)`` giving the control of each step.
+    nstep
+        Number of steps.
+    start
+        Initial full-physics state (default: rest).
+    record_every
+        Keep every k-th state.
+    progress
+        Optional callable ``progress(done_steps, nstep)``.
+    sensor_sink
+        Optional callable ``sensor_sink(times, sensordata, ctrl)`` that receives every step's sensor readings
+        and controls, chunk by chunk; the readings of step k describe the state at the start of that step
+        (time t₀ + k·dt), with that step's control.
+
+    Returns
+    -------
+    Trajectory, numpy.ndarray
+        The records and the final full-physics state.
+    """
+    model = hull_model.model
+    data = mujoco.MjData(model)
+    state = initial_state(hull_model) if start is None else np.array(start, dtype=float)
+    qs, vs = _state_slices(model)
+    times, qpos, qvel, ctrls = [], [], [], []
+    done = 0
+    t0 = state[0]
+    while done < nstep:
+        n = min(CHUNK_STEPS, nstep - done)
+        steps = np.arange(done, done + n)
+        ctrl = np.asarray(control(steps), dtype=float).reshape(n, model.nu)
+        following = np.asarray(control(np.array([done + n])), dtype=float).reshape(1, model.nu)
+        ctrl_at_state = 0.5 * (ctrl + np.concatenate((ctrl[1:], following)))
+        speed = getattr(hull_model, "speed_forces", None)
+        with speed.installed() if speed is not None else contextlib.nullcontext():
+            out, sensors = rollout.rollout(model, data, state[None, :], ctrl[None, :, :], nstep=n)
+        out = out[0]
+        if sensor_sink is not None:
+            sensor_sink(np.concatenate(([state[0]], out[:-1, 0])), sensors[0], ctrl)
+        if not np.all(np.isfinite(out[-1])) or not np.all(np.isfinite(out[:, qs])):
+            bad = int(np.argmax(~np.all(np.isfinite(out), axis=1)))
+            when = t0 + (done + bad + 1) * model.opt.timestep
+            raise SimulationError(f"the simulation diverged (NaN) at t = {when:.4g} s; "
+                                  f"the time step {model.opt.timestep:g} s may be too coarse for the model's "
+                                  "highest mode")
+        keep = slice(record_every - 1 - (done % record_every) if done % record_every else record_every - 1, n,
+                     record_every)
+        times.append(out[keep, 0])
+        qpos.append(out[keep, qs])
+        qvel.append(out[keep, vs])
+        ctrls.append(ctrl_at_state[keep])
+        state = out[-1].copy()
+        done += n
+        if progress is not None:
+            progress(done, nstep)
+    warnings = [w.number for w in data.warning]
+    if any(warnings):
+        raise SimulationError(f"MuJoCo raised warnings during the run (counts {warnings}): the model is unstable "
+                              "or badly conditioned")
+    return Trajectory(np.concatenate(times), np.concatenate(qpos), np.concatenate(qvel),
+                      np.concatenate(ctrls)), state
+
+
+def ramp(t: np.ndarray, rise: float) -> np.ndarray:
+    """A raised-cosine envelope from 0 to 1 over ``rise`` seconds."""
+    if rise <= 0:
+        return np.ones_like(t)
+    return np.where(t < rise, 0.5 * (1 - np.cos(np.pi * np.clip(t, 0, rise) / rise)), 1.0)
+
+
+@dataclass(frozen=True)
+class SineCommand:
+    """In-phase sinusoidal hull forces F_k sin(ωt) from every exciter, after a raised-cosine ramp.
+
+    The command of a moving-mass exciter pre-compensates its slow centring loop, so that, with the hull
+    still, its force on the hull is exactly F_k sin ωt: u = F[(k_c/(mω²) − 1) sin ωt + c_c/(mω) cos ωt].
+
+    Parameters
+    ----------
+    omega
+        Circular frequency, in rad/s.
+    forces
+        Hull force amplitude of each exciter (positive up), in N.
+    rise
+        Ramp time, in s.
+    start
+        Time of the command's start, in s.
+    """
+
+    omega: float
+    forces: np.ndarray
+    rise: float
+    start: float = 0.0
+    coefficients: np.ndarray = field(default=None)  # type: ignore[assignment]
+
+    def controls(self, hull_model: HullModel, times: np.ndarray) -> np.ndarray:
+        """The control of every actuator at ``times`` (s): len(times) × nu."""
+        model = hull_model.model
+        ctrl = np.zeros((len(times), model.nu))
+        tau = times - self.start
+        env = np.where(tau >= 0, ramp(tau, self.rise), 0.0)
+        s, c = np.sin(self.omega * tau), np.cos(self.omega * tau)
+        for e, force in zip(hull_model.exciters, self.forces, strict=True):
+            a, b = sine_coefficients(e, force, self.omega)
+            ctrl[:, e.actuator] = env * (a * s + b * c)
+        return ctrl
+
+
+def sine_coefficients(exciter: InstalledExciter, force: float, omega: float) -> tuple[float, float]:
+    """Sine and cosine coefficients of the actuator command for a hull force ``force`` sin ωt (N)."""
+    if not exciter.is_moving_mass:
+        return force, 0.0
+    m = exciter.spec.moving_mass
+    return (force * (exciter.centering_stiffness / (m * omega**2) - 1.0),
+            force * exciter.centering_damping / (m * omega))
+
+
+def plan_command(hull_model: HullModel, plan: ForcePlan, rise_cycles: float = 10.0) -> SineCommand:
+    """The sine command of a force plan, ramped up over ``rise_cycles`` periods."""
+    if len(plan.forces) != len(hull_model.exciters):
+        raise SimulationError(f"the plan has {len(plan.forces)} exciters, the model {len(hull_model.exciters)}")
+    return SineCommand(plan.omega, np.asarray(plan.forces), rise_cycles * 2 * np.pi / plan.omega)
+
+
+def hull_forces(hull_model: HullModel, traj: Trajectory) -> np.ndarray:
+    """Force of each exciter on the hull (load cells, positive up, weight excluded), in N: len × exciters.
+
+    For a moving mass it is the reaction of the actuator and its centring loop, −(u − k x − c ẋ) while
+    driven, −(u − k_h (x − x_h) − c_h ẋ) while held, which equals −m ẍ_abs; for a rotating exciter, u.
+    """
+    out = np.zeros((len(traj.times), len(hull_model.exciters)))
+    model = hull_model.model
+    for k, e in enumerate(hull_model.exciters):
+        u = traj.ctrl[:, e.actuator]
+        if not e.is_moving_mass:
+            out[:, k] = u
+            continue
+        bias = model.actuator_biasprm[e.actuator]
+        weight = e.spec.moving_mass * -float(model.opt.gravity[2])
+        x = traj.qpos[:, e.stroke_qpos]
+        v = traj.qvel[:, e.stroke_dof]
+        out[:, k] = -(u + (bias[0] - weight) + bias[1] * x + bias[2] * v)
+    return out
+
+
+def limit_events(hull_model: HullModel, traj: Trajectory) -> list[LimitEvent]:
+    """Every exciter stroke or force limit reached in a run (never clipped silently).
+
+    The stroke limit is reached when the mass comes within 0.1 % of its end stop; the force limit when the
+    force on the hull exceeds the exciter's rating (moving mass) or the device's maximum force (rotating
+    exciter; its frequency-dependent limit m·e·ω² is checked by the plan).
+    """
+    events = []
+    forces = hull_forces(hull_model, traj)
+    for k, e in enumerate(hull_model.exciters):
+        if e.is_moving_mass:
+            half = 0.5 * e.spec.stroke
+            x = np.abs(traj.qpos[:, e.stroke_qpos])
+            hit = np.nonzero(x >= 0.999 * half)[0]
+            if hit.size:
+                events.append(LimitEvent(k, "stroke", float(traj.times[hit[0]]), float(2 * x.max()),
+                                         float(e.spec.stroke)))
+            rating = e.spec.force_rating
+        else:
+            rating = e.spec.max_force
+        over = np.nonzero(np.abs(forces[:, k]) > rating)[0]
+        if over.size:
+            events.append(LimitEvent(k, "force", float(traj.times[over[0]]), float(np.abs(forces[:, k]).max()),
+                                     float(rating)))
+    return events

@@ -1,0 +1,180 @@
+"""Phase 1 of the sequence, the frequency survey: a logarithmic swept sine from one exciter, H1 responses to
+every accelerometer, the first ten peaks matched against the model (SSC-306 section 3.5.5.1)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from virtualrig.constants import SURVEY_MODES
+from virtualrig.model.mjcf import HullModel
+from virtualrig.model.modal import ModalModel
+from virtualrig.rig.instruments import SensorChain
+from virtualrig.rig.recorder import PhaseRecorder, make_phase
+from virtualrig.rig.records import Experiment, Phase
+from virtualrig.rig.simulate import (
+    initial_state,
+    limit_events,
+    ramp,
+    sine_coefficients,
+)
+from virtualrig.spectral import h1_estimate, mac, mobility_from_accelerance, operating_shapes, pick_peaks
+
+EDGE_MARGIN = 0.1
+"""Share of frequency at each end of the survey sweep where peaks are not searched."""
+
+
+UNMATCHED = 0.05
+"""A survey peak further than this (relative) from every model frequency is reported as unmatched."""
+
+
+EXPONENTIAL_WINDOW_END = 0.05
+"""The survey's exponential window falls to this value at the end of the record."""
+
+
+@dataclass(frozen=True)
+class SweepCommand:
+    """A logarithmic swept sine from one exciter, at a constant share of its stroke (capped by its rating).
+
+    Parameters
+    ----------
+    exciter
+        Index of the exciter.
+    f_start, f_stop
+        Sweep range, in Hz.
+    duration
+        Sweep time, in s; a quiet tail follows.
+    force_cap
+        Largest hull force amplitude, in N.
+    stroke_use
+        Share of the half stroke the moving mass uses (moving-mass exciters).
+    """
+
+    exciter: int
+    f_start: float
+    f_stop: float
+    duration: float
+    force_cap: float
+    stroke_use: float = 0.3
+
+    def controls(self, hull_model: HullModel, times: np.ndarray) -> np.ndarray:
+        """Controls of every actuator at ``times`` (s)."""
+        ctrl = np.zeros((len(times), hull_model.model.nu))
+        k = np.log(self.f_stop / self.f_start) / self.duration
+        t = np.clip(times, 0.0, self.duration)
+        phase = 2 * np.pi * self.f_start * np.expm1(k * t) / k
+        omega = 2 * np.pi * self.f_start * np.exp(k * t)
+        # A long start (ten cycles of the lowest frequency) so that the moving mass starts without a net drift,
+        # which the slow centring loop would take long to remove.
+        rise = max(0.02 * self.duration, 10.0 / self.f_start)
+        taper = ramp(t, rise) * ramp(self.duration - t, 0.02 * self.duration)
+        taper = np.where(times <= self.duration, taper, 0.0)
+        e = hull_model.exciters[self.exciter]
+        if e.is_moving_mass:
+            amplitude = np.minimum(self.force_cap, e.spec.moving_mass * omega**2 * self.stroke_use * 0.5 * e.spec.stroke)
+        else:
+            amplitude = np.minimum(self.force_cap, np.array([e.spec.available_force(w / (2 * np.pi)) for w in omega]))
+        a, b = np.vectorize(lambda w: sine_coefficients(e, 1.0, w))(omega)
+        ctrl[:, e.actuator] = taper * amplitude * (a * np.sin(phase) + b * np.cos(phase))
+        return ctrl
+
+
+def distinct_frequencies(modal: ModalModel, n: int, tol: float = 0.005) -> list[tuple[float, list[int]]]:
+    """The first n distinct hull frequencies (Hz), merging modes within ``tol`` (a uniform hull's heave and
+    pitch), each with the mode indices it stands for.
+
+    The complex modes' |λ|/2π (:attr:`~virtualrig.modal.ModalModel.peak_frequency_hz`): where the survey's
+    mobility peaks, also when the speed terms or heavy damping couple modes."""
+    out: list[tuple[float, list[int]]] = []
+    order = sorted(modal.hull_modes, key=lambda m: modal.peak_frequency_hz[m])
+    for m in order:
+        f = float(modal.peak_frequency_hz[m])
+        if out and abs(f / out[-1][0] - 1) < tol:
+            out[-1][1].append(int(m))
+        else:
+            out.append((f, [int(m)]))
+    return out[:n]
+
+
+def run_survey(exp: Experiment, progress=None) -> Phase:
+    """The frequency survey (phase 1)."""
+    sc, hm, modal = exp.scenario, exp.hull_model, exp.modal
+    hull_f = modal.frequency_hz[modal.hull_modes]
+    f_start = sc.sequence.survey_f_start or 0.7 * hull_f[0]
+    f_stop = sc.sequence.survey_f_stop or 1.25 * distinct_frequencies(exp.modal_driven, SURVEY_MODES)[-1][0]
+    duration = sc.sequence.survey_duration or 60.0 / hull_f[0]
+    e = hm.exciters[sc.exciters.survey_exciter]
+    cap = sc.sequence.survey_force or 0.5 * (e.spec.force_rating if e.is_moving_mass else e.spec.max_force)
+    command = SweepCommand(sc.exciters.survey_exciter, f_start, f_stop, duration, cap)
+    tail = 0.1 * duration
+    nstep = int(round((duration + tail) / exp.hull_model.model.opt.timestep))
+    chain = SensorChain(hm, exp.sample_rate)
+    dt = hm.model.opt.timestep
+    traj, _ = PhaseRecorder(exp.main).run(lambda s: command.controls(hm, (s + 0.5) * dt), nstep, initial_state(hm), chain,
+                                 progress)
+    events = limit_events(hm, traj)
+    phase = make_phase(exp, exp.main, "survey", "survey", None, chain, traj, 0.0, events,
+                        {"f_start_hz": f_start, "f_stop_hz": f_stop, "duration_s": duration, "force_cap_N": cap,
+                         "exciter": sc.exciters.survey_exciter}, 0)
+    exp.phases.append(phase)
+    _analyse_survey(exp, phase)
+    return phase
+
+
+def _analyse_survey(exp: Experiment, phase: Phase) -> None:
+    acc = [i for i, c in enumerate(exp.channels) if c.kind == "acc"]
+    # Exponential window, exact for a linear system: it moves every pole left by σ (adds ζ = σ/ω), so that
+    # lightly damped modes stop ringing before the record ends.  Identification subtracts it again.
+    sigma = np.log(1.0 / EXPONENTIAL_WINDOW_END) / phase.times[-1]
+    window = np.exp(-sigma * phase.times)
+    phase.info["exponential_window_per_s"] = float(sigma)
+    force = phase.values[:, exp.channel_index(f"force_{phase.info['exciter']}")] * window
+    frf = h1_estimate(force, phase.values[:, acc] * window[:, None], exp.sample_rate)
+    mobility = mobility_from_accelerance(frf)
+    indicator = np.sum(np.abs(mobility), axis=1)
+    s_ff = frf.force_psd
+    in_band = (frf.frequency >= phase.info["f_start_hz"]) & (frf.frequency <= phase.info["f_stop_hz"])
+    valid = s_ff > 1e-3 * np.median(s_ff[in_band])
+    # Peaks within EDGE_MARGIN of either end of the sweep are not trusted: the force is still ramping there.
+    peaks = pick_peaks(frf.frequency, indicator, phase.info["f_start_hz"] * (1 + EDGE_MARGIN),
+                       phase.info["f_stop_hz"] / (1 + EDGE_MARGIN), SURVEY_MODES, valid=valid)
+    reference = distinct_frequencies(exp.modal_driven, SURVEY_MODES)  # the survey runs with masses driven
+    modes = []
+    shapes = operating_shapes(frf.frequency, mobility, peaks) if len(peaks) else np.zeros((0, len(acc)))
+    stations = np.array([exp.channels[i].x for i in acc])
+    model_shapes = exp.modal_driven.deflection_at(stations)
+    for k, f in enumerate(peaks):
+        f_model, members = min(reference, key=lambda r: abs(np.log(r[0] / f)))
+        labels = [exp.modal_driven.label(m) for m in members]
+        # MAC against the model shape; for a degenerate pair, against the pair's subspace (the share of the
+        # operating shape that the pair can represent).
+        basis = model_shapes[:, members]
+        fit = basis @ np.linalg.lstsq(basis, shapes[k], rcond=None)[0]
+        if abs(np.log(f / f_model)) > UNMATCHED:
+            labels = ["unmatched"]
+            exp.warnings.append(f"survey peak at {f:.4g} Hz is {100 * abs(f / f_model - 1):.0f} % from the nearest "
+                                f"model frequency ({f_model:.4g} Hz): left unmatched")
+        modes.append({"index": k + 1, "frequency_hz": float(f), "model_frequency_hz": f_model,
+                      "kinds": labels, "mode_indices": [m + 1 for m in members],
+                      "error": float(f / f_model - 1), "mac": mac(shapes[k], fit)})
+    exp.survey = {"frf": frf, "mobility": mobility, "indicator": indicator, "peaks": peaks, "modes": modes,
+                  "shapes": shapes, "stations": stations,
+                  "note": "a uniform hull's heave and pitch have one frequency: they are counted as one peak"}
+    if len(peaks) < SURVEY_MODES:
+        exp.warnings.append(f"the survey found {len(peaks)} peaks between {phase.info['f_start_hz']:.4g} and "
+                            f"{phase.info['f_stop_hz']:.4g} Hz, fewer than {SURVEY_MODES}")
+
+
+def survey_frequency(exp: Experiment, mode: int) -> float:
+    """The survey-identified frequency of a flexible mode (Hz), or the model's if the survey missed it."""
+    target = exp.modal_driven.flexible_index(mode)
+    f_model = exp.modal_driven.peak_frequency_hz[target]
+    peaks = exp.survey.get("peaks", np.zeros(0))
+    if len(peaks):
+        nearest = peaks[np.argmin(np.abs(np.log(peaks / f_model)))]
+        if abs(np.log(nearest / f_model)) < 0.05:
+            return float(nearest)
+    exp.warnings.append(f"mode {mode}: no survey peak within 5 % of the model's {f_model:.4g} Hz; the dwell uses "
+                        "the model's frequency")
+    return float(f_model)
