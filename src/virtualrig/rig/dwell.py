@@ -166,7 +166,7 @@ def _rigid_decay(exp: Experiment, bench: ModeModel, n: int, index: int, progress
     label = modal.label(n)
     hm.set_exciter_state("held", np.zeros(sum(e.is_moving_mass for e in hm.exciters)))
     peak = float(np.max(np.abs(modal.deflection[:, n])))
-    draught = bench.hull.draught or 0.05 * bench.hull.length
+    draught = bench.hull.working_dimensions[2]
     model = hm.model
     qpos = model.qpos0.copy()
     for dof in range(model.nv):
