@@ -75,7 +75,7 @@ def test_bem_j_factors_of_the_cort_model_meet_townsin_for_the_low_modes():
     from virtualrig.paths import scenarios_dir
     from virtualrig.rig.dwell import prepare_mode_model
     from virtualrig.rig.experiment import setup_experiment
-    from virtualrig.studies.program import merge
+    from virtualrig.studies.program_file import merge
 
     base = scenarios_dir() / "cort-model-air.toml"
     overrides = {"condition": {"medium": "water", "water": {"area_coefficient": 0.926, "per_mode": True,
@@ -126,14 +126,12 @@ def test_an_imported_hull_mesh_gives_the_bem_matrix_of_that_mesh(tmp_path):
 
 
 def test_mesh_key_is_checked_where_the_scenario_is_read(tmp_path):
-    from scenario_files import scenario_file
+    from scenario_files import DELETE, edited, scenario_file, shipped
     from virtualrig.description.scenario import load_scenario
     from virtualrig.errors import InputError
-    from virtualrig.paths import scenarios_dir
 
-    text = (scenarios_dir() / "cort-model-water.toml").read_text(encoding="utf-8").replace(
-        'j_factor = "bem"', 'mesh = "missing.gdf"')
-    path = scenario_file(tmp_path, text)
+    doc = edited(shipped("cort-model-water"), {"condition": {"water": {"j_factor": DELETE, "mesh": "missing.gdf"}}})
+    path = scenario_file(tmp_path, doc)
     with pytest.raises(InputError) as info:
         load_scenario(path)
     assert str(path) in str(info.value) and "condition.water.mesh" in str(info.value)

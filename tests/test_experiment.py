@@ -5,24 +5,23 @@ import json
 import numpy as np
 import pytest
 
-from scenario_files import scenario_file
+from scenario_files import DELETE, edited, scenario_file, shipped
 from virtualrig.cli import main
 from virtualrig.description.scenario import load_scenario
 from virtualrig.errors import InputError, SimulationError
 from virtualrig.output.results import results_dict, validate_results, write_run
-from virtualrig.paths import scenarios_dir
 from virtualrig.rig.experiment import run_experiment
 from virtualrig.rig.instruments import NoiseModel, channel_list
 
-BASE = (scenarios_dir() / "cort-model-air.toml").read_text(encoding="utf-8")
+BASE = shipped("cort-model-air")
 
 
 @pytest.fixture(scope="module")
 def clean_run(tmp_path_factory):
     """The built-in model-in-air scenario, noise-free, dwelling on modes 1 to 3."""
     tmp = tmp_path_factory.mktemp("clean")
-    text = BASE.replace("snr_db = 60\n", "").replace("modes = [1, 2, 3, 4, 5]", "modes = [1, 2, 3]")
-    return run_experiment(load_scenario(scenario_file(tmp, text)))
+    doc = edited(BASE, {"instruments": {"snr_db": DELETE}, "sequence": {"dwell": {"modes": [1, 2, 3]}}})
+    return run_experiment(load_scenario(scenario_file(tmp, doc)))
 
 
 def test_survey_finds_the_first_ten_frequencies(clean_run):
@@ -123,10 +122,9 @@ def test_noise_is_reproducible_bit_for_bit_at_a_seed():
 
 
 def test_exciter_limit_hit_is_reported_in_results_and_on_stderr(tmp_path, capsys):
-    text = (BASE.replace("modes = [1, 2, 3, 4, 5]", 'modes = [1]\namplitude = "4 mm"')
-            .replace("[sequence.dwell]", '[sequence.survey]\nduration = "5 s"\n\n[sequence.dwell]')
-            .replace("cycles = 30", "cycles = 3"))
-    path = scenario_file(tmp_path, text)
+    doc = edited(BASE, {"sequence": {"dwell": {"modes": [1], "amplitude": "4 mm"}, "survey": {"duration": "5 s"},
+                                     "decay": {"cycles": 3}}})
+    path = scenario_file(tmp_path, doc)
     assert main(["run", str(path), "--out", str(tmp_path / "out"), "--quiet"]) == 0
     err = capsys.readouterr().err
     assert "LIMIT: dwell_1: exciter" in err and "stroke limit reached" in err
@@ -135,26 +133,26 @@ def test_exciter_limit_hit_is_reported_in_results_and_on_stderr(tmp_path, capsys
 
 
 def test_too_coarse_a_time_step_fails_clearly(tmp_path):
-    text = BASE.replace("segments = 20", 'segments = 20\ntimestep = "5 ms"')
+    doc = edited(BASE, {"hull": {"timestep": "5 ms"}})
     with pytest.raises(SimulationError, match=r"time step 0.005 s is too coarse.*use at most"):
-        run_experiment(load_scenario(scenario_file(tmp_path, text)))
+        run_experiment(load_scenario(scenario_file(tmp_path, doc)))
 
 
 @pytest.mark.parametrize(("edit", "key"), [
-    (lambda t: t.replace("[condition]", "[condition]\nmediun = 1"), "condition.mediun"),
-    (lambda t: t.replace('medium = "air"', 'medium = "oil"'), "condition.medium"),
-    (lambda t: t.replace("stations = [0.1, 0.3, 0.5, 0.7, 0.9]", "stations = [0.1, 0.5]"), "instruments.stations"),
-    (lambda t: t.replace('stroke = "20 mm"', 'stroke = "20 kg"'), "exciters.stroke"),
+    ({"condition": {"mediun": 1}}, "condition.mediun"),
+    ({"condition": {"medium": "oil"}}, "condition.medium"),
+    ({"instruments": {"stations": [0.1, 0.5]}}, "instruments.stations"),
+    ({"exciters": {"stroke": "20 kg"}}, "exciters.stroke"),
 ])
 def test_bad_scenarios_name_file_and_key(tmp_path, edit, key):
-    path = scenario_file(tmp_path, edit(BASE))
+    path = scenario_file(tmp_path, edited(BASE, edit))
     with pytest.raises(InputError) as info:
         load_scenario(path)
     assert str(path) in str(info.value) and f"key '{key}'" in str(info.value)
 
 
 def test_unknown_key_suggests_the_close_match(tmp_path):
-    path = scenario_file(tmp_path, BASE.replace("[instruments]", "[instruments]\nsampel_rate = 100"))
+    path = scenario_file(tmp_path, edited(BASE, {"instruments": {"sampel_rate": 100}}))
     with pytest.raises(InputError, match="did you mean 'sample_rate'"):
         load_scenario(path)
 
@@ -253,12 +251,12 @@ def test_decay_intervals_cover_the_truth_under_rig_noise(clean_run, tmp_path):
     """The rig's own noise model, 100 seeds at 40 dB on the dynamometers and displacement gauges of a
     simulated decay: the decaying-cosine 95 % interval covers the true ζ in at least 90 of them."""
     from virtualrig.identify import load_run
-    from virtualrig.identify.pipeline import _basis, _decay_estimates
+    from virtualrig.identify.pipeline import decay_estimates, filter_basis
 
     write_run(clean_run, tmp_path)
     data = load_run(tmp_path)
     rec = data.mode_record(1)
-    basis = _basis(data, rec, len(clean_run.hull_model.stations))
+    basis = filter_basis(data, rec, len(clean_run.hull_model.stations))
     omega_n = 2 * np.pi * rec["frequency_hz"]
     truth = clean_run.modal.zeta[clean_run.modal.flexible_index(1)]
     clean = {c: data.phases["decay_1"][c].copy() for c in data.channels}
@@ -269,6 +267,6 @@ def test_decay_intervals_cover_the_truth_under_rig_noise(clean_run, tmp_path):
         noisy, _ = NoiseModel(seed=seed, snr_db=40).apply(values, channels, clean_run.sample_rate, 2)
         for k, c in enumerate(channels):
             data.phases["decay_1"][c.name] = noisy[:, k]
-        fit = next(e for e in _decay_estimates(data, 1, basis, omega_n)[0] if e.method == "decaying_cosine")
+        fit = next(e for e in decay_estimates(data, 1, basis, omega_n)[0] if e.method == "decaying_cosine")
         covered += fit.low <= truth <= fit.high
     assert covered >= 90

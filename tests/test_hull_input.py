@@ -1,8 +1,11 @@
 """Hull files: shipped hulls load, and every kind of bad input gives a one-line error with file and key."""
 
+import tomllib
+
 import pytest
 
 from conftest import HULLS_DIR, SHIPPED_HULLS
+from scenario_files import DELETE, edited, toml_text
 from virtualrig.cli import main
 from virtualrig.description.hull import segment
 from virtualrig.description.hull_file import load_hull
@@ -49,21 +52,30 @@ def test_good_file_loads(write_toml):
     assert hull.structural_mass(50.0) == pytest.approx(50e3)
 
 
+def _renamed(doc: dict, old: str, new: str) -> dict:
+    out = dict(doc)
+    out[new] = out.pop(old)
+    return out
+
+
 @pytest.mark.parametrize(("edit", "key", "message"), [
-    (lambda t: t.replace('bending = "1e12 N*m**2"', ""), "stiffness.bending", "is required"),
-    (lambda t: t.replace("[mass]", "[mass]\nadded_per_lenght = 3"), "mass.added_per_lenght",
+    (lambda d: edited(d, {"stiffness": {"bending": DELETE}}), "stiffness.bending", "is required"),
+    (lambda d: edited(d, {"mass": {"added_per_lenght": 3}}), "mass.added_per_lenght",
      "did you mean 'added_per_length'"),
-    (lambda t: t.replace('"50 t/m"', '"-50 t/m"'), "mass.structural_per_length", "must be positive"),
-    (lambda t: t.replace('"1e12 N*m**2"', '"0 N*m**2"'), "stiffness.bending", "must be positive"),
-    (lambda t: t.replace('"1e12 N*m**2"', '"3 m"'), "stiffness.bending", "dimension of bending stiffness"),
-    (lambda t: t.replace("schema_version = 1", "schema_version = 7"), "schema_version", "must be 1"),
-    (lambda t: t + "\n[stations]\nx = [0, 60, 40, 100]\n", "stations.x", "monotonic"),
-    (lambda t: t.replace('"50 t/m"', '{ values = [1, 2], unit = "t/m" }'), "mass.structural_per_length",
-     "[stations].x is missing"),
-    (lambda t: t.replace("[dimensions]", "[dimension]"), "dimension", "did you mean 'dimensions'"),
+    (lambda d: edited(d, {"mass": {"structural_per_length": "-50 t/m"}}, must_exist=True),
+     "mass.structural_per_length", "must be positive"),
+    (lambda d: edited(d, {"stiffness": {"bending": "0 N*m**2"}}, must_exist=True), "stiffness.bending",
+     "must be positive"),
+    (lambda d: edited(d, {"stiffness": {"bending": "3 m"}}, must_exist=True), "stiffness.bending",
+     "dimension of bending stiffness"),
+    (lambda d: edited(d, {"schema_version": 7}, must_exist=True), "schema_version", "must be 1"),
+    (lambda d: edited(d, {"stations": {"x": [0, 60, 40, 100]}}), "stations.x", "monotonic"),
+    (lambda d: edited(d, {"mass": {"structural_per_length": {"values": [1, 2], "unit": "t/m"}}}, must_exist=True),
+     "mass.structural_per_length", "[stations].x is missing"),
+    (lambda d: _renamed(d, "dimensions", "dimension"), "dimension", "did you mean 'dimensions'"),
 ])
 def test_bad_input_names_file_and_key(write_toml, edit, key, message):
-    path = write_toml(edit(GOOD))
+    path = write_toml(toml_text(edit(tomllib.loads(GOOD))))
     with pytest.raises(InputError) as info:
         load_hull(path)
     text = str(info.value)
@@ -79,7 +91,8 @@ def test_too_few_segments(write_toml):
 
 
 def test_cli_reports_errors_in_one_line_without_traceback(write_toml, capsys):
-    path = write_toml(GOOD.replace('"50 t/m"', '"50 m"'))
+    doc = edited(tomllib.loads(GOOD), {"mass": {"structural_per_length": "50 m"}}, must_exist=True)
+    path = write_toml(toml_text(doc))
     assert main(["modes", str(path)]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and err.count("\n") == 1

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from scenario_files import DELETE, edited, shipped, toml_text
 from virtualrig.description.scenario import load_scenario
 from virtualrig.identify.pipeline import identify_folder
 from virtualrig.output.results import write_run
@@ -23,11 +24,12 @@ OMEGA_1, OMEGA_B1_SQ = 22.31, 452.0  # the 1/100 CORT model's 2-node ω (rad/s) 
 def kelvin_voigt_run(tmp: Path, zeta_1: float) -> dict:
     (tmp / "hulls").mkdir()
     (tmp / "hulls" / "cort.toml").write_text((scenarios_dir() / "hulls" / "cort.toml").read_text())
-    model = (scenarios_dir() / "hulls" / "cort-model.toml").read_text().rsplit("\n[damping]\n", 1)[0]
     c_k = 2 * zeta_1 * OMEGA_1 / OMEGA_B1_SQ
-    (tmp / "hulls" / "cort-model.toml").write_text(model + f'\n[damping]\nkelvin_voigt = "{c_k} s"\n')
-    scenario = (scenarios_dir() / "cort-model-air.toml").read_text().replace("snr_db = 60\n", "segment_centres = true\n")
-    (tmp / "scenario.toml").write_text(scenario)
+    model = shipped("hulls/cort-model")
+    model["damping"] = {"kelvin_voigt": f"{c_k} s"}  # Kelvin–Voigt alone
+    (tmp / "hulls" / "cort-model.toml").write_text(toml_text(model))
+    doc = edited(shipped("cort-model-air"), {"instruments": {"snr_db": DELETE, "segment_centres": True}})
+    (tmp / "scenario.toml").write_text(toml_text(doc))
     write_run(run_experiment(load_scenario(tmp / "scenario.toml")), tmp / "out")
     return identify_folder(tmp / "out")
 

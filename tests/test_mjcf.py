@@ -43,7 +43,7 @@ def test_every_element_is_named_by_pattern(cort):
 
 
 def test_hinge_spring_reads_the_bending_moment_alone(cort):
-    """Buoyancy springs are actuators, so a hinge's qfrc_spring is its bending moment (TOOLCHAIN.md)."""
+    """Buoyancy springs are actuators, so a hinge's qfrc_spring is its bending moment (docs/design.md)."""
     hull_model = build(cort, 12)
     data = mujoco.MjData(hull_model.model)
     dof = hull_model.dof(names.bend_joint(5))

@@ -1,20 +1,23 @@
 """The test programme: conditions in parallel, components separated and scored against the truth."""
 
+import copy
 import json
+import tomllib
 from pathlib import Path
 
 import pytest
 
-from scenario_files import scenario_file
+from scenario_files import DELETE, edited, scenario_file, shipped, toml_text
 from virtualrig.cli import main
 from virtualrig.errors import InputError
-from virtualrig.paths import scenarios_dir
-from virtualrig.studies.program import load_program, merge, run_program
+from virtualrig.studies.program import run_program
+from virtualrig.studies.program_file import load_program, merge
 
-MODEL_BASE = (scenarios_dir() / "cort-model-air.toml").read_text(encoding="utf-8")
-FULL_BASE = (scenarios_dir() / "cort-full-scale.toml").read_text(encoding="utf-8")
+MODEL_BASE = shipped("cort-model-air")
+FULL_BASE = shipped("cort-full-scale")
+NOISE_FREE_TWO_MODES = {"instruments": {"snr_db": DELETE}, "sequence": {"dwell": {"modes": [1, 2]}}}
 
-REDUCED = """schema_version = 1
+REDUCED = tomllib.loads("""schema_version = 1
 name = "reduced"
 title = "reduced CORT model programme"
 base = "base.toml"
@@ -75,13 +78,13 @@ name = "forward speed"
 kind = "forward_speed"
 with = "speed"
 without = "water"
-"""
+""")
 
 
-def _folder(tmp: Path, base: str, program: str) -> Path:
+def _folder(tmp: Path, base: dict, program: dict | str) -> Path:
     scenario_file(tmp, base, "base.toml")
     path = tmp / "program.toml"
-    path.write_text(program, encoding="utf-8")
+    path.write_text(program if isinstance(program, str) else toml_text(program), encoding="utf-8")
     return path
 
 
@@ -89,8 +92,7 @@ def _folder(tmp: Path, base: str, program: str) -> Path:
 def reduced(tmp_path_factory):
     """The CORT model programme, noise-free, dwelling on the 2- and 3-node modes: air, water, speed."""
     tmp = tmp_path_factory.mktemp("program")
-    base = MODEL_BASE.replace("snr_db = 60\n", "").replace("modes = [1, 2, 3, 4, 5]", "modes = [1, 2]")
-    program = load_program(_folder(tmp, base, REDUCED))
+    program = load_program(_folder(tmp, edited(MODEL_BASE, NOISE_FREE_TWO_MODES), REDUCED))
     return run_program(program, tmp / "out", log=lambda line: None), tmp / "out"
 
 
@@ -152,23 +154,31 @@ def test_reuse_reseparates_without_running(reduced, tmp_path):
     assert sum("reusing" in line for line in lines) == 5
 
 
-@pytest.mark.parametrize(("edit", "key"), [
-    (lambda t: t.replace("workers = 2", "workers = 2\nwokers = 3"), "wokers"),
-    (lambda t: t.replace('without = "air"', 'without = "vacuum"'), "components[3].without"),
-    (lambda t: t.replace('kind = "structural"', 'kind = "magic"'), "components[0].kind"),
-    (lambda t: t.replace('without = "air"\n', ''), "components[3].without"),
-    (lambda t: t.replace('froude_number = 0.15, water', 'froude_number = 1.5, water'), "condition.froude_number"),
-    (lambda t: t.replace('name = "water"\n', 'name = "air"\n'), "conditions[3].name"),
+@pytest.mark.parametrize(("where", "field", "value", "key"), [
+    ((), "wokers", 3, "wokers"),
+    (("components", 3), "without", "vacuum", "components[3].without"),
+    (("components", 0), "kind", "magic", "components[0].kind"),
+    (("components", 3), "without", DELETE, "components[3].without"),
+    (("conditions", 1, "overrides", "condition"), "froude_number", 1.5, "condition.froude_number"),
+    (("conditions", 3), "name", "air", "conditions[3].name"),
 ])
-def test_bad_programmes_name_file_and_key(tmp_path, edit, key):
-    path = _folder(tmp_path, MODEL_BASE, edit(REDUCED))
+def test_bad_programmes_name_file_and_key(tmp_path, where, field, value, key):
+    program = copy.deepcopy(REDUCED)
+    table = program
+    for step in where:
+        table = table[step]
+    table.update(edited(table, {field: value}))
+    if value is DELETE:
+        del table[field]
+    path = _folder(tmp_path, MODEL_BASE, program)
     with pytest.raises(InputError, match=key.replace("[", r"\[").replace("]", r"\]")):
         load_program(path)
 
 
 def test_speed_in_air_is_refused(tmp_path):
-    path = _folder(tmp_path, MODEL_BASE, REDUCED.replace(
-        'condition = { medium = "air", support_damping', 'condition = { medium = "air", speed = "1 m/s", support_damping'))
+    program = copy.deepcopy(REDUCED)
+    program["conditions"][2]["overrides"]["condition"]["speed"] = "1 m/s"
+    path = _folder(tmp_path, MODEL_BASE, program)
     with pytest.raises(InputError, match="forward speed needs water"):
         load_program(path)
 
@@ -212,8 +222,7 @@ kind = "cargo"
 with = "ore-low"
 without = "ballasted"
 """
-    base = FULL_BASE.replace("snr_db = 60\n", "").replace("modes = [1, 2, 3, 4, 5]", "modes = [1, 2]")
-    path = _folder(tmp_path, base, program)
+    path = _folder(tmp_path, edited(FULL_BASE, NOISE_FREE_TWO_MODES), program)
     assert main(["program", str(path), "--out", str(tmp_path / "out")]) == 0
     doc = json.loads((tmp_path / "out" / "program.json").read_text())
     for comp in doc["components"]:

@@ -97,7 +97,7 @@ def test_rigid_heave_model_sits_at_its_own_frequency_with_the_sections_wave_damp
     from virtualrig.model.condition_model import evaluated_condition
     from virtualrig.model.modal import mode_index
     from virtualrig.paths import scenarios_dir
-    from virtualrig.studies.program import merge
+    from virtualrig.studies.program_file import merge
 
     base = scenarios_dir() / "cort-model-air.toml"
     overrides = {"hull": {"rigid": True},

@@ -196,19 +196,18 @@ def test_per_mode_j_check_reports_the_single_j_simplification(radiation):
 
 
 def test_radiation_switch_must_be_a_boolean_and_per_mode_follows_it(tmp_path):
-    from scenario_files import scenario_file
+    from scenario_files import edited, scenario_file, shipped
     from virtualrig.description.scenario import load_scenario
-    from virtualrig.paths import scenarios_dir
 
-    base = (scenarios_dir() / "cort-model-air.toml").read_text(encoding="utf-8")
-    water = base.replace('medium = "air"', 'medium = "water"') + "\n[condition.water]\narea_coefficient = 0.926\n"
-    path = scenario_file(tmp_path, water + 'radiation = "yes"\n')
+    water = edited(shipped("cort-model-air"), {"condition": {"medium": "water", "water": {"area_coefficient": 0.926}}})
+    path = scenario_file(tmp_path, edited(water, {"condition": {"water": {"radiation": "yes"}}}))
     with pytest.raises(InputError) as info:
         load_scenario(path)
     assert str(path) in str(info.value) and "condition.water.radiation" in str(info.value)
-    setup = load_scenario(scenario_file(tmp_path, water + "radiation = true\n")).water
+    setup = load_scenario(scenario_file(tmp_path, edited(water, {"condition": {"water": {"radiation": True}}}))).water
     assert setup.radiation and setup.per_mode
-    setup = load_scenario(scenario_file(tmp_path, water + "radiation = true\nper_mode = false\n")).water
+    radiation_only = {"condition": {"water": {"radiation": True, "per_mode": False}}}
+    setup = load_scenario(scenario_file(tmp_path, edited(water, radiation_only))).water
     assert setup.radiation and not setup.per_mode
 
 

@@ -1,1 +1,43 @@
+"""virtualrig: a MuJoCo virtual test rig for the ship-hull damping experiments of SSC-306 (1981).
 
+The data flow, one subpackage per stage, each importing only from the stages below it::
+
+    description → physics → condition → model → excitation → rig → identify → output → studies
+
+The Python API (loaded on first use, so ``import virtualrig`` stays light)::
+
+    import virtualrig
+    scenario = virtualrig.load_scenario("cort-model-air", {"sequence": {"dwell": {"modes": [1]}}})
+    run = virtualrig.run(scenario, "out/quick")          # survey, dwell, decay; folder written and identified
+    ident = virtualrig.identify_folder("out/quick")      # again, from the files alone
+    data = virtualrig.load_run("out/quick")              # measured channels and model, no mujoco
+
+``load_hull``, ``load_scenario``, ``run``, ``identify_folder`` and ``load_run`` are in :mod:`virtualrig.api`
+(``virtualrig.identify`` is the identification subpackage, whose ``identify_run`` works on a loaded run);
+errors derive from :class:`virtualrig.errors.VirtualrigError`.
+"""
+
+from __future__ import annotations
+
+from importlib import metadata as _metadata
+
+try:
+    __version__ = _metadata.version("virtualrig")
+except _metadata.PackageNotFoundError:  # a source tree on sys.path without an install
+    __version__ = "0+unknown"
+
+__all__ = ["__version__", "identify_folder", "load_hull", "load_run", "load_scenario", "run"]
+
+_API = {"identify_folder", "load_hull", "load_run", "load_scenario", "run"}
+
+
+def __getattr__(name: str):
+    if name in _API:
+        from virtualrig import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'virtualrig' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_API])

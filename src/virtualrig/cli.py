@@ -179,7 +179,8 @@ def _quantity(text: str, dimension: str, option: str) -> float:
 
 
 def _cmd_program(args) -> int:
-    from virtualrig.studies.program import load_program, run_program
+    from virtualrig.studies.program import run_program
+    from virtualrig.studies.program_file import load_program
 
     program = load_program(args.program)
     out = args.out or Path("out") / program.name

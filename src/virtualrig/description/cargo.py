@@ -23,6 +23,7 @@ its mass *out* of the structural mass over its hold, so displacement and draft a
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import Literal, get_args
 
 import numpy as np
 
@@ -30,7 +31,8 @@ from virtualrig.description.hull import Hull
 from virtualrig.description.lines import LineProperty
 from virtualrig.errors import InputError
 
-KINDS = ("solid", "bulk", "liquid", "equipment", "empty")
+CargoKind = Literal["solid", "bulk", "liquid", "equipment", "empty"]
+KINDS: tuple[str, ...] = get_args(CargoKind)
 
 
 @dataclass(frozen=True)
@@ -53,7 +55,7 @@ class Cargo:
         Total Coulomb friction force of the cargo on its guides, in N, shared by mass (``bulk``).
     """
 
-    kind: str
+    kind: CargoKind
     start: float
     end: float
     mass: float

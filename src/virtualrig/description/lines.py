@@ -9,6 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from virtualrig.errors import InputError
+
 # Gauss-Legendre rule used where an integrand is not polynomial (a reciprocal stiffness).
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(12)
 
@@ -32,10 +34,10 @@ class LineProperty:
         x = np.asarray(self.x, dtype=float).reshape(-1)
         v = np.asarray(self.values, dtype=float).reshape(-1)
         if x.shape != v.shape or x.size == 0:
-            raise ValueError(f"station table: x and values must have the same non-zero length, "
+            raise InputError(f"station table: x and values must have the same non-zero length, "
                              f"got {x.size} and {v.size}")
         if x.size > 1 and np.any(np.diff(x) <= 0):
-            raise ValueError("station table: x must be strictly increasing")
+            raise InputError("station table: x must be strictly increasing")
         x.setflags(write=False)
         v.setflags(write=False)
         object.__setattr__(self, "x", x)

@@ -29,13 +29,15 @@ Damping is not scaled: a model's damping is its own physics, to be measured (giv
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import Literal, get_args
 
 import numpy as np
 
 from virtualrig.description.hull import Hull, HullDamping
 from virtualrig.errors import InputError
 
-SIMILITUDES = ("froude", "elastic")
+SimilitudeKind = Literal["froude", "elastic"]
+SIMILITUDES: tuple[str, ...] = get_args(SimilitudeKind)
 _KEYS = {"hull", "length_scale", "model_youngs_modulus", "prototype_youngs_modulus", "similitude"}
 
 
@@ -57,7 +59,7 @@ class Similitude:
 
     length_scale: float
     modulus_scale: float
-    kind: str = "froude"
+    kind: SimilitudeKind = "froude"
     prototype: str = ""
 
     def __post_init__(self) -> None:

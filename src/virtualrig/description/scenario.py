@@ -67,25 +67,32 @@ Schema version 1::
     cycles = 30
 
 Every physical value may carry a unit; unknown keys are errors with a close-match suggestion.
+
+This module is over 500 lines because it is the one reader of the whole scenario format: the key tables,
+the defaults and the messages that name each key stay together, so a new key is added in one place.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Literal, get_args
 
 from virtualrig.description.cargo import KINDS as CARGO_KINDS
 from virtualrig.description.cargo import Cargo, make_room
 from virtualrig.description.exciters import CATALOGUE
 from virtualrig.description.hull import Hull
 from virtualrig.description.hull_file import load_hull
-from virtualrig.description.water_setup import WaterSetup
+from virtualrig.description.water_setup import J_FACTOR_SOURCES, WaterSetup
 from virtualrig.errors import InputError, unknown_key_message
 from virtualrig.io import read_toml
 from virtualrig.units import registry, speed_from_froude, to_si
 
 SCHEMA_VERSION = 1
-MEDIA = ("air", "water")
+Medium = Literal["air", "water"]
+MEDIA: tuple[str, ...] = get_args(Medium)
+Placement = Literal["fixed", "optimise"]
+PLACEMENTS: tuple[str, ...] = get_args(Placement)
 #: Sections A–E of Fig. 3-1, as fractions of the length from aft.  The figure is not in the text; these are
 #: our reading of "five sections" spread over the hull girder.
 DEFAULT_STATIONS = (0.1, 0.3, 0.5, 0.7, 0.9)
@@ -121,7 +128,7 @@ class ExciterSetup:
     mount_stiffness: float | None = None
     mount_damping: float = 0.0
     survey_exciter: int = 0
-    placement: str = "fixed"
+    placement: Placement = "fixed"
 
 
 @dataclass(frozen=True)
@@ -210,7 +217,7 @@ class Scenario:
     hull_file: Path
     segments: int
     rigid: bool
-    medium: str
+    medium: Medium
     exciters: ExciterSetup
     instruments: InstrumentSetup
     sequence: Sequence
@@ -351,7 +358,7 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
                     "exciters.kind")
     stations = r.stations("exciters.stations", (0.02, 0.5, 0.98))
     placement = ex.get("placement", "fixed")
-    if placement not in ("fixed", "optimise"):
+    if placement not in PLACEMENTS:
         raise r.err(f"must be 'fixed' or 'optimise', got {placement!r}", "exciters.placement")
     exciters = ExciterSetup(
         kind=kind, stations=stations, moving_mass=r.quantity("exciters.moving_mass", "mass"),
@@ -481,7 +488,7 @@ def _water(r: _Reader, medium: str, base_dir: Path) -> WaterSetup | None:
                         f"scenario; {mesh} does not exist", "condition.water.mesh")
         mesh = str(mesh)
     j_factor = table.get("j_factor", "bem" if mesh else "townsin")
-    if j_factor not in ("townsin", "bem"):
+    if j_factor not in J_FACTOR_SOURCES:
         raise r.err(f"must be 'townsin' or 'bem', got {j_factor!r}", "condition.water.j_factor")
     if mesh and j_factor != "bem":
         raise r.err("a mesh is for the BEM J-factors; must be 'bem' (or leave the mesh out), got 'townsin'",
@@ -563,5 +570,5 @@ def _density(value, kind: str, source: str, key: str) -> float:
     try:
         q = registry().Quantity(str(value))
         return float(q.to(unit).magnitude)
-    except Exception:
+    except Exception:  # pint raises several unrelated types for unparsable text; all are an input error here
         raise InputError(f"must be a noise density in {unit}, got {value!r}", source=source, key=key) from None

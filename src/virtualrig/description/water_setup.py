@@ -4,8 +4,13 @@ radiation): the ``[condition.water]`` table of a scenario, checked, no physics."
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal, get_args
 
 from virtualrig.constants import SEA_WATER_DENSITY
+
+JFactorSource = Literal["townsin", "bem"]
+"""Where the 3-D reduction of the 2-D added mass comes from: Townsin's empirical Jₙ or a BEM solution."""
+J_FACTOR_SOURCES: tuple[str, ...] = get_args(JFactorSource)
 
 
 @dataclass(frozen=True)
@@ -45,5 +50,5 @@ class WaterSetup:
     j_factor_nodes: int = 2
     radiation: bool = False
     per_mode: bool = False
-    j_factor: str = "townsin"
+    j_factor: JFactorSource = "townsin"
     mesh: str | None = None

@@ -61,7 +61,9 @@ class Estimate:
         return out
 
 
-def _bootstrap_mean(values: np.ndarray, seed: int = 0) -> tuple[float, float]:
+def bootstrap_mean(values: np.ndarray, seed: int = 0) -> tuple[float, float]:
+    """The CONFIDENCE interval of the mean of ``values`` by a seeded bootstrap (BOOTSTRAP_SAMPLES resamples):
+    (low, high), in the unit of ``values``."""
     rng = np.random.default_rng(seed)
     samples = rng.choice(values, size=(BOOTSTRAP_SAMPLES, len(values)), replace=True).mean(axis=1)
     tail = 100 * (1 - CONFIDENCE) / 2
@@ -134,7 +136,7 @@ def log_decrement(times: np.ndarray, signal: np.ndarray, cycles: int | None = No
     m = len(a_peaks) - 1
     delta = np.log(a_peaks[0] / a_peaks[-1]) / m
     per_cycle = np.log(a_peaks[:-1] / a_peaks[1:])
-    lo, hi = _bootstrap_mean(per_cycle)
+    lo, hi = bootstrap_mean(per_cycle)
 
     def zeta(d):
         return d / np.sqrt(4 * np.pi**2 + d**2)

@@ -12,8 +12,8 @@ from virtualrig.identify.distribution import damping_distribution, true_interval
 from virtualrig.identify.figures import damping_figure, decay_fit_figure
 from virtualrig.identify.methods import (
     Estimate,
-    _bootstrap_mean,
     amplitude_dependence,
+    bootstrap_mean,
     cycle_peaks,
     decaying_cosine_fit,
     half_power,
@@ -36,8 +36,8 @@ TOLERANCES = {"response": 0.05, "energy": 0.10, "transient_vs_steady": 0.10, "fr
 """Consistency tolerances (section 3.6.5): relative differences that pass."""
 
 
-def _basis(data: RunData, target: dict, n_stations: int, key: str = "deflection_at_stations",
-           most: int = FILTER_MODES) -> list[dict]:
+def filter_basis(data: RunData, target: dict, n_stations: int, key: str = "deflection_at_stations",
+                 most: int = FILTER_MODES) -> list[dict]:
     """The target and, nearest in frequency first, each further mode that keeps the filter well conditioned
     (condition number below FILTER_CONDITION), no more modes than stations; all from the model the target
     was measured on."""
@@ -139,7 +139,7 @@ def _steady_estimates(data: RunData, dwell: dict, basis: list[dict], omega_n: fl
         if key not in overall:
             continue
         per = np.array([c[key] for c in cycles]) if len(cycles) > 2 else None
-        lo, hi = _bootstrap_mean(per) if per is not None else (None, None)
+        lo, hi = bootstrap_mean(per) if per is not None else (None, None)
         estimates.append(Estimate(key, float(overall[key]), lo, hi, note=note))
     context = {"omega": omega, "eta": overall["_eta"], "power": overall["_power"], "times": times,
                "amplitudes": unpack(harmonic_amplitudes(times, stacked, omega)), "shapes": shapes,
@@ -147,13 +147,16 @@ def _steady_estimates(data: RunData, dwell: dict, basis: list[dict], omega_n: fl
     return estimates, context
 
 
-def _decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float) -> tuple[list[Estimate], dict]:
+def decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float) -> tuple[list[Estimate], dict]:
+    """Log decrement and decaying-cosine fit of flexible mode ``mode``'s free decay, through the modal filter
+    of ``basis`` (:func:`filter_basis`); ``omega_n`` is the dwell's tuned frequency in rad/s.  Returns the
+    estimates and facts about the filter used (channels, condition number)."""
     phase = data.phase(f"decay_{mode}")
     rec = basis[0]
     if data.names("bm_") and rec["bending_moment_at_joints"]:
         # The dynamometers at every joint make a better-conditioned modal filter than five accelerometers.
         joints = len(data.names("bm_"))
-        bm_basis = _basis(data, rec, joints, "bending_moment_at_joints", most=DECAY_FILTER_MODES)
+        bm_basis = filter_basis(data, rec, joints, "bending_moment_at_joints", most=DECAY_FILTER_MODES)
         shapes = np.array([m["bending_moment_at_joints"] for m in bm_basis]).T
         eta, cond = modal_filter(shapes, data.block(f"decay_{mode}", "bm_"))
         source = "bending moments"
@@ -294,10 +297,10 @@ def identify_run(data: RunData) -> dict:
         # had one (per-mode water); the survey's peak itself otherwise.
         f_survey = dwell.get("survey_frequency_hz", f_table)
         omega_n = 2 * np.pi * f_survey
-        basis = _basis(data, rec, len(stations))
+        basis = filter_basis(data, rec, len(stations))
         truth = _truth(data, mode)
         steady, ctx = _steady_estimates(data, dwell, basis, omega_n)
-        decay, dctx = _decay_estimates(data, mode, basis, omega_n)
+        decay, dctx = decay_estimates(data, mode, basis, omega_n)
         hp = _half_power(data, rec, f_table, survey)  # on the survey's FRF, round its own peak
         estimates = decay + steady + [hp, poles[mode]]
         from_survey = {hp.method, poles[mode].method}  # FRF methods: they see the survey's model

@@ -5,6 +5,7 @@ its own J-factor (Townsin's or the BEM's)."""
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import Literal
 
 import numpy as np
 
@@ -76,7 +77,7 @@ class ModeModel:
     modal_driven: ModalModel
     omega: float | None
     j_factor: float
-    j_source: str
+    j_source: Literal["townsin", "bem", "none"]
     iterations: int
 
     def describe(self) -> dict:

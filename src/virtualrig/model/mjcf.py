@@ -9,11 +9,14 @@ The model is a chain of N rigid segments along x in the vertical (x–z) plane:
   moment and waterplane pitch stiffness (:func:`virtualrig.lines.two_point_equivalent`).  They are
   site-attached ``general`` actuators with an affine bias F₀ − k z − c ż: an exactly vertical spring that
   writes into ``qfrc_actuator`` and so leaves each hinge's ``qfrc_spring`` equal to its bending moment
-  (TOOLCHAIN.md).  F₀ carries the weight of everything on the segment, so the hull rests undeformed at z = 0;
+  (docs/design.md).  F₀ carries the weight of everything on the segment, so the hull rests undeformed at z = 0;
 * viscous damping to ground (structural C_v, eq. 2-25, and hydrodynamic) is built the same way, one
   actuator pair per mechanism, so the power each mechanism dissipates can be read apart.
 
-The MjSpec is the source of exact numbers; ``to_xml`` keeps 6 significant digits (TOOLCHAIN.md).
+The MjSpec is the source of exact numbers; ``to_xml`` keeps 6 significant digits (docs/design.md).
+
+This module is over 500 lines because the builder's steps (segments, cargo, exciters, ground elements,
+instruments) read in the order the model is built, each in a function of its own, in one place.
 """
 
 from __future__ import annotations
@@ -403,7 +406,7 @@ def record_addresses(hull_model: HullModel) -> None:
 def compile_spec(spec: mujoco.MjSpec) -> mujoco.MjModel:
     try:
         return spec.compile()
-    except Exception as exc:  # MuJoCo reports compile failures as ValueError with its own text
+    except ValueError as exc:  # MuJoCo reports compile failures as ValueError with its own text
         raise ModelError(f"MuJoCo could not compile the hull model: {exc}") from exc
 
 

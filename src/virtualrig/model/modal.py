@@ -2,8 +2,8 @@
 
 The mass matrix comes from MuJoCo (``mj_fullM``); stiffness and damping are central differences of the
 generalised force ``qfrc_passive + qfrc_actuator − qfrc_bias`` in position and velocity about the rest
-state (TOOLCHAIN.md: this matches ``mjd_transitionFD`` and an FFT of free vibration).  Modes are reported
-with their kind, node count, shape along the hull, bending moment per unit modal amplitude, the modal mass
+state (docs/design.md; the frequencies are checked against beam theory and free vibration in the tests).
+Modes are reported with their kind, node count, shape along the hull, bending moment per unit modal amplitude, the modal mass
 N_nn of SSC-306 eq. 2-9, and the true damping of the linear model, both as the diagonal (uncoupled)
 modal value ζ_n = φₙᵀCφₙ/(2ωₙ) that SSC-306 eq. 2-19 assumes and as the exact complex-mode value.
 """
@@ -448,5 +448,8 @@ def mechanism_damping_matrices(hull_model: HullModel) -> dict[str, np.ndarray]:
 def mode_index(modal: ModalModel, key: int | str) -> int:
     """Index in ``modal`` of flexible mode ``key`` (1 = 2-node), or of the rigid-body mode of that kind."""
     if isinstance(key, str):
-        return next(int(n) for n in modal.hull_modes if modal.kinds[n] == key)
+        found = [int(n) for n in modal.hull_modes if modal.kinds[n] == key]
+        if not found:
+            raise ModelError(f"no {key} mode among the {len(modal)} modes computed (kinds: {sorted(set(modal.kinds))})")
+        return found[0]
     return modal.flexible_index(key)

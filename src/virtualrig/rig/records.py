@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 
@@ -16,6 +17,8 @@ from virtualrig.model.modal import ModalModel
 from virtualrig.rig.simulate import (
     LimitEvent,
 )
+
+PhaseKind = Literal["survey", "dwell", "decay", "rigid_decay"]
 
 
 @dataclass(eq=False)
@@ -49,7 +52,7 @@ class Phase:
     """
 
     name: str
-    kind: str
+    kind: PhaseKind
     mode: int | None
     times: np.ndarray
     values: np.ndarray

@@ -21,174 +21,36 @@ folder per condition in ``conditions/``.
 
 from __future__ import annotations
 
-import copy
 import json
 import multiprocessing
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from virtualrig.description.scenario import check_header, scenario_from_dict
-from virtualrig.errors import InputError, VirtualrigError, unknown_key_message
+from virtualrig.description.scenario import scenario_from_dict
+from virtualrig.errors import VirtualrigError
 from virtualrig.identify.pipeline import identify_folder
-from virtualrig.io import read_toml, write_json_atomic, write_text_atomic
+from virtualrig.io import write_json_atomic, write_text_atomic
 from virtualrig.output.figures import write_figures
 from virtualrig.output.program_figures import components_figure, damping_frequency_figure
 from virtualrig.output.results import write_run
 from virtualrig.rig.experiment import run_experiment
-from virtualrig.studies.supports import spring_alone_test, support_zeta
+from virtualrig.rig.records import Experiment
+from virtualrig.studies.program_file import SCHEMA_VERSION, Program, condition_document
+from virtualrig.studies.separation import (
+    COMPONENT_TOLERANCE,
+    SEPARATION_METHOD,
+    amplitude_comparison,
+    consistency_across_conditions,
+    mode_order,
+    mode_table,
+    separate,
+)
+from virtualrig.studies.supports import spring_alone_test
 from virtualrig.units import to_si
-
-SCHEMA_VERSION = 1
-#: A separated component within this of its truth counts as separated (issue tolerance).
-COMPONENT_TOLERANCE = 0.05
-#: Frequencies of the compared conditions further apart than this change the other mechanisms' ζ.
-FREQUENCY_MATCH = 0.01
-COMPONENT_KINDS = ("structural", "hydrodynamic", "cargo", "forward_speed")
-#: The mechanisms whose uncoupled ζ is each component's truth.
-TRUTH_MECHANISMS = {"structural": ("kelvin_voigt", "structural_viscous"),
-                    "hydrodynamic": ("hydrodynamic_viscous", "hydrodynamic_radiation"),
-                    "cargo": ("cargo",), "forward_speed": ("forward_speed",)}
-#: The decay method whose ζ the separation uses (the lowest-variance one, issue 5).
-SEPARATION_METHOD = "decaying_cosine"
-
-_TOP = {"schema_version", "name", "title", "notes", "base", "workers", "conditions", "components", "spring_test"}
-_CONDITION_KEYS = {"name", "description", "overrides"}
-_COMPONENT_KEYS = {"name", "kind", "with", "without"}
-
-
-@dataclass(frozen=True)
-class Condition:
-    """One test condition: a name and the overrides it applies to the base scenario document."""
-
-    name: str
-    description: str
-    overrides: dict
-
-
-@dataclass(frozen=True)
-class Component:
-    """One damping component and the conditions it is separated from."""
-
-    name: str
-    kind: str
-    with_condition: str
-    without_condition: str | None
-
-
-@dataclass(frozen=True)
-class Program:
-    """A test programme, as read from a programme file."""
-
-    name: str
-    title: str
-    source: str
-    base: dict
-    base_dir: Path
-    conditions: tuple[Condition, ...]
-    components: tuple[Component, ...]
-    workers: int = 2
-    spring_test: dict = field(default_factory=dict)
-    notes: str = ""
-
-    def condition(self, name: str) -> Condition:
-        """The condition called ``name``."""
-        for c in self.conditions:
-            if c.name == name:
-                return c
-        raise InputError(f"no condition {name!r} in the programme", source=self.source)
-
-
-def merge(base: dict, overrides: dict) -> dict:
-    """Deep merge of TOML documents: tables merge key by key, anything else (arrays included) replaces."""
-    out = copy.deepcopy(base)
-    for key, value in overrides.items():
-        if isinstance(value, dict) and isinstance(out.get(key), dict):
-            out[key] = merge(out[key], value)
-        else:
-            out[key] = copy.deepcopy(value)
-    return out
-
-
-def load_program(path: str | Path) -> Program:
-    """Read and check a programme file; every condition's scenario is checked too, before anything runs."""
-    path = Path(path)
-    source = str(path)
-    data = read_toml(path, "programme file")
-    name = check_header(data, _TOP, SCHEMA_VERSION, source)
-    if "base" not in data:
-        raise InputError("is required (the scenario every condition starts from, relative to this file)",
-                         source=source, key="base")
-    base_path = (path.parent / str(data["base"])).resolve()
-    base = read_toml(base_path, "scenario file")
-    workers = data.get("workers", 2)
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise InputError(f"must be a positive number of processes, got {workers!r}", source=source, key="workers")
-
-    conditions = []
-    for i, raw in enumerate(data.get("conditions", [])):
-        key = f"conditions[{i}]"
-        if not isinstance(raw, dict):
-            raise InputError(f"must be a table, got {raw!r}", source=source, key=key)
-        for k in raw:
-            if k not in _CONDITION_KEYS:
-                raise InputError(unknown_key_message(k, _CONDITION_KEYS), source=source, key=f"{key}.{k}")
-        cname = raw.get("name")
-        if not isinstance(cname, str) or not cname.replace("-", "").replace("_", "").isalnum():
-            raise InputError(f"must be a name of letters, digits, '-' and '_', got {cname!r}", source=source,
-                             key=f"{key}.name")
-        if any(c.name == cname for c in conditions):
-            raise InputError(f"must be unique, got {cname!r} twice", source=source, key=f"{key}.name")
-        overrides = raw.get("overrides", {})
-        if not isinstance(overrides, dict):
-            raise InputError(f"must be a table of scenario keys, got {overrides!r}", source=source,
-                             key=f"{key}.overrides")
-        condition = Condition(cname, str(raw.get("description", cname)), overrides)
-        doc = condition_document(base, condition)
-        scenario_from_dict(doc, source=f"{source} [condition {cname}]", base_dir=base_path.parent)
-        conditions.append(condition)
-    if not conditions:
-        raise InputError("must list at least one condition ([[conditions]])", source=source, key="conditions")
-
-    names = {c.name for c in conditions}
-    components = []
-    for i, raw in enumerate(data.get("components", [])):
-        key = f"components[{i}]"
-        for k in raw:
-            if k not in _COMPONENT_KEYS:
-                raise InputError(unknown_key_message(k, _COMPONENT_KEYS), source=source, key=f"{key}.{k}")
-        kind = raw.get("kind")
-        if kind not in COMPONENT_KINDS:
-            raise InputError(f"must be one of {list(COMPONENT_KINDS)}, got {kind!r}", source=source, key=f"{key}.kind")
-        with_c, without_c = raw.get("with"), raw.get("without")
-        if with_c not in names:
-            raise InputError(f"must name a condition ({sorted(names)}), got {with_c!r}", source=source,
-                             key=f"{key}.with")
-        rigid_with = bool(condition_document(base, next(c for c in conditions if c.name == with_c))
-                          .get("hull", {}).get("rigid", False))
-        optional = kind == "structural" or (kind == "hydrodynamic" and rigid_with)
-        if not (optional and without_c is None) and without_c not in names:
-            raise InputError(f"must name a condition ({sorted(names)})"
-                             + (" (it may be left out only for a rigid model in water)" if kind == "hydrodynamic" else "")
-                             + f", got {without_c!r}", source=source, key=f"{key}.without")
-        components.append(Component(str(raw.get("name", kind)), kind, with_c, without_c))
-    spring = data.get("spring_test", {})
-    return Program(name=name, title=str(data.get("title", name)), source=source, base=base,
-                   base_dir=base_path.parent, conditions=tuple(conditions), components=tuple(components),
-                   workers=workers, spring_test=spring, notes=str(data.get("notes", "")))
-
-
-def condition_document(base: dict, condition: Condition) -> dict:
-    """The scenario document of a condition: the base with the condition's overrides, named after both."""
-    doc = merge(base, condition.overrides)
-    doc["name"] = f"{base.get('name', 'scenario')}-{condition.name}"
-    doc["title"] = f"{base.get('title', base.get('name', ''))}: {condition.description}"
-    return doc
-
 
 # ---------------------------------------------------------------------------------------------------------
 # Running
@@ -198,7 +60,14 @@ def run_and_write(scenario, out: Path, progress=None, rrd: Path | None = None, s
                   identify: bool = True) -> tuple[dict, dict | None]:
     """Run one scenario, write its folder (results, time series, truth, figures, optional recording) and
     identify it.  Returns the results document and the identification (None when skipped)."""
-    exp = run_experiment(scenario, progress)
+    return write_and_identify(run_experiment(scenario, progress), out, rrd=rrd, spawn=spawn, identify=identify)
+
+
+def write_and_identify(exp: Experiment, out: Path, *, rrd: Path | None = None, spawn: bool = False,
+                       identify: bool = True) -> tuple[dict, dict | None]:
+    """Write a finished run's folder (results, time series, truth, figures, optional recording) and identify
+    it from the files.  Returns the results document and the identification (None when skipped)."""
+    scenario = exp.scenario
     doc = write_run(exp, out)
     write_figures(exp, out)
     if rrd is not None or spawn:
@@ -308,185 +177,18 @@ def _spring_test(program: Program, runs: dict) -> dict | None:
     return None
 
 
-# ---------------------------------------------------------------------------------------------------------
-# Separation
 
 
-def _mode_table(run: dict) -> dict[int | str, dict]:
-    """Per mode (flexible number, or "heave"/"pitch" for a rigid hull's decays): frequency, ζ per method,
-    truth by mechanism, amplitude dependence, shape."""
-    results, ident = run["results"], run["identification"] or {"modes": []}
-    truth = {t["flexible_mode"]: t for t in results.get("ground_truth", {}).get("modes", [])
-             if t.get("flexible_mode")}
-    held = {m["flexible_mode"]: m for m in results["modal_model"].get("held_modes", results["modal_model"]["modes"])}
-    out = {}
-    for m in ident["modes"]:
-        methods = {e["method"]: e["zeta"] for e in m["methods"]}
-        ld = next((e for e in m["methods"] if e["method"] == "log_decrement"), {})
-        out[m["mode"]] = {"label": m["label"], "frequency_hz": m["frequency_hz"], "methods": methods,
-                          "zeta": methods.get(SEPARATION_METHOD), "truth_zeta": m["truth_zeta"],
-                          "truth_by_mechanism": truth.get(m["mode"], {}).get("zeta_by_mechanism", {}),
-                          "truth_total_uncoupled": truth.get(m["mode"], {}).get("zeta_uncoupled"),
-                          "amplitude_dependence": ld.get("amplitude_dependence"),
-                          "model_frequency_hz": truth.get(m["mode"], {}).get("frequency_hz"),
-                          "shape": held.get(m["mode"], {}).get("deflection_on_grid")}
-    rigid_shapes = {m["label"]: m for m in results["modal_model"].get("held_modes", results["modal_model"]["modes"])}
-    for r in ident.get("rigid_body", []):
-        methods = {e["method"]: e["zeta"] for e in r["methods"]}
-        ld = next((e for e in r["methods"] if e["method"] == "log_decrement"), {})
-        t = next((t for t in results.get("ground_truth", {}).get("modes", []) if t["label"] == r["label"]), {})
-        out[r["label"]] = {"label": r["label"], "frequency_hz": r["frequency_hz"], "methods": methods,
-                           "zeta": methods.get(SEPARATION_METHOD), "truth_zeta": r["truth_zeta"],
-                           "truth_by_mechanism": r["truth_by_mechanism"],
-                           "truth_total_uncoupled": t.get("zeta_uncoupled"),
-                           "amplitude_dependence": ld.get("amplitude_dependence"),
-                           "model_frequency_hz": t.get("frequency_hz", r["frequency_hz"]),
-                           "shape": rigid_shapes.get(r["label"], {}).get("deflection_on_grid")}
-    return out
 
 
-def _mode_order(key) -> tuple:
-    """Rigid-body modes (by name) first, then flexible modes by number."""
-    return (0, str(key)) if isinstance(key, str) else (1, f"{key:04d}")
 
 
-def separate(program: Program, runs: dict, spring: dict | None) -> list[dict]:
-    """Every component of the programme, per mode: measured, truth, error, and a verdict with its reason."""
-    tables = {name: _mode_table(run) for name, run in runs.items()}
-    grids = {name: np.array(run["results"]["modal_model"]["grid_m"]) for name, run in runs.items()}
-    cargo_kinds = {name: {c["kind"] for c in run["results"]["scenario"].get("cargo", [])} for name, run in runs.items()}
-    out = []
-
-    def structural_part(name: str, mode: int, row: dict) -> tuple[float, float]:
-        """ζ of the condition less the support springs' (identified) share, and that share."""
-        scen = runs[name]["results"]["scenario"]
-        share = 0.0
-        if scen["medium"] == "air" and scen.get("support_damping_N_s_m2"):
-            if spring is None:
-                return float("nan"), float("nan")
-            share = support_zeta(grids[name], np.array(row["shape"]), 2 * np.pi * row["model_frequency_hz"],
-                                 spring["damping_per_length_N_s_m2"])
-        return row["zeta"] - share, share
-
-    for comp in program.components:
-        with_t = tables[comp.with_condition]
-        without_t = tables.get(comp.without_condition, {}) if comp.without_condition else {}
-        modes = []
-        for mode, row in sorted(with_t.items(), key=lambda item: _mode_order(item[0])):
-            truth_parts = TRUTH_MECHANISMS[comp.kind]
-            truth = float(sum(row["truth_by_mechanism"].get(k, 0.0) for k in truth_parts))
-            entry = {"mode": mode, "label": row["label"], "truth": truth, "exact_zeta": row["truth_zeta"],
-                     "uncoupled_zeta": row["truth_total_uncoupled"]}
-            if comp.kind == "structural":
-                measured, share = structural_part(comp.with_condition, mode, row)
-                entry.update(measured=measured, support_share=share)
-            elif comp.without_condition is None:
-                # A rigid model in water: its rigid-body ζ is the water's alone (no structural damping acts).
-                entry["measured"] = row["zeta"]
-            else:
-                other = without_t.get(mode)
-                if other is None:
-                    continue
-                if comp.kind == "hydrodynamic":
-                    reference, share = structural_part(comp.without_condition, mode, other)
-                    entry["support_share"] = share
-                else:
-                    reference = other["zeta"]
-                entry["measured"] = row["zeta"] - reference
-                entry["frequency_ratio"] = row["frequency_hz"] / other["frequency_hz"]
-                # The exact change of the uncoupled ζ between the two conditions, all mechanisms: what a
-                # perfect measurement of the difference would give.
-                if row["truth_total_uncoupled"] is not None and other["truth_total_uncoupled"] is not None:
-                    other_parts = other["truth_by_mechanism"].get("support_viscous", 0.0) \
-                        if comp.kind == "hydrodynamic" else 0.0
-                    entry["truth_of_difference"] = row["truth_total_uncoupled"] - (other["truth_total_uncoupled"]
-                                                                                  - other_parts)
-            entry["error"] = (entry["measured"] / truth - 1) if truth and np.isfinite(entry["measured"]) else None
-            modes.append(entry)
-        verdict, reason = _verdict(comp, modes, cargo_kinds.get(comp.with_condition, set()), tables)
-        out.append({"name": comp.name, "kind": comp.kind, "with": comp.with_condition,
-                    "without": comp.without_condition, "truth_mechanisms": list(TRUTH_MECHANISMS[comp.kind]),
-                    "modes": modes, "verdict": verdict, "reason": reason})
-    return out
 
 
-def _verdict(comp: Component, modes: list[dict], cargo_kinds: set, tables: dict) -> tuple[str, str]:
-    if not modes:
-        return "not separable", "the compared conditions share no identified mode"
-    if comp.kind == "cargo" and "bulk" in cargo_kinds:
-        flagged = [m["mode"] for m in modes if (tables[comp.with_condition][m["mode"]]["amplitude_dependence"] or {})
-                   .get("amplitude_dependent")]
-        return ("confounded", "bulk cargo damps by Coulomb friction: its ζ depends on amplitude (4F_c/(πkX)), so one "
-                "dwell amplitude gives one point of a curve, and there is no single true ζ to score it on"
-                + (f"; the decay's amplitude-dependence detector flags mode(s) {flagged}" if flagged else "")
-                + ". Fix: repeat the dwell and decay at two or more drive levels ([sequence.dwell] drive_level or "
-                "amplitude) and fit ζ against amplitude (see the amplitude comparison)")
-    errors = [m["error"] for m in modes if m["error"] is not None]
-    if not errors:
-        return "no truth", "the configured truth of this component is zero, so there is nothing to score against"
-    worst = max(abs(e) for e in errors)
-    shifted = [m for m in modes if abs(m.get("frequency_ratio", 1.0) - 1) > FREQUENCY_MATCH]
-    if worst <= COMPONENT_TOLERANCE:
-        return "separated", f"every mode within {100 * worst:.1f} % of the truth (tolerance {100 * COMPONENT_TOLERANCE:.0f} %)"
-    why = [f"worst error {100 * worst:.1f} %"]
-    if shifted:
-        why.append("the conditions' frequencies differ (" + ", ".join(
-            f"mode {m['mode']}: {100 * (m['frequency_ratio'] - 1):+.1f} %" for m in shifted)
-            + "), so the other mechanisms' ζ changed too and the difference is not this component alone")
-    coupled = [m for m in modes if m.get("exact_zeta") is not None and m.get("uncoupled_zeta")
-               and abs(m["exact_zeta"] / m["uncoupled_zeta"] - 1) > COMPONENT_TOLERANCE]
-    if coupled:
-        why.append("the damping couples the modes (" + ", ".join(
-            f"{m['label']}: exact complex-mode ζ {100 * m['exact_zeta']:.3f} % against the uncoupled sum "
-            f"{100 * m['uncoupled_zeta']:.3f} %" for m in coupled)
-            + "): a mode's damping is no longer a sum of mechanism shares, and a single-mode decay fit of a "
-            "mixed (beating) decay is not valid either; a close or degenerate pair, such as a uniform hull's heave "
-            "and pitch coupled by the speed terms, needs a two-mode fit")
-    cross = [m for m in modes if m.get("truth_of_difference") is not None and m["truth"]
-             and abs(m["truth_of_difference"] / m["truth"] - 1) > COMPONENT_TOLERANCE]
-    if cross:
-        why.append("even a perfect measurement of the difference misses the truth here (" + ", ".join(
-            f"mode {m['mode']}: {100 * (m['truth_of_difference'] / m['truth'] - 1):+.1f} %" for m in cross) + ")")
-    return "biased", "; ".join(why)
 
 
-def amplitude_comparison(components: list[dict]) -> list[dict]:
-    """Cargo components measured against the same reference at different drive levels: ζ of each, per mode.
-
-    Equal values mean linear damping; values that differ beyond the noise are the amplitude dependence that a
-    single-amplitude programme cannot see.
-    """
-    out = []
-    cargo = [c for c in components if c["kind"] == "cargo"]
-    for i, a in enumerate(cargo):
-        for b in cargo[i + 1:]:
-            if a["without"] != b["without"]:
-                continue
-            rows = []
-            for ma in a["modes"]:
-                mb = next((m for m in b["modes"] if m["mode"] == ma["mode"]), None)
-                if mb is not None:
-                    rows.append({"mode": ma["mode"], "label": ma["label"], "first": ma["measured"],
-                                 "second": mb["measured"], "difference": ma["measured"] - mb["measured"]})
-            out.append({"first": a["name"], "second": b["name"], "modes": rows})
-    return out
 
 
-def consistency_across_conditions(program: Program, runs: dict) -> list[dict]:
-    """Section 3.6.5 across conditions: each compared pair's frequencies, with the model's own change beside."""
-    tables = {name: _mode_table(run) for name, run in runs.items()}
-    out = []
-    for comp in program.components:
-        if comp.without_condition is None:
-            continue
-        a, b = tables[comp.with_condition], tables[comp.without_condition]
-        for mode in sorted(set(a) & set(b), key=_mode_order):
-            measured = a[mode]["frequency_hz"] / b[mode]["frequency_hz"]
-            model = a[mode]["model_frequency_hz"] / b[mode]["model_frequency_hz"]
-            out.append({"check": f"frequency {comp.with_condition} / {comp.without_condition}", "mode": mode,
-                        "measured_ratio": measured, "model_ratio": model,
-                        "pass": bool(abs(measured / model - 1) < FREQUENCY_MATCH)})
-    return out
 
 
 def program_document(program: Program, runs: dict, spring: dict | None) -> dict:
@@ -494,7 +196,7 @@ def program_document(program: Program, runs: dict, spring: dict | None) -> dict:
     conditions = []
     for c in program.conditions:
         run = runs[c.name]
-        table = _mode_table(run)
+        table = mode_table(run)
         scen = run["results"]["scenario"]
         conditions.append({
             "name": c.name, "description": c.description, "overrides": c.overrides, "wall_s": run["wall_s"],
@@ -503,7 +205,7 @@ def program_document(program: Program, runs: dict, spring: dict | None) -> dict:
             "limits": run["results"]["limits"], "warnings": run["results"]["warnings"],
             "modes": [{"mode": m, "label": r["label"], "frequency_hz": r["frequency_hz"], "zeta_by_method": r["methods"],
                        "truth_zeta": r["truth_zeta"], "truth_by_mechanism": r["truth_by_mechanism"]}
-                      for m, r in sorted(table.items(), key=lambda item: _mode_order(item[0]))]})
+                      for m, r in sorted(table.items(), key=lambda item: mode_order(item[0]))]})
     components = separate(program, runs, spring)
     distributions = [{"condition": c.name, **runs[c.name]["identification"]["distribution"]}
                      for c in program.conditions if runs[c.name]["results"]["scenario"]["medium"] == "air"
