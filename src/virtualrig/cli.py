@@ -68,7 +68,8 @@ def _parser() -> argparse.ArgumentParser:
                                    "water with the strip-theory speed terms (gyroscopic, transom, speed stiffness), "
                                    "its exact complex modes at each Froude number.")
     p.add_argument("hull", nargs="?", type=Path, default=None, help=f"hull file (default: {DEFAULT_HULL})")
-    p.add_argument("--segments", type=int, default=20, metavar="N", help="rigid segments (default 20)")
+    p.add_argument("--segments", type=int, default=DEFAULT_SEGMENTS, metavar="N",
+                   help=f"rigid segments (default {DEFAULT_SEGMENTS})")
     p.add_argument("--froude", type=float, nargs="+", default=[0.0, 0.05, 0.1, 0.15, 0.2], metavar="FN",
                    help="Froude numbers (default 0 0.05 0.1 0.15 0.2)")
     p.add_argument("--modes", type=int, default=5, metavar="K", help="flexible modes (default 5)")

@@ -78,6 +78,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal, get_args
 
+from virtualrig.constants import DEFAULT_SEGMENTS, MIN_SEGMENTS
 from virtualrig.description.cargo import KINDS as CARGO_KINDS
 from virtualrig.description.cargo import Cargo, make_room
 from virtualrig.description.exciters import CATALOGUE
@@ -331,7 +332,7 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
     hull_file = (Path(base_dir) / str(hull_table["file"])).resolve()
     hull = load_hull(hull_file)
     r.length = hull.length
-    segments = r.integer("hull.segments", 20, minimum=10)
+    segments = r.integer("hull.segments", DEFAULT_SEGMENTS, minimum=MIN_SEGMENTS)
     rigid = hull_table.get("rigid", False)
     if not isinstance(rigid, bool):
         raise r.err(f"must be true or false, got {rigid!r}", "hull.rigid")
@@ -350,6 +351,18 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
         except InputError as exc:
             raise r.err(str(exc), "cargo") from None
 
+    exciters = _exciter_setup(r)
+    instruments = _instrument_setup(r, source)
+    sequence = _sequence(r)
+    seed = r.integer("seed", 0)
+    return Scenario(name=name, title=str(data.get("title", name)), notes=str(data.get("notes", "")), source=source,
+                    hull_file=hull_file, segments=segments, rigid=rigid, medium=medium, exciters=exciters,
+                    instruments=instruments, sequence=sequence, seed=seed,
+                    timestep=r.quantity("hull.timestep", "time"), raw=data, hull=hull, water=water,
+                    support_damping=support_damping, cargo=cargo, speed=speed)
+
+
+def _exciter_setup(r: _Reader) -> ExciterSetup:
     ex = r.table("exciters")
     kind = ex.get("kind", "electrohydraulic")
     if kind != "electrohydraulic" and kind not in CATALOGUE:
@@ -370,7 +383,10 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
     if exciters.survey_exciter >= len(stations):
         raise r.err(f"must be an index below the number of exciters ({len(stations)}), got "
                     f"{exciters.survey_exciter}", "exciters.survey_exciter")
+    return exciters
 
+
+def _instrument_setup(r: _Reader, source: str) -> InstrumentSetup:
     r.table("instruments")
     densities = {}
     for kind_name, key in (("acceleration", "acceleration_noise_density"),
@@ -392,7 +408,10 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
     if len(instruments.stations) < 5:
         raise r.err(f"must list at least five stations (SSC-306 measures at five or more), got "
                     f"{len(instruments.stations)}", "instruments.stations")
+    return instruments
 
+
+def _sequence(r: _Reader) -> Sequence:
     r.table("sequence")
     modes = r.table("sequence.dwell").get("modes", [1, 2, 3, 4, 5])
     if not isinstance(modes, list) or not all(isinstance(m, int) and not isinstance(m, bool) and m >= 1
@@ -418,12 +437,7 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
         dwell_amplitude=r.quantity("sequence.dwell.amplitude", "length"),
         dwell_drive_level=_drive_level(r),
         decay_cycles=float(cycles), decay_max_duration=r.quantity("sequence.decay.max_duration", "time"))
-    seed = r.integer("seed", 0)
-    return Scenario(name=name, title=str(data.get("title", name)), notes=str(data.get("notes", "")), source=source,
-                    hull_file=hull_file, segments=segments, rigid=rigid, medium=medium, exciters=exciters,
-                    instruments=instruments, sequence=sequence, seed=seed,
-                    timestep=r.quantity("hull.timestep", "time"), raw=data, hull=hull, water=water,
-                    support_damping=support_damping, cargo=cargo, speed=speed)
+    return sequence
 
 
 def _drive_level(r: _Reader) -> float:

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.optimize
 
+from virtualrig.constants import DEFAULT_SEGMENTS
 from virtualrig.description.exciters import MovingMassExciter, RotatingExciter, local_resonance_warnings
 from virtualrig.errors import InputError
 from virtualrig.model.assembly import build
@@ -413,7 +414,7 @@ class PlanReport:
         }
 
 
-def plan_on_hull(hull, mode: int, template, *, n_exciters: int = 3, n_segments: int = 20,
+def plan_on_hull(hull, mode: int, template, *, n_exciters: int = 3, n_segments: int = DEFAULT_SEGMENTS,
                  stations: np.ndarray | None = None, optimise: bool = False,
                  allowed: list[tuple[float, float]] | None = None, amplitude: float | None = None,
                  force: float | None = None, n_modes: int = 16, growth: bool = False) -> PlanReport:

@@ -62,25 +62,58 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
                      ) -> tuple[Phase, Phase]:
     sc, hm = exp.scenario, bench.hull_model
     hm.set_exciter_state("driven")
+    plan = replace(_dwell_plan(exp, bench, mode), omega=2 * np.pi * f_survey)
+    exp.plans[mode] = plan
+    omega = plan.omega
+    period = 2 * np.pi / omega
+    dt = hm.model.opt.timestep
+    command = SineCommand(omega, np.asarray(plan.forces), 10 * period)
+    recorder = PhaseRecorder(bench)
+    chain = SensorChain(hm, exp.sample_rate)
+    trajs, state, done, steady_at = _build_up_and_record(exp, bench, recorder, chain, command, plan, mode, progress)
+    state, done = _stop_at_turning_point(exp, bench, recorder, chain, command, trajs, state, done)
+    t_stop = done * dt
+    dwell_traj = join_trajectories(trajs)
+    record_steps = int(np.ceil(sc.sequence.dwell_record_cycles * period / dt))
+    info = {"frequency_hz": f_survey, "model_frequency_hz": float(bench.modal_driven.frequency_hz[plan.mode_index]),
+            "modal_purity": plan.modal_purity, "steady_state_reached_s": steady_at,
+            "record_start_s": (steady_at if steady_at is not None else max(0.0, t_stop - record_steps * dt)),
+            "stop_s": t_stop, "forces_N": plan.forces.tolist(), "stations_m": plan.stations.tolist(),
+            "survey_frequency_hz": f_survey}
+    dwell = make_phase(exp, bench, f"dwell_{mode}", "dwell", mode, chain, dwell_traj, 0.0,
+                       limit_events(hm, dwell_traj), info, 2 * index + 1)
+    decay = _decay_after_stop(exp, bench, recorder, mode, index, state, t_stop, f_survey, progress)
+    exp.phases += [dwell, decay]
+    return dwell, decay
+
+
+def _dwell_plan(exp: Experiment, bench: ModeModel, mode: int):
+    """The mode-tuned force plan of a dwell (eq. 3-6) on the driven-mass model; optimised stations, where the
+    scenario asks for them, are reported (the model keeps its exciters where they are)."""
+    sc, hm = exp.scenario, bench.hull_model
     lin = linearise(hm)
     exciters = [e.spec for e in hm.exciters]
     if sc.exciters.placement == "optimise":
         stations = optimise_stations(bench.modal_driven, lin, mode, len(exciters), [(0.0, bench.hull.length)])
         exp.warnings.append(f"mode {mode}: optimised stations {np.round(stations, 3).tolist()} m are reported; "
                             "the model keeps its exciters at the scenario's stations")
-    plan = make_plan(bench.modal_driven, lin, mode, exciters, amplitude=sc.sequence.dwell_amplitude,
+    return make_plan(bench.modal_driven, lin, mode, exciters, amplitude=sc.sequence.dwell_amplitude,
                      level=sc.sequence.dwell_drive_level)
-    f_dwell = f_survey
-    omega = 2 * np.pi * f_dwell
-    plan = replace(plan, omega=omega)
-    exp.plans[mode] = plan
+
+
+def _build_up_and_record(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder, chain: SensorChain,
+                         command: SineCommand, plan, mode: int, progress):
+    """Drive the dwell from rest in chunks of four cycles until less than the scenario's tolerance of the
+    build-up remains (:func:`steady_remaining` on the strongest accelerometer's cycle amplitudes), then record
+    ``dwell_record_cycles`` more.  Returns the trajectories, the final state, the steps done and the time the
+    steady state was reached (None, with a warning, if it never was)."""
+    sc, hm = exp.scenario, bench.hull_model
+    omega = command.omega
     period = 2 * np.pi / omega
     dt = hm.model.opt.timestep
-    command = SineCommand(omega, np.asarray(plan.forces), 10 * period)
     zeta = max(float(bench.modal_driven.zeta[plan.mode_index]), 1e-4)
     max_duration = sc.sequence.dwell_max_duration or command.rise + 12.0 / (zeta * omega) + 40 * period
     chunk = max(1, int(round(4 * period / dt)))
-    chain = SensorChain(hm, exp.sample_rate)
     state = initial_state(hm)
     trajs = []
     done, steady_at, amplitudes = 0, None, []
@@ -89,8 +122,8 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
     while done * dt < max_duration:
         steps = chunk if steady_at is None else record_steps
         start_step = done
-        traj, state = PhaseRecorder(bench).run(lambda s, k0=start_step: command.controls(hm, (s + k0 + 0.5) * dt),
-                                         steps, state, chain, progress)
+        traj, state = recorder.run(lambda s, k0=start_step: command.controls(hm, (s + k0 + 0.5) * dt),
+                                   steps, state, chain, progress)
         trajs.append(traj)
         done += steps
         if steady_at is not None:
@@ -106,8 +139,17 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
         exp.warnings.append(f"mode {mode}: no steady state within {max_duration:.4g} s (amplitude still changing "
                             f"by more than {100 * sc.sequence.dwell_tolerance:g} % per cycle); the last "
                             f"{sc.sequence.dwell_record_cycles} cycles are recorded as the dwell")
-    # Stop at the next turning point of the largest stroke: that moving mass is at rest on its frame when
-    # it is held, so the hold adds the least shock.
+    return trajs, state, done, steady_at
+
+
+def _stop_at_turning_point(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder, chain: SensorChain,
+                           command: SineCommand, trajs: list, state, done: int):
+    """Drive on to the next turning point of the largest stroke: that moving mass is at rest on its frame when
+    it is held, so the hold adds the least shock.  Appends to ``trajs``; returns the state and steps done."""
+    hm = bench.hull_model
+    omega = command.omega
+    period = 2 * np.pi / omega
+    dt = hm.model.opt.timestep
     t_now = done * dt
     times, values = chain.result()
     phase_at_stop = _turning_phase(exp, times, values, omega, t_now - 2 * period)
@@ -115,33 +157,30 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
     t_stop = command.start + (np.ceil(cycles - phase_at_stop) + phase_at_stop) * period
     extra = int(round((t_stop - t_now) / dt))
     if extra > 0:
-        traj, state = PhaseRecorder(bench).run(lambda s, k0=done: command.controls(hm, (s + k0 + 0.5) * dt), extra,
-                                         state, chain)
+        traj, state = recorder.run(lambda s, k0=done: command.controls(hm, (s + k0 + 0.5) * dt), extra, state,
+                                   chain)
         trajs.append(traj)
         done += extra
-    t_stop = done * dt
-    dwell_traj = join_trajectories(trajs)
-    events = limit_events(hm, dwell_traj)
-    times, values = chain.result()
-    info = {"frequency_hz": f_dwell, "model_frequency_hz": float(bench.modal_driven.frequency_hz[plan.mode_index]),
-            "modal_purity": plan.modal_purity, "steady_state_reached_s": steady_at,
-            "record_start_s": (steady_at if steady_at is not None else max(0.0, t_stop - record_steps * dt)),
-            "stop_s": t_stop, "forces_N": plan.forces.tolist(), "stations_m": plan.stations.tolist(),
-            "survey_frequency_hz": f_survey}
-    dwell = make_phase(exp, bench, f"dwell_{mode}", "dwell", mode, chain, dwell_traj, 0.0, events, info, 2 * index + 1)
-    # Decay: hold the masses where they are, no command.
+    return state, done
+
+
+def _decay_after_stop(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder, mode: int, index: int, state,
+                      t_stop: float, f_dwell: float, progress) -> Phase:
+    """The free decay after a dwell at ``f_dwell`` (Hz): the moving masses held where they stopped, no
+    command, ``decay_cycles`` periods."""
+    sc, hm = exp.scenario, bench.hull_model
+    period = 2 * np.pi / (2 * np.pi * f_dwell)  # as the dwell's own period, to the last bit
+    dt = hm.model.opt.timestep
     strokes = [state[1 + e.stroke_qpos] for e in hm.exciters if e.is_moving_mass]
     hm.set_exciter_state("held", np.array(strokes))
     decay_duration = min(sc.sequence.decay_cycles * period, sc.sequence.decay_max_duration or np.inf)
     chain = SensorChain(hm, exp.sample_rate)
     nstep = int(round(decay_duration / dt))
-    traj, state = PhaseRecorder(bench).run(lambda s: np.zeros((len(s), hm.model.nu)), nstep, state, chain, progress)
-    events = limit_events(hm, traj)
-    decay = make_phase(exp, bench, f"decay_{mode}", "decay", mode, chain, traj, t_stop, events,
-                        {"frequency_hz": f_dwell, "duration_s": decay_duration, "stop_s": t_stop}, 2 * index + 2)
+    traj, state = recorder.run(lambda s: np.zeros((len(s), hm.model.nu)), nstep, state, chain, progress)
+    decay = make_phase(exp, bench, f"decay_{mode}", "decay", mode, chain, traj, t_stop, limit_events(hm, traj),
+                       {"frequency_hz": f_dwell, "duration_s": decay_duration, "stop_s": t_stop}, 2 * index + 2)
     hm.set_exciter_state("driven")
-    exp.phases += [dwell, decay]
-    return dwell, decay
+    return decay
 
 
 #: Initial peak deflection of a rigid-body decay, as a share of the draught.

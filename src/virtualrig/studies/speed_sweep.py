@@ -5,13 +5,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from virtualrig.constants import DEFAULT_SEGMENTS
 from virtualrig.errors import ModelError
 from virtualrig.model.assembly import build
 from virtualrig.model.modal import modal_analysis
 from virtualrig.units import speed_from_froude
 
 
-def speed_sweep(hull, froude_numbers, n_segments: int = 20, modes: int = 5) -> dict:
+def speed_sweep(hull, froude_numbers, n_segments: int = DEFAULT_SEGMENTS, modes: int = 5) -> dict:
     """Natural frequency and damping of the first flexible modes against Froude number (SSC-306 section 3.1's
     "analytical investigation of forward-speed effects", before any towing test).
 
