@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from virtualrig.io import write_figure_atomic
-from virtualrig.rig.records import Experiment
+from virtualrig.rig.records import Experiment, phase_key
 
 _save = write_figure_atomic
 
@@ -20,7 +20,7 @@ def frf_figure(exp: Experiment, path: Path) -> Path:
     """Mobility magnitude and phase at every accelerometer, with the identified peaks."""
     survey = exp.survey
     f, mob = survey["frf"].frequency, survey["mobility"]
-    band = (f >= exp.phase("survey").info["f_start_hz"]) & (f <= exp.phase("survey").info["f_stop_hz"])
+    band = (f >= exp.phase("survey").info.f_start_hz) & (f <= exp.phase("survey").info.f_stop_hz)
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True)
     for k, x in enumerate(survey["stations"]):
         ax1.loglog(f[band], np.abs(mob[band, k]), lw=0.9, label=f"x = {x:.3g} m")
@@ -34,7 +34,7 @@ def frf_figure(exp: Experiment, path: Path) -> Path:
     ax2.set_xlabel("frequency (Hz)")
     ax1.legend(fontsize=7, ncol=3)
     ax1.set_title(f"{exp.scenario.title}: survey H1 (exponential window σ = "
-                  f"{exp.phase('survey').info['exponential_window_per_s']:.3g} 1/s)", fontsize=9)
+                  f"{exp.phase('survey').info.exponential_window_per_s:.3g} 1/s)", fontsize=9)
     return _save(fig, path)
 
 
@@ -71,9 +71,9 @@ def dwell_figure(exp: Experiment, path: Path) -> Path:
     for ax, p in zip(axes[:, 0], dwells, strict=True):
         c = _strongest(exp, p, "acc")
         ax.plot(p.times, p.values[:, c], lw=0.5)
-        if p.info["steady_state_reached_s"] is not None:
-            ax.axvline(p.info["steady_state_reached_s"], color="C2", lw=1, label="steady state detected")
-        ax.axvspan(p.info["record_start_s"], p.info["stop_s"], color="C1", alpha=0.15, label="recorded")
+        if p.info.steady_state_reached_s is not None:
+            ax.axvline(p.info.steady_state_reached_s, color="C2", lw=1, label="steady state detected")
+        ax.axvspan(p.info.record_start_s, p.info.stop_s, color="C1", alpha=0.15, label="recorded")
         ax.set_ylabel(f"mode {p.mode}\n{exp.channels[c].name} (m/s²)", fontsize=7)
     axes[0, 0].legend(fontsize=7, loc="lower right")
     axes[-1, 0].set_xlabel("time (s)")
@@ -87,7 +87,7 @@ def decay_figure(exp: Experiment, path: Path) -> Path:
     for ax, p in zip(axes[:, 0], decays, strict=True):
         c = _strongest(exp, p, "disp")
         ax.plot(p.times, p.values[:, c], lw=0.6)
-        name = p.info.get("label") if p.mode is None else f"mode {p.mode}"
+        name = phase_key(p) if p.mode is None else f"mode {p.mode}"
         ax.set_ylabel(f"{name}\n{exp.channels[c].name} (m)", fontsize=7)
     axes[-1, 0].set_xlabel("time after the stop (s)")
     return _save(fig, path)

@@ -160,7 +160,7 @@ def _log_frf(rec, exp: Experiment) -> None:
         return
     f, mob = survey["frf"].frequency, survey["mobility"]
     info = exp.phase("survey").info
-    band = (f >= info["f_start_hz"]) & (f <= info["f_stop_hz"]) & (f > 0)
+    band = (f >= info.f_start_hz) & (f <= info.f_stop_hz) & (f > 0)
     stride = max(1, int(np.ceil(band.sum() / 4000)))
     for k in range(len(survey["stations"])):
         mag = np.abs(mob[band, k])[::stride]

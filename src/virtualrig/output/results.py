@@ -64,8 +64,8 @@ def _versions() -> dict[str, str]:
 
 def dwell_amplitudes(exp: Experiment, phase: Phase) -> list[dict]:
     """Amplitude and phase of every channel over a dwell's record window, phase relative to exciter 0's force."""
-    w = (phase.times >= phase.info["record_start_s"]) & (phase.times < phase.info["stop_s"])
-    omega = 2 * np.pi * phase.info["frequency_hz"]
+    w = (phase.times >= phase.info.record_start_s) & (phase.times < phase.info.stop_s)
+    omega = 2 * np.pi * phase.info.frequency_hz
     amp = harmonic_amplitudes(phase.times[w], phase.values[w], omega)
     reference = amp[exp.channel_index("force_0")]
     rel = amp * np.exp(-1j * np.angle(reference)) if abs(reference) > 0 else amp
@@ -87,8 +87,8 @@ def force_tracking(amplitudes: list[dict], commanded: list[float]) -> list[float
 
 def truth_purity(exp: Experiment, phase: Phase) -> float:
     """Modal purity of a dwell's record window from the true modal coordinates."""
-    w = (phase.truth_times >= phase.info["record_start_s"]) & (phase.truth_times < phase.info["stop_s"])
-    omega = 2 * np.pi * phase.info["frequency_hz"]
+    w = (phase.truth_times >= phase.info.record_start_s) & (phase.truth_times < phase.info.stop_s)
+    omega = 2 * np.pi * phase.info.frequency_hz
     amp = harmonic_amplitudes(phase.truth_times[w], phase.modal_coordinates[w], omega)
     modal = exp.model_for(phase.mode).modal
     energy = 0.25 * (modal.omega[modal.hull_modes] ** 2 + omega**2) * np.abs(amp) ** 2
@@ -114,19 +114,19 @@ def results_dict(exp: Experiment) -> dict:
             limits.append({"phase": p.name} | ev.as_dict())
         if p.kind == "dwell":
             amplitudes = dwell_amplitudes(exp, p)
-            dwell.append({"mode": p.mode, **{k: p.info[k] for k in ("frequency_hz", "model_frequency_hz",
+            dwell.append({"mode": p.mode, **{k: getattr(p.info, k) for k in ("frequency_hz", "model_frequency_hz",
                                                                     "modal_purity", "steady_state_reached_s",
                                                                     "record_start_s", "stop_s", "forces_N",
                                                                     "stations_m", "survey_frequency_hz")},
-                          "force_tracking_error": force_tracking(amplitudes, p.info["forces_N"]),
+                          "force_tracking_error": force_tracking(amplitudes, p.info.forces_N),
                           "amplitudes": amplitudes})
             truth_dwell.append({"mode": p.mode, "purity": truth_purity(exp, p)})
         elif p.kind == "decay":
-            decay.append({"mode": p.mode, "frequency_hz": p.info["frequency_hz"], "duration_s": p.info["duration_s"],
-                          "stop_s": p.info["stop_s"]})
+            decay.append({"mode": p.mode, "frequency_hz": p.info.frequency_hz, "duration_s": p.info.duration_s,
+                          "stop_s": p.info.stop_s})
         elif p.kind == "rigid_decay":
-            rigid.append({"label": p.info["label"], "phase": p.name, "frequency_hz": p.info["frequency_hz"],
-                          "duration_s": p.info["duration_s"], "initial_deflection_m": p.info["initial_deflection_m"]})
+            rigid.append({"label": p.info.label, "phase": p.name, "frequency_hz": p.info.frequency_hz,
+                          "duration_s": p.info.duration_s, "initial_deflection_m": p.info.initial_deflection_m})
     truth_modes = []
     for n in modal.hull_modes:
         key = own_model_key(exp, modal, n)
@@ -154,9 +154,9 @@ def results_dict(exp: Experiment) -> dict:
                   "stations_m": list(hm.stations), "exciters": exciters,
                   "channels": [{"name": c.name, "kind": c.kind, "unit": c.unit, "x_m": c.x,
                                 "description": c.description} for c in exp.channels]},
-        "survey": {"modes": exp.survey["modes"], "exponential_window_per_s": survey.info["exponential_window_per_s"],
-                   "exciter": survey.info["exciter"], "f_start_hz": survey.info["f_start_hz"],
-                   "f_stop_hz": survey.info["f_stop_hz"], "duration_s": survey.info["duration_s"],
+        "survey": {"modes": exp.survey["modes"], "exponential_window_per_s": survey.info.exponential_window_per_s,
+                   "exciter": survey.info.exciter, "f_start_hz": survey.info.f_start_hz,
+                   "f_stop_hz": survey.info.f_stop_hz, "duration_s": survey.info.duration_s,
                    "note": exp.survey["note"]},
         "dwell": dwell,
         "decay": decay,

@@ -13,7 +13,7 @@ from virtualrig.model.condition_model import ModeModel, evaluated_condition
 from virtualrig.model.modal import linearise, mode_index
 from virtualrig.rig.instruments import SensorChain
 from virtualrig.rig.recorder import PhaseRecorder, make_phase
-from virtualrig.rig.records import Experiment, Phase
+from virtualrig.rig.records import DecayFacts, DwellFacts, Experiment, Phase, RigidDecayFacts
 from virtualrig.rig.simulate import (
     SineCommand,
     Trajectory,
@@ -75,11 +75,12 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
     t_stop = done * dt
     dwell_traj = join_trajectories(trajs)
     record_steps = int(np.ceil(sc.sequence.dwell_record_cycles * period / dt))
-    info = {"frequency_hz": f_survey, "model_frequency_hz": float(bench.modal_driven.frequency_hz[plan.mode_index]),
-            "modal_purity": plan.modal_purity, "steady_state_reached_s": steady_at,
-            "record_start_s": (steady_at if steady_at is not None else max(0.0, t_stop - record_steps * dt)),
-            "stop_s": t_stop, "forces_N": plan.forces.tolist(), "stations_m": plan.stations.tolist(),
-            "survey_frequency_hz": f_survey}
+    info = DwellFacts(frequency_hz=f_survey,
+                      model_frequency_hz=float(bench.modal_driven.frequency_hz[plan.mode_index]),
+                      modal_purity=plan.modal_purity, steady_state_reached_s=steady_at,
+                      record_start_s=steady_at if steady_at is not None else max(0.0, t_stop - record_steps * dt),
+                      stop_s=t_stop, forces_N=plan.forces.tolist(), stations_m=plan.stations.tolist(),
+                      survey_frequency_hz=f_survey)
     dwell = make_phase(exp, bench, f"dwell_{mode}", "dwell", mode, chain, dwell_traj, 0.0,
                        limit_events(hm, dwell_traj), info, 2 * index + 1)
     decay = _decay_after_stop(exp, bench, recorder, mode, index, state, t_stop, f_survey, progress)
@@ -178,7 +179,7 @@ def _decay_after_stop(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder
     nstep = int(round(decay_duration / dt))
     traj, state = recorder.run(lambda s: np.zeros((len(s), hm.model.nu)), nstep, state, chain, progress)
     decay = make_phase(exp, bench, f"decay_{mode}", "decay", mode, chain, traj, t_stop, limit_events(hm, traj),
-                       {"frequency_hz": f_dwell, "duration_s": decay_duration, "stop_s": t_stop}, 2 * index + 2)
+                       DecayFacts(frequency_hz=f_dwell, duration_s=decay_duration, stop_s=t_stop), 2 * index + 2)
     hm.set_exciter_state("driven")
     return decay
 
@@ -218,8 +219,8 @@ def _rigid_decay(exp: Experiment, bench: ModeModel, n: int, index: int, progress
     traj, _ = PhaseRecorder(bench).run(lambda s: np.zeros((len(s), model.nu)), int(round(duration / dt)), state, chain,
                                  progress)
     phase = make_phase(exp, bench, f"decay_{label}", "rigid_decay", None, chain, traj, 0.0, limit_events(hm, traj),
-                        {"label": label, "frequency_hz": float(modal.frequency_hz[n]), "duration_s": duration,
-                         "initial_deflection_m": RIGID_DECAY_DISPLACEMENT * draught}, 100 + index)
+                       RigidDecayFacts(label=label, frequency_hz=float(modal.frequency_hz[n]), duration_s=duration,
+                                       initial_deflection_m=RIGID_DECAY_DISPLACEMENT * draught), 100 + index)
     hm.set_exciter_state("driven")
     exp.phases.append(phase)
     return phase

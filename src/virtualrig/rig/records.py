@@ -21,7 +21,92 @@ from virtualrig.rig.simulate import (
 PhaseKind = Literal["survey", "dwell", "decay", "rigid_decay"]
 
 
-@dataclass(eq=False)
+@dataclass(frozen=True)
+class SurveyFacts:
+    """What a survey phase was: the sweep and the exponential window its analysis applied.
+
+    Parameters
+    ----------
+    f_start_hz, f_stop_hz
+        Sweep range, in Hz.
+    duration_s
+        Sweep time, in s (a quiet tail follows).
+    force_cap_N
+        Largest hull force amplitude of the sweeping exciter, in N.
+    exciter
+        Index of the sweeping exciter.
+    exponential_window_per_s
+        σ of the analysis window e^(−σt), in 1/s (it adds ζ = σ/ω to every FRF pole).
+    """
+
+    f_start_hz: float
+    f_stop_hz: float
+    duration_s: float
+    force_cap_N: float
+    exciter: int
+    exponential_window_per_s: float
+
+
+@dataclass(frozen=True)
+class DwellFacts:
+    """What a dwell was.
+
+    Parameters
+    ----------
+    frequency_hz
+        The frequency it drove at (the survey's, moved to the mode's own model where it has one), in Hz.
+    model_frequency_hz
+        The driven-mass model's frequency of the mode, in Hz.
+    modal_purity
+        The plan's share of the response in the target mode (linear model).
+    steady_state_reached_s
+        When the steady state was detected, in s (None if it was not).
+    record_start_s, stop_s
+        The record window and the stop, in s of the phase clock.
+    forces_N
+        Each exciter's planned force amplitude, in N.
+    stations_m
+        The exciters' stations, in m from aft.
+    survey_frequency_hz
+        The frequency the dwell was tuned to, in Hz (ω_n of eq. 2-21).
+    """
+
+    frequency_hz: float
+    model_frequency_hz: float
+    modal_purity: float
+    steady_state_reached_s: float | None
+    record_start_s: float
+    stop_s: float
+    forces_N: list[float]
+    stations_m: list[float]
+    survey_frequency_hz: float
+
+
+@dataclass(frozen=True)
+class DecayFacts:
+    """What a decay after a dwell was: its dwell's frequency (Hz), its length (s) and the stop time (s, on
+    the dwell's clock)."""
+
+    frequency_hz: float
+    duration_s: float
+    stop_s: float
+
+
+@dataclass(frozen=True)
+class RigidDecayFacts:
+    """What a rigid-body decay was: the mode (``heave``, ``pitch``), its model frequency (Hz), its length (s)
+    and the initial peak deflection it was released from (m)."""
+
+    label: str
+    frequency_hz: float
+    duration_s: float
+    initial_deflection_m: float
+
+
+PhaseFacts = SurveyFacts | DwellFacts | DecayFacts | RigidDecayFacts
+
+
+@dataclass(frozen=True, eq=False)
 class Phase:
     """One recorded phase of the sequence.
 
@@ -48,7 +133,8 @@ class Phase:
     events
         Exciter limits reached.
     info
-        Phase facts (frequency, forces, steady-state time …).
+        What the phase was (:class:`SurveyFacts`, :class:`DwellFacts`, :class:`DecayFacts` or
+        :class:`RigidDecayFacts`).
     """
 
     name: str
@@ -60,13 +146,15 @@ class Phase:
     truth_times: np.ndarray
     modal_coordinates: np.ndarray
     dissipated_power: dict[str, np.ndarray]
-    events: list[LimitEvent] = field(default_factory=list)
-    info: dict = field(default_factory=dict)
+    events: list[LimitEvent]
+    info: PhaseFacts
 
 
 def phase_key(phase: Phase) -> int | str | None:
     """The mode a phase measures: flexible mode number, rigid-body kind, or None (the survey)."""
-    return phase.mode if phase.mode is not None else phase.info.get("label")
+    if phase.mode is not None:
+        return phase.mode
+    return phase.info.label if isinstance(phase.info, RigidDecayFacts) else None
 
 
 @dataclass(eq=False)

@@ -12,7 +12,7 @@ from virtualrig.model.mjcf import HullModel
 from virtualrig.model.modal import ModalModel
 from virtualrig.rig.instruments import SensorChain
 from virtualrig.rig.recorder import PhaseRecorder, make_phase
-from virtualrig.rig.records import Experiment, Phase
+from virtualrig.rig.records import Experiment, Phase, SurveyFacts
 from virtualrig.rig.simulate import (
     initial_state,
     limit_events,
@@ -114,9 +114,12 @@ def run_survey(exp: Experiment, progress=None) -> Phase:
     traj, _ = PhaseRecorder(exp.main).run(lambda s: command.controls(hm, (s + 0.5) * dt), nstep, initial_state(hm), chain,
                                  progress)
     events = limit_events(hm, traj)
-    phase = make_phase(exp, exp.main, "survey", "survey", None, chain, traj, 0.0, events,
-                        {"f_start_hz": f_start, "f_stop_hz": f_stop, "duration_s": duration, "force_cap_N": cap,
-                         "exciter": sc.exciters.survey_exciter}, 0)
+    # Exponential window, exact for a linear system: it moves every pole left by σ (adds ζ = σ/ω), so that
+    # lightly damped modes stop ringing before the record ends.  Identification subtracts it again.
+    sigma = np.log(1.0 / EXPONENTIAL_WINDOW_END) / chain.result()[0][-1]
+    facts = SurveyFacts(f_start_hz=f_start, f_stop_hz=f_stop, duration_s=duration, force_cap_N=cap,
+                        exciter=sc.exciters.survey_exciter, exponential_window_per_s=float(sigma))
+    phase = make_phase(exp, exp.main, "survey", "survey", None, chain, traj, 0.0, events, facts, 0)
     exp.phases.append(phase)
     _analyse_survey(exp, phase)
     return phase
@@ -124,21 +127,17 @@ def run_survey(exp: Experiment, progress=None) -> Phase:
 
 def _analyse_survey(exp: Experiment, phase: Phase) -> None:
     acc = [i for i, c in enumerate(exp.channels) if c.kind == "acc"]
-    # Exponential window, exact for a linear system: it moves every pole left by σ (adds ζ = σ/ω), so that
-    # lightly damped modes stop ringing before the record ends.  Identification subtracts it again.
-    sigma = np.log(1.0 / EXPONENTIAL_WINDOW_END) / phase.times[-1]
-    window = np.exp(-sigma * phase.times)
-    phase.info["exponential_window_per_s"] = float(sigma)
-    force = phase.values[:, exp.channel_index(f"force_{phase.info['exciter']}")] * window
+    window = np.exp(-phase.info.exponential_window_per_s * phase.times)
+    force = phase.values[:, exp.channel_index(f"force_{phase.info.exciter}")] * window
     frf = h1_estimate(force, phase.values[:, acc] * window[:, None], exp.sample_rate)
     mobility = mobility_from_accelerance(frf)
     indicator = np.sum(np.abs(mobility), axis=1)
     s_ff = frf.force_psd
-    in_band = (frf.frequency >= phase.info["f_start_hz"]) & (frf.frequency <= phase.info["f_stop_hz"])
+    in_band = (frf.frequency >= phase.info.f_start_hz) & (frf.frequency <= phase.info.f_stop_hz)
     valid = s_ff > 1e-3 * np.median(s_ff[in_band])
     # Peaks within EDGE_MARGIN of either end of the sweep are not trusted: the force is still ramping there.
-    peaks = pick_peaks(frf.frequency, indicator, phase.info["f_start_hz"] * (1 + EDGE_MARGIN),
-                       phase.info["f_stop_hz"] / (1 + EDGE_MARGIN), SURVEY_MODES, valid=valid)
+    peaks = pick_peaks(frf.frequency, indicator, phase.info.f_start_hz * (1 + EDGE_MARGIN),
+                       phase.info.f_stop_hz / (1 + EDGE_MARGIN), SURVEY_MODES, valid=valid)
     reference = distinct_frequencies(exp.modal_driven, SURVEY_MODES)  # the survey runs with masses driven
     modes = []
     shapes = operating_shapes(frf.frequency, mobility, peaks) if len(peaks) else np.zeros((0, len(acc)))
@@ -162,8 +161,8 @@ def _analyse_survey(exp: Experiment, phase: Phase) -> None:
                   "shapes": shapes, "stations": stations,
                   "note": "a uniform hull's heave and pitch have one frequency: they are counted as one peak"}
     if len(peaks) < SURVEY_MODES:
-        exp.warnings.append(f"the survey found {len(peaks)} peaks between {phase.info['f_start_hz']:.4g} and "
-                            f"{phase.info['f_stop_hz']:.4g} Hz, fewer than {SURVEY_MODES}")
+        exp.warnings.append(f"the survey found {len(peaks)} peaks between {phase.info.f_start_hz:.4g} and "
+                            f"{phase.info.f_stop_hz:.4g} Hz, fewer than {SURVEY_MODES}")
 
 
 def survey_frequency(exp: Experiment, mode: int) -> float:
