@@ -54,10 +54,10 @@ def test_steady_state_is_detected_and_amplitudes_match_eq_2_13(clean_run):
         measured = np.array([a["amplitude"] for a in dwell["amplitudes"] if a["channel"].startswith("disp_")])
         strong = predicted > 0.2 * predicted.max()
         np.testing.assert_allclose(measured[strong], predicted[strong], rtol=0.02)
-        # The load cells follow the commanded forces (the tracking error is reported in results.json).  The
-        # residual, 1.1 % at the model's 2-node dwell and under 0.6 % above, comes from the centring loop's
-        # damper acting on the stroke, which includes the hull's motion (build.CENTRING_FRACTION).
-        assert max(dwell["force_tracking_error"]) < 0.02
+        # The load cells follow the commanded forces within 0.2 % (issue 21): the planned hull motion at each
+        # exciter is fed forward through its centring loop (simulate.tracking_coefficients).  Without it the
+        # loop's damper, acting on the stroke, left 1.1 % at the model's 2-node dwell; measured now: 4e-5.
+        assert max(dwell["force_tracking_error"]) < 0.002
 
 
 def test_decay_starts_at_the_stop_and_decays_at_the_modal_zeta(clean_run):
@@ -270,3 +270,36 @@ def test_decay_intervals_cover_the_truth_under_rig_noise(clean_run, tmp_path):
         fit = next(e for e in decay_estimates(data, 1, basis, omega_n)[0] if e.method == "decaying_cosine")
         covered += fit.low <= truth <= fit.high
     assert covered >= 90
+
+
+def test_the_stop_holds_each_mass_without_a_shock_and_no_phase_breaks_a_limit(clean_run):
+    """Each moving mass is held at its own stroke turning point (issue 21): the load cells carry no impulse
+    in the decay's first cycle (they read 33 N against a 2 N rating when every mass was caught at the
+    largest stroke's turning point), and no phase of the default run reaches an exciter limit."""
+    exp = clean_run
+    assert not [e for p in exp.phases for e in p.events]
+    for mode in (1, 2, 3):
+        dwell, decay = exp.phase(f"dwell_{mode}"), exp.phase(f"decay_{mode}")
+        first_cycle = decay.times < 1.0 / decay.info.frequency_hz
+        assert dwell.info.stop_s <= dwell.info.hold_complete_s < dwell.info.stop_s + 0.5 / dwell.info.frequency_hz
+        for e in exp.hull_model.exciters:
+            column = exp.channel_index(f"force_{e.index}")
+            driven = np.abs(dwell.values[(dwell.times >= dwell.info.record_start_s)
+                                         & (dwell.times < dwell.info.stop_s), column]).max()
+            caught = np.abs(decay.values[first_cycle, column]).max()
+            assert caught < e.spec.force_rating
+            assert caught < 1.2 * driven, (mode, e.index, caught, driven)
+
+
+def test_an_over_driven_dwell_saturates_its_servo_and_says_so(tmp_path, capsys):
+    """A dwell amplitude beyond the exciters' force rating (the 4-node mode at 2 mm needs several times the
+    2 N rating): the servos saturate at their rating, which is reported as a force limit of that dwell in
+    results.json and on stderr, never clipped silently."""
+    doc = edited(BASE, {"hull": {"segments": 10}, "instruments": {"snr_db": DELETE},
+                        "sequence": {"dwell": {"modes": [3], "amplitude": "2 mm", "record_cycles": 4},
+                                     "survey": {"duration": "5 s"}, "decay": {"cycles": 3}}})
+    path = scenario_file(tmp_path, doc)
+    assert main(["run", str(path), "--out", str(tmp_path / "out"), "--quiet", "--no-identify"]) == 0
+    assert "LIMIT: dwell_3: exciter" in capsys.readouterr().err
+    limits = json.loads((tmp_path / "out" / "results.json").read_text())["limits"]
+    assert any(e["phase"] == "dwell_3" and e["kind"] == "force" and e["margin"] <= 0.001 for e in limits)

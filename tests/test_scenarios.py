@@ -23,7 +23,14 @@ def test_scenario_runs_cleanly(path):
     exp = run_experiment(load_scenario(path))
     doc = results_dict(exp)
     validate_results(doc)
+    # Limits are checked at every step from the load cells and strokes (issue 21): none in any phase, the
+    # stop included.
     assert doc["warnings"] == [] and doc["limits"] == []
+    for phase in (p for p in exp.phases if p.kind == "decay"):
+        first_cycle = phase.times < 1.0 / phase.info.frequency_hz
+        for e in exp.hull_model.exciters:
+            caught = np.abs(phase.values[first_cycle, exp.channel_index(f"force_{e.index}")]).max()
+            assert caught < e.spec.force_rating, (phase.name, e.index, caught)
     assert len(doc["survey"]["modes"]) == 10
     for dwell, truth in zip(doc["dwell"], doc["ground_truth"]["dwell"], strict=True):
         assert dwell["steady_state_reached_s"] is not None

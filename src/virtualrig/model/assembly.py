@@ -29,15 +29,17 @@ from virtualrig.model.timestep import recommended_timestep
 
 CENTRING_FRACTION = 0.1
 """The slow centring loop's natural frequency as a share of the hull's lowest mode.  Its damper works on the
-stroke, i.e. on the motion relative to the hull, which the open-loop command does not know: the force error
-it leaves is about 2ζ_c ω_c/ω times the hull's motion over the stroke (1 to 2 % at the lowest dwell of the
-1/100 model).  A slower loop (3 %) removed that error but let the moving masses drift onto their end stops
-in lightly damped dwells; feeding the planned hull motion forward into the command would remove both."""
+stroke, i.e. on the motion relative to the hull: with the command compensated for a still hull it left a
+force error of about 2ζ_c ω_c/ω times the hull's motion over the stroke (1 to 2 % at the lowest dwell of the
+1/100 model).  The dwell command feeds the planned hull motion forward
+(:func:`virtualrig.rig.simulate.tracking_coefficients`), which removes it (4 × 10⁻⁵ measured there)."""
 
 
 HOLD_STIFFNESS_FACTOR = 1.0
 """A held moving mass is locked by a stiff servo of natural frequency HOLD_STIFFNESS_FACTOR / dt (at least
-three times the tenth hull mode, see :func:`virtualrig.modal.recommended_timestep`)."""
+three times the tenth hull mode, see :func:`virtualrig.model.timestep.recommended_timestep`).  Each mass is
+held at its own stroke turning point (:mod:`virtualrig.rig.dwell`), at rest on its frame, so the hold
+catches no motion; the servo's force is clamped at the rating in any case."""
 
 
 def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False,

@@ -190,13 +190,17 @@ class HullModel:
         movers = [e for e in self.exciters if e.is_moving_mass]
         held = np.zeros(len(movers)) if hold_positions is None else np.asarray(hold_positions, dtype=float)
         for e, x_hold in zip(movers, held, strict=True):
-            weight = e.spec.moving_mass * -float(self.model.opt.gravity[2])
-            if state == "driven":
-                bias = [weight, -e.centering_stiffness, -e.centering_damping]
-            else:
-                bias = [weight + e.hold_stiffness * x_hold, -e.hold_stiffness, -e.hold_damping]
-            self.model.actuator_biasprm[e.actuator, :3] = bias
+            self.set_servo(e, state, float(x_hold))
         self.exciter_state = state
+
+    def set_servo(self, exciter: InstalledExciter, state: ExciterState, hold_position: float = 0.0) -> None:
+        """Switch one moving mass's servo: driven (its slow centring loop) or held at ``hold_position`` (m)."""
+        weight = exciter.spec.moving_mass * -float(self.model.opt.gravity[2])
+        if state == "driven":
+            bias = [weight, -exciter.centering_stiffness, -exciter.centering_damping]
+        else:
+            bias = [weight + exciter.hold_stiffness * hold_position, -exciter.hold_stiffness, -exciter.hold_damping]
+        self.model.actuator_biasprm[exciter.actuator, :3] = bias
 
 
 def build_mjcf(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False,
@@ -366,6 +370,7 @@ def _add_exciter(spec: mujoco.MjSpec, seg: SegmentedHull, k: int, exciter, carri
         act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
         act.gainprm[0] = 1.0
         act.biastype = mujoco.mjtBias.mjBIAS_NONE
+        _limit_force(act, 0.0, exciter.max_force)
         return installed
     if exciter.mount_stiffness is not None:
         mount = frame.add_joint(name=names.exciter_mount(k), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
@@ -385,7 +390,17 @@ def _add_exciter(spec: mujoco.MjSpec, seg: SegmentedHull, k: int, exciter, carri
     act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
     act.gainprm[0] = 1.0
     act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+    # The servo cannot push harder than its rating: its force (which also carries the mass's weight) is
+    # clamped to the weight ± the rating, as a real servo valve saturates.  A driven phase that reaches the
+    # clamp is a limit event; the hold after the stop uses it to catch the mass within the rating.
+    _limit_force(act, exciter.moving_mass * -float(spec.option.gravity[2]), exciter.force_rating)
     return installed
+
+
+def _limit_force(act, weight: float, rating: float) -> None:
+    """Clamp an exciter actuator's force to ``weight ± rating`` (N)."""
+    act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+    act.forcerange = [weight - rating, weight + rating]
 
 
 def record_addresses(hull_model: HullModel) -> None:

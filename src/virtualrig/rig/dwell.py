@@ -18,7 +18,7 @@ from virtualrig.rig.simulate import (
     SineCommand,
     Trajectory,
     initial_state,
-    limit_events,
+    tracking_coefficients,
 )
 from virtualrig.rig.survey import survey_frequency
 
@@ -62,35 +62,40 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
                      ) -> tuple[Phase, Phase]:
     sc, hm = exp.scenario, bench.hull_model
     hm.set_exciter_state("driven")
-    plan = replace(_dwell_plan(exp, bench, mode), omega=2 * np.pi * f_survey)
+    plan, lin = _dwell_plan(exp, bench, mode)
+    plan = replace(plan, omega=2 * np.pi * f_survey)
     exp.plans[mode] = plan
     omega = plan.omega
     period = 2 * np.pi / omega
     dt = hm.model.opt.timestep
-    command = SineCommand(omega, np.asarray(plan.forces), 10 * period)
+    command = SineCommand(omega, np.asarray(plan.forces), 10 * period,
+                          coefficients=tracking_coefficients(hm, lin, plan.forces, omega))
     recorder = PhaseRecorder(bench)
     chain = SensorChain(hm, exp.sample_rate)
     trajs, state, done, steady_at = _build_up_and_record(exp, bench, recorder, chain, command, plan, mode, progress)
-    state, done = _stop_at_turning_point(exp, bench, recorder, chain, command, trajs, state, done)
+    state, done, first_hold, hold_positions = _stop_at_turning_points(exp, bench, recorder, chain, command, trajs,
+                                                                      state, done)
     t_stop = done * dt
+    t_first_hold = first_hold * dt
     dwell_traj = join_trajectories(trajs)
     record_steps = int(np.ceil(sc.sequence.dwell_record_cycles * period / dt))
     info = DwellFacts(frequency_hz=f_survey,
                       model_frequency_hz=float(bench.modal_driven.frequency_hz[plan.mode_index]),
                       modal_purity=plan.modal_purity, steady_state_reached_s=steady_at,
-                      record_start_s=steady_at if steady_at is not None else max(0.0, t_stop - record_steps * dt),
-                      stop_s=t_stop, forces_N=plan.forces.tolist(), stations_m=plan.stations.tolist(),
-                      survey_frequency_hz=f_survey)
+                      record_start_s=steady_at if steady_at is not None else max(0.0, t_first_hold - record_steps * dt),
+                      stop_s=t_first_hold, hold_complete_s=t_stop, forces_N=plan.forces.tolist(),
+                      stations_m=plan.stations.tolist(), survey_frequency_hz=f_survey)
     dwell = make_phase(exp, bench, f"dwell_{mode}", "dwell", mode, chain, dwell_traj, 0.0,
-                       limit_events(hm, dwell_traj), info, 2 * index + 1)
-    decay = _decay_after_stop(exp, bench, recorder, mode, index, state, t_stop, f_survey, progress)
+                       chain.limit_events(), info, 2 * index + 1)
+    decay = _decay_after_stop(exp, bench, recorder, mode, index, state, t_stop, f_survey, hold_positions, progress)
     exp.phases += [dwell, decay]
     return dwell, decay
 
 
 def _dwell_plan(exp: Experiment, bench: ModeModel, mode: int):
-    """The mode-tuned force plan of a dwell (eq. 3-6) on the driven-mass model; optimised stations, where the
-    scenario asks for them, are reported (the model keeps its exciters where they are)."""
+    """The mode-tuned force plan of a dwell (eq. 3-6) on the driven-mass model, and that model's
+    linearisation; optimised stations, where the scenario asks for them, are reported (the model keeps its
+    exciters where they are)."""
     sc, hm = exp.scenario, bench.hull_model
     lin = linearise(hm)
     exciters = [e.spec for e in hm.exciters]
@@ -99,7 +104,7 @@ def _dwell_plan(exp: Experiment, bench: ModeModel, mode: int):
         exp.warnings.append(f"mode {mode}: optimised stations {np.round(stations, 3).tolist()} m are reported; "
                             "the model keeps its exciters at the scenario's stations")
     return make_plan(bench.modal_driven, lin, mode, exciters, amplitude=sc.sequence.dwell_amplitude,
-                     level=sc.sequence.dwell_drive_level)
+                     level=sc.sequence.dwell_drive_level), lin
 
 
 def _build_up_and_record(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder, chain: SensorChain,
@@ -143,42 +148,71 @@ def _build_up_and_record(exp: Experiment, bench: ModeModel, recorder: PhaseRecor
     return trajs, state, done, steady_at
 
 
-def _stop_at_turning_point(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder, chain: SensorChain,
-                           command: SineCommand, trajs: list, state, done: int):
-    """Drive on to the next turning point of the largest stroke: that moving mass is at rest on its frame when
-    it is held, so the hold adds the least shock.  Appends to ``trajs``; returns the state and steps done."""
+def _stop_at_turning_points(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder, chain: SensorChain,
+                            command: SineCommand, trajs: list, state, done: int):
+    """Stop each moving mass at its own next stroke turning point, where it is at rest on its frame, so that
+    its servo holds it without a shock: its command ends and its hold engages there, one exciter after
+    another within half a cycle (rotating exciters stop with the first).  The turning points come from the
+    servo's own stroke signal (the unfiltered state over the last two cycles), not from the recorded channel,
+    whose anti-alias filter lags.  Appends to ``trajs``; returns the state, the steps done, the step of the
+    first hold and each moving mass's hold position (m)."""
     hm = bench.hull_model
     omega = command.omega
     period = 2 * np.pi / omega
     dt = hm.model.opt.timestep
     t_now = done * dt
-    times, values = chain.result()
-    phase_at_stop = _turning_phase(exp, times, values, omega, t_now - 2 * period)
-    cycles = (t_now - command.start) * omega / (2 * np.pi)
-    t_stop = command.start + (np.ceil(cycles - phase_at_stop) + phase_at_stop) * period
-    extra = int(round((t_stop - t_now) / dt))
-    if extra > 0:
-        traj, state = recorder.run(lambda s, k0=done: command.controls(hm, (s + k0 + 0.5) * dt), extra, state,
-                                   chain)
-        trajs.append(traj)
-        done += extra
-    return state, done
+    recent = join_trajectories(trajs)
+    window = recent.times >= t_now - 2 * period
+    tau = recent.times[window] - command.start
+    basis = np.column_stack([np.sin(omega * tau), np.cos(omega * tau), np.ones_like(tau)])
+    cycles = (t_now - command.start) / period
+    stops = []
+    for e in hm.exciters:
+        if not e.is_moving_mass:
+            continue
+        a, b, _ = np.linalg.lstsq(basis, recent.qpos[window, e.stroke_qpos], rcond=None)[0]
+        # x = a sin θ + b cos θ turns where tan θ = a / b: every half cycle from θ₀ = atan2(a, b).
+        first = (np.arctan2(a, b) / (2 * np.pi)) % 0.5
+        turn = first + 0.5 * np.ceil((cycles - first) / 0.5)
+        stops.append((int(round((command.start + turn * period) / dt)), e))
+    stops.sort(key=lambda item: item[0])
+    if not stops:
+        return state, done, done, []
+    held_actuators = [e.actuator for e in hm.exciters if not e.is_moving_mass]
+    first_hold = max(stops[0][0], done)
+    hold_positions = {}
+    for step, e in stops:
+        extra = step - done
+        if extra > 0:
+            mute = list(held_actuators)
+
+            def control(s, k0=done, mute=mute):
+                u = command.controls(hm, (s + k0 + 0.5) * dt)
+                u[:, mute] = 0.0
+                return u
+
+            traj, state = recorder.run(control, extra, state, chain)
+            trajs.append(traj)
+            done += extra
+        hold_positions[e.index] = float(state[1 + e.stroke_qpos])
+        hm.set_servo(e, "held", hold_positions[e.index])
+        held_actuators.append(e.actuator)
+    return state, done, first_hold, [hold_positions[e.index] for e in hm.exciters if e.is_moving_mass]
 
 
 def _decay_after_stop(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder, mode: int, index: int, state,
-                      t_stop: float, f_dwell: float, progress) -> Phase:
+                      t_stop: float, f_dwell: float, hold_positions: list[float], progress) -> Phase:
     """The free decay after a dwell at ``f_dwell`` (Hz): the moving masses held where they stopped, no
     command, ``decay_cycles`` periods."""
     sc, hm = exp.scenario, bench.hull_model
     period = 2 * np.pi / (2 * np.pi * f_dwell)  # as the dwell's own period, to the last bit
     dt = hm.model.opt.timestep
-    strokes = [state[1 + e.stroke_qpos] for e in hm.exciters if e.is_moving_mass]
-    hm.set_exciter_state("held", np.array(strokes))
+    hm.set_exciter_state("held", np.array(hold_positions))  # as the stop left them
     decay_duration = min(sc.sequence.decay_cycles * period, sc.sequence.decay_max_duration or np.inf)
     chain = SensorChain(hm, exp.sample_rate)
     nstep = int(round(decay_duration / dt))
     traj, state = recorder.run(lambda s: np.zeros((len(s), hm.model.nu)), nstep, state, chain, progress)
-    decay = make_phase(exp, bench, f"decay_{mode}", "decay", mode, chain, traj, t_stop, limit_events(hm, traj),
+    decay = make_phase(exp, bench, f"decay_{mode}", "decay", mode, chain, traj, t_stop, chain.limit_events(),
                        DecayFacts(frequency_hz=f_dwell, duration_s=decay_duration, stop_s=t_stop), 2 * index + 2)
     hm.set_exciter_state("driven")
     return decay
@@ -218,7 +252,7 @@ def _rigid_decay(exp: Experiment, bench: ModeModel, n: int, index: int, progress
     chain = SensorChain(hm, exp.sample_rate)
     traj, _ = PhaseRecorder(bench).run(lambda s: np.zeros((len(s), model.nu)), int(round(duration / dt)), state, chain,
                                  progress)
-    phase = make_phase(exp, bench, f"decay_{label}", "rigid_decay", None, chain, traj, 0.0, limit_events(hm, traj),
+    phase = make_phase(exp, bench, f"decay_{label}", "rigid_decay", None, chain, traj, 0.0, chain.limit_events(),
                        RigidDecayFacts(label=label, frequency_hz=float(modal.frequency_hz[n]), duration_s=duration,
                                        initial_deflection_m=RIGID_DECAY_DISPLACEMENT * draught), 100 + index)
     hm.set_exciter_state("driven")
@@ -226,19 +260,6 @@ def _rigid_decay(exp: Experiment, bench: ModeModel, n: int, index: int, progress
     return phase
 
 
-def _turning_phase(exp: Experiment, times, values, omega, since) -> float:
-    """Fraction of a cycle, after a zero of the command's sine, where the largest stroke turns."""
-    strokes = [i for i, c in enumerate(exp.channels) if c.kind == "stroke"]
-    if not strokes:
-        return 0.25
-    w = times >= since
-    s, c = np.sin(omega * times[w]), np.cos(omega * times[w])
-    basis = np.column_stack([s, c, np.ones_like(s)])
-    coeff, *_ = np.linalg.lstsq(basis, values[w][:, strokes], rcond=None)
-    k = int(np.argmax(np.hypot(coeff[0], coeff[1])))
-    # x = a sin θ + b cos θ turns where tan θ = a / b.
-    theta = np.arctan2(coeff[0, k], coeff[1, k])
-    return float((theta / (2 * np.pi)) % 0.5)
 
 
 def steady_remaining(amplitudes: np.ndarray, window: int = 8) -> float:

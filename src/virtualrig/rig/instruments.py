@@ -25,6 +25,7 @@ import scipy.signal
 
 from virtualrig.model import names
 from virtualrig.model.mjcf import HullModel
+from virtualrig.rig.simulate import LimitEvent, exciter_limit_events
 
 ANTI_ALIAS_FRACTION = 0.4
 ANTI_ALIAS_ORDER = 8
@@ -145,12 +146,18 @@ class SensorChain:
         self.count = 0
         self.times: list[np.ndarray] = []
         self.values: list[np.ndarray] = []
+        names_ = [c.name for c in self.map.channels]
+        self.exciters = list(hull_model.exciters)
+        self._force_columns = [names_.index(f"force_{e.index}") for e in self.exciters]
+        self._stroke_columns = [names_.index(f"stroke_{e.index}") if e.is_moving_mass else None for e in self.exciters]
+        self._events: dict[tuple[int, str], LimitEvent] = {}
 
     def __call__(self, times: np.ndarray, sensordata: np.ndarray, ctrl: np.ndarray | None = None) -> None:
         """Take one chunk of per-step sensor readings (and the steps' controls)."""
         x = self.map(sensordata, ctrl, self.previous_ctrl)
         if ctrl is not None:
             self.previous_ctrl = ctrl[-1].copy()
+        self._watch_limits(times, x)
         if self.sos is not None:
             if self.zi is None:
                 self.zi = scipy.signal.sosfilt_zi(self.sos)[:, :, None] * x[0][None, None, :]
@@ -160,6 +167,24 @@ class SensorChain:
         self.times.append(times[keep])
         self.values.append(x[keep])
         self.count += len(times)
+
+    def _watch_limits(self, times: np.ndarray, raw: np.ndarray) -> None:
+        """Check every step's load cells and strokes, before the anti-alias filter: the limit check reads
+        the transducers' own signal at the simulation rate, so no spike between samples goes unseen."""
+        if not self.exciters:
+            return
+        forces = raw[:, self._force_columns]
+        strokes = np.column_stack([raw[:, c] if c is not None else np.zeros(len(raw)) for c in self._stroke_columns])
+        for event in exciter_limit_events(self.exciters, times, forces, strokes):
+            key = (event.exciter, event.kind)
+            seen = self._events.get(key)
+            if seen is None or event.peak > seen.peak:
+                first = event.time if seen is None else seen.time
+                self._events[key] = LimitEvent(event.exciter, event.kind, first, event.peak, event.limit)
+
+    def limit_events(self) -> list[LimitEvent]:
+        """Every exciter limit reached so far in this phase (first time, largest peak), by exciter and kind."""
+        return [self._events[k] for k in sorted(self._events)]
 
     def result(self) -> tuple[np.ndarray, np.ndarray]:
         """Sample times (s) and channels (samples × channels) so far."""

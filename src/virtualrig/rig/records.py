@@ -62,7 +62,9 @@ class DwellFacts:
     steady_state_reached_s
         When the steady state was detected, in s (None if it was not).
     record_start_s, stop_s
-        The record window and the stop, in s of the phase clock.
+        The record window and the stop (where the first exciter's command ends), in s of the phase clock.
+    hold_complete_s
+        Where the last moving mass is held, each at its own stroke turning point, and the decay starts, in s.
     forces_N
         Each exciter's planned force amplitude, in N.
     stations_m
@@ -77,6 +79,7 @@ class DwellFacts:
     steady_state_reached_s: float | None
     record_start_s: float
     stop_s: float
+    hold_complete_s: float
     forces_N: list[float]
     stations_m: list[float]
     survey_frequency_hz: float

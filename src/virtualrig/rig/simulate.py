@@ -9,7 +9,7 @@ exciter's stroke or force limit returns the events, which callers report loudly.
 from __future__ import annotations
 
 import contextlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import mujoco
 import numpy as np
@@ -18,6 +18,7 @@ from mujoco import rollout
 from virtualrig.errors import SimulationError
 from virtualrig.excitation.plan import ForcePlan
 from virtualrig.model.mjcf import HullModel, InstalledExciter
+from virtualrig.model.modal import Linearisation
 
 CHUNK_STEPS = 20000
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -206,7 +207,10 @@ class SineCommand:
     forces: np.ndarray
     rise: float
     start: float = 0.0
-    coefficients: np.ndarray = field(default=None)  # type: ignore[assignment]
+    coefficients: np.ndarray | None = None
+    """Sine and cosine coefficients (N) of each exciter's command, exciters × 2; None: the still-hull
+    compensation of :func:`sine_coefficients`.  :func:`tracking_coefficients` gives the ones that also
+    feed the planned hull motion forward."""
 
     def controls(self, hull_model: HullModel, times: np.ndarray) -> np.ndarray:
         """The control of every actuator at ``times`` (s): len(times) × nu."""
@@ -215,8 +219,8 @@ class SineCommand:
         tau = times - self.start
         env = np.where(tau >= 0, ramp(tau, self.rise), 0.0)
         s, c = np.sin(self.omega * tau), np.cos(self.omega * tau)
-        for e, force in zip(hull_model.exciters, self.forces, strict=True):
-            a, b = sine_coefficients(e, force, self.omega)
+        for k, (e, force) in enumerate(zip(hull_model.exciters, self.forces, strict=True)):
+            a, b = sine_coefficients(e, force, self.omega) if self.coefficients is None else self.coefficients[k]
             ctrl[:, e.actuator] = env * (a * s + b * c)
         return ctrl
 
@@ -230,6 +234,41 @@ def sine_coefficients(exciter: InstalledExciter, force: float, omega: float) -> 
             force * exciter.centering_damping / (m * omega))
 
 
+def tracking_coefficients(hull_model: HullModel, lin: Linearisation, forces: np.ndarray, omega: float
+                          ) -> np.ndarray:
+    """Command coefficients (a, b) per exciter, u = a sin ωt + b cos ωt (N), whose steady-state force on the
+    hull is exactly ``forces`` sin ωt (N) on the driven linear model ``lin``.
+
+    A moving mass's centring loop acts on its stroke, the motion relative to the hull, so the still-hull
+    compensation (:func:`sine_coefficients`) leaves an error of about 2ζ_c ω_c/ω times the hull's motion over
+    the stroke.  Here the hull's planned motion is fed forward: with the receptance G(ω) = (K − ω²M + iωC)⁻¹
+    between the servos' inputs and strokes, S = Bᵀ G B, and each loop's impedance Z = k_c + iω c_c, the hull
+    forces are F = −(U − Z X) with X = S U, so U = −(I − Z S)⁻¹ F (complex amplitudes, sin ωt ↔ −i).
+    Rotating exciters are force generators: their U is their F.
+    """
+    nv = lin.mass.shape[0]
+    dynamic = lin.full_stiffness - omega**2 * lin.mass + 1j * omega * lin.full_damping
+    exciters = hull_model.exciters
+    inputs = np.zeros((nv, len(exciters)))
+    for k, e in enumerate(exciters):
+        if e.is_moving_mass:
+            inputs[e.stroke_dof, k] = 1.0
+    target = -1j * np.asarray(forces, dtype=float)
+    movers = [k for k, e in enumerate(exciters) if e.is_moving_mass]
+    others = [k for k, e in enumerate(exciters) if not e.is_moving_mass]
+    u = target.astype(complex)
+    if movers:
+        response = np.linalg.solve(dynamic, inputs.astype(complex))  # G B
+        strokes = np.array([exciters[k].stroke_dof for k in movers])
+        s_mm = response[np.ix_(strokes, movers)]
+        s_mo = response[np.ix_(strokes, others)] if others else np.zeros((len(movers), 0))
+        z = np.array([exciters[k].centering_stiffness + 1j * omega * exciters[k].centering_damping for k in movers])
+        lhs = np.eye(len(movers)) - z[:, None] * s_mm
+        rhs = -target[movers] + z * (s_mo @ target[others] if others else 0.0)
+        u[movers] = np.linalg.solve(lhs, rhs)
+    return np.column_stack([-u.imag, u.real])
+
+
 def plan_command(hull_model: HullModel, plan: ForcePlan, rise_cycles: float = 10.0) -> SineCommand:
     """The sine command of a force plan, ramped up over ``rise_cycles`` periods."""
     if len(plan.forces) != len(hull_model.exciters):
@@ -240,46 +279,62 @@ def plan_command(hull_model: HullModel, plan: ForcePlan, rise_cycles: float = 10
 def hull_forces(hull_model: HullModel, traj: Trajectory) -> np.ndarray:
     """Force of each exciter on the hull (load cells, positive up, weight excluded), in N: len × exciters.
 
-    For a moving mass it is the reaction of the actuator and its centring loop, −(u − k x − c ẋ) while
-    driven, −(u − k_h (x − x_h) − c_h ẋ) while held, which equals −m ẍ_abs; for a rotating exciter, u.
+    For a moving mass it is the reaction of its servo, −(u − k x − c ẋ) while driven, −(u − k_h (x − x_h) −
+    c_h ẋ) while held, clamped as MuJoCo clamps the actuator to its force range (the rating about the
+    weight); this equals −m ẍ_abs.  For a rotating exciter it is u, clamped to its maximum force.
     """
     out = np.zeros((len(traj.times), len(hull_model.exciters)))
     model = hull_model.model
     for k, e in enumerate(hull_model.exciters):
         u = traj.ctrl[:, e.actuator]
+        low, high = model.actuator_forcerange[e.actuator]
         if not e.is_moving_mass:
-            out[:, k] = u
+            out[:, k] = np.clip(u, low, high)
             continue
         bias = model.actuator_biasprm[e.actuator]
         weight = e.spec.moving_mass * -float(model.opt.gravity[2])
         x = traj.qpos[:, e.stroke_qpos]
         v = traj.qvel[:, e.stroke_dof]
-        out[:, k] = -(u + (bias[0] - weight) + bias[1] * x + bias[2] * v)
+        out[:, k] = -(np.clip(u + bias[0] + bias[1] * x + bias[2] * v, low, high) - weight)
     return out
 
 
 def limit_events(hull_model: HullModel, traj: Trajectory) -> list[LimitEvent]:
-    """Every exciter stroke or force limit reached in a run (never clipped silently).
+    """Every exciter stroke or force limit reached in a recorded trajectory (never clipped silently); see
+    :func:`exciter_limit_events`."""
+    strokes = np.column_stack([traj.qpos[:, e.stroke_qpos] if e.is_moving_mass else np.zeros(len(traj.times))
+                               for e in hull_model.exciters]) if hull_model.exciters else np.zeros((len(traj.times), 0))
+    return exciter_limit_events(hull_model.exciters, traj.times, hull_forces(hull_model, traj), strokes)
+
+
+#: A force within this share of the rating counts as the rating reached: the servo's force is clamped there.
+SATURATION = 0.999
+
+
+def exciter_limit_events(exciters: list[InstalledExciter], times: np.ndarray, forces: np.ndarray,
+                         strokes: np.ndarray) -> list[LimitEvent]:
+    """The stroke and force limits reached, from each exciter's force on the hull (N, len × exciters) and
+    stroke (m, len × exciters) at ``times`` (s).
 
     The stroke limit is reached when the mass comes within 0.1 % of its end stop; the force limit when the
-    force on the hull exceeds the exciter's rating (moving mass) or the device's maximum force (rotating
-    exciter; its frequency-dependent limit m·e·ω² is checked by the plan).
+    force on the hull reaches the exciter's rating (moving mass) or the device's maximum force (rotating
+    exciter; its frequency-dependent limit m·e·ω² is checked by the plan), where the servo's force is
+    clamped (:data:`SATURATION`): a saturated servo no longer delivers what was commanded.
     """
     events = []
-    forces = hull_forces(hull_model, traj)
-    for k, e in enumerate(hull_model.exciters):
+    for k, e in enumerate(exciters):
         if e.is_moving_mass:
             half = 0.5 * e.spec.stroke
-            x = np.abs(traj.qpos[:, e.stroke_qpos])
+            x = np.abs(strokes[:, k])
             hit = np.nonzero(x >= 0.999 * half)[0]
             if hit.size:
-                events.append(LimitEvent(k, "stroke", float(traj.times[hit[0]]), float(2 * x.max()),
+                events.append(LimitEvent(k, "stroke", float(times[hit[0]]), float(2 * x.max()),
                                          float(e.spec.stroke)))
             rating = e.spec.force_rating
         else:
             rating = e.spec.max_force
-        over = np.nonzero(np.abs(forces[:, k]) > rating)[0]
+        over = np.nonzero(np.abs(forces[:, k]) >= SATURATION * rating)[0]
         if over.size:
-            events.append(LimitEvent(k, "force", float(traj.times[over[0]]), float(np.abs(forces[:, k]).max()),
+            events.append(LimitEvent(k, "force", float(times[over[0]]), float(np.abs(forces[:, k]).max()),
                                      float(rating)))
     return events

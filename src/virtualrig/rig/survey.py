@@ -15,7 +15,6 @@ from virtualrig.rig.recorder import PhaseRecorder, make_phase
 from virtualrig.rig.records import Experiment, Phase, SurveyFacts
 from virtualrig.rig.simulate import (
     initial_state,
-    limit_events,
     ramp,
     sine_coefficients,
 )
@@ -113,7 +112,7 @@ def run_survey(exp: Experiment, progress=None) -> Phase:
     dt = hm.model.opt.timestep
     traj, _ = PhaseRecorder(exp.main).run(lambda s: command.controls(hm, (s + 0.5) * dt), nstep, initial_state(hm), chain,
                                  progress)
-    events = limit_events(hm, traj)
+    events = chain.limit_events()
     # Exponential window, exact for a linear system: it moves every pole left by σ (adds ζ = σ/ω), so that
     # lightly damped modes stop ringing before the record ends.  Identification subtracts it again.
     sigma = np.log(1.0 / EXPONENTIAL_WINDOW_END) / chain.result()[0][-1]
