@@ -74,3 +74,20 @@ def test_plan_over_the_stroke_warns_on_stderr(capsys):
     assert main(["plan", "--mode", "1", "--stroke", "10 in", "--amplitude", "30 mm"]) == 0
     captured = capsys.readouterr()
     assert "OVER LIMIT" in captured.out and "warning: exciter" in captured.err
+
+
+def test_version_and_the_shipped_files_by_name(capsys):
+    import virtualrig
+
+    with pytest.raises(SystemExit) as info:
+        main(["--version"])
+    assert info.value.code == 0 and capsys.readouterr().out.strip() == f"virtualrig {virtualrig.__version__}"
+    assert main(["scenarios"]) == 0
+    listing = capsys.readouterr().out
+    for name in ("cort-model-air", "cort-full-scale", "c6-s-85a", "illustrative-bulker"):
+        assert name in listing
+    assert main(["modes", "cort-model", "--modes", "3", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["hull"] == "cort-model"
+    assert main(["run", "no-such-scenario"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: scenario 'no-such-scenario'") and "cort-model-air" in err and err.count("\n") == 1

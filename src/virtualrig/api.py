@@ -22,7 +22,9 @@ from virtualrig.studies.program import write_and_identify
 from virtualrig.studies.program_file import merge
 
 
-def _shipped_or_path(name_or_path: str | Path, folder: Path, what: str) -> Path:
+def shipped_or_path(name_or_path: str | Path, folder: Path, what: str) -> Path:
+    """A file: ``name_or_path`` itself where it is a TOML file or exists, else the shipped ``folder/NAME.toml``;
+    an :class:`~virtualrig.errors.InputError` listing the shipped names where it is neither."""
     path = Path(name_or_path)
     if path.suffix == ".toml" or path.exists():
         return path
@@ -39,7 +41,7 @@ def load_hull(name_or_path: str | Path) -> Hull:
 
     Raises :class:`virtualrig.errors.InputError` naming the file and key of anything wrong.
     """
-    return _load_hull_file(_shipped_or_path(name_or_path, hull_file("x").parent, "hull"))
+    return _load_hull_file(shipped_or_path(name_or_path, hull_file("x").parent, "hull"))
 
 
 def load_scenario(name_or_path: str | Path, overrides: dict | None = None) -> Scenario:
@@ -54,7 +56,7 @@ def load_scenario(name_or_path: str | Path, overrides: dict | None = None) -> Sc
         (tables merge key by key, anything else replaces), e.g. ``{"sequence": {"dwell": {"modes": [1]}}}``.
         Values may carry units as in the file (``"12 s"``).
     """
-    path = _shipped_or_path(name_or_path, scenarios_dir(), "scenario")
+    path = shipped_or_path(name_or_path, scenarios_dir(), "scenario")
     doc = read_toml(path, "scenario file")
     source = str(path) if not overrides else f"{path} (with overrides)"
     return scenario_from_dict(merge(doc, overrides or {}), source=source, base_dir=path.parent)

@@ -9,7 +9,6 @@ from pathlib import Path
 
 from virtualrig.constants import DEFAULT_SEGMENTS
 from virtualrig.errors import VirtualrigError
-from virtualrig.paths import hull_file
 
 DEFAULT_HULL = "cort"
 DEFAULT_SCENARIO = "cort-model-air"
@@ -17,7 +16,7 @@ DEFAULT_SCENARIO = "cort-model-air"
 
 def _hull_argument(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("hull", nargs="?", default=None,
-                        help=f"hull file (TOML); default: the shipped '{DEFAULT_HULL}' hull, SSC-306 Table 3-2")
+                        help=f"hull file (TOML) or a shipped hull's name; default: '{DEFAULT_HULL}', SSC-306 Table 3-2")
     parser.add_argument("--segments", type=int, default=DEFAULT_SEGMENTS, metavar="N",
                         help=f"number of rigid segments, at least 10 (default {DEFAULT_SEGMENTS})")
     parser.add_argument("--rigid", action="store_true",
@@ -34,7 +33,13 @@ def _parser() -> argparse.ArgumentParser:
                     "A hull file becomes a segmented MuJoCo model (build), whose modes are checked against "
                     "beam theory (modes).",
         epilog="Example: virtualrig modes scenarios/hulls/c6-s-85a.toml --segments 40 --json")
+    parser.add_argument("--version", action="version", version=f"virtualrig {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    sub.add_parser("scenarios", help="list the shipped scenarios, programmes and hulls (usable by name)",
+                   description="The scenarios, programmes and hull files that ship with virtualrig. Every "
+                               "command that takes one also takes its name, e.g. 'virtualrig run "
+                               "cort-full-scale' or 'virtualrig modes c6-s-85a'.")
 
     p = sub.add_parser("build", help="write the MJCF of a hull",
                        description="Build the segmented MuJoCo model of a hull and write it as MJCF, "
@@ -56,7 +61,7 @@ def _parser() -> argparse.ArgumentParser:
                                    "structural, hydrodynamic, cargo and forward-speed damping by comparing conditions "
                                    "(SSC-306 section 3.3.4), score each against the truth, and write program.json and "
                                    "report.md.")
-    p.add_argument("program", type=Path, help="programme file")
+    p.add_argument("program", help="programme file, or a shipped programme's name (virtualrig scenarios)")
     p.add_argument("--out", type=Path, default=None, metavar="DIR", help="programme folder (default out/NAME)")
     p.add_argument("--rrd", type=Path, default=None, metavar="DIR", help="also write one .rrd recording per condition")
     p.add_argument("--workers", type=int, default=None, metavar="N", help="processes (default: the file's, 2)")
@@ -67,7 +72,7 @@ def _parser() -> argparse.ArgumentParser:
                        description="The analytical forward-speed investigation of SSC-306 section 3.1: the hull in "
                                    "water with the strip-theory speed terms (gyroscopic, transom, speed stiffness), "
                                    "its exact complex modes at each Froude number.")
-    p.add_argument("hull", nargs="?", type=Path, default=None, help=f"hull file (default: {DEFAULT_HULL})")
+    p.add_argument("hull", nargs="?", default=None, help=f"hull file or shipped name (default: {DEFAULT_HULL})")
     p.add_argument("--segments", type=int, default=DEFAULT_SEGMENTS, metavar="N",
                    help=f"rigid segments (default {DEFAULT_SEGMENTS})")
     p.add_argument("--froude", type=float, nargs="+", default=[0.0, 0.05, 0.1, 0.15, 0.2], metavar="FN",
@@ -80,7 +85,8 @@ def _parser() -> argparse.ArgumentParser:
                                    "frequency, its J-factor), the wave and viscous shares of its damping, Townsin's "
                                    "J beside the BEM's, and the midship section's added mass and wave damping over "
                                    "frequency.")
-    p.add_argument("scenario", type=Path, help="scenario file (medium = 'water', with a [condition.water] table)")
+    p.add_argument("scenario", help="scenario file or shipped name (medium = 'water', with a [condition.water] "
+                                    "table)")
     p.add_argument("--bem", action="store_true", help="also compute the BEM J-factors (needs the bem extra)")
     p.add_argument("--out", type=Path, default=None, metavar="DIR", help="write water.json and water.png here")
 
@@ -127,7 +133,7 @@ def _parser() -> argparse.ArgumentParser:
                                    "truth) and figures/ under --out, and optionally a rerun recording.",
                        epilog="Example: virtualrig run scenarios/cort-full-scale.toml --out out/cort --rrd out/cort.rrd")
     p.add_argument("scenario", nargs="?", default=None,
-                   help=f"scenario file (TOML); default: the shipped '{DEFAULT_SCENARIO}'")
+                   help=f"scenario file (TOML) or a shipped scenario's name; default: '{DEFAULT_SCENARIO}'")
     p.add_argument("--out", type=Path, default=None, metavar="DIR", help="output folder (default out/NAME)")
     group = p.add_mutually_exclusive_group()
     group.add_argument("--rrd", type=Path, metavar="FILE", help="also write a rerun recording")
@@ -146,10 +152,10 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _load(args):
-    from virtualrig.description.hull_file import load_hull
+    from virtualrig.api import load_hull
     from virtualrig.model.assembly import build
 
-    hull = load_hull(args.hull if args.hull is not None else hull_file(DEFAULT_HULL))
+    hull = load_hull(args.hull if args.hull is not None else DEFAULT_HULL)
     return build(hull, args.segments, rigid=args.rigid, added_mass_as=args.added_mass)
 
 
@@ -180,10 +186,12 @@ def _quantity(text: str, dimension: str, option: str) -> float:
 
 
 def _cmd_program(args) -> int:
+    from virtualrig.api import shipped_or_path
+    from virtualrig.paths import scenarios_dir
     from virtualrig.studies.program import run_program
     from virtualrig.studies.program_file import load_program
 
-    program = load_program(args.program)
+    program = load_program(shipped_or_path(args.program, scenarios_dir() / "programs", "programme"))
     out = args.out or Path("out") / program.name
     doc = run_program(program, out, rrd_dir=args.rrd, workers=args.workers, reuse=args.reuse)
     print(program.title)
@@ -197,10 +205,10 @@ def _cmd_program(args) -> int:
 
 
 def _cmd_speed_sweep(args) -> int:
-    from virtualrig.description.hull_file import load_hull
+    from virtualrig.api import load_hull
     from virtualrig.studies.speed_sweep import speed_sweep
 
-    hull = load_hull(args.hull if args.hull is not None else hull_file(DEFAULT_HULL))
+    hull = load_hull(args.hull if args.hull is not None else DEFAULT_HULL)
     sweep = speed_sweep(hull, args.froude, args.segments, args.modes)
     header = "mode      " + "".join(f"  Fn={fn:<5.3g}      " for fn in sweep["froude_number"])
     print(f"{hull.title}: damped frequency (Hz) / zeta (%) against Froude number")
@@ -226,7 +234,7 @@ def _write_study(out: Path, name: str, doc: dict, figure) -> None:
 
 
 def _cmd_water(args) -> int:
-    from virtualrig.description.scenario import load_scenario
+    from virtualrig.api import load_scenario
     from virtualrig.studies.water_study import water_study
 
     study = water_study(load_scenario(args.scenario), bem=True if args.bem else None)
@@ -278,11 +286,11 @@ def _split(text: str, option: str) -> list[str]:
 def _cmd_plan(args) -> int:
     from dataclasses import replace
 
+    from virtualrig.api import load_hull
     from virtualrig.description.exciters import catalogue_exciter, seed_exciter
-    from virtualrig.description.hull_file import load_hull
     from virtualrig.excitation.plan import plan_on_hull
 
-    hull = load_hull(args.hull if args.hull is not None else hull_file(DEFAULT_HULL))
+    hull = load_hull(args.hull if args.hull is not None else DEFAULT_HULL)
     if args.rotating:
         template = catalogue_exciter(args.rotating, 0.0)
     else:
@@ -361,12 +369,10 @@ class _Progress:
 
 
 def _cmd_run(args) -> int:
-    from virtualrig.description.scenario import load_scenario
-    from virtualrig.paths import scenarios_dir
+    from virtualrig.api import load_scenario
     from virtualrig.studies.program import run_and_write
 
-    path = args.scenario if args.scenario is not None else scenarios_dir() / f"{DEFAULT_SCENARIO}.toml"
-    scenario = load_scenario(path)
+    scenario = load_scenario(args.scenario if args.scenario is not None else DEFAULT_SCENARIO)
     out = args.out or Path("out") / scenario.name
     doc, ident = run_and_write(scenario, out, _Progress(not args.quiet), rrd=args.rrd, spawn=args.spawn,
                                identify=not args.no_identify)
@@ -416,7 +422,26 @@ def _cmd_identify(args) -> int:
     return 0
 
 
-_COMMANDS = {"identify": _cmd_identify, "run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes,
+def _version() -> str:
+    from virtualrig import __version__
+
+    return __version__
+
+
+def _cmd_scenarios(args) -> int:
+    from virtualrig.io import read_toml
+    from virtualrig.paths import scenarios_dir
+
+    root = scenarios_dir()
+    for heading, folder in (("scenarios", root), ("programmes", root / "programs"), ("hulls", root / "hulls")):
+        print(f"{heading} ({folder}):")
+        for path in sorted(folder.glob("*.toml")):
+            title = read_toml(path, "shipped file").get("title", "")
+            print(f"  {path.stem:24s} {title}")
+    return 0
+
+
+_COMMANDS = {"scenarios": _cmd_scenarios, "identify": _cmd_identify, "run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes,
              "size-exciter": _cmd_size_exciter, "plan": _cmd_plan, "speed-sweep": _cmd_speed_sweep,
              "program": _cmd_program, "water": _cmd_water}
 
