@@ -35,6 +35,9 @@ def test_scenario_runs_cleanly(path):
     for dwell, truth in zip(doc["dwell"], doc["ground_truth"]["dwell"], strict=True):
         assert dwell["steady_state_reached_s"] is not None
         assert truth["purity"] == pytest.approx(dwell["modal_purity"], abs=0.02)
+        # The load cells meet the command within 0.2 % (issue 21; measured at most 9.8e-4, the C6-S-85a's
+        # 6-node dwell).
+        assert max(dwell["force_tracking_error"]) < 0.002
     # Deterministic for its seed: the noise of a phase is reproduced bit for bit.
     again = run_experiment(load_scenario(path)) if path.stem == "cort-model-air" else None
     if again is not None:
