@@ -24,7 +24,9 @@ def frf_figure(exp: Experiment, path: Path) -> Path:
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True)
     for k, x in enumerate(survey["stations"]):
         ax1.loglog(f[band], np.abs(mob[band, k]), lw=0.9, label=f"x = {x:.3g} m")
-        ax2.semilogx(f[band], np.degrees(np.angle(mob[band, k])), lw=0.7)
+        phase = np.degrees(np.angle(mob[band, k]))
+        phase[1:][np.abs(np.diff(phase)) > 180.0] = np.nan  # break the line at each ±180° wrap
+        ax2.semilogx(f[band], phase, lw=0.7)
     for m in survey["modes"]:
         ax1.axvline(m["frequency_hz"], color="k", lw=0.6, ls=":")
         ax1.text(m["frequency_hz"], ax1.get_ylim()[1], "/".join(m["kinds"]), rotation=90, va="top", ha="right",
@@ -32,7 +34,9 @@ def frf_figure(exp: Experiment, path: Path) -> Path:
     ax1.set_ylabel("mobility |v/F| (m/s/N)")
     ax2.set_ylabel("phase (deg)")
     ax2.set_xlabel("frequency (Hz)")
-    ax1.legend(fontsize=7, ncol=3)
+    # Beside the axes, not over the data: and with a fixed place, since matplotlib's "best" search over 10⁵
+    # points costs seconds (and warns).
+    ax1.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax1.set_title(f"{exp.scenario.title}: survey H1 (exponential window σ = "
                   f"{exp.phase('survey').info.exponential_window_per_s:.3g} 1/s)", fontsize=9)
     return _save(fig, path)
