@@ -32,7 +32,7 @@ def exciter_template(scenario: Scenario, hull: Hull):
 def condition_hull(scenario: Scenario, omega: float | None = None, nodes: int | None = None,
                    j: float | None = None) -> tuple[Hull, str]:
     """The hull as tested (``omega``, ``nodes``, ``j``: where the water's coefficients are evaluated and how
-    they are reduced, see :func:`virtualrig.water.water_lines`).
+    they are reduced, see :func:`virtualrig.physics.water.water_lines`).
 
     A rigid hull keeps no structural damping.  In air the water's damping is gone, the added mass rides as
     weights and the support springs get their damping.  The Lewis-form model, where the scenario asks for

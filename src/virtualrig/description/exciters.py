@@ -61,7 +61,7 @@ class MovingMassExciter:
         Damping of that foundation, in N·s/m.
     centering_frequency
         Natural frequency of the slow position (LVDT) loop that keeps the mass centred, in rad/s; None lets
-        the builder choose 10 % of the hull's lowest mode (see :data:`virtualrig.build.CENTRING_FRACTION`).
+        the builder choose 10 % of the hull's lowest mode (see :data:`virtualrig.model.assembly.CENTRING_FRACTION`).
     centering_damping_ratio
         Damping ratio of that loop.
     name

@@ -7,7 +7,7 @@ File format (schema version 1)
 ------------------------------
 Top-level keys: ``schema_version``, ``name``, ``title``, ``notes``, ``illustrative`` and the tables
 ``[dimensions]``, ``[mass]``, ``[stiffness]``, ``[buoyancy]``, ``[damping]``, ``[stations]``, or, for a scale
-model, ``[scaled_from]`` (see :mod:`virtualrig.scaling`).  Every distributed value may be a scalar (uniform
+model, ``[scaled_from]`` (see :mod:`virtualrig.description.scaling`).  Every distributed value may be a scalar (uniform
 form) or a station table (``{ values = [...], unit = "t/m" }`` or a list, at the stations of
 ``[stations].x``).  Values carry units as pint strings; plain numbers are SI.
 """
@@ -44,7 +44,7 @@ class HullDamping:
         Viscous hydrodynamic damping on absolute velocity, in N·s/m².
     hydrodynamic_radiation
         Radiation (wave) damping of the sections, on absolute velocity, in N·s/m²: strip theory's b₃₃(x) at
-        the frequency the model is evaluated at (:mod:`virtualrig.radiation`).  Not read from hull files: the
+        the frequency the model is evaluated at (:mod:`virtualrig.physics.radiation`).  Not read from hull files: the
         water model sets it.
     support_viscous
         Damping of the support springs of an in-air test (SSC-306 section 3.5.5.1), on absolute velocity,
@@ -95,7 +95,7 @@ class Hull:
     source
         The file it was read from.
     scaling
-        For a scale model, the similitude it was derived with (a :class:`virtualrig.scaling.Similitude`).
+        For a scale model, the similitude it was derived with (a :class:`virtualrig.description.scaling.Similitude`).
     published_two_node_hz, published_source
         A published estimate of the 2-node frequency (Hz) and where it is from, to show beside the model.
     """
@@ -182,7 +182,7 @@ class SegmentedHull:
         Shear spring of each joint, in N/m, or None.
     buoyancy, structural_viscous, hydrodynamic_viscous, hydrodynamic_radiation, support_viscous
         Per segment (K, x̄, d): two equal point elements of K/2 each at x̄ ± d that carry the segment's
-        share of the line quantity (see :func:`virtualrig.lines.two_point_equivalent`); K in N/m or N·s/m.
+        share of the line quantity (see :func:`virtualrig.description.lines.two_point_equivalent`); K in N/m or N·s/m.
     """
 
     hull: Hull

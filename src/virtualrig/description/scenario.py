@@ -199,13 +199,13 @@ class Scenario:
     seed
         Sensor-noise seed.
     water
-        The Lewis-form water model (:mod:`virtualrig.water`), or None to keep the hull file's added mass.
+        The Lewis-form water model (:mod:`virtualrig.physics.water`), or None to keep the hull file's added mass.
     support_damping
         In air: the support springs' damping per length, in N·s/m².
     speed
-        Forward speed U, in m/s (in water; :mod:`virtualrig.speed`).
+        Forward speed U, in m/s (in water; :mod:`virtualrig.physics.speed`).
     cargo
-        Cargo and ballast loads (:mod:`virtualrig.cargo`); their mass is taken out of the hull's structural
+        Cargo and ballast loads (:mod:`virtualrig.description.cargo`); their mass is taken out of the hull's structural
         mass, so the displacement is the hull file's.
     hull
         The hull as read from ``hull_file``.  A test program replaces it to vary a condition (cargo,

@@ -38,7 +38,7 @@ class WaterSetup:
         coefficients at its own frequency.
     j_factor
         Where the 3-D reduction comes from: ``"townsin"`` (the empirical Jₙ, flexible modes only) or
-        ``"bem"`` (computed for this hull by capytaine, every mode, :mod:`virtualrig.bem`).
+        ``"bem"`` (computed for this hull by capytaine, every mode, :mod:`virtualrig.physics.bem`).
     mesh
         A hull mesh file for the BEM (any format capytaine reads), or None to mesh the Lewis sections.
     """

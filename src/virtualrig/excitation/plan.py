@@ -423,7 +423,7 @@ def plan_on_hull(hull, mode: int, template, *, n_exciters: int = 3, n_segments: 
     Parameters
     ----------
     hull
-        A :class:`virtualrig.hull.Hull`.
+        A :class:`virtualrig.description.hull.Hull`.
     mode
         SSC-306 flexible mode number (1 = 2-node).
     template

@@ -55,7 +55,7 @@ class RunData:
 
     @property
     def modal_model(self) -> dict:
-        """The model's mode shapes (see :func:`virtualrig.results.modal_model_dict`)."""
+        """The model's mode shapes (see :func:`virtualrig.output.results.modal_model_dict`)."""
         return self.results["modal_model"]
 
     def records(self, flexible_mode: int | str | None = None, held: bool = False) -> list[dict]:

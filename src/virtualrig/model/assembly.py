@@ -65,17 +65,17 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
         in-air test of SSC-306 section 3.5.5.1.
     timestep
         Integration step, in s.  Default: chosen from the model's highest natural frequency and its tenth
-        mode (:func:`virtualrig.modal.recommended_timestep`).
+        mode (:func:`virtualrig.model.timestep.recommended_timestep`).
     exciters
         Exciters to mount on the hull.  Their masses, and their frames', are part of the model and its
         modes (SSC-306 section 3.6.3).  The physics sits on the neutral axis; only the looks stand on deck.
     speed
         Forward speed U, in m/s (in water only): adds the strip-theory speed forces of
-        :mod:`virtualrig.speed` through a compiled passive-force callback.
+        :mod:`virtualrig.physics.speed` through a compiled passive-force callback.
     cargo
-        :class:`virtualrig.cargo.Cargo` loads in the holds.  Each becomes one body per segment it overlaps:
+        :class:`virtualrig.description.cargo.Cargo` loads in the holds.  Each becomes one body per segment it overlaps:
         rigid for solid cargo and ballast, else on a vertical guide with its bed spring, damper and friction.
-        Their mass comes on top of the hull's (use :func:`virtualrig.cargo.make_room` for the same draft).
+        Their mass comes on top of the hull's (use :func:`virtualrig.description.cargo.make_room` for the same draft).
     stations
         Instrument stations (m): each gets a site with an accelerometer and a position sensor.  Every bending
         hinge gets angle and rate sensors (the dynamometers), every exciter a load cell and a stroke sensor.

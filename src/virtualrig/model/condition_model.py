@@ -114,7 +114,7 @@ def mode_count(hull_model: HullModel) -> int:
 
 
 def bem_added_mass(scenario: Scenario):
-    """The capytaine segment added-mass matrices of the condition's hull (:mod:`virtualrig.bem`), or None
+    """The capytaine segment added-mass matrices of the condition's hull (:mod:`virtualrig.physics.bem`), or None
     where the scenario's J-factors are Townsin's."""
     water = scenario.water
     if water is None or water.j_factor != "bem":

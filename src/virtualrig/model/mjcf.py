@@ -6,7 +6,7 @@ The model is a chain of N rigid segments along x in the vertical (x–z) plane:
 * each later segment hangs on a bending hinge at its aft end, with the joint's bending spring and
   Kelvin–Voigt damper, and optionally a shear slide (Timoshenko girder);
 * each segment rests on two buoyancy springs to ground at x̄ ± d, which carry its heave stiffness, static
-  moment and waterplane pitch stiffness (:func:`virtualrig.lines.two_point_equivalent`).  They are
+  moment and waterplane pitch stiffness (:func:`virtualrig.description.lines.two_point_equivalent`).  They are
   site-attached ``general`` actuators with an affine bias F₀ − k z − c ż: an exactly vertical spring that
   writes into ``qfrc_actuator`` and so leaves each hinge's ``qfrc_spring`` equal to its bending moment
   (docs/design.md).  F₀ carries the weight of everything on the segment, so the hull rests undeformed at z = 0;
@@ -229,9 +229,9 @@ def build_mjcf(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = 
         Exciters to mount on the hull.  Their masses, and their frames', are part of the model and its
         modes (SSC-306 section 3.6.3).  The physics sits on the neutral axis; only the looks stand on deck.
     cargo
-        :class:`virtualrig.cargo.Cargo` loads in the holds.  Each becomes one body per segment it overlaps:
+        :class:`virtualrig.description.cargo.Cargo` loads in the holds.  Each becomes one body per segment it overlaps:
         rigid for solid cargo and ballast, else on a vertical guide with its bed spring, damper and friction.
-        Their mass comes on top of the hull's (use :func:`virtualrig.cargo.make_room` for the same draft).
+        Their mass comes on top of the hull's (use :func:`virtualrig.description.cargo.make_room` for the same draft).
     stations
         Instrument stations (m): each gets a site with an accelerometer and a position sensor.  Every bending
         hinge gets angle and rate sensors (the dynamometers), every exciter a load cell and a stroke sensor.

@@ -111,7 +111,8 @@ def write_figures(exp: Experiment, out_dir: str | Path) -> list[Path]:
 
 
 def speed_sweep_figure(sweep: dict, path: Path) -> Path:
-    """Frequency and damping of each flexible mode against Froude number (from :func:`virtualrig.speed.speed_sweep`)."""
+    """Frequency and damping of each flexible mode against Froude number (from
+    :func:`virtualrig.studies.speed_sweep.speed_sweep`)."""
     fn = np.array(sweep["froude_number"])
     fig, (ax_f, ax_z) = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
     for row in sweep["modes"]:

@@ -65,7 +65,7 @@ class UniformBeam:
 
     @classmethod
     def from_hull(cls, hull) -> UniformBeam | None:
-        """The continuous girder of a uniform hull (a :class:`virtualrig.hull.Hull`), or None if it is not
+        """The continuous girder of a uniform hull (a :class:`virtualrig.description.hull.Hull`), or None if it is not
         uniform."""
         if not hull.is_uniform:
             return None

@@ -2,7 +2,7 @@
 
 No mujoco here.  Strip theory gives each section its 2-D added mass; the water around a real hull also flows
 along it and round its ends, which lowers the added mass of every mode, and the more so the more nodes the
-mode has.  Townsin's empirical Jₙ (:func:`virtualrig.water.townsin_j_factor`) is the usual estimate.  This
+mode has.  Townsin's empirical Jₙ (:func:`virtualrig.physics.water.townsin_j_factor`) is the usual estimate.  This
 module computes the reduction instead, for the hull as the rig models it:
 
 1. **Mesh** (:func:`lewis_hull_mesh`): the immersed hull made of the same Lewis sections the strip theory

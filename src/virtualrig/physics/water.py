@@ -16,14 +16,14 @@ Model and its limits
   ω²B/(2g) ≈ 5, and higher modes are further out.  Radiation (wave) damping vanishes in the same limit.
 * **Radiation** (``radiation = true``): the added mass m₃₃(x, ω) and the wave damping b₃₃(x, ω) of every
   section at the frequency ω the model is evaluated at, from the Ursell–Tasai multipole solution
-  (:mod:`virtualrig.radiation`).  A time-domain model carries constant coefficients, so frequency
+  (:mod:`virtualrig.physics.radiation`).  A time-domain model carries constant coefficients, so frequency
   dependence is honoured by evaluating them at each measured mode's own frequency (the experiment builds
-  one model per mode, :func:`virtualrig.experiment.mode_model`), not by a Cummins memory model: each dwell
+  one model per mode, :func:`virtualrig.model.condition_model.evaluated_condition`), not by a Cummins memory model: each dwell
   and decay is then exact at its frequency, and the survey (a sweep) runs on the model evaluated at the
   J-factor's mode.  The J-factor reduces the added mass only; the damping is strip theory's own.
 * **3-D reduction** (J-factor): Townsin's fit for ship forms, as quoted in ship-vibration texts,
   Jₙ = 1.02 − 3 (1.2 − 1/n) B/L for the n-node mode, or (``j_factor = "bem"``) each mode's own from a
-  boundary-element solution of the hull (:mod:`virtualrig.bem`).  One segmented model carries one
+  boundary-element solution of the hull (:mod:`virtualrig.physics.bem`).  One segmented model carries one
   added-mass distribution, so one mode's J is applied to all, unless ``per_mode`` gives every measured mode
   its own model.  A single-J run reports, in ``results.json`` (``water_j_check``), every dwelt mode's
   frequency in a model carrying that mode's own J, beside the run's: the size of that simplification.

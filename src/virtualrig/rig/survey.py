@@ -83,7 +83,7 @@ def distinct_frequencies(modal: ModalModel, n: int, tol: float = 0.005) -> list[
     """The first n distinct hull frequencies (Hz), merging modes within ``tol`` (a uniform hull's heave and
     pitch), each with the mode indices it stands for.
 
-    The complex modes' |λ|/2π (:attr:`~virtualrig.modal.ModalModel.peak_frequency_hz`): where the survey's
+    The complex modes' |λ|/2π (:attr:`~virtualrig.model.modal.ModalModel.peak_frequency_hz`): where the survey's
     mobility peaks, also when the speed terms or heavy damping couple modes."""
     out: list[tuple[float, list[int]]] = []
     order = sorted(modal.hull_modes, key=lambda m: modal.peak_frequency_hz[m])

@@ -11,7 +11,7 @@ then separates the damping by comparing conditions, the way the report intends:
 * ``forward_speed`` = with speed less stationary;
 
 and scores each against the configured truth, the uncoupled ζ of the corresponding mechanisms in the model
-(:attr:`virtualrig.modal.ModalModel.zeta_by_mechanism`).  Where a component cannot be separated by the
+(:attr:`virtualrig.model.modal.ModalModel.zeta_by_mechanism`).  Where a component cannot be separated by the
 programme as designed, the verdict says why (a mode that changed between the conditions, amplitude-
 dependent damping measured at one amplitude, no linear truth) and what would fix it.
 

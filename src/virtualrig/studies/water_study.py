@@ -1,7 +1,7 @@
 """What the water does to each mode of a condition, before any run: ``virtualrig water SCENARIO``.
 
 For a scenario in water with a ``[condition.water]`` table it builds, for the rigid-body modes and the dwell
-modes, the model each would be measured on (:func:`virtualrig.experiment.evaluated_condition`), and reports
+modes, the model each would be measured on (:func:`virtualrig.model.condition_model.evaluated_condition`), and reports
 per mode: the frequency the coefficients are evaluated at, Townsin's J and (with the ``bem`` extra) the
 BEM's, the wave (radiation) and viscous shares of ζ, and how far the survey's single model puts the mode.
 Beside it, the midship section's m₃₃(ω) and b₃₃(ω) over frequency with the modes marked.
