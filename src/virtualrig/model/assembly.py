@@ -53,32 +53,15 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
 
     Parameters
     ----------
-    hull
-        The hull description.
-    n_segments
-        Number of rigid segments N ≥ 10.
-    rigid
-        Build the rigid-hull variant: segments welded, only heave and pitch free.
-    added_mass_as
-        ``"inertia"``: the added mass is part of each segment's inertia (the in-water condition with the
-        hull file's added mass); ``"weights"``: a separate weight body on each segment carries it, as in the
-        in-air test of SSC-306 section 3.5.5.1.
+    hull, n_segments, rigid, added_mass_as, exciters, stations, cargo
+        As for :func:`~virtualrig.model.mjcf.build_mjcf`.
     timestep
         Integration step, in s.  Default: chosen from the model's highest natural frequency and its tenth
         mode (:func:`virtualrig.model.timestep.recommended_timestep`).
-    exciters
-        Exciters to mount on the hull.  Their masses, and their frames', are part of the model and its
-        modes (SSC-306 section 3.6.3).  The physics sits on the neutral axis; only the looks stand on deck.
     speed
         Forward speed U, in m/s (in water only): adds the strip-theory speed forces of
-        :mod:`virtualrig.physics.speed` through a compiled passive-force callback.
-    cargo
-        :class:`virtualrig.description.cargo.Cargo` loads in the holds.  Each becomes one body per segment it overlaps:
-        rigid for solid cargo and ballast, else on a vertical guide with its bed spring, damper and friction.
-        Their mass comes on top of the hull's (use :func:`virtualrig.description.cargo.make_room` for the same draft).
-    stations
-        Instrument stations (m): each gets a site with an accelerometer and a position sensor.  Every bending
-        hinge gets angle and rate sensors (the dynamometers), every exciter a load cell and a stroke sensor.
+        :mod:`virtualrig.physics.speed` through a compiled passive-force callback
+        (:mod:`virtualrig.model.speed_forces`).
     """
     hull_model = build_mjcf(hull, n_segments, rigid=rigid, added_mass_as=added_mass_as, exciters=exciters,
                             stations=stations, cargo=cargo)
