@@ -12,6 +12,16 @@ from virtualrig.paths import scenarios_dir
 HULLS_DIR = scenarios_dir() / "hulls"
 SHIPPED_HULLS = sorted(p.stem for p in HULLS_DIR.glob("*.toml"))
 
+#: Fixtures that run a whole default-size scenario or programme: every test using one is in the slow lane
+#: (``pytest -m "not slow"`` is the fast lane, under two minutes; CI runs everything).
+WHOLE_RUN_FIXTURES = {"clean_run", "reduced"}
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if WHOLE_RUN_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.slow)
+
 
 @pytest.fixture(scope="session")
 def cort():

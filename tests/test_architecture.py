@@ -164,3 +164,11 @@ def test_version_without_loading_mujoco_and_the_api_on_first_use():
             "print(virtualrig.__version__)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip()
+
+
+def test_every_module_imports():
+    """The fast lane touches every module: each imports on its own (optional capytaine aside, which
+    :mod:`virtualrig.physics.bem` loads only when a BEM is asked for)."""
+    code = ("import importlib\n"
+            f"for m in {sorted(MODULES)!r}:\n    importlib.import_module(m)\n")
+    subprocess.run([sys.executable, "-c", code], check=True)

@@ -27,6 +27,7 @@ def _prism(length: float, beam: float, draught: float) -> Hull:
                    structural_mass=LineProperty.uniform(1.0), added_mass=LineProperty.uniform(0.0))
 
 
+@pytest.mark.slow
 def test_a_long_prism_has_strip_theorys_added_mass_amidships():
     """Far from the ends of a prism 60 beams long the flow is two-dimensional: the heave force per length on
     the middle segment under uniform heave is the Lewis section's πρB²/8 (semicircle) within 0.5 % (after
@@ -66,6 +67,7 @@ def test_strip_matrix_moments_are_exact_for_a_linear_distribution():
     assert not matrix[:2, 2:].any()
 
 
+@pytest.mark.slow
 def test_bem_j_factors_of_the_cort_model_meet_townsin_for_the_low_modes():
     """Through the experiment's own path (per-mode models): the capytaine J of the 2- and 3-node modes within
     5 % of Townsin's empirical Jₙ (an independent fit to ship data; this hull is a prism with flat ends, and

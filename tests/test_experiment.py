@@ -121,6 +121,7 @@ def test_noise_is_reproducible_bit_for_bit_at_a_seed():
     np.testing.assert_allclose(np.std(noise, axis=0) / np.std(values, axis=0), 0.1, rtol=0.1)
 
 
+@pytest.mark.slow
 def test_exciter_limit_hit_is_reported_in_results_and_on_stderr(tmp_path, capsys):
     doc = edited(BASE, {"sequence": {"dwell": {"modes": [1], "amplitude": "4 mm"}, "survey": {"duration": "5 s"},
                                      "decay": {"cycles": 3}}})
@@ -282,10 +283,10 @@ def test_the_stop_holds_each_mass_without_a_shock_and_no_phase_breaks_a_limit(cl
         dwell, decay = exp.phase(f"dwell_{mode}"), exp.phase(f"decay_{mode}")
         first_cycle = decay.times < 1.0 / decay.info.frequency_hz
         assert dwell.info.stop_s <= dwell.info.hold_complete_s < dwell.info.stop_s + 0.5 / dwell.info.frequency_hz
-        for e in exp.hull_model.exciters:
-            column = exp.channel_index(f"force_{e.index}")
-            driven = np.abs(dwell.values[(dwell.times >= dwell.info.record_start_s)
-                                         & (dwell.times < dwell.info.stop_s), column]).max()
+        recorded = (dwell.times >= dwell.info.record_start_s) & (dwell.times < dwell.info.stop_s)
+        columns = [exp.channel_index(f"force_{e.index}") for e in exp.hull_model.exciters]
+        driven = np.abs(dwell.values[np.ix_(recorded, columns)]).max()  # the dwell's largest exciter force
+        for e, column in zip(exp.hull_model.exciters, columns, strict=True):
             caught = np.abs(decay.values[first_cycle, column]).max()
             assert caught < e.spec.force_rating
             assert caught < 1.2 * driven, (mode, e.index, caught, driven)

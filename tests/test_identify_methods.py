@@ -216,6 +216,7 @@ def test_distribution_on_an_asymmetric_hull_puts_aft_damping_aft():
     assert min(out["resolution"]) > 0.9
 
 
+@pytest.mark.slow
 def test_distribution_from_a_rig_run_puts_aft_damping_aft(tmp_path):
     """The same asymmetric hull, aft-third damping 10⁵ N·s/m², now through a whole rig run in water (survey,
     dwell and decay of modes 1 to 5, noise-free) and identification from the written files: the decays' ζ

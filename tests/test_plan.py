@@ -61,6 +61,7 @@ def sim_purity(hull_model, modal, plan, cycles=10):
     return energy[list(hull).index(plan.mode_index)] / energy.sum(), traj, window
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mode", [2, 4])
 def test_simulated_purity_agrees_with_the_linear_prediction(cort3, mode):
     hull_model, modal, linear, exciters = cort3
@@ -98,6 +99,7 @@ def test_hull_force_is_the_reaction_of_the_moving_mass(cort3):
     assert error < 0.01
 
 
+@pytest.mark.slow
 def test_five_optimised_exciters_purify_modes_one_to_five(cort):
     """Shipped CORT damping is Kelvin–Voigt (ζ grows with ω: 1.8 % at the 2-node, 26 % at the 6-node mode),
     so the highest modes stand less above their neighbours; with light damping all reach 0.99."""
@@ -110,6 +112,7 @@ def test_five_optimised_exciters_purify_modes_one_to_five(cort):
             assert plan.modal_purity >= least, (mode, plan.modal_purity)
 
 
+@pytest.mark.slow
 def test_purity_grows_with_the_number_of_exciters(cort):
     report = plan_on_hull(cort, 3, seed_exciter(), n_exciters=3, optimise=True, growth=True)
     purities = [p for _, p, _ in report.purity_growth]

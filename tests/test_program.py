@@ -257,6 +257,7 @@ def test_in_water_modal_model_and_simulation_agree(reduced):
         assert all(abs(m["frequency_hz"] / m["model_frequency_hz"] - 1) < 0.005 for m in survey), (name, survey)
 
 
+@pytest.mark.slow
 def test_programme_writes_one_recording_per_condition(tmp_path):
     """--rrd DIR: each condition's rerun recording, written by its own worker process (a rigid model: fast)."""
     program = """schema_version = 1

@@ -63,6 +63,7 @@ def test_pressure_damping_equals_the_radiated_wave_energy(beam, draught, sigma, 
     assert r.residual < 0.01
 
 
+@pytest.mark.slow
 def test_added_mass_and_damping_satisfy_kramers_kronig_for_a_semicircle():
     """Causality: m(ω) − m(∞) = (2/π) PV ∫₀^∞ b(s)/(s² − ω²) ds, with m(∞) the Lewis value.
 
@@ -119,6 +120,7 @@ def test_rigid_heave_model_sits_at_its_own_frequency_with_the_sections_wave_damp
     assert zeta_radiation > 0.1  # the waves matter at a ship model's heave frequency
 
 
+@pytest.mark.slow
 def test_water_command_tabulates_each_modes_own_model_and_draws_the_section(tmp_path, capsys):
     """`virtualrig water`: the waves damp the model's rigid-body modes and not its vibration; the survey's
     model, evaluated at the 2-node mode with the scenario's (BEM) J, is that mode's own model exactly."""

@@ -75,6 +75,7 @@ def test_speed_terms_conserve_energy_but_for_the_transom(cort):
     np.testing.assert_allclose(c_t + c_t.T, 0.0, atol=1e-12 * np.abs(c_t).max())
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("froude", [0.15])
 def test_modal_model_and_simulation_agree_on_the_speed_shift(cort, froude):
     """At Fn = 0.15 the exact complex 2-node mode of the linear model (gyroscopic, circulatory and transom

@@ -178,11 +178,10 @@ def test_per_mode_j_check_reports_the_single_j_simplification(radiation):
     from virtualrig.description.scenario import load_scenario
     from virtualrig.model.condition_model import per_mode_j_check
     from virtualrig.paths import scenarios_dir
-    from virtualrig.rig.experiment import setup_experiment
 
     scenario = dataclasses.replace(load_scenario(scenarios_dir() / "cort-full-scale.toml"),
                                    water=WaterSetup(area_coefficient=0.926, radiation=radiation))
-    rows = per_mode_j_check(setup_experiment(scenario))
+    rows = per_mode_j_check(scenario)
     cort = scenario.hull
     beam = cort.buoyancy_spring.values[0] / (RHO * 9.80665)
     m2d = lewis_added_mass(beam, cort.draught, 0.926, RHO)

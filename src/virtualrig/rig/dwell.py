@@ -87,7 +87,8 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
                       stations_m=plan.stations.tolist(), survey_frequency_hz=f_survey)
     dwell = make_phase(exp, bench, f"dwell_{mode}", "dwell", mode, chain, dwell_traj, 0.0,
                        chain.limit_events(), info, 2 * index + 1)
-    decay = _decay_after_stop(exp, bench, recorder, mode, index, state, t_stop, f_survey, hold_positions, progress)
+    decay = _decay_after_stop(exp, bench, recorder, mode, index, state, t_stop, f_survey, hold_positions, done,
+                              progress)
     exp.phases += [dwell, decay]
     return dwell, decay
 
@@ -201,7 +202,8 @@ def _stop_at_turning_points(exp: Experiment, bench: ModeModel, recorder: PhaseRe
 
 
 def _decay_after_stop(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder, mode: int, index: int, state,
-                      t_stop: float, f_dwell: float, hold_positions: list[float], progress) -> Phase:
+                      t_stop: float, f_dwell: float, hold_positions: list[float], dwell_steps: int,
+                      progress) -> Phase:
     """The free decay after a dwell at ``f_dwell`` (Hz): the moving masses held where they stopped, no
     command, ``decay_cycles`` periods."""
     sc, hm = exp.scenario, bench.hull_model
@@ -211,7 +213,8 @@ def _decay_after_stop(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder
     decay_duration = min(sc.sequence.decay_cycles * period, sc.sequence.decay_max_duration or np.inf)
     chain = SensorChain(hm, exp.sample_rate)
     nstep = int(round(decay_duration / dt))
-    traj, state = recorder.run(lambda s: np.zeros((len(s), hm.model.nu)), nstep, state, chain, progress)
+    traj, state = recorder.run(lambda s: np.zeros((len(s), hm.model.nu)), nstep, state, chain, progress,
+                               cadence_offset=dwell_steps)
     decay = make_phase(exp, bench, f"decay_{mode}", "decay", mode, chain, traj, t_stop, chain.limit_events(),
                        DecayFacts(frequency_hz=f_dwell, duration_s=decay_duration, stop_s=t_stop), 2 * index + 2)
     hm.set_exciter_state("driven")

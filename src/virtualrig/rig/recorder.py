@@ -39,10 +39,12 @@ class PhaseRecorder:
         self.bench = bench
         self.projector = modal_projector(bench)
 
-    def run(self, control, nstep: int, start, chain: SensorChain, progress=None):
+    def run(self, control, nstep: int, start, chain: SensorChain, progress=None, cadence_offset: int = 0):
+        """Step the bench's model; the truth is recorded every ``chain.q`` steps on one cadence through the
+        phase (and, with ``cadence_offset``, continuing a previous phase's: a decay goes on from its dwell)."""
         hm = self.bench.hull_model
-        traj, final = run(hm, control, nstep, start=start, record_every=chain.q, sensor_sink=chain,
-                          progress=progress)
+        traj, final = run(hm, control, nstep, start=start, record_every=chain.q,
+                          record_offset=cadence_offset + chain.count, sensor_sink=chain, progress=progress)
         return traj, final
 
     def truth(self, traj: Trajectory, t0: float) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:

@@ -107,7 +107,7 @@ def initial_state(hull_model: HullModel, qpos: np.ndarray | None = None, qvel: n
 
 
 def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None = None, record_every: int = 1,
-        progress=None, sensor_sink=None) -> tuple[Trajectory, np.ndarray]:
+        record_offset: int = 0, progress=None, sensor_sink=None) -> tuple[Trajectory, np.ndarray]:
     """Step the model open-loop.
 
     Parameters
@@ -122,6 +122,9 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
         Initial full-physics state (default: rest).
     record_every
         Keep every k-th state.
+    record_offset
+        Steps already taken in this phase by earlier runs: the records stay on the phase's one cadence (the
+        steps k·record_every − 1 counted from the phase's start) however the phase is split into runs.
     progress
         Optional callable ``progress(done_steps, nstep)``.
     sensor_sink
@@ -159,7 +162,8 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
             raise SimulationError(f"the simulation diverged (NaN) at t = {when:.4g} s; "
                                   f"the time step {model.opt.timestep:g} s may be too coarse for the model's "
                                   "highest mode")
-        keep = slice(record_every - 1 - (done % record_every) if done % record_every else record_every - 1, n,
+        taken = record_offset + done
+        keep = slice(record_every - 1 - (taken % record_every) if taken % record_every else record_every - 1, n,
                      record_every)
         times.append(out[keep, 0])
         qpos.append(out[keep, qs])
