@@ -101,3 +101,17 @@ def test_cli_reports_errors_in_one_line_without_traceback(write_toml, capsys):
     assert "at least 10" in capsys.readouterr().err
     assert main(["modes", "no/such/hull.toml"]) == 2
     assert "not found" in capsys.readouterr().err
+
+
+def test_a_directory_or_a_binary_file_is_one_line_error(tmp_path, capsys):
+    binary = tmp_path / "hull.toml"
+    binary.write_bytes(bytes(range(256)))
+    for path, words in ((tmp_path, "got a directory"), (binary, "UTF-8")):
+        assert main(["modes", str(path)]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith("error: ") and err.count("\n") == 1 and words in err and "Traceback" not in err
+
+
+def test_too_many_segments_are_refused_at_once(capsys):
+    assert main(["modes", "cort", "--segments", "1000"]) == 2
+    assert "at most 200" in capsys.readouterr().err

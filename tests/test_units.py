@@ -43,3 +43,16 @@ def test_wrong_dimension_is_an_error_naming_the_key():
 def test_unparsable_values_are_errors(bad):
     with pytest.raises(InputError):
         to_si(bad, "length")
+
+
+@pytest.mark.parametrize("text", ["9**9**9 m", "2**100000 N", "1 m**13", "3 m**(2**40)", "1 m ^ 99", "1" * 201 + " m"])
+def test_oversized_powers_and_strings_are_refused_before_pint_computes_them(text):
+    """pint computes integer powers exactly: "9**9**9 m" ran for minutes, "2**100000 N" overflowed."""
+    with pytest.raises(InputError, match="at most"):
+        to_si(text, "length", source="f.toml", key="a.b")
+
+
+def test_ordinary_powers_still_parse():
+    assert to_si("5 N*s/m**2", "damping_per_length") == pytest.approx(5.0)
+    assert to_si("4 m^2", "area") == pytest.approx(4.0)
+    assert to_si("2 ft**2", "area") == pytest.approx(2 * 0.3048**2)

@@ -19,6 +19,11 @@ STEEL_DENSITY = 7850.0
 MIN_SEGMENTS = 10
 """SSC-306 section 3.5.1: at least ten segments make a segmented model meaningful."""
 
+MAX_SEGMENTS = 200
+"""The most segments a model may have.  With Kelvin–Voigt joint damping the time step falls as N⁴ (README,
+performance): 100 segments need 1.6 × 10⁻⁵ s, 200 about 10⁻⁶ s, so a run would take days; the modal analysis
+of more is no longer quick either."""
+
 DEFAULT_SEGMENTS = 20
 """Segments of a model when nothing says otherwise: the 2- to 6-node modes of a uniform hull within 0.05 % of
 the continuous beam (README, "measured against theory")."""

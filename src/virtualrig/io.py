@@ -69,6 +69,13 @@ def read_toml(path: str | Path, what: str) -> dict:
         return tomllib.loads(Path(path).read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise InputError(f"{what} not found", source=str(path)) from None
+    except IsADirectoryError:
+        raise InputError(f"must be a {what}, got a directory", source=str(path)) from None
+    except PermissionError:
+        raise InputError(f"{what} cannot be read: permission denied", source=str(path)) from None
+    except UnicodeDecodeError as exc:
+        raise InputError(f"must be a {what} in UTF-8 text, got bytes that are not ({exc.reason} at byte "
+                         f"{exc.start})", source=str(path)) from None
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"is not valid TOML: {exc}", source=str(path)) from None
 

@@ -14,6 +14,7 @@ s²/m), the mass unit is read as its weight under standard gravity g₀ = 9.8066
 
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 
 import numpy as np
@@ -93,7 +94,30 @@ def to_si(value: object, dimension: str, *, source: str | None = None, key: str 
     return result
 
 
+#: The largest power a quantity string may raise anything to, and its longest length: pint computes integer
+#: powers exactly, so "9**9**9 m" would run for minutes and "2**100000 N" overflow; no unit needs more.
+MAX_EXPONENT = 12
+MAX_QUANTITY_LENGTH = 200
+_POWER = re.compile(r"\*\*|\^")
+_EXPONENT = re.compile(r"\s*\(?\s*([-+]?\s*\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*\)?")
+
+
+def _check_powers(text: str, source: str | None, key: str | None) -> None:
+    """Refuse, before pint sees it, a quantity string that is too long or raises to a power that is not a
+    plain number of at most :data:`MAX_EXPONENT` (a power tower included)."""
+    if len(text) > MAX_QUANTITY_LENGTH:
+        raise InputError(f"must be a quantity of at most {MAX_QUANTITY_LENGTH} characters, got {len(text)}",
+                         source=source, key=key)
+    for match in _POWER.finditer(text):
+        exponent = _EXPONENT.match(text, match.end())
+        tower = exponent is not None and _POWER.match(text, exponent.end()) is not None
+        if exponent is None or tower or abs(float(exponent.group(1).replace(" ", ""))) > MAX_EXPONENT:
+            raise InputError(f"must be a quantity whose powers are plain numbers of at most {MAX_EXPONENT}, "
+                             f"got {text!r}", source=source, key=key)
+
+
 def _parse_quantity(text: str, dimension: str, *, source: str | None, key: str | None) -> float:
+    _check_powers(text, source, key)
     ureg = registry()
     target = ureg.Unit(DIMENSIONS[dimension])
     try:

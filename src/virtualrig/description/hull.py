@@ -23,6 +23,7 @@ from virtualrig.constants import (
     DEFAULT_LENGTH_TO_BEAM,
     DEFAULT_LENGTH_TO_DEPTH,
     DEFAULT_SEGMENTS,
+    MAX_SEGMENTS,
     MIN_SEGMENTS,
 )
 from virtualrig.description.lines import LineProperty, two_point_equivalent
@@ -246,6 +247,9 @@ def segment(hull: Hull, n_segments: int = DEFAULT_SEGMENTS) -> SegmentedHull:
     if n_segments < MIN_SEGMENTS:
         raise InputError(f"segment count must be at least {MIN_SEGMENTS} (SSC-306 section 3.5.1), "
                          f"got {n_segments}")
+    if n_segments > MAX_SEGMENTS:
+        raise InputError(f"segment count must be at most {MAX_SEGMENTS} (the time step falls as N⁴: "
+                         f"virtualrig.constants.MAX_SEGMENTS), got {n_segments}")
     edges = np.linspace(0.0, hull.length, n_segments + 1)
     lo, hi = edges[:-1], edges[1:]
     centres = 0.5 * (lo + hi)

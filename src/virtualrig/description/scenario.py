@@ -78,7 +78,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal, get_args
 
-from virtualrig.constants import DEFAULT_SEGMENTS, MIN_SEGMENTS
+from virtualrig.constants import DEFAULT_SEGMENTS, MAX_SEGMENTS, MIN_SEGMENTS
 from virtualrig.description.cargo import KINDS as CARGO_KINDS
 from virtualrig.description.cargo import Cargo, make_room
 from virtualrig.description.exciters import CATALOGUE
@@ -261,11 +261,13 @@ class _Reader:
             raise self.err(f"must be positive, got {table[name]!r}", dotted)
         return value
 
-    def integer(self, dotted: str, default: int, minimum: int = 0) -> int:
+    def integer(self, dotted: str, default: int, minimum: int = 0, maximum: int | None = None) -> int:
         section, _, name = dotted.rpartition(".")
         value = self.table(section).get(name, default) if section else self.data.get(name, default)
         if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
             raise self.err(f"must be an integer of at least {minimum}, got {value!r}", dotted)
+        if maximum is not None and value > maximum:
+            raise self.err(f"must be an integer of at most {maximum}, got {value!r}", dotted)
         return value
 
     def stations(self, dotted: str, default: tuple[float, ...]) -> tuple[float, ...]:
@@ -332,7 +334,7 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
     hull_file = (Path(base_dir) / str(hull_table["file"])).resolve()
     hull = load_hull(hull_file)
     r.length = hull.length
-    segments = r.integer("hull.segments", DEFAULT_SEGMENTS, minimum=MIN_SEGMENTS)
+    segments = r.integer("hull.segments", DEFAULT_SEGMENTS, minimum=MIN_SEGMENTS, maximum=MAX_SEGMENTS)
     rigid = hull_table.get("rigid", False)
     if not isinstance(rigid, bool):
         raise r.err(f"must be true or false, got {rigid!r}", "hull.rigid")
