@@ -102,8 +102,19 @@ def toml_text(doc: dict) -> str:
     lines: list[str] = []
     _table(doc, [], lines)
     text = "\n".join(lines).lstrip("\n") + "\n"
-    assert tomllib.loads(text) == doc, "the TOML writer lost something"
+    assert _same(tomllib.loads(text), doc), "the TOML writer lost something"
     return text
+
+
+def _same(a, b) -> bool:
+    """Equality of parsed documents, NaN equal to NaN."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
+    if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
+        return True
+    return a == b
 
 
 def scenario_file(tmp: Path, doc: dict | str, name: str = "test.toml") -> Path:

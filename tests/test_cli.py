@@ -91,3 +91,21 @@ def test_version_and_the_shipped_files_by_name(capsys):
     assert main(["run", "no-such-scenario"]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: scenario 'no-such-scenario'") and "cort-model-air" in err and err.count("\n") == 1
+
+
+@pytest.mark.parametrize("argv", [["modes", "--modes", "-3"], ["program", "cort-model", "--workers", "0"],
+                                  ["speed-sweep", "--out", "FILE"], ["run", "--out", "FILE"], ["build", "-o", "."]])
+def test_bad_options_are_one_line_errors_naming_the_option(argv, tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "FILE").write_text("not a folder")
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: command line, option '-") and err.count("\n") == 1
+
+
+def test_a_rotating_exciter_below_its_range_is_a_warning_not_a_crash(capsys):
+    """TMB-5000 delivers no force at the CORT's 2-node 0.28 Hz: said plainly (it was a ZeroDivisionError)."""
+    assert main(["plan", "--mode", "1", "--rotating", "TMB-5000", "--json"]) == 0
+    captured = capsys.readouterr()
+    assert "can deliver no force" in captured.err
+    assert all(e["force_margin"] is None for e in json.loads(captured.out)["exciters"])

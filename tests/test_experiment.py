@@ -304,3 +304,27 @@ def test_an_over_driven_dwell_saturates_its_servo_and_says_so(tmp_path, capsys):
     assert "LIMIT: dwell_3: exciter" in capsys.readouterr().err
     limits = json.loads((tmp_path / "out" / "results.json").read_text())["limits"]
     assert any(e["phase"] == "dwell_3" and e["kind"] == "force" and e["margin"] <= 0.001 for e in limits)
+
+
+@pytest.mark.parametrize(("edit", "key"), [
+    ({"instruments": {"snr_db": float("nan")}}, "instruments.snr_db"),
+    ({"instruments": {"snr_db": DELETE, "acceleration_noise_density": "-1e-4 m/s**2/Hz**0.5"}},
+     "instruments.acceleration_noise_density"),
+    ({"sequence": {"survey": {"f_start": "20 Hz", "f_stop": "5 Hz"}}}, "sequence.survey.f_stop"),
+    ({"hull": {"segments": 1000}}, "hull.segments"),
+    ({"exciters": {"stroke": "9**9**9 mm"}}, "exciters.stroke"),
+])
+def test_nonsense_is_refused_before_anything_runs(tmp_path, edit, key):
+    path = scenario_file(tmp_path, edited(BASE, edit))
+    with pytest.raises(InputError) as info:
+        load_scenario(path)
+    assert str(path) in str(info.value) and f"key '{key}'" in str(info.value) and "\n" not in str(info.value)
+
+
+def test_a_sample_rate_below_the_survey_band_is_refused_before_the_run(tmp_path):
+    """It was an IndexError after the whole run."""
+    from virtualrig.rig.experiment import setup_experiment
+
+    path = scenario_file(tmp_path, edited(BASE, {"instruments": {"sample_rate": "1 Hz"}}))
+    with pytest.raises(InputError, match=r"key 'instruments.sample_rate': must be at least .* Hz"):
+        setup_experiment(load_scenario(path))

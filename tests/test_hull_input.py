@@ -115,3 +115,18 @@ def test_a_directory_or_a_binary_file_is_one_line_error(tmp_path, capsys):
 def test_too_many_segments_are_refused_at_once(capsys):
     assert main(["modes", "cort", "--segments", "1000"]) == 2
     assert "at most 200" in capsys.readouterr().err
+
+
+def test_a_hull_without_positive_frequencies_is_a_clear_error(write_toml, capsys):
+    """A mass of 1e30 kg/m leaves no positive frequency: one line, not a ZeroDivisionError."""
+    doc = edited(tomllib.loads(GOOD), {"mass": {"structural_per_length": "1e30 kg/m"}}, must_exist=True)
+    assert main(["modes", str(write_toml(toml_text(doc)))]) == 2
+    err = capsys.readouterr().err
+    assert "frequencies are not positive" in err and err.count("\n") == 1
+
+
+def test_nan_in_a_station_table_with_a_unit_is_refused(write_toml):
+    doc = edited(tomllib.loads(GOOD), {"stations": {"x": [0, 100]},
+                                       "mass": {"structural_per_length": {"values": [50, float("nan")], "unit": "t/m"}}})
+    with pytest.raises(InputError, match="finite"):
+        load_hull(write_toml(toml_text(doc)))

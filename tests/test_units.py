@@ -56,3 +56,18 @@ def test_ordinary_powers_still_parse():
     assert to_si("5 N*s/m**2", "damping_per_length") == pytest.approx(5.0)
     assert to_si("4 m^2", "area") == pytest.approx(4.0)
     assert to_si("2 ft**2", "area") == pytest.approx(2 * 0.3048**2)
+
+
+def test_results_files_are_strict_json(tmp_path):
+    """No bare NaN in an output file: a non-finite value is written as null."""
+    import json
+
+    import numpy as np
+
+    from virtualrig.io import write_json_atomic
+
+    path = write_json_atomic(tmp_path / "r.json", {"a": float("nan"), "b": [1.0, np.float64("inf")],
+                                                   "c": np.array([2.0, np.nan])})
+    text = path.read_text()
+    assert "NaN" not in text and "Infinity" not in text
+    assert json.loads(text) == {"a": None, "b": [1.0, None], "c": [2.0, None]}

@@ -334,9 +334,10 @@ def _cmd_plan(args) -> int:
     print(f"  {'x (m)':>9} {'force (N)':>12} {'stroke DA (m)':>14} {'force use':>10} {'stroke use':>11}")
     for e in doc["exciters"]:
         use_s = "" if e["stroke_margin"] is None else f"{100 * (1 - e['stroke_margin']):.1f}%"
+        use_f = "no force" if e["force_margin"] is None else f"{100 * (1 - e['force_margin']):.1f}%"
         flag = "  OVER LIMIT" if e["force_limit_exceeded"] or e["stroke_limit_exceeded"] else ""
         print(f"  {e['x_m']:9.4g} {e['force_amplitude_N']:12.4g} {e['stroke_m']:14.4g} "
-              f"{100 * (1 - e['force_margin']):9.1f}% {use_s:>11}{flag}")
+              f"{use_f:>10} {use_s:>11}{flag}")
     for g in doc["purity_vs_exciters"]:
         print(f"  optimised with {g['exciters']} exciter(s): purity {g['modal_purity']:.5f} at "
               + ", ".join(f"{x:.4g}" for x in g["stations_m"]) + " m")
@@ -446,10 +447,30 @@ _COMMANDS = {"scenarios": _cmd_scenarios, "identify": _cmd_identify, "run": _cmd
              "program": _cmd_program, "water": _cmd_water}
 
 
+def _check_options(args) -> None:
+    """The options' own ranges and the output paths, before anything is built or run."""
+    from virtualrig.errors import InputError
+
+    def refuse(option: str, message: str) -> None:
+        raise InputError(message, source="command line", key=option)
+
+    for option, least in (("modes", 1), ("workers", 1), ("exciters", 1)):
+        value = getattr(args, option, None)
+        if value is not None and value < least:
+            refuse(f"--{option}", f"must be at least {least}, got {value}")
+    out = getattr(args, "out", None)
+    if out is not None and out.exists() and not out.is_dir():
+        refuse("--out", f"must be a folder, got the file {out}")
+    output = getattr(args, "output", None)
+    if output is not None and output.is_dir():
+        refuse("--output", f"must be a file to write, got the folder {output}")
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status (2 for a virtualrig error)."""
     args = _parser().parse_args(argv)
     try:
+        _check_options(args)
         return _COMMANDS[args.command](args)
     except VirtualrigError as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -30,7 +30,8 @@ class InputError(VirtualrigError, ValueError):
     def __init__(self, message: str, *, source: str | None = None, key: str | None = None):
         self.source = source
         self.key = key
-        where = ", ".join(part for part in (source, f"key '{key}'" if key else None) if part)
+        label = "option" if key and key.startswith("-") else "key"
+        where = ", ".join(part for part in (source, f"{label} '{key}'" if key else None) if part)
         super().__init__(f"{where}: {message}" if where else message)
 
 

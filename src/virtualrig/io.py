@@ -41,8 +41,24 @@ def write_text_atomic(path: str | Path, text: str) -> Path:
 
 
 def write_json_atomic(path: str | Path, document) -> Path:
-    """Write a JSON document (numpy values allowed) whole or not at all."""
-    return write_text_atomic(path, json.dumps(document, indent=2, default=json_default))
+    """Write a JSON document (numpy values allowed) whole or not at all, as strict JSON: a NaN or an
+    infinity, which strict readers refuse, is written as null (no value)."""
+    try:
+        text = json.dumps(document, indent=2, default=json_default, allow_nan=False)
+    except ValueError:  # a non-finite float somewhere: write it as null
+        text = json.dumps(_finite_or_none(json.loads(json.dumps(document, default=json_default))), indent=2,
+                          allow_nan=False)
+    return write_text_atomic(path, text)
+
+
+def _finite_or_none(value):
+    if isinstance(value, float):
+        return value if np.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: _finite_or_none(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_finite_or_none(v) for v in value]
+    return value
 
 
 def write_figure_atomic(figure, path: str | Path, dpi: int = 110) -> Path:

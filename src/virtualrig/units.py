@@ -102,7 +102,7 @@ _POWER = re.compile(r"\*\*|\^")
 _EXPONENT = re.compile(r"\s*\(?\s*([-+]?\s*\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*\)?")
 
 
-def _check_powers(text: str, source: str | None, key: str | None) -> None:
+def check_quantity_text(text: str, source: str | None, key: str | None) -> None:
     """Refuse, before pint sees it, a quantity string that is too long or raises to a power that is not a
     plain number of at most :data:`MAX_EXPONENT` (a power tower included)."""
     if len(text) > MAX_QUANTITY_LENGTH:
@@ -117,7 +117,7 @@ def _check_powers(text: str, source: str | None, key: str | None) -> None:
 
 
 def _parse_quantity(text: str, dimension: str, *, source: str | None, key: str | None) -> float:
-    _check_powers(text, source, key)
+    check_quantity_text(text, source, key)
     ureg = registry()
     target = ureg.Unit(DIMENSIONS[dimension])
     try:

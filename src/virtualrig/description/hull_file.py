@@ -135,8 +135,8 @@ class _Reader:
                 factor = to_si(f"1 {unit}", dimension, source=self.source, key=f"{key}.unit")
                 out = []
                 for v in items:
-                    if isinstance(v, bool) or not isinstance(v, int | float):
-                        raise self.error(f"values with a 'unit' must be plain numbers, got {v!r}", key=key)
+                    if isinstance(v, bool) or not isinstance(v, int | float) or not np.isfinite(v):
+                        raise self.error(f"values with a 'unit' must be finite plain numbers, got {v!r}", key=key)
                     out.append(float(v) * factor)
                 return np.array(out)
         else:

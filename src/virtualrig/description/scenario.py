@@ -78,6 +78,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal, get_args
 
+import numpy as np
+
 from virtualrig.constants import DEFAULT_SEGMENTS, MAX_SEGMENTS, MIN_SEGMENTS
 from virtualrig.description.cargo import KINDS as CARGO_KINDS
 from virtualrig.description.cargo import Cargo, make_room
@@ -87,7 +89,7 @@ from virtualrig.description.hull_file import load_hull
 from virtualrig.description.water_setup import J_FACTOR_SOURCES, WaterSetup
 from virtualrig.errors import InputError, unknown_key_message
 from virtualrig.io import read_toml
-from virtualrig.units import registry, speed_from_froude, to_si
+from virtualrig.units import check_quantity_text, registry, speed_from_froude, to_si
 
 SCHEMA_VERSION = 1
 Medium = Literal["air", "water"]
@@ -397,8 +399,8 @@ def _instrument_setup(r: _Reader, source: str) -> InstrumentSetup:
         if value is not None:
             densities[kind_name] = _density(value, kind_name, source, f"instruments.{key}")
     snr = r.table("instruments").get("snr_db")
-    if snr is not None and (isinstance(snr, bool) or not isinstance(snr, int | float)):
-        raise r.err(f"must be a number of decibels, got {snr!r}", "instruments.snr_db")
+    if snr is not None and (isinstance(snr, bool) or not isinstance(snr, int | float) or not np.isfinite(snr)):
+        raise r.err(f"must be a finite number of decibels, got {snr!r}", "instruments.snr_db")
     centres = r.table("instruments").get("segment_centres", False)
     if not isinstance(centres, bool):
         raise r.err(f"must be true or false, got {centres!r}", "instruments.segment_centres")
@@ -439,6 +441,9 @@ def _sequence(r: _Reader) -> Sequence:
         dwell_amplitude=r.quantity("sequence.dwell.amplitude", "length"),
         dwell_drive_level=_drive_level(r),
         decay_cycles=float(cycles), decay_max_duration=r.quantity("sequence.decay.max_duration", "time"))
+    if sequence.survey_f_start and sequence.survey_f_stop and sequence.survey_f_start >= sequence.survey_f_stop:
+        raise r.err(f"must be above f_start ({sequence.survey_f_start:g} Hz), got {sequence.survey_f_stop:g} Hz",
+                    "sequence.survey.f_stop")
     return sequence
 
 
@@ -581,10 +586,17 @@ _DENSITY_UNITS = {"acceleration": ("acceleration", "m/s**2/Hz**0.5"), "displacem
 def _density(value, kind: str, source: str, key: str) -> float:
     """A noise density: the quantity per √Hz, in SI."""
     unit = _DENSITY_UNITS[kind][1]
-    if isinstance(value, int | float) and not isinstance(value, bool):
-        return float(value)
-    try:
-        q = registry().Quantity(str(value))
-        return float(q.to(unit).magnitude)
-    except Exception:  # pint raises several unrelated types for unparsable text; all are an input error here
-        raise InputError(f"must be a noise density in {unit}, got {value!r}", source=source, key=key) from None
+    if isinstance(value, bool) or not isinstance(value, int | float | str):
+        raise InputError(f"must be a noise density in {unit}, got {value!r}", source=source, key=key)
+    if isinstance(value, str):
+        check_quantity_text(value, source, key)
+        try:
+            density = float(registry().Quantity(value).to(unit).magnitude)
+        except Exception:  # pint raises several unrelated types for unparsable text; all are an input error here
+            raise InputError(f"must be a noise density in {unit}, got {value!r}", source=source, key=key) from None
+    else:
+        density = float(value)
+    if not np.isfinite(density) or density < 0:
+        raise InputError(f"must be a finite, non-negative noise density in {unit}, got {value!r}", source=source,
+                         key=key)
+    return density

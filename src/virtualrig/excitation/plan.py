@@ -90,7 +90,7 @@ class ExciterDemand:
         """JSON form."""
         return {"x_m": self.x, "force_amplitude_N": self.force_amplitude, "stroke_m": self.stroke,
                 "force_limit_N": self.force_limit, "stroke_limit_m": self.stroke_limit,
-                "force_margin": 1 - abs(self.force_amplitude) / self.force_limit,
+                "force_margin": 1 - abs(self.force_amplitude) / self.force_limit if self.force_limit > 0 else None,
                 "stroke_margin": 1 - self.stroke / self.stroke_limit if np.isfinite(self.stroke_limit) else None,
                 "force_limit_exceeded": self.force_exceeded, "stroke_limit_exceeded": self.stroke_exceeded}
 
@@ -481,7 +481,10 @@ def plan_on_hull(hull, mode: int, template, *, n_exciters: int = 3, n_segments: 
     band = (float(modal.frequency_hz[hull_idx[0]]), float(modal.frequency_hz[hull_idx[min(9, len(hull_idx) - 1)]]))
     warnings = local_resonance_warnings(exciters, band)
     for k, d in enumerate(plan.demands):
-        if d.force_exceeded:
+        if d.force_limit <= 0:
+            warnings.append(f"exciter {k} at x = {d.x:.4g} m can deliver no force at {plan.omega / (2 * np.pi):.4g} Hz "
+                            "(below its operating range): this plan cannot be run")
+        elif d.force_exceeded:
             warnings.append(f"exciter {k} at x = {d.x:.4g} m needs {abs(d.force_amplitude):.4g} N, over its force "
                             f"limit of {d.force_limit:.4g} N")
         if d.stroke_exceeded:

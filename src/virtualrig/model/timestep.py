@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg
 
-from virtualrig.errors import SimulationError
+from virtualrig.errors import ModelError, SimulationError
 from virtualrig.model.mjcf import HullModel
 from virtualrig.model.modal import Linearisation, linearise
 
@@ -40,6 +40,10 @@ def recommended_timestep(hull_model: HullModel, kept_modes: int = 10) -> float:
     hull_omega = np.sqrt(np.maximum(scipy.linalg.eigh(lin.stiffness[np.ix_(keep, keep)],
                                                       lin.mass[np.ix_(keep, keep)], eigvals_only=True), 0.0))
     kept = hull_omega[min(kept_modes, len(hull_omega)) - 1]
+    if not (np.isfinite(omega_max) and np.isfinite(kept) and omega_max > 0 and kept > 0):
+        raise ModelError(f"the model's frequencies are not positive and finite (fastest |λ| = {omega_max:.4g} 1/s, "
+                         f"mode {kept_modes}: {kept:.4g} rad/s): check the hull's masses and stiffnesses, or set "
+                         "hull.timestep")
     dt = min(MAX_OMEGA_STEP / omega_max, KEPT_OMEGA_STEP / kept)
     exponent = np.floor(np.log10(dt))
     for mantissa in (8.0, 6.4, 5.0, 4.0, 3.2, 2.5, 2.0, 1.6, 1.25, 1.0):

@@ -24,10 +24,10 @@ from __future__ import annotations
 from virtualrig.constants import SURVEY_MODES
 from virtualrig.description.exciters import local_resonance_warnings
 from virtualrig.description.scenario import Scenario
-from virtualrig.errors import ModelError, SimulationError
+from virtualrig.errors import InputError, ModelError, SimulationError
 from virtualrig.model.condition_model import bem_added_mass, evaluated_condition, per_mode_j_check, survey_key
 from virtualrig.rig.dwell import run_dwell_and_decay, run_rigid_decay
-from virtualrig.rig.instruments import SensorChain, channel_list
+from virtualrig.rig.instruments import ANTI_ALIAS_FRACTION, SensorChain, channel_list
 from virtualrig.rig.records import Experiment
 from virtualrig.rig.survey import distinct_frequencies, run_survey
 
@@ -40,6 +40,11 @@ def setup_experiment(scenario: Scenario) -> Experiment:
     exciters = [e.spec for e in hull_model.exciters]
     rate = scenario.instruments.sample_rate or 5.0 * distinct_frequencies(modal, SURVEY_MODES)[-1][0]
     chain = SensorChain(hull_model, rate)
+    f_top = scenario.sequence.survey_f_stop or 1.25 * distinct_frequencies(main.modal_driven, SURVEY_MODES)[-1][0]
+    if chain.sample_rate < f_top / ANTI_ALIAS_FRACTION:
+        raise InputError(f"must be at least {f_top / ANTI_ALIAS_FRACTION:.4g} Hz, so that the survey's top frequency "
+                         f"({f_top:.4g} Hz) lies below the anti-alias filter at {ANTI_ALIAS_FRACTION:g} of the sample "
+                         f"rate; got {chain.sample_rate:.4g} Hz", source=scenario.source, key="instruments.sample_rate")
     distinct = distinct_frequencies(modal, SURVEY_MODES)
     warnings = local_resonance_warnings(exciters, (distinct[0][0], distinct[-1][0]))
     exp = Experiment(scenario=scenario, main=main, channels=channel_list(hull_model), sample_rate=chain.sample_rate,
