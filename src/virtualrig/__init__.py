@@ -19,12 +19,7 @@ errors derive from :class:`virtualrig.errors.VirtualrigError`.
 
 from __future__ import annotations
 
-from importlib import metadata as _metadata
-
-try:
-    __version__ = _metadata.version("virtualrig")
-except _metadata.PackageNotFoundError:  # a source tree on sys.path without an install
-    __version__ = "0+unknown"
+from virtualrig.version import VERSION as __version__
 
 __all__ = ["__version__", "identify_folder", "load_hull", "load_run", "load_scenario", "run"]
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import signal
 import sys
 from pathlib import Path
 
@@ -466,15 +467,36 @@ def _check_options(args) -> None:
         refuse("--output", f"must be a file to write, got the folder {output}")
 
 
+class _Terminated(Exception):
+    """SIGTERM, raised where the process is, so that it unwinds like an interrupt."""
+
+
+def _on_sigterm(signum, frame):
+    raise _Terminated
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; returns the exit status (2 for a virtualrig error)."""
+    """Run the command line; returns the exit status (2 for a virtualrig error, 130 after SIGINT, 143 after
+    SIGTERM: one line, no traceback; every file is written whole or not at all, and a run folder stopped
+    before its end has no manifest, so it is visibly incomplete)."""
     args = _parser().parse_args(argv)
+    previous = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         _check_options(args)
         return _COMMANDS[args.command](args)
     except VirtualrigError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("error: interrupted (SIGINT); what was being written is incomplete and has no manifest",
+              file=sys.stderr)
+        return 130
+    except _Terminated:
+        print("error: terminated (SIGTERM); what was being written is incomplete and has no manifest",
+              file=sys.stderr)
+        return 143
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

@@ -22,6 +22,7 @@ from virtualrig.identify.methods import (
     pole_fit,
 )
 from virtualrig.io import write_json_atomic
+from virtualrig.manifest import read_manifest, refresh_manifest
 from virtualrig.spectral import h1_estimate, harmonic_amplitudes, mobility_from_accelerance
 
 FILTER_MODES = 5
@@ -336,6 +337,7 @@ def identify_folder(folder) -> dict:
     """Identify a saved run (no simulation): add ``identification`` to its results.json and write the
     figures ``figures/damping.png`` and ``figures/decay_fits.png``."""
     folder = Path(folder)
+    manifest = read_manifest(folder)  # files of different runs, or an unfinished run, are refused here
     data = load_run(folder)
     ident = identify_run(data)
     traces = ident.pop("_decay_traces")
@@ -346,6 +348,8 @@ def identify_folder(folder) -> dict:
     doc = dict(data.results)
     doc["identification"] = ident
     write_json_atomic(folder / "results.json", doc)
+    if manifest is not None:
+        refresh_manifest(folder, "results.json")
     return ident
 
 

@@ -31,9 +31,10 @@ from pathlib import Path
 import numpy as np
 
 from virtualrig.description.scenario import scenario_from_dict
-from virtualrig.errors import VirtualrigError
+from virtualrig.errors import InputError, VirtualrigError
 from virtualrig.identify.pipeline import identify_folder
 from virtualrig.io import write_json_atomic, write_text_atomic
+from virtualrig.manifest import begin_run_folder, read_manifest, scenario_hash, write_manifest
 from virtualrig.output.figures import write_figures
 from virtualrig.output.program_figures import components_figure, damping_frequency_figure
 from virtualrig.output.results import write_run
@@ -68,6 +69,7 @@ def write_and_identify(exp: Experiment, out: Path, *, rrd: Path | None = None, s
     """Write a finished run's folder (results, time series, truth, figures, optional recording) and identify
     it from the files.  Returns the results document and the identification (None when skipped)."""
     scenario = exp.scenario
+    begin_run_folder(out)  # the folder is visibly incomplete (no manifest) until the end
     doc = write_run(exp, out)
     write_figures(exp, out)
     if rrd is not None or spawn:
@@ -77,6 +79,7 @@ def write_and_identify(exp: Experiment, out: Path, *, rrd: Path | None = None, s
     ident = None
     if identify:
         ident = identify_folder(out)
+    write_manifest(out, scenario)
     return doc, ident
 
 
@@ -120,7 +123,8 @@ def run_program(program: Program, out: str | Path, *, rrd_dir: str | Path | None
     runs: dict[str, dict] = {}
     if reuse:
         for name in list(payloads):
-            previous = _saved_run(Path(payloads[name][3]), payloads[name][0])
+            document, source, base_dir, folder, _ = payloads[name]
+            previous = _saved_run(Path(folder), scenario_from_dict(document, source=source, base_dir=base_dir))
             if previous is not None:
                 runs[name] = previous
                 del payloads[name]
@@ -146,13 +150,18 @@ def run_program(program: Program, out: str | Path, *, rrd_dir: str | Path | None
     return doc
 
 
-def _saved_run(folder: Path, document: dict) -> dict | None:
-    """A condition's earlier run, if its folder holds one of the same scenario, identified."""
-    path = folder / "results.json"
-    if not path.exists():
+def _saved_run(folder: Path, scenario) -> dict | None:
+    """A condition's earlier run, if its folder holds a complete one (a valid manifest) of exactly this
+    scenario (same content hash: the document and its hull files), identified; None otherwise, so that an
+    edited condition or an interrupted run is run again."""
+    try:
+        manifest = read_manifest(folder)
+    except InputError:
         return None
-    results = json.loads(path.read_text(encoding="utf-8"))
-    if results.get("scenario", {}).get("name") != document.get("name") or "identification" not in results:
+    if manifest is None or manifest.get("scenario_hash") != scenario_hash(scenario):
+        return None
+    results = json.loads((folder / "results.json").read_text(encoding="utf-8"))
+    if "identification" not in results:
         return None
     return {"results": results, "identification": results["identification"], "wall_s": 0.0}
 

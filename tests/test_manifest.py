@@ -1,0 +1,103 @@
+"""Run folders are complete and consistent by their manifest, or visibly incomplete (issue 16)."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from scenario_files import DELETE, edited, scenario_file, shipped
+from virtualrig.description.scenario import load_scenario
+from virtualrig.errors import InputError
+from virtualrig.identify.pipeline import identify_folder
+from virtualrig.manifest import MANIFEST, begin_run_folder, read_manifest, scenario_hash
+from virtualrig.rig.experiment import run_experiment
+from virtualrig.studies.program import write_and_identify
+
+TINY = {"hull": {"segments": 10}, "instruments": {"snr_db": DELETE},
+        "sequence": {"survey": {"duration": "4 s"}, "dwell": {"modes": [1], "record_cycles": 3},
+                     "decay": {"cycles": 3}}}
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("tiny")
+    scenario = load_scenario(scenario_file(tmp, edited(shipped("cort-model-air"), TINY)))
+    return scenario, run_experiment(scenario)
+
+
+def test_the_manifest_is_written_last_and_matches_the_files(tiny, tmp_path):
+    scenario, exp = tiny
+    out = tmp_path / "run"
+    out.mkdir()
+    (out / "notes.txt").write_text("the user's own file")
+    (out / "figures").mkdir()
+    (out / "figures" / "shapes.png").write_text("a stale figure of an earlier run")
+    (out / ".results.json.abc.tmp").write_text("left by a killed write")
+    write_and_identify(exp, out)
+    manifest = read_manifest(out)
+    assert manifest["scenario_hash"] == scenario_hash(scenario)
+    assert set(manifest["files"]) == {"results.json", "timeseries.npz", "truth.npz"}
+    assert (out / "notes.txt").exists()  # never another file
+    assert not (out / ".results.json.abc.tmp").exists()
+    assert not (out / "figures" / "shapes.png").exists() or (out / "figures" / "shapes.png").stat().st_size > 100
+    identify_folder(out)  # rewrites results.json and refreshes the manifest
+    assert read_manifest(out)["run_id"] == manifest["run_id"]
+
+
+def test_files_of_different_runs_are_refused(tiny, tmp_path):
+    _, exp = tiny
+    first, second = tmp_path / "a", tmp_path / "b"
+    write_and_identify(exp, first, identify=False)
+    write_and_identify(exp, second, identify=False)
+    data = json.loads((second / "results.json").read_text())
+    data["warnings"].append("edited by hand")
+    (second / "results.json").write_text(json.dumps(data))
+    with pytest.raises(InputError, match="results.json does not match"):
+        identify_folder(second)
+    (first / "truth.npz").unlink()
+    with pytest.raises(InputError, match="truth.npz, which is missing"):
+        identify_folder(first)
+
+
+def test_a_new_run_makes_the_folder_incomplete_until_it_ends(tiny, tmp_path):
+    _, exp = tiny
+    out = tmp_path / "run"
+    write_and_identify(exp, out, identify=False)
+    begin_run_folder(out)  # what a new run does first: an interrupted one leaves exactly this
+    assert not (out / MANIFEST).exists() and not (out / "results.json").exists()
+    assert read_manifest(out) is None
+
+
+def test_the_scenario_hash_follows_the_document_and_the_hull_files(tmp_path):
+    base = edited(shipped("cort-model-air"), TINY)
+    a = scenario_hash(load_scenario(scenario_file(tmp_path, base)))
+    assert a == scenario_hash(load_scenario(scenario_file(tmp_path, base)))
+    assert a != scenario_hash(load_scenario(scenario_file(tmp_path, edited(base, {"seed": 7}))))
+    # The 1/100 model is derived from hulls/cort.toml: an edit of the prototype changes the hash too.
+    prototype = tmp_path / "hulls" / "cort.toml"
+    prototype.write_text(prototype.read_text() + "\n# edited\n")
+    assert a != scenario_hash(load_scenario(tmp_path / "test.toml"))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("signum", "status"), [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_a_run_stopped_by_a_signal_says_so_in_one_line_and_leaves_no_manifest(tmp_path, signum, status):
+    path = scenario_file(tmp_path, edited(shipped("cort-model-air"), {"sequence": {"dwell": {"modes": [1, 2]}}}))
+    out = tmp_path / "out"
+    shutil.rmtree(out, ignore_errors=True)
+    process = subprocess.Popen([sys.executable, "-m", "virtualrig.cli", "run", str(path), "--out", str(out),
+                                "--quiet"], stderr=subprocess.PIPE, text=True, env=dict(os.environ))
+    time.sleep(12)  # well inside the survey (model build and survey take longer than that)
+    process.send_signal(signum)
+    _, err = process.communicate(timeout=120)
+    assert process.returncode == status, err
+    assert err.strip().startswith("error: ") and err.strip().count("\n") == 0 and "Traceback" not in err
+    assert not (out / MANIFEST).exists()
+    assert not list(out.glob(".*.tmp")) if out.exists() else True
