@@ -101,3 +101,40 @@ def test_a_run_stopped_by_a_signal_says_so_in_one_line_and_leaves_no_manifest(tm
     assert err.strip().startswith("error: ") and err.strip().count("\n") == 0 and "Traceback" not in err
     assert not (out / MANIFEST).exists()
     assert not list(out.glob(".*.tmp")) if out.exists() else True
+
+
+@pytest.mark.slow
+def test_programme_workers_die_with_their_parent(tmp_path):
+    """SIGKILL of `virtualrig program` left its worker running as an orphan; now it ends within seconds."""
+    psutil = pytest.importorskip("psutil")  # rerun-sdk depends on it
+    scenario_file(tmp_path, edited(shipped("cort-model-air"), TINY), "base.toml")
+    program = {"schema_version": 1, "name": "kill", "base": "base.toml", "workers": 1,
+               "conditions": [{"name": "air", "overrides": {"sequence": {"decay": {"cycles": 200}}}}],
+               "components": [{"name": "structural", "kind": "structural", "with": "air"}]}
+    from scenario_files import toml_text
+
+    (tmp_path / "program.toml").write_text(toml_text(program))
+    process = subprocess.Popen([sys.executable, "-m", "virtualrig.cli", "program", str(tmp_path / "program.toml"),
+                                "--out", str(tmp_path / "out")], stderr=subprocess.DEVNULL)
+    parent = psutil.Process(process.pid)
+    deadline = time.time() + 60
+    workers = []
+    while time.time() < deadline and not workers:
+        time.sleep(0.5)
+        workers = [c for c in parent.children(recursive=True) if "resource_tracker" not in " ".join(c.cmdline())]
+    assert workers, "no worker started"
+    process.kill()
+    process.wait()
+    gone, alive = psutil.wait_procs(workers, timeout=15)
+    alive = [p for p in alive if _running(p, psutil)]  # a zombie has ended (its new parent reaps it later)
+    described = [" ".join(p.cmdline())[:120] for p in alive]
+    for p in alive:
+        p.kill()
+    assert not alive, f"{len(alive)} worker(s) outlived their parent: {described}"
+
+
+def _running(process, psutil) -> bool:
+    try:
+        return process.status() != psutil.STATUS_ZOMBIE
+    except psutil.NoSuchProcess:
+        return False
