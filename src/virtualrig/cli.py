@@ -1,4 +1,9 @@
-"""The ``virtualrig`` command line.  Argument parsing lives here and nowhere else."""
+"""The ``virtualrig`` command line.  Argument parsing lives here and nowhere else.
+
+This module is over 500 lines because it is the one argument parser: every command's options, help texts
+and checks are together, and each command body only calls the stage that does the work (imported when the
+command runs, so that ``--help`` and the light commands start fast).
+"""
 
 from __future__ import annotations
 
