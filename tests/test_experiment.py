@@ -222,7 +222,7 @@ def test_sdypy_ema_cross_check(clean_run, tmp_path):
     from sdypy import EMA
 
     from virtualrig.identify import load_run
-    from virtualrig.identify.pipeline import survey_mobility
+    from virtualrig.identify.frf import survey_mobility
 
     ident = identified(clean_run, tmp_path)
     frequency, mobility, sigma = survey_mobility(load_run(tmp_path))
@@ -253,6 +253,7 @@ def test_decay_intervals_cover_the_truth_under_rig_noise(clean_run, tmp_path):
     simulated decay: the decaying-cosine 95 % interval covers the true ζ in at least 90 of them."""
     from virtualrig.identify import load_run
     from virtualrig.identify.pipeline import decay_estimates, filter_basis
+    from virtualrig.identify.uncertainty import ShapeDraws
 
     write_run(clean_run, tmp_path)
     data = load_run(tmp_path)
@@ -268,7 +269,7 @@ def test_decay_intervals_cover_the_truth_under_rig_noise(clean_run, tmp_path):
         noisy, _ = NoiseModel(seed=seed, snr_db=40).apply(values, channels, clean_run.sample_rate, 2)
         for k, c in enumerate(channels):
             data.phases["decay_1"][c.name] = noisy[:, k]
-        fit = next(e for e in decay_estimates(data, 1, basis, omega_n)[0] if e.method == "decaying_cosine")
+        fit = next(e for e in decay_estimates(data, 1, basis, omega_n, ShapeDraws(0.0))[0] if e.method == "decaying_cosine")
         covered += fit.low <= truth <= fit.high
     assert covered >= 90
 

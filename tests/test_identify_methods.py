@@ -3,13 +3,12 @@
 import numpy as np
 import pytest
 
+from virtualrig.identify.decay import decaying_cosine_fit, log_decrement
 from virtualrig.identify.methods import (
     amplitude_dependence,
     cycle_peaks,
-    decaying_cosine_fit,
     descriptors,
     half_power,
-    log_decrement,
     modal_filter,
 )
 from virtualrig.identify.pipeline import separate_frequency_dependence

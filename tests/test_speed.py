@@ -10,7 +10,7 @@ import pytest
 from virtualrig.cli import main
 from virtualrig.description.hull_file import load_hull
 from virtualrig.description.lines import LineProperty
-from virtualrig.identify.methods import decaying_cosine_fit
+from virtualrig.identify.decay import decaying_cosine_fit
 from virtualrig.model.assembly import build
 from virtualrig.model.modal import modal_analysis, station_jacobians
 from virtualrig.model.speed_forces import SpeedForces, speed_matrices

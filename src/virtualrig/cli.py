@@ -407,11 +407,15 @@ def _cmd_run(args) -> int:
 
 
 def _print_identification(ident: dict) -> None:
-    print("  identification (zeta %, error against the truth):")
+    print("  identification (zeta %, error against the truth of the model each phase ran on):")
     for m in ident["modes"]:
         parts = [f"{e['method'].replace('magnification_', 'mag_')} {100 * e['zeta']:.3f}"
                  + (f" ({100 * e['error']:+.1f}%)" if "error" in e else "") for e in m["methods"]]
-        truth = "" if m["truth_zeta"] is None else f" truth {100 * m['truth_zeta']:.3f}"
+        by_phase = m.get("truth_zeta_by_phase") or {}
+        truth = "" if m["truth_zeta"] is None else (
+            f" truth {100 * m['truth_zeta']:.3f} masses held (decay), {100 * by_phase.get('dwell', m['truth_zeta']):.3f} "
+            "below the load cells (dwell, survey)"
+            + (f", {100 * by_phase['survey']:.3f} the survey's" if by_phase.get("survey") != by_phase.get("dwell") else ""))
         seen = m.get("observability", {})
         note = (f"; poorly observed (the stations see {100 * seen['largest_station_share']:.0f} % of its peak: "
                 "displacement-based steady methods unreliable)" if seen.get("poorly_observed") else "")

@@ -8,9 +8,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.optimize
+import scipy.stats
 
-BOOTSTRAP_SAMPLES = 2000
 CONFIDENCE = 0.95
 
 
@@ -49,6 +48,10 @@ class Estimate:
     note: str = ""
     extra: dict = field(default_factory=dict)
 
+    def descriptors(self) -> dict[str, float]:
+        """The SSC-306 eq. 1-1 descriptors of the estimate (:func:`descriptors`)."""
+        return descriptors(self.zeta)
+
     def as_dict(self, truth: float | None = None) -> dict:
         """JSON form, with the error against the truth when given."""
         out = {"method": self.method, **descriptors(self.zeta), "interval": None if self.low is None else
@@ -61,13 +64,17 @@ class Estimate:
         return out
 
 
-def bootstrap_mean(values: np.ndarray, seed: int = 0) -> tuple[float, float]:
-    """The CONFIDENCE interval of the mean of ``values`` by a seeded bootstrap (BOOTSTRAP_SAMPLES resamples):
-    (low, high), in the unit of ``values``."""
-    rng = np.random.default_rng(seed)
-    samples = rng.choice(values, size=(BOOTSTRAP_SAMPLES, len(values)), replace=True).mean(axis=1)
-    tail = 100 * (1 - CONFIDENCE) / 2
-    return float(np.percentile(samples, tail)), float(np.percentile(samples, 100 - tail))
+def centred_interval(estimate: float, samples: np.ndarray) -> tuple[float, float]:
+    """The CONFIDENCE interval of ``estimate`` from ``samples`` of the same quantity, each from an independent part
+    of the record (whole cycles): estimate ± t₍ₙ₋₁₎ · sd(samples)/√n, centred on the estimate of the whole record.
+
+    The spread of the parts measures the noise of the whole; what is common to every part (a modal filter's
+    leakage, a model error) it cannot see.
+    """
+    samples = np.asarray(samples, dtype=float)
+    n = len(samples)
+    half = float(scipy.stats.t.ppf(0.5 + CONFIDENCE / 2, n - 1)) * float(np.std(samples, ddof=1)) / np.sqrt(n)
+    return estimate - half, estimate + half
 
 
 def modal_filter(shapes: np.ndarray, signals: np.ndarray) -> tuple[np.ndarray, float]:
@@ -86,8 +93,9 @@ def modal_filter(shapes: np.ndarray, signals: np.ndarray) -> tuple[np.ndarray, f
         Samples × modes, and the condition number of the shape matrix (large: the stations cannot tell
         the modes apart).
     """
-    coords, *_ = np.linalg.lstsq(shapes, signals.T, rcond=None)
-    return coords.T, float(np.linalg.cond(shapes))
+    # The pseudo-inverse once, then one product: the least-squares solution of every sample at the cost of a
+    # matrix product (lstsq per call factorised the shapes again for thousands of samples).
+    return signals @ np.linalg.pinv(shapes).T, float(np.linalg.cond(shapes))
 
 
 def cycle_peaks(times: np.ndarray, signal: np.ndarray, omega: float | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -116,37 +124,6 @@ def cycle_peaks(times: np.ndarray, signal: np.ndarray, omega: float | None = Non
     return times[k] + shift * dt, y1 - 0.25 * (y0 - y2) * shift
 
 
-def log_decrement(times: np.ndarray, signal: np.ndarray, cycles: int | None = None, omega: float | None = None
-                  ) -> Estimate:
-    """Logarithmic decrement (SSC-306 eq. 2-18) of a single-mode free decay.
-
-    δ = (1/m) ln(w(t₀)/w(tₘ)) over m cycles; ζ = δ/√(4π² + δ²).  The 95 % interval bootstraps the per-cycle
-    decrements.  The per-cycle decrements against amplitude are returned for the amplitude-dependence check.
-    With ``omega`` (rad/s) the peaks are taken one per cycle (robust to noise).
-    """
-    t_peaks, a_peaks = cycle_peaks(times, signal, omega)
-    if cycles is not None:
-        t_peaks, a_peaks = t_peaks[: cycles + 1], a_peaks[: cycles + 1]
-    # A beating decay (two close modes) can leave a refined "peak" at or below zero: stop before it.
-    not_positive = np.nonzero(a_peaks <= 0)[0]
-    if not_positive.size:
-        t_peaks, a_peaks = t_peaks[: not_positive[0]], a_peaks[: not_positive[0]]
-    if len(a_peaks) < 3:
-        return Estimate("log_decrement", float("nan"), note="fewer than three peaks")
-    m = len(a_peaks) - 1
-    delta = np.log(a_peaks[0] / a_peaks[-1]) / m
-    per_cycle = np.log(a_peaks[:-1] / a_peaks[1:])
-    lo, hi = bootstrap_mean(per_cycle)
-
-    def zeta(d):
-        return d / np.sqrt(4 * np.pi**2 + d**2)
-
-    return Estimate("log_decrement", float(zeta(delta)), float(zeta(lo)), float(zeta(hi)),
-                    note=f"eq. 2-18 over {m} cycles of the modal-filtered decay",
-                    extra={"cycles": m, "amplitudes": a_peaks[:-1].tolist(), "decrements": per_cycle.tolist(),
-                           "damped_frequency_hz": float(m / (t_peaks[-1] - t_peaks[0]))})
-
-
 def amplitude_dependence(amplitudes: np.ndarray, decrements: np.ndarray, threshold: float = 0.2) -> dict:
     """Does the decrement change along the decay?  Coulomb (cargo) friction makes it grow as the amplitude
     falls (section 1.1.1.2); viscous damping keeps it constant.
@@ -162,42 +139,6 @@ def amplitude_dependence(amplitudes: np.ndarray, decrements: np.ndarray, thresho
     change = float(slope * (amplitudes.max() - amplitudes.min()) / mean) if mean else float("nan")
     return {"slope_per_unit_amplitude": float(slope), "relative_change": change,
             "amplitude_dependent": bool(abs(change) > threshold)}
-
-
-def decaying_cosine_fit(times: np.ndarray, signal: np.ndarray, omega: float, zeta: float) -> Estimate:
-    """Fit A e^{−σt} cos(ω_d t + φ) + c by least squares (scipy); ζ = σ/√(σ² + ω_d²).
-
-    Lower variance than the log decrement: it uses every sample.  The 95 % interval comes from the fit's
-    covariance (residual variance times (JᵀJ)⁻¹).
-    """
-    t = times - times[0]
-    a0 = float(np.max(np.abs(signal[: max(8, len(signal) // 20)])))
-
-    def model(p):
-        amp, sigma, wd, phase, offset = p
-        return amp * np.exp(-sigma * t) * np.cos(wd * t + phase) + offset
-
-    start = [a0, zeta * omega, omega * np.sqrt(max(1 - zeta**2, 1e-6)), 0.0, 0.0]
-    best = None
-    for phase in np.linspace(-np.pi, np.pi, 4, endpoint=False):
-        start[3] = phase
-        fit = scipy.optimize.least_squares(lambda p: model(p) - signal, start, x_scale="jac", method="lm")
-        if best is None or fit.cost < best.cost:
-            best = fit
-    amp, sigma, wd, _, _ = best.x
-    dof = max(len(signal) - 5, 1)
-    residual_var = 2 * best.cost / dof
-    try:
-        cov = np.linalg.inv(best.jac.T @ best.jac) * residual_var
-    except np.linalg.LinAlgError:
-        cov = np.full((5, 5), np.nan)
-    z = sigma / np.hypot(sigma, wd)
-    # Delta method on ζ(σ, ω_d).
-    grad = np.array([0.0, wd**2 / np.hypot(sigma, wd) ** 3, -sigma * wd / np.hypot(sigma, wd) ** 3, 0.0, 0.0])
-    sd = float(np.sqrt(max(grad @ cov @ grad, 0.0)))
-    return Estimate("decaying_cosine", float(z), float(z - 1.96 * sd), float(z + 1.96 * sd),
-                    note="least-squares exponentially decaying cosine on the modal-filtered decay",
-                    extra={"damped_frequency_hz": float(wd / (2 * np.pi))})
 
 
 def half_power(frequency: np.ndarray, magnitude: np.ndarray, f_peak: float, window_sigma: float = 0.0,
@@ -273,9 +214,14 @@ def pole_fit(frequency: np.ndarray, frf: np.ndarray, targets_hz: list[float], *,
     A pole counts when it reappears, within ``freq_tol`` in frequency and ``damp_tol`` in damping, at the
     next lower model order; the stable pole nearest each target frequency at the highest order is taken.
     The survey's exponential window (σ) is removed from the damping.
+
+    The 95 % interval is ±z·√(s_o² + s_j²): s_o the spread of the pole's ζ over the stable orders of the upper
+    half of the diagram (how much the answer depends on the order chosen), s_j the delete-one-output
+    jackknife at the chosen order (how much it depends on any one channel's noise and leakage).  What every
+    order and channel share, the finite record's truncation under the exponential window, it cannot see.
     """
+    history: list[tuple[int, list[tuple[float, float]]]] = []
     previous = None
-    stable: list[tuple[float, float]] = []
     for order in range(4, max_order + 1, 2):
         wn, z = lscf_poles(frequency, frf, order)
         if previous is not None:
@@ -285,9 +231,10 @@ def pole_fit(frequency: np.ndarray, frf: np.ndarray, targets_hz: list[float], *,
                 if np.any(near & (np.abs(previous[1] / np.maximum(z_, 1e-12) - 1) < damp_tol)):
                     current.append((w_, z_))
             if current:
-                stable = current
+                history.append((order, current))
         previous = (wn, z)
     out = []
+    stable = history[-1][1] if history else []
     for f in targets_hz:
         w_t = 2 * np.pi * f
         if not stable:
@@ -297,7 +244,32 @@ def pole_fit(frequency: np.ndarray, frf: np.ndarray, targets_hz: list[float], *,
         if abs(w_ / w_t - 1) > 0.02:
             out.append(Estimate("pole_fit", float("nan"), note=f"no stable pole within 2 % of {f:.4g} Hz"))
             continue
-        out.append(Estimate("pole_fit", float(z_ - window_sigma / w_), note="least-squares complex-frequency fit "
-                            f"(orders 4 to {max_order}, stability diagram) on the survey H1, window removed",
-                            extra={"frequency_hz": float(w_ / (2 * np.pi))}))
+        zeta = float(z_ - window_sigma / w_)
+        by_order = [z_o - window_sigma / w_o for order, poles in history if order >= max_order // 2
+                    for w_o, z_o in [min(poles, key=lambda p, w=w_: abs(p[0] / w - 1))] if abs(w_o / w_ - 1) < freq_tol]
+        spread_orders = float(np.std(by_order, ddof=1)) if len(by_order) > 1 else 0.0
+        spread_outputs = _jackknife_outputs(frequency, frf, history[-1][0], w_, window_sigma)
+        half = float(scipy.stats.norm.ppf(0.5 + CONFIDENCE / 2)) * float(np.hypot(spread_orders, spread_outputs))
+        out.append(Estimate("pole_fit", zeta, zeta - half, zeta + half, note="least-squares complex-frequency fit "
+                            f"(orders 4 to {max_order}, stability diagram) on the survey H1, window removed; interval "
+                            "from the spread over orders and a delete-one-output jackknife",
+                            extra={"frequency_hz": float(w_ / (2 * np.pi)), "sd_over_orders": spread_orders,
+                                   "sd_jackknife_outputs": spread_outputs}))
     return out
+
+
+def _jackknife_outputs(frequency: np.ndarray, frf: np.ndarray, order: int, omega: float, window_sigma: float) -> float:
+    """Delete-one-output jackknife standard deviation of the ζ of the pole nearest ``omega`` (rad/s)."""
+    n = frf.shape[1]
+    if n < 3:
+        return 0.0
+    values = []
+    for o in range(n):
+        wn, z = lscf_poles(frequency, np.delete(frf, o, axis=1), order)
+        keep = (wn > 0) & (np.abs(wn / omega - 1) < 0.02)
+        if not np.any(keep):
+            return float("inf")  # the pole hangs on one channel: no interval can be trusted
+        k = np.argmin(np.where(keep, np.abs(wn / omega - 1), np.inf))
+        values.append(z[k] - window_sigma / wn[k])
+    values = np.array(values)
+    return float(np.sqrt((n - 1) / n * np.sum((values - values.mean()) ** 2)))

@@ -8,22 +8,20 @@ import numpy as np
 
 from virtualrig.identify.bending import bending_moment_method
 from virtualrig.identify.data import RunData, load_run
+from virtualrig.identify.decay import decay, decaying_cosine_fit
 from virtualrig.identify.distribution import damping_distribution, true_interval_means
 from virtualrig.identify.figures import damping_figure, decay_fit_figure
+from virtualrig.identify.frf import half_power_estimate, pole_fits, survey_frequency, survey_mobility
 from virtualrig.identify.methods import (
     Estimate,
     amplitude_dependence,
-    bootstrap_mean,
     cycle_peaks,
-    decaying_cosine_fit,
-    half_power,
-    log_decrement,
     modal_filter,
-    pole_fit,
 )
+from virtualrig.identify.steady import steady_estimates
+from virtualrig.identify.uncertainty import DEFAULT_SHAPE_UNCERTAINTY, ShapeDraws, check_shape_uncertainty
 from virtualrig.io import write_json_atomic
 from virtualrig.manifest import read_manifest, refresh_manifest
-from virtualrig.spectral import h1_estimate, harmonic_amplitudes, mobility_from_accelerance
 
 FILTER_MODES = 5
 """Largest number of modes in the modal filter (it needs no more modes than stations)."""
@@ -54,104 +52,37 @@ def filter_basis(data: RunData, target: dict, n_stations: int, key: str = "defle
     return basis
 
 
-def _survey_frequency(data: RunData, flexible: int, fallback: float) -> float:
-    for m in data.results["survey"]["modes"]:
-        if f"{flexible + 1}-node" in m["kinds"]:
-            return float(m["frequency_hz"])
-    return fallback
-
-
-def _truth(data: RunData, flexible: int, survey: bool = False) -> float | None:
-    """The true ζ of a flexible mode; with ``survey``, of the model the survey ran on, where the mode was
-    measured on its own model (per-mode water) and the survey's FRF methods saw another."""
+def _truth(data: RunData, flexible: int, phase: str = "decay") -> float | None:
+    """The true ζ of a flexible mode as a measurement saw it: ``"decay"`` on the model with the moving masses
+    held; ``"dwell"`` and ``"survey"``, divided by the load cells' forces, on the structure below the load cells
+    (the moving masses free), the survey's where the mode's dwell and decay ran on a model of their own.  None
+    without ground truth (and the held model's ζ for a results file older than the load-cell truth)."""
     for m in data.results.get("ground_truth", {}).get("modes", []):
         if m["flexible_mode"] == flexible:
-            return float(m["survey_model"]["zeta"] if survey and "survey_model" in m else m["zeta"])
+            load_cells = m.get("load_cells", m)
+            if phase == "survey":
+                return float(m.get("survey_model", load_cells)["zeta"])
+            return float((load_cells if phase == "dwell" else m)["zeta"])
     return None
 
 
-def _per_cycle(times, signals, omega, fn):
-    """Apply fn to the harmonic amplitudes of each whole cycle."""
-    period = 2 * np.pi / omega
-    n = int(np.floor((times[-1] - times[0]) / period))
-    out = []
-    for k in range(n):
-        w = (times >= times[0] + k * period) & (times < times[0] + (k + 1) * period)
-        if w.sum() >= 8:
-            out.append(fn(harmonic_amplitudes(times[w], signals[w], omega)))
-    return np.array(out)
+def decay_mu(fit: Estimate) -> tuple[float, float, float | None]:
+    """μₙ = 2ζωₙ (1/s) of a decaying-cosine fit at the decay's own undamped frequency ωₙ = ω_d/√(1 − ζ²)
+    (rad/s), and the standard deviation of μₙ from the fit's interval (1/s; None without one).
+
+    The decay's own frequency, not the survey's peak: a peak 0.2 to 1.2 % off (a poorly observed mode) turned a
+    distribution's aft damping negative on a real-shaped hull through a system of condition number 200."""
+    omega_n = 2 * np.pi * fit.extra["damped_frequency_hz"] / np.sqrt(1 - fit.zeta**2)
+    sd = None if fit.low is None else 2 * omega_n * (fit.high - fit.low) / (2 * 1.96)
+    return 2 * fit.zeta * omega_n, omega_n, sd
 
 
-def _steady_estimates(data: RunData, dwell: dict, basis: list[dict], omega_n: float) -> tuple[list[Estimate], dict]:
-    phase = data.phase(f"dwell_{dwell['mode']}")
-    t = phase["time"]
-    w = (t >= dwell["record_start_s"]) & (t < dwell["stop_s"])
-    times = t[w]
-    omega = 2 * np.pi * dwell["frequency_hz"]
-    shapes = np.array([m["deflection_at_stations"] for m in basis]).T
-    at_exciters = np.array([m["deflection_at_exciters"] for m in basis]).T
-    bm_shapes = np.array([m["bending_moment_at_joints"] for m in basis]).T
-    disp = data.block(f"dwell_{dwell['mode']}", "disp_")[w]
-    acc = data.block(f"dwell_{dwell['mode']}", "acc_")[w]
-    forces = data.block(f"dwell_{dwell['mode']}", "force_")[w]
-    blocks = {"disp": disp, "acc": acc, "force": forces}
-    has_bm = bool(data.names("bm_")) and bm_shapes.size
-    if has_bm:
-        blocks["bm"] = data.block(f"dwell_{dwell['mode']}", "bm_")[w]
-    order = list(blocks)
-    widths = [blocks[k].shape[1] for k in order]
-    stacked = np.column_stack([blocks[k] for k in order])
-    splits = np.cumsum(widths)[:-1]
-
-    def unpack(amplitudes):
-        return dict(zip(order, np.split(amplitudes, splits), strict=True))
-
-    def zeta_from(eta, modal_force):
-        mu_sq = abs(modal_force) ** 2 / (omega**2 * abs(eta) ** 2) - (omega_n**2 - omega**2) ** 2 / omega**2
-        return np.sqrt(max(mu_sq, 0.0)) / (2 * omega_n)  # eq. 2-21, μ = 2ζωₙ
-
-    def all_methods(amplitudes):
-        a = unpack(amplitudes)
-        modal_force = a["force"] @ at_exciters[:, 0]
-        eta_d = modal_filter(shapes, a["disp"][None, :])[0][0]
-        eta_a = modal_filter(shapes, (a["acc"] / -(omega**2))[None, :])[0][0]
-        values = {"magnification_displacement": zeta_from(eta_d[0], modal_force),
-                  "magnification_acceleration": zeta_from(eta_a[0], modal_force)}
-        if has_bm:
-            eta_m = modal_filter(bm_shapes, a["bm"][None, :])[0][0]
-            values["magnification_bending_moment"] = zeta_from(eta_m[0], modal_force)
-        velocity = 1j * omega * (at_exciters @ eta_d)
-        power = 0.5 * np.real(np.sum(a["force"] * np.conj(velocity)))
-        dissipated = 2 * np.pi / omega * power
-        strain = 0.5 * omega_n**2 * abs(eta_d[0]) ** 2
-        values["energy_balance"] = dissipated / (4 * np.pi * strain)
-        values["_power"] = power
-        values["_eta"] = eta_d
-        return values
-
-    overall = all_methods(harmonic_amplitudes(times, stacked, omega))
-    cycles = _per_cycle(times, stacked, omega, all_methods)
-    notes = {"magnification_displacement": "eq. 2-21 with displacement, modal force from the load cells",
-             "magnification_acceleration": "eq. 2-21 with acceleration / -w^2",
-             "magnification_bending_moment": "eq. 2-21 with the dynamometers' bending moments (section 3.4.2)",
-             "energy_balance": "energy input per cycle (load cells x modal-filtered velocity) against 4 pi U"}
-    estimates = []
-    for key, note in notes.items():
-        if key not in overall:
-            continue
-        per = np.array([c[key] for c in cycles]) if len(cycles) > 2 else None
-        lo, hi = bootstrap_mean(per) if per is not None else (None, None)
-        estimates.append(Estimate(key, float(overall[key]), lo, hi, note=note))
-    context = {"omega": omega, "eta": overall["_eta"], "power": overall["_power"], "times": times,
-               "amplitudes": unpack(harmonic_amplitudes(times, stacked, omega)), "shapes": shapes,
-               "bm_shapes": bm_shapes, "at_exciters": at_exciters}
-    return estimates, context
-
-
-def decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float) -> tuple[list[Estimate], dict]:
+def decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float, shape_draws: ShapeDraws
+                    ) -> tuple[list[Estimate], dict]:
     """Log decrement and decaying-cosine fit of flexible mode ``mode``'s free decay, through the modal filter
-    of ``basis`` (:func:`filter_basis`); ``omega_n`` is the dwell's tuned frequency in rad/s.  Returns the
-    estimates and facts about the filter used (channels, condition number)."""
+    of ``basis`` (:func:`filter_basis`); ``omega_n`` is the dwell's tuned frequency in rad/s; ``shape_draws``
+    widens each interval by the stated shape uncertainty.  Returns the estimates and facts about the filter
+    used (channels, condition number)."""
     phase = data.phase(f"decay_{mode}")
     rec = basis[0]
     if data.names("bm_") and rec["bending_moment_at_joints"]:
@@ -167,6 +98,13 @@ def decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float)
         source = "displacements"
     t, y = _decay_window(phase["time"], eta[:, 0], omega_n)
     ld, fit = _fit_decay(t, y, omega_n)
+    channels = data.block(f"decay_{mode}", "bm_" if source == "bending moments" else "disp_")
+    drawn = []
+    for draw in shape_draws.of({"shapes": shapes}, ("decay", mode)):
+        window = _decay_window(phase["time"], modal_filter(draw["shapes"], channels)[0][:, 0], omega_n)
+        fits = _fit_decay(*window, omega_n, near=fit)
+        drawn.append([f.zeta for f in fits])
+    ld, fit = (shape_draws.widen(e, [d[k] for d in drawn]) for k, e in enumerate((ld, fit)))
     return [ld, fit], {"condition": cond, "times": t, "eta": y, "fit": fit, "source": source}
 
 
@@ -208,11 +146,15 @@ def _decay_window(t: np.ndarray, y: np.ndarray, omega_n: float) -> tuple[np.ndar
     return t, y
 
 
-def _fit_decay(t: np.ndarray, y: np.ndarray, omega_n: float) -> tuple[Estimate, Estimate]:
-    """Log decrement (with its amplitude-dependence test) and decaying-cosine fit of one modal decay."""
-    ld = log_decrement(t, y, omega=omega_n)
-    guess = ld.zeta if np.isfinite(ld.zeta) else 0.01
-    fit = decaying_cosine_fit(t, y, omega_n, guess)
+def _fit_decay(t: np.ndarray, y: np.ndarray, omega_n: float, near: Estimate | None = None) -> tuple[Estimate, Estimate]:
+    """Log decrement (with its amplitude-dependence test) and decaying-cosine fit of one modal decay; ``near``,
+    a decaying-cosine fit of a nearby signal, starts the fit from its parameters."""
+    f_start = omega_n / (2 * np.pi)
+    ld = decay(t, y, f_start, "log_decrement")
+    if near is None:
+        fit = decay(t, y, f_start, "decaying_cosine")
+    else:
+        fit = decaying_cosine_fit(t, y, omega_n, near.zeta, initial=near.extra["parameters"])
     dependence = amplitude_dependence(np.array(ld.extra.get("amplitudes", [])), np.array(ld.extra.get("decrements", [])))
     ld = Estimate(ld.method, ld.zeta, ld.low, ld.high, ld.note,
                   {"cycles": ld.extra.get("cycles"), "damped_frequency_hz": ld.extra.get("damped_frequency_hz"),
@@ -246,45 +188,31 @@ def rigid_body_estimates(data: RunData) -> list[dict]:
     return out
 
 
-def survey_mobility(data: RunData) -> tuple[np.ndarray, np.ndarray, float]:
-    """The survey's H1 mobility from the measured channels, under the recorded exponential window."""
-    survey = data.results["survey"]
-    phase = data.phase("survey")
-    force = phase[f"force_{survey['exciter']}"]
-    sigma = survey["exponential_window_per_s"]
-    window = np.exp(-sigma * phase["time"])
-    acc = data.block("survey", "acc_")
-    frf = h1_estimate(force * window, acc * window[:, None], data.sample_rate)
-    return frf.frequency, mobility_from_accelerance(frf), sigma
-
-
-def _half_power(data: RunData, rec: dict, f_survey: float, survey) -> Estimate:
-    frequency, mobility, sigma = survey
-    station = int(np.argmax(np.abs(rec["deflection_at_stations"])))
-    return half_power(frequency, np.abs(mobility[:, station]), f_survey, sigma)
-
-
-def _pole_fits(data: RunData, survey, targets: list[float]) -> list[Estimate]:
-    """Pole fit on a band around the dwell modes, thinned to about 600 lines."""
-    frequency, mobility, sigma = survey
-    band = (frequency >= 0.85 * min(targets)) & (frequency <= 1.15 * max(targets))
-    stride = max(1, int(band.sum() / 600))
-    idx = np.nonzero(band)[0][::stride]
-    return pole_fit(frequency[idx], mobility[idx], targets, window_sigma=sigma)
-
-
-def identify_run(data: RunData) -> dict:
+def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
     """Apply every method to every dwell and decay of a run; score against the truth where it is known.
+
+    Parameters
+    ----------
+    data
+        The run's measured channels and model.
+    shape_uncertainty
+        The relative rms error of the model's mode shapes (:mod:`virtualrig.identify.uncertainty`), carried
+        into every modal-filtered method's interval; None takes the run's scenario's
+        (``identification.shape_uncertainty``), else :data:`DEFAULT_SHAPE_UNCERTAINTY`.
 
     Returns
     -------
     dict
         The ``identification`` section of results.json.
     """
+    if shape_uncertainty is None:
+        shape_uncertainty = (data.results.get("scenario", {}).get("identification") or {}).get(
+            "shape_uncertainty", DEFAULT_SHAPE_UNCERTAINTY)
+    shape_draws = ShapeDraws(check_shape_uncertainty(shape_uncertainty))
     stations = data.results["model"]["stations_m"]
     survey = survey_mobility(data)
-    targets = [_survey_frequency(data, d["mode"], d["frequency_hz"]) for d in data.results["dwell"]]
-    poles = dict(zip([d["mode"] for d in data.results["dwell"]], _pole_fits(data, survey, targets) if targets else [],
+    targets = [survey_frequency(data, d["mode"], d["frequency_hz"]) for d in data.results["dwell"]]
+    poles = dict(zip([d["mode"] for d in data.results["dwell"]], pole_fits(data, survey, targets) if targets else [],
                      strict=True))
     out_modes = []
     mu = {}
@@ -293,35 +221,38 @@ def identify_run(data: RunData) -> dict:
     for dwell in data.results["dwell"]:
         mode = dwell["mode"]
         rec = data.mode_record(mode)
-        f_table = _survey_frequency(data, mode, dwell["frequency_hz"])
+        f_table = survey_frequency(data, mode, dwell["frequency_hz"])
         # The resonance the dwell was tuned to: the survey's, carried to the dwell's own model where each mode
         # had one (per-mode water); the survey's peak itself otherwise.
         f_survey = dwell.get("survey_frequency_hz", f_table)
         omega_n = 2 * np.pi * f_survey
         basis = filter_basis(data, rec, len(stations))
-        truth = _truth(data, mode)
-        steady, ctx = _steady_estimates(data, dwell, basis, omega_n)
-        decay, dctx = decay_estimates(data, mode, basis, omega_n)
-        hp = _half_power(data, rec, f_table, survey)  # on the survey's FRF, round its own peak
+        truth = {phase: _truth(data, mode, phase) for phase in ("decay", "dwell", "survey")}
+        steady, ctx = steady_estimates(data, dwell, basis, omega_n, shape_draws)
+        decay, dctx = decay_estimates(data, mode, basis, omega_n, shape_draws)
+        hp = half_power_estimate(data, rec, f_table, survey)  # on the survey's FRF, round its own peak
         estimates = decay + steady + [hp, poles[mode]]
-        from_survey = {hp.method, poles[mode].method}  # FRF methods: they see the survey's model
-        survey_truth = _truth(data, mode, survey=True)
+        scored_on = {e.method: "decay" for e in decay} | {e.method: "dwell" for e in steady} | {
+            hp.method: "survey", poles[mode].method: "survey"}
         by_method = {e.method: e for e in estimates}
         fit = by_method["decaying_cosine"]
-        mu[mode] = (2 * fit.zeta * omega_n, omega_n)
+        if np.isfinite(fit.zeta):
+            mu[mode] = decay_mu(fit)
         checks = _consistency(data, dwell, ctx, dctx, fit, by_method, omega_n, f_survey)
         decay_traces.append((mode, dctx["times"], dctx["eta"], fit.zeta, omega_n))
         if "bm" in ctx["amplitudes"] and data.modal_model.get("exciters_m"):
             bending.append(bending_moment_method(data, dwell, ctx, basis))
         out_modes.append({
-            "mode": mode, "label": rec["label"], "frequency_hz": f_survey, "truth_zeta": truth,
+            "mode": mode, "label": rec["label"], "frequency_hz": f_survey, "truth_zeta": truth["decay"],
+            "truth_zeta_by_phase": truth,
             "observability": observability(rec),
             "modal_filter": {"steady_modes": [m["label"] for m in basis], "decay_channels": dctx["source"],
                              "decay_condition_number": dctx["condition"]},
-            "methods": [e.as_dict(survey_truth if e.method in from_survey else truth) for e in estimates],
+            "methods": [e.as_dict(truth[scored_on[e.method]]) | {"scored_on": scored_on[e.method]} for e in estimates],
             "consistency": checks,
         })
     result = {"modes": out_modes, "rigid_body": rigid_body_estimates(data), "tolerances": TOLERANCES,
+              "shape_uncertainty": shape_draws.uncertainty,
               "bending_moment_method": bending,
               "note": "inputs: measured channels of timeseries.npz and the model's mode shapes only; truth is used for "
                       "scoring alone"}
@@ -374,25 +305,46 @@ def separate_frequency_dependence(omega: np.ndarray, mu: np.ndarray, restoring: 
     return float(ck), float(cv_over_m)
 
 
+UNIFORM_TOLERANCE = 0.01
+"""A hull whose mass and buoyancy per length vary by less than this share is read as uniform by eq. 2-28."""
+
+
 def _frequency_fit(data: RunData, mu: dict) -> dict:
-    """Eq. 2-28: μ = C_k ω_b² + C_v/m, with ω_b² = ω² − k/m the bending part (Kelvin–Voigt does not act on
-    the buoyancy part).  Least squares over the dwell modes."""
+    """Eq. 2-28 on the hull as it is: μₙ = C_v ∫wₙ² dx + C_k Σⱼ Mⱼₙ²/kⱼ with the model's own shapes (the
+    distribution of eqs. 2-22 to 2-24 on one interval), weighted by the variance of each μₙ, with intervals.
+
+    On a uniform hull ∫wₙ² dx = 1/m and Σ M²/k = ω² − k/m, so this is SSC-306's μ = C_k ω_b² + C_v/m; that
+    uniform-hull reading is given beside it (``uniform_hull_reading``), with a warning where the hull is not
+    uniform and the two differ."""
     mm = data.modal_model
-    restoring = float(np.mean(mm["buoyancy_spring_N_m2"]) / np.mean(mm["mass_per_length_kg_m"]))
-    omega = np.array([v[1] for v in mu.values()])
-    mus = np.array([v[0] for v in mu.values()])
-    ck, cv_over_m = separate_frequency_dependence(omega, mus, restoring)
-    out = {"kelvin_voigt_s": float(ck), "viscous_per_mass_per_s": float(cv_over_m),
-           "viscous_N_s_m2": float(cv_over_m * np.mean(mm["mass_per_length_kg_m"])),
-           "note": "eq. 2-28 fitted to the decaying-cosine mu_n = 2 zeta_n omega_n, uniform-hull reading"}
+    mass = np.asarray(mm["mass_per_length_kg_m"], dtype=float)
+    spring = np.asarray(mm["buoyancy_spring_N_m2"], dtype=float)
+    one = damping_distribution(data, mu, intervals=1)
+    cv = one["viscous_N_s_m2"][0]
+    out = {"kelvin_voigt_s": one["kelvin_voigt_s"], "viscous_N_s_m2": cv,
+           "viscous_per_mass_per_s": float(cv / np.mean(mass)), "warnings": list(one["warnings"]),
+           "note": "eq. 2-28 with the hull's own shape integrals, fitted to the decaying-cosine mu_n = 2 zeta_n omega_n"}
+    if one.get("viscous_interval_N_s_m2"):
+        out["viscous_interval_N_s_m2"] = one["viscous_interval_N_s_m2"][0]
+        out["kelvin_voigt_interval_s"] = one["kelvin_voigt_interval_s"]
+    restoring = float(np.mean(spring) / np.mean(mass))
+    ck_u, cv_over_m_u = separate_frequency_dependence(np.array([v[1] for v in mu.values()]),
+                                                      np.array([v[0] for v in mu.values()]), restoring)
+    uniform = bool(np.ptp(mass) <= UNIFORM_TOLERANCE * np.mean(mass) and np.ptp(spring) <= UNIFORM_TOLERANCE * np.mean(spring))
+    out["uniform_hull"] = uniform
+    out["uniform_hull_reading"] = {"kelvin_voigt_s": ck_u, "viscous_N_s_m2": float(cv_over_m_u * np.mean(mass))}
+    if not uniform and cv and abs(out["uniform_hull_reading"]["viscous_N_s_m2"] / cv - 1) > 0.1:
+        out["warnings"].append(f"the hull is not uniform: SSC-306's uniform-hull reading of eq. 2-28 gives C_v "
+                               f"{100 * (out['uniform_hull_reading']['viscous_N_s_m2'] / cv - 1):+.0f} % against the "
+                               "shape integrals'")
     truth = data.results.get("ground_truth", {}).get("damping")
     if truth:
         ck_true = float(np.mean(truth["kelvin_voigt_s"]))
         grid = np.array(truth["grid_m"])
         cv_true = true_interval_means(truth, np.array([grid[0], grid[-1]]))[0]
         out["truth"] = {"kelvin_voigt_s": ck_true, "viscous_N_s_m2": cv_true}
-        out["error"] = {"kelvin_voigt": (ck / ck_true - 1) if ck_true else None,
-                        "viscous": (out["viscous_N_s_m2"] / cv_true - 1) if cv_true else None}
+        out["error"] = {"kelvin_voigt": (out["kelvin_voigt_s"] / ck_true - 1) if ck_true else None,
+                        "viscous": (cv / cv_true - 1) if cv_true else None}
     return out
 
 

@@ -4,7 +4,8 @@ its own J-factor (Townsin's or the BEM's)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+import functools
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
@@ -79,6 +80,26 @@ class ModeModel:
     j_factor: float
     j_source: Literal["townsin", "bem", "none"]
     iterations: int
+    _survey_models: dict = field(default_factory=dict, repr=False)
+
+    @functools.cached_property
+    def modal_load_cells(self) -> ModalModel:
+        """The modes of the structure the load cells measure: the hull with the exciter frames, the moving masses
+        free on their slides.
+
+        A load cell sits between a moving mass and the hull, so a method that divides the response by the
+        load cells' force (the survey's FRF, the dwell's magnification and energy balance) measures the hull
+        below them: neither the held masses of the decay nor the driven masses and their centring loops."""
+        return modal_analysis(self.hull_model, mode_count(self.hull_model), exciter_state="free")
+
+    def modal_survey(self, exciter: int) -> ModalModel:
+        """The modes the survey measures when ``exciter`` alone drives and its load cell alone is the input:
+        that exciter's moving mass free on its slide, every other one driven on its centring loop (the
+        other load cells' forces are the structure's own, not a measured input)."""
+        if exciter not in self._survey_models:
+            states = tuple("free" if e.index == exciter else "driven" for e in self.hull_model.exciters if e.is_moving_mass)
+            self._survey_models[exciter] = modal_analysis(self.hull_model, mode_count(self.hull_model), exciter_state=states)
+        return self._survey_models[exciter]
 
     def describe(self) -> dict:
         """The facts a results file keeps about this model."""

@@ -37,8 +37,12 @@ from virtualrig.paths import mjcf_dir
 
 AddedMassAs = Literal["inertia", "weights"]
 """How the added mass is carried: in the segments' inertia (in water) or as separate weight bodies (in air)."""
-ExciterState = Literal["driven", "held"]
-"""Moving masses force-controlled on their slow centring loops, or locked by the holding servo."""
+ExciterState = Literal["driven", "held", "free"]
+"""Moving masses force-controlled on their slow centring loops, locked by the holding servo, or (for the
+modal analysis of what the load cells measure) free on their slides."""
+FREE_STROKE_HZ = 1e-4
+"""The stroke frequency of a "free" moving mass, in Hz: a spring this soft keeps the linear model restrained
+and passes the hull (ω/ω_free)⁻² ≈ 10⁻¹⁰ of the force a held mass would at its lowest mode."""
 ADDED_MASS_MODES: tuple[str, ...] = get_args(AddedMassAs)
 EXCITER_STATES: tuple[str, ...] = get_args(ExciterState)
 _SIDES = ("aft", "fwd")
@@ -176,28 +180,33 @@ class HullModel:
         return np.array(sorted(dofs), dtype=int)
 
     def set_exciter_state(self, state: ExciterState, hold_positions: np.ndarray | None = None) -> None:
-        """Switch the moving masses between driven (force control, slow centring) and held (locked).
+        """Switch the moving masses between driven (force control, slow centring), held (locked) and free (no
+        force on them but their weight's: the structure the load cells measure).
 
         Parameters
         ----------
         state
-            ``"driven"`` or ``"held"``.
+            ``"driven"``, ``"held"`` or ``"free"`` for all, or a sequence of them, one per moving-mass exciter.
         hold_positions
             Stroke positions (m) at which to hold each moving-mass exciter; default 0.
         """
-        if state not in EXCITER_STATES:
-            raise InputError(f"exciter state must be one of {list(EXCITER_STATES)}, got {state!r}")
         movers = [e for e in self.exciters if e.is_moving_mass]
+        states = [state] * len(movers) if isinstance(state, str) else list(state)
+        if len(states) != len(movers) or any(s not in EXCITER_STATES for s in states):
+            raise InputError(f"exciter state must be one of {list(EXCITER_STATES)}, or one per moving-mass exciter "
+                             f"({len(movers)}), got {state!r}")
         held = np.zeros(len(movers)) if hold_positions is None else np.asarray(hold_positions, dtype=float)
-        for e, x_hold in zip(movers, held, strict=True):
-            self.set_servo(e, state, float(x_hold))
+        for e, one, x_hold in zip(movers, states, held, strict=True):
+            self.set_servo(e, one, float(x_hold))
         self.exciter_state = state
 
     def set_servo(self, exciter: InstalledExciter, state: ExciterState, hold_position: float = 0.0) -> None:
-        """Switch one moving mass's servo: driven (its slow centring loop) or held at ``hold_position`` (m)."""
+        """Switch one moving mass's servo: driven (its slow centring loop), held at ``hold_position`` (m) or free."""
         weight = exciter.spec.moving_mass * -float(self.model.opt.gravity[2])
         if state == "driven":
             bias = [weight, -exciter.centering_stiffness, -exciter.centering_damping]
+        elif state == "free":
+            bias = [weight, -exciter.spec.moving_mass * (2 * np.pi * FREE_STROKE_HZ) ** 2, 0.0]
         else:
             bias = [weight + exciter.hold_stiffness * hold_position, -exciter.hold_stiffness, -exciter.hold_damping]
         self.model.actuator_biasprm[exciter.actuator, :3] = bias

@@ -265,7 +265,9 @@ def modal_analysis(hull_model: HullModel, n_modes: int = DEFAULT_MODES, *, excit
         How many modes to report (at most the number of DOFs).
     exciter_state
         ``"held"`` (default): moving masses locked to their frames, as after the stop (the decay's modes);
-        ``"driven"``: force-controlled masses on their slow centring loops, as in the dwell.
+        ``"driven"``: force-controlled masses on their slow centring loops, as in the dwell;
+        ``"free"``: the masses free on their slides, the structure below the load cells; or a sequence of
+        these, one per moving-mass exciter.
     """
     previous = hull_model.exciter_state
     hull_model.set_exciter_state(exciter_state)

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from virtualrig.errors import InputError
+from virtualrig.errors import InputError, ModelError
 from virtualrig.io import write_bytes_atomic, write_json_atomic
 from virtualrig.model.modal import mode_index
 from virtualrig.output.report import flexible_mode_number
@@ -133,15 +133,22 @@ def results_dict(exp: Experiment) -> dict:
     for n in modal.hull_modes:
         key = own_model_key(exp, modal, n)
         own = exp.mode_models.get(key)
-        m, k = (modal, n) if own is None else (own.modal, _own_index(own.modal, key))
+        mine = exp.main if own is None else own
         record = {"index": int(n) + 1, "label": modal.label(n), "flexible_mode": flexible_mode_number(modal, n),
-                  "frequency_hz": float(m.frequency_hz[k]), "zeta": float(m.zeta[k]),
-                  "zeta_uncoupled": float(m.zeta_modal[k]),
-                  "zeta_by_mechanism": {name: float(v[k]) for name, v in m.zeta_by_mechanism.items()}}
+                  **_truth_of(mine.modal, key)}
+        # Exciter modes take slots in the driven and free models, so their top hull modes may be left out.
+        if _has_mode(mine.modal_load_cells, key):
+            record["load_cells"] = _truth_of(mine.modal_load_cells, key)
+            record["load_cells"]["moving_masses_share"] = record["zeta"] - record["load_cells"]["zeta"]
+        if _has_mode(mine.modal_driven, key):
+            record["driven"] = _truth_of(mine.modal_driven, key)
+            record["driven"]["exciters_share"] = record["driven"]["zeta"] - record["zeta"]
+        # The survey ran on the main model with one exciter driving: its FRF methods see that model's modes.
+        surveyed = exp.main.modal_survey(survey.info.exciter)
+        if _has_mode(surveyed, key):
+            record["survey_model"] = _truth_of(surveyed, key)
         if own is not None:
-            # The survey ran on the survey's model: what its FRF methods can see of this mode is that model's.
             record["own_model"] = own.describe()
-            record["survey_model"] = {"frequency_hz": float(modal.frequency_hz[n]), "zeta": float(modal.zeta[n])}
         truth_modes.append(record)
     return {
         "schema_version": RESULTS_VERSION,
@@ -168,11 +175,38 @@ def results_dict(exp: Experiment) -> dict:
                              "mode_models": [{"mode": k} | v.describe() for k, v in exp.mode_models.items()]},
         "limits": limits,
         "ground_truth": {"modes": truth_modes, "dwell": truth_dwell, "damping": damping_truth(exp),
-                         "note": "from the linear model with the moving masses held (the decay's modes); "
-                                 "zeta is the exact complex-mode value, zeta_uncoupled the diagonal one of eq. 2-19"},
+                         "note": TRUTH_NOTE},
         "modal_model": modal_model_dict(exp),
         "warnings": list(exp.warnings),
     }
+
+
+TRUTH_NOTE = ("each mode's truth on the model each measurement saw: zeta (and frequency_hz, zeta_by_mechanism) with "
+              "the moving masses held, as in the decays; load_cells with them free on their slides, the structure "
+              "below the load cells, which every method that divides by the measured forces sees (the survey's FRF, "
+              "the dwell's magnification and energy balance; load_cells.moving_masses_share = zeta - load_cells.zeta); "
+              "driven with them driven on their centring loops, as the dwell's response is (driven.exciters_share = "
+              "driven.zeta - zeta, what the exciters add to the hull's own damping); survey_model as the survey's FRF "
+              "sees it: the survey exciter's mass free, the others driven (their load cells are not its input), on "
+              "the survey's model (the main one, where a mode's dwell and decay had their own). zeta is the exact "
+              "complex-mode value, zeta_uncoupled the diagonal one of eq. 2-19")
+"""How ``ground_truth.modes`` is laid out, written beside it."""
+
+
+def _has_mode(modal, key) -> bool:
+    try:
+        mode_index(modal, key)
+    except ModelError:
+        return False
+    return True
+
+
+def _truth_of(modal, key) -> dict:
+    """The exact damping of the mode ``key`` (flexible number or rigid kind) of one modal model."""
+    k = mode_index(modal, key)
+    return {"frequency_hz": float(modal.frequency_hz[k]), "zeta": float(modal.zeta[k]),
+            "zeta_uncoupled": float(modal.zeta_modal[k]),
+            "zeta_by_mechanism": {name: float(v[k]) for name, v in modal.zeta_by_mechanism.items()}}
 
 
 GRID_POINTS = 201
@@ -204,10 +238,6 @@ def own_model_key(exp: Experiment, modal, n: int) -> int | str:
     """The key of mode n of ``modal`` among the experiment's per-mode models."""
     flexible = flexible_mode_number(modal, n)
     return flexible if flexible is not None else modal.kinds[n]
-
-
-def _own_index(modal, key) -> int:
-    return mode_index(modal, key)
 
 
 def _with_own(exp: Experiment, records: list[dict], own_models: dict, which: str) -> list[dict]:

@@ -14,8 +14,8 @@ import mujoco
 import numpy as np
 
 from virtualrig.errors import InputError
+from virtualrig.identify.decay import log_decrement
 from virtualrig.identify.distribution import square_integral
-from virtualrig.identify.methods import log_decrement
 
 
 def spring_alone_test(stiffness_per_length: float, damping_per_length: float, sample_length: float,

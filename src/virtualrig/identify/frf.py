@@ -1,0 +1,62 @@
+"""The survey's FRF methods: the H1 mobility, half power and the pole fit, each with its interval."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import scipy.stats
+
+from virtualrig.identify.data import RunData
+from virtualrig.identify.methods import CONFIDENCE, Estimate, half_power, pole_fit
+from virtualrig.spectral import h1_estimate, mobility_from_accelerance
+
+
+def survey_frequency(data: RunData, flexible: int, fallback: float) -> float:
+    for m in data.results["survey"]["modes"]:
+        if f"{flexible + 1}-node" in m["kinds"]:
+            return float(m["frequency_hz"])
+    return fallback
+
+
+def survey_mobility(data: RunData) -> tuple[np.ndarray, np.ndarray, float]:
+    """The survey's H1 mobility from the measured channels, under the recorded exponential window."""
+    survey = data.results["survey"]
+    phase = data.phase("survey")
+    force = phase[f"force_{survey['exciter']}"]
+    sigma = survey["exponential_window_per_s"]
+    window = np.exp(-sigma * phase["time"])
+    acc = data.block("survey", "acc_")
+    frf = h1_estimate(force * window, acc * window[:, None], data.sample_rate)
+    return frf.frequency, mobility_from_accelerance(frf), sigma
+
+
+HALF_POWER_STATIONS = 0.5
+"""Stations whose |deflection| in the mode is at least this share of the largest give the half-power spread."""
+
+
+def half_power_estimate(data: RunData, rec: dict, f_survey: float, survey) -> Estimate:
+    """Half power at the station that sees the mode most; its interval from the spread of the same method at
+    every station that sees at least :data:`HALF_POWER_STATIONS` as much (each sees other neighbours' tails)."""
+    frequency, mobility, sigma = survey
+    shape = np.abs(rec["deflection_at_stations"])
+    station = int(np.argmax(shape))
+    estimate = half_power(frequency, np.abs(mobility[:, station]), f_survey, sigma)
+    others = [half_power(frequency, np.abs(mobility[:, k]), f_survey, sigma).zeta
+              for k in np.nonzero(shape >= HALF_POWER_STATIONS * shape.max())[0]]
+    others = np.array([z for z in others if np.isfinite(z)])
+    if not np.isfinite(estimate.zeta) or len(others) < 2:
+        return dataclasses.replace(estimate, note=estimate.note + "; no interval: fewer than two stations see the mode")
+    half = float(scipy.stats.t.ppf(0.5 + CONFIDENCE / 2, len(others) - 1) * np.std(others, ddof=1))
+    return dataclasses.replace(estimate, low=estimate.zeta - half, high=estimate.zeta + half,
+                               note=estimate.note + f"; interval from its spread over {len(others)} stations",
+                               extra=estimate.extra | {"stations_used": len(others)})
+
+
+def pole_fits(data: RunData, survey, targets: list[float]) -> list[Estimate]:
+    """Pole fit on a band around the dwell modes, thinned to about 600 lines."""
+    frequency, mobility, sigma = survey
+    band = (frequency >= 0.85 * min(targets)) & (frequency <= 1.15 * max(targets))
+    stride = max(1, int(band.sum() / 600))
+    idx = np.nonzero(band)[0][::stride]
+    return pole_fit(frequency[idx], mobility[idx], targets, window_sigma=sigma)
