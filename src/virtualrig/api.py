@@ -97,11 +97,14 @@ def load_run(folder: str | Path) -> RunData:
     return _load_run(Path(folder))
 
 
-def identify_folder(folder: str | Path) -> dict:
+def identify_folder(folder: str | Path, shape_uncertainty: float | None = None) -> dict:
     """Identify the damping of a saved run folder by every SSC-306 method (no simulation).
+
+    ``shape_uncertainty`` is the relative rms error of the model's mode shapes that every modal-filtered
+    method's interval allows for (None: the run's scenario's ``identification.shape_uncertainty``, else 0.03).
 
     Adds ``identification`` to the folder's ``results.json``, writes ``figures/damping.png`` and
     ``figures/decay_fits.png``, and returns the identification: per mode, each method's ζ with its 95 %
     interval, and where the folder holds the truth, the error against it.
     """
-    return _identify_folder(Path(folder))
+    return _identify_folder(Path(folder), shape_uncertainty)

@@ -153,7 +153,24 @@ def _parser() -> argparse.ArgumentParser:
                                    "decaying-cosine fit, magnification, half-power, energy balance, eq. 2-28 and the "
                                    "distribution; scored against the truth where the run has it.")
     p.add_argument("folder", type=Path, help="a run folder written by 'virtualrig run'")
+    p.add_argument("--shape-uncertainty", type=float, default=None, metavar="E",
+                   help="relative rms error of the model's mode shapes, carried into every modal-filtered "
+                        "interval (default: the run's scenario's, else 0.03)")
     p.add_argument("--quiet", action="store_true", help="no table")
+
+    p = sub.add_parser("coverage", help="how often each method's interval covers the truth (Monte Carlo)",
+                       description="Run a scenario many times (one noise seed each), give identification the model's "
+                                   "shapes with a drawn error, and count how often each method's 95 %% interval holds "
+                                   "the exact zeta of the model its measurement saw. Writes coverage.json (every "
+                                   "estimate) and coverage.md (the table).")
+    p.add_argument("scenario", help="scenario file (TOML) or a shipped scenario's name (a short one: each run is whole)")
+    p.add_argument("--runs", type=int, default=50, metavar="N", help="runs (default 50)")
+    p.add_argument("--workers", type=int, default=2, metavar="N", help="processes (default 2)")
+    p.add_argument("--shape-error", type=float, default=None, metavar="E",
+                   help="relative rms shape error drawn into the model (default: the stated uncertainty)")
+    p.add_argument("--shape-uncertainty", type=float, default=None, metavar="E",
+                   help="what identification assumes (default: the scenario's, else 0.03)")
+    p.add_argument("--out", type=Path, default=None, metavar="DIR", help="output folder (default out/coverage-NAME)")
     return parser
 
 
@@ -414,8 +431,7 @@ def _print_identification(ident: dict) -> None:
         by_phase = m.get("truth_zeta_by_phase") or {}
         truth = "" if m["truth_zeta"] is None else (
             f" truth {100 * m['truth_zeta']:.3f} masses held (decay), {100 * by_phase.get('dwell', m['truth_zeta']):.3f} "
-            "below the load cells (dwell, survey)"
-            + (f", {100 * by_phase['survey']:.3f} the survey's" if by_phase.get("survey") != by_phase.get("dwell") else ""))
+            f"below the load cells (dwell), {100 * by_phase.get('survey', m['truth_zeta']):.3f} as the survey saw it")
         seen = m.get("observability", {})
         note = (f"; poorly observed (the stations see {100 * seen['largest_station_share']:.0f} % of its peak: "
                 "displacement-based steady methods unreliable)" if seen.get("poorly_observed") else "")
@@ -427,9 +443,28 @@ def _print_identification(ident: dict) -> None:
 def _cmd_identify(args) -> int:
     from virtualrig.identify.pipeline import identify_folder
 
-    ident = identify_folder(args.folder)
+    ident = identify_folder(args.folder, shape_uncertainty=args.shape_uncertainty)
     if not args.quiet:
         _print_identification(ident)
+    return 0
+
+
+def _cmd_coverage(args) -> int:
+    from virtualrig.api import shipped_or_path
+    from virtualrig.io import read_toml, write_json_atomic, write_text_atomic
+    from virtualrig.paths import scenarios_dir
+    from virtualrig.studies.coverage import coverage_markdown, coverage_study
+
+    path = shipped_or_path(args.scenario, scenarios_dir(), "scenario")
+    doc = read_toml(path, "scenario file")
+    study = coverage_study(doc, str(path), path.parent, args.runs, shape_error=args.shape_error,
+                           shape_uncertainty=args.shape_uncertainty, workers=args.workers)
+    out = args.out or Path("out") / f"coverage-{study['scenario']}"
+    table = coverage_markdown(study)
+    write_json_atomic(out / "coverage.json", study)
+    write_text_atomic(out / "coverage.md", table)
+    print(table, end="")
+    print(f"wrote {out}/coverage.json and {out}/coverage.md")
     return 0
 
 
@@ -454,7 +489,7 @@ def _cmd_scenarios(args) -> int:
 
 _COMMANDS = {"scenarios": _cmd_scenarios, "identify": _cmd_identify, "run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes,
              "size-exciter": _cmd_size_exciter, "plan": _cmd_plan, "speed-sweep": _cmd_speed_sweep,
-             "program": _cmd_program, "water": _cmd_water}
+             "program": _cmd_program, "water": _cmd_water, "coverage": _cmd_coverage}
 
 
 def _check_options(args) -> None:
@@ -464,7 +499,11 @@ def _check_options(args) -> None:
     def refuse(option: str, message: str) -> None:
         raise InputError(message, source="command line", key=option)
 
-    for option, least in (("modes", 1), ("workers", 1), ("exciters", 1)):
+    for option in ("shape_uncertainty", "shape_error"):
+        value = getattr(args, option, None)
+        if value is not None and not 0 <= value <= 0.5:
+            refuse(f"--{option.replace('_', '-')}", f"must be a relative shape error from 0 to 0.5, got {value}")
+    for option, least in (("modes", 1), ("workers", 1), ("exciters", 1), ("runs", 2)):
         value = getattr(args, option, None)
         if value is not None and value < least:
             refuse(f"--{option}", f"must be at least {least}, got {value}")

@@ -39,3 +39,10 @@ DEFAULT_LENGTH_TO_DEPTH = 15.0
 
 DEFAULT_DRAUGHT_RATIO = 0.55
 """Draught as a share of the depth where a hull file gives none (a loaded bulk carrier's)."""
+
+DEFAULT_SHAPE_UNCERTAINTY = 0.03
+"""Relative rms error of a test article's model mode shapes at the channels, as identification assumes it
+when nothing says otherwise (a scenario's ``identification.shape_uncertainty``, ``identify
+--shape-uncertainty``): what a ±10 % error in the fore-aft distribution of the bending stiffness does to the
+3- to 6-node shapes of the shipped hulls at the five stations (1.5 to 3.6 %; ``tests/test_shape_uncertainty.py``
+measures it)."""

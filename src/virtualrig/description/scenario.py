@@ -66,6 +66,9 @@ Schema version 1::
     [sequence.decay]
     cycles = 30
 
+    [identification]
+    shape_uncertainty = 0.03                  # rms error of the model's mode shapes at the channels, relative
+
 Every physical value may carry a unit; unknown keys are errors with a close-match suggestion.
 
 This module is over 500 lines because it is the one reader of the whole scenario format: the key tables,
@@ -80,7 +83,7 @@ from typing import Literal, get_args
 
 import numpy as np
 
-from virtualrig.constants import DEFAULT_SEGMENTS, MAX_SEGMENTS, MIN_SEGMENTS
+from virtualrig.constants import DEFAULT_SEGMENTS, DEFAULT_SHAPE_UNCERTAINTY, MAX_SEGMENTS, MIN_SEGMENTS
 from virtualrig.description.cargo import KINDS as CARGO_KINDS
 from virtualrig.description.cargo import Cargo, make_room
 from virtualrig.description.exciters import CATALOGUE
@@ -101,7 +104,7 @@ PLACEMENTS: tuple[str, ...] = get_args(Placement)
 DEFAULT_STATIONS = (0.1, 0.3, 0.5, 0.7, 0.9)
 
 _TOP = {"schema_version", "name", "title", "notes", "seed", "hull", "condition", "exciters", "instruments",
-        "sequence", "cargo"}
+        "sequence", "cargo", "identification"}
 _TABLES = {
     "hull": {"file", "segments", "rigid", "timestep"},
     "condition": {"medium", "support_damping", "water", "speed", "froude_number"},
@@ -115,6 +118,7 @@ _TABLES = {
     "sequence.survey": {"f_start", "f_stop", "duration", "force", "kind"},
     "sequence.dwell": {"modes", "tolerance", "max_duration", "record_cycles", "amplitude", "drive_level"},
     "sequence.decay": {"cycles", "max_duration"},
+    "identification": {"shape_uncertainty"},
 }
 
 
@@ -212,6 +216,9 @@ class Scenario:
     hull
         The hull as read from ``hull_file``.  A test program replaces it to vary a condition (cargo,
         damping) without writing a new hull file.
+    shape_uncertainty
+        The relative rms error identification assumes in the model's mode shapes at the channels
+        (``[identification] shape_uncertainty``, dimensionless, 0 to 0.5).
     """
 
     name: str
@@ -233,6 +240,7 @@ class Scenario:
     support_damping: float = 0.0
     cargo: tuple[Cargo, ...] = ()
     speed: float = 0.0
+    shape_uncertainty: float = DEFAULT_SHAPE_UNCERTAINTY
 
 
 class _Reader:
@@ -359,11 +367,17 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
     instruments = _instrument_setup(r, source)
     sequence = _sequence(r)
     seed = r.integer("seed", 0)
+    shape_uncertainty = r.table("identification").get("shape_uncertainty", DEFAULT_SHAPE_UNCERTAINTY)
+    if (isinstance(shape_uncertainty, bool) or not isinstance(shape_uncertainty, int | float)
+            or not np.isfinite(shape_uncertainty) or not 0 <= shape_uncertainty <= 0.5):
+        raise r.err(f"must be a relative shape error from 0 to 0.5, got {shape_uncertainty!r}",
+                    "identification.shape_uncertainty")
     return Scenario(name=name, title=str(data.get("title", name)), notes=str(data.get("notes", "")), source=source,
                     hull_file=hull_file, segments=segments, rigid=rigid, medium=medium, exciters=exciters,
                     instruments=instruments, sequence=sequence, seed=seed,
                     timestep=r.quantity("hull.timestep", "time"), raw=data, hull=hull, water=water,
-                    support_damping=support_damping, cargo=cargo, speed=speed)
+                    support_damping=support_damping, cargo=cargo, speed=speed,
+                    shape_uncertainty=float(shape_uncertainty))
 
 
 def _exciter_setup(r: _Reader) -> ExciterSetup:

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from virtualrig.constants import DEFAULT_SHAPE_UNCERTAINTY
 from virtualrig.identify.bending import bending_moment_method
 from virtualrig.identify.data import RunData, load_run
 from virtualrig.identify.decay import decay, decaying_cosine_fit
@@ -19,7 +20,7 @@ from virtualrig.identify.methods import (
     modal_filter,
 )
 from virtualrig.identify.steady import steady_estimates
-from virtualrig.identify.uncertainty import DEFAULT_SHAPE_UNCERTAINTY, ShapeDraws, check_shape_uncertainty
+from virtualrig.identify.uncertainty import ShapeDraws, check_shape_uncertainty
 from virtualrig.io import write_json_atomic
 from virtualrig.manifest import read_manifest, refresh_manifest
 
@@ -264,13 +265,14 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
     return result
 
 
-def identify_folder(folder) -> dict:
+def identify_folder(folder, shape_uncertainty: float | None = None) -> dict:
     """Identify a saved run (no simulation): add ``identification`` to its results.json and write the
-    figures ``figures/damping.png`` and ``figures/decay_fits.png``."""
+    figures ``figures/damping.png`` and ``figures/decay_fits.png``; ``shape_uncertainty`` as in
+    :func:`identify_run`."""
     folder = Path(folder)
     manifest = read_manifest(folder)  # files of different runs, or an unfinished run, are refused here
     data = load_run(folder)
-    ident = identify_run(data)
+    ident = identify_run(data, shape_uncertainty)
     traces = ident.pop("_decay_traces")
     if ident["modes"] or ident["rigid_body"]:
         damping_figure(ident, folder / "figures" / "damping.png")

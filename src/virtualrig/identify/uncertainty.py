@@ -8,7 +8,7 @@ by the spread; :func:`perturbed_modal_model` draws an analyst's imperfect model 
 
 The uncertainty ε is the rms error of each mode's shape at the channels as a share of the shape's own rms
 there (MAC ≈ 1 − ε²).  The default, :data:`DEFAULT_SHAPE_UNCERTAINTY`, is what an error of ±10 % in the
-fore-aft distribution of the bending stiffness does to the 4- to 6-node shapes of the shipped hulls at the
+fore-aft distribution of the bending stiffness does to the 3- to 6-node shapes of the shipped hulls at the
 five stations (1.5 to 3.6 %; the 2-node shape moves 0.3 %); ``tests/test_shape_uncertainty.py`` measures it.
 """
 
@@ -21,11 +21,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.stats
 
+from virtualrig.constants import DEFAULT_SHAPE_UNCERTAINTY
 from virtualrig.errors import InputError
 from virtualrig.identify.methods import CONFIDENCE, Estimate
 
-DEFAULT_SHAPE_UNCERTAINTY = 0.03
-"""Relative rms error of the model's mode shapes at the channels (see the module's notes)."""
 SHAPE_DRAWS = 32
 """Perturbed filters per estimate: the spread's own relative error is about 1/√(2 · 32) = 13 %."""
 SHAPE_KEYS = ("deflection_at_stations", "deflection_at_exciters", "bending_moment_at_joints")

@@ -22,13 +22,9 @@ folder per condition in ``conditions/``.
 from __future__ import annotations
 
 import json
-import multiprocessing
-import os
-import signal
 import sys
-import threading
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from pathlib import Path
 
 import numpy as np
@@ -43,6 +39,7 @@ from virtualrig.output.program_figures import components_figure, damping_frequen
 from virtualrig.output.results import write_run
 from virtualrig.rig.experiment import run_experiment
 from virtualrig.rig.records import Experiment
+from virtualrig.studies.pool import worker_pool
 from virtualrig.studies.program_file import SCHEMA_VERSION, Program, condition_document
 from virtualrig.studies.separation import (
     COMPONENT_TOLERANCE,
@@ -84,31 +81,6 @@ def write_and_identify(exp: Experiment, out: Path, *, rrd: Path | None = None, s
         ident = identify_folder(out)
     write_manifest(out, scenario)
     return doc, ident
-
-
-def _die_with_parent(parent: int, period_s: float = 1.0) -> None:
-    """In a worker started by process ``parent``: end when that process is gone (killed), instead of running
-    on as an orphan, also if it died while this worker was still starting.  On Linux the kernel does it
-    (``prctl(PR_SET_PDEATHSIG, SIGKILL)``); elsewhere a daemon thread polls the parent's pid (it cannot run
-    while a long C call holds the interpreter)."""
-    if os.getppid() != parent:
-        os._exit(1)
-    if sys.platform.startswith("linux"):
-        import ctypes
-
-        libc = ctypes.CDLL(None, use_errno=True)
-        if libc.prctl(1, signal.SIGKILL, 0, 0, 0) == 0:  # PR_SET_PDEATHSIG
-            if os.getppid() != parent:  # the parent died before the call
-                os._exit(1)
-            return
-
-    def watch() -> None:
-        while True:
-            time.sleep(period_s)
-            if os.getppid() != parent:
-                os._exit(1)
-
-    threading.Thread(target=watch, name="die-with-parent", daemon=True).start()
 
 
 def _run_condition(payload: tuple) -> dict:
@@ -160,10 +132,7 @@ def run_program(program: Program, out: str | Path, *, rrd_dir: str | Path | None
     n_workers = max(1, min(workers or program.workers, len(payloads)))
     started = time.perf_counter()
     log(f"programme {program.name}: {len(payloads)} condition(s) to run on {n_workers} process(es)")
-    context = multiprocessing.get_context("spawn")
-    # Each worker ends if the programme's process is killed (_die_with_parent, set as it starts).
-    with ProcessPoolExecutor(max_workers=n_workers, mp_context=context, initializer=_die_with_parent,
-                             initargs=(os.getpid(),)) as pool:
+    with worker_pool(n_workers) as pool:  # each worker ends if the programme's process is killed
         futures = {pool.submit(_run_condition, p): name for name, p in payloads.items()}
         for future in as_completed(futures):
             name = futures[future]
