@@ -72,3 +72,34 @@ def test_bad_exciter_values_are_errors(bad):
     args = {"x": 0.0, "moving_mass": 1.0, "stroke": 1.0, "force_rating": 1.0} | bad
     with pytest.raises(InputError, match="must be positive"):
         MovingMassExciter(**args)
+
+
+def _flexible(modal, count=5):
+    import numpy as np
+
+    idx = [modal.flexible_index(k) for k in range(1, count + 1)]
+    return np.array([modal.frequency_hz[i] for i in idx]), np.array([modal.zeta[i] for i in idx])
+
+
+def test_the_load_cells_measure_the_hull_with_the_moving_masses_free():
+    """The "free" exciter state is what the load cells see: the same modes as an independent model whose
+    moving masses weigh a millionth of theirs (held, so only the frames ride on the hull), to 10⁻⁴ (the
+    guides still carry the free masses' rotation with the segment: 2 × 10⁻⁶ on the 2-node frequency, 3 × 10⁻⁵
+    on the 6-node); the held and driven models differ from it by the masses and the centring dampers (the
+    dwell's truth is neither)."""
+    import numpy as np
+
+    from virtualrig.api import load_scenario
+    from virtualrig.model.condition_model import evaluated_condition
+
+    overrides = {"hull": {"segments": 10}}
+    main = evaluated_condition(load_scenario("cort-model-air", overrides), 1)
+    light = evaluated_condition(load_scenario("cort-model-air", overrides | {"exciters": {"moving_mass": "2e-7 kg"}}), 1)
+    f_free, z_free = _flexible(main.modal_load_cells)
+    f_light, z_light = _flexible(light.modal)
+    np.testing.assert_allclose(f_free, f_light, rtol=1e-4)
+    np.testing.assert_allclose(z_free, z_light, rtol=1e-4)
+    f_held, z_held = _flexible(main.modal)
+    _, z_driven = _flexible(main.modal_driven)
+    assert np.all(f_held < f_free)  # 0.6 kg of moving mass on a 2 kg/m model lowers every frequency
+    assert np.all(z_driven > z_free)  # the centring dampers act on the hull, but inside the load cells

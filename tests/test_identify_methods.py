@@ -282,3 +282,50 @@ def test_a_mode_the_stations_hardly_see_is_flagged_poorly_observed():
     blind = observability({"deflection_on_grid": shape.tolist(),
                            "deflection_at_stations": np.sin(2 * np.pi * np.array([0.0, 0.5, 0.98])).tolist()})
     assert blind["poorly_observed"] and blind["largest_station_share"] < 0.2
+
+
+@pytest.mark.slow
+def test_distribution_on_a_heavy_aft_tapered_hull_in_water_at_60_db(tmp_path):
+    """Issue 12's real-shaped hull, built here: the 1/100 CORT made heavy aft (mass × (1.4 − 0.8 x/L)), with
+    its bending stiffness tapered (× (0.45 + sin πx/L)) and fine ends (added mass and buoyancy × (0.35 +
+    0.65 √sin πx/L)), viscous damping in its aft third only, Kelvin–Voigt as the file's; in water, default
+    stations, 60 dB.  Each third's value is within 15 % of the aft third's damping of its own truth, or its
+    interval covers the truth; no interval excludes the truth on the wrong side of zero; eq. 2-28's single C_v
+    is flagged as a mean of a model that does not hold."""
+    import dataclasses
+
+    from virtualrig.api import load_scenario
+    from virtualrig.description.lines import LineProperty
+    from virtualrig.identify.pipeline import identify_folder
+    from virtualrig.output.results import write_run
+    from virtualrig.rig.experiment import run_experiment
+
+    scenario = load_scenario("cort-model-water", {
+        "hull": {"segments": 15}, "instruments": {"snr_db": 60},
+        "condition": {"water": {"radiation": False, "per_mode": False, "j_factor": "townsin"}}})
+    h = scenario.hull
+    x = np.linspace(0.0, h.length, 61)
+    u = x / h.length
+    fine = 0.35 + 0.65 * np.sqrt(np.sin(np.pi * u))
+
+    def scaled(line, factor):
+        return LineProperty(x, line(x) * factor)
+
+    c_aft = 167.1  # N·s/m², three times the file's viscous damping, all of it aft
+    hull = dataclasses.replace(h, structural_mass=scaled(h.structural_mass, 1.4 - 0.8 * u),
+                               added_mass=scaled(h.added_mass, fine), buoyancy_spring=scaled(h.buoyancy_spring, fine),
+                               bending_stiffness=scaled(h.bending_stiffness, 0.45 + np.sin(np.pi * u)))
+    edges = np.array([0.0, h.length / 3 - 1e-9, h.length / 3, h.length])
+    hull = hull.with_damping(structural_viscous=0.0, hydrodynamic_viscous=LineProperty(edges, np.array([c_aft, c_aft, 0, 0])))
+    write_run(run_experiment(dataclasses.replace(scenario, hull=hull)), tmp_path / "run")
+    ident = identify_folder(tmp_path / "run")
+    out = ident["distribution"]
+    truth = out["truth"]["viscous_N_s_m2"]
+    assert truth == pytest.approx([c_aft, 0.0, 0.0], abs=1e-3)
+    for value, interval, true in zip(out["viscous_N_s_m2"], out["viscous_interval_N_s_m2"], truth, strict=True):
+        covered = interval is not None and interval[0] <= true <= interval[1]
+        assert abs(value - true) <= 0.15 * c_aft or covered, (value, interval, true)
+        if interval is not None and not covered:
+            assert not (interval[1] < 0 <= true or interval[0] > 0 >= true), (interval, true)  # no sign error
+    fit = ident["frequency_dependence"]
+    assert not fit["uniform_hull"] and not fit["uniform_damping"] and fit["viscous_interval_N_s_m2"] is None

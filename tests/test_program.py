@@ -279,3 +279,24 @@ with = "rigid"
     assert recording.exists() and recording.stat().st_size > 10_000
     doc = json.loads((tmp_path / "out" / "program.json").read_text())
     assert doc["summary"] == {"rigid-body hydrodynamic": "separated"}
+
+
+def test_modes_are_tracked_by_shape_and_a_missed_measurement_is_a_failure_not_a_bias():
+    """A condition that reorders two modes pairs them by MAC, not by number; a mode with no counterpart of
+    similar shape is not differenced; a decay that misses its own truth by 20 % is a failed measurement."""
+    import numpy as np
+
+    from virtualrig.studies.separation import _failed_measurement, tracked_mode
+
+    x = np.linspace(0.0, 1.0, 101)
+    three, four = np.cos(2 * np.pi * x), np.cos(3 * np.pi * x)
+    other = {2: {"shape": four.tolist()}, 3: {"shape": three.tolist()}}
+    key, similarity = tracked_mode({"shape": three.tolist()}, other)
+    assert key == 3 and similarity == pytest.approx(1.0)
+    key, similarity = tracked_mode({"shape": np.sin(7 * np.pi * x).tolist()}, other)
+    assert key is None and similarity < 0.9
+    row = {"label": "5-node", "zeta": 0.012, "truth_zeta": 0.010, "error": 0.2, "poorly_observed": True,
+           "consistency_pass": False}
+    message = _failed_measurement("containers", row)
+    assert "containers" in message and "5-node" in message and "+20.0 %" in message and "hardly see" in message
+    assert _failed_measurement("containers", row | {"error": 0.001}) is None

@@ -438,6 +438,8 @@ def _print_identification(ident: dict) -> None:
         print(f"    mode {m['mode']} {m['label']}:{truth}; consistency {'pass' if m['consistency']['pass'] else 'FAIL'}"
               f"{note}")
         print("      " + "; ".join(parts))
+        for warning in m.get("warnings", []):
+            print(f"      warning: {warning}")
 
 
 def _cmd_identify(args) -> int:

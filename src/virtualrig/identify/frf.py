@@ -11,6 +11,26 @@ from virtualrig.identify.data import RunData
 from virtualrig.identify.methods import CONFIDENCE, Estimate, half_power, pole_fit
 from virtualrig.spectral import h1_estimate, mobility_from_accelerance
 
+WINDOW_SHARE_LIMIT = 0.5
+"""Above this share of a mode's ζ added by the survey's exponential window, the FRF methods are biased: on a
+12 s survey of the 1/100 CORT (window 100 % of the 2-node mode's ζ, 53 % of the 3-node's) half power read +6.7 %
+and +2.2 % and the pole fit +1.0 % on the 3-node mode over 50 runs; on the default 66 s survey (20 % and 11 %)
+both are within 0.5 %."""
+
+
+def window_check(estimate: Estimate, sigma: float, frequency_hz: float) -> tuple[Estimate, str | None]:
+    """``estimate`` with ``extra["window_share"]`` (σ/(ωζ): the share of ζ the survey window added and the
+    method took away again) and, above :data:`WINDOW_SHARE_LIMIT`, a warning naming the cure."""
+    if not np.isfinite(estimate.zeta) or estimate.zeta <= 0:
+        return estimate, None
+    share = float(sigma / (2 * np.pi * frequency_hz * estimate.zeta))
+    estimate = dataclasses.replace(estimate, extra=estimate.extra | {"window_share": share})
+    if share <= WINDOW_SHARE_LIMIT:
+        return estimate, None
+    return estimate, (f"{estimate.method}: the survey's exponential window added {100 * share:.0f} % of this mode's "
+                      f"zeta (above {100 * WINDOW_SHARE_LIMIT:.0f} %), so the FRF methods are biased by up to a few "
+                      "per cent beyond their interval; lengthen the survey ([sequence.survey] duration)")
+
 
 def survey_frequency(data: RunData, flexible: int, fallback: float) -> float:
     for m in data.results["survey"]["modes"]:

@@ -12,7 +12,7 @@ from virtualrig.identify.data import RunData, load_run
 from virtualrig.identify.decay import decay, decaying_cosine_fit
 from virtualrig.identify.distribution import damping_distribution, true_interval_means
 from virtualrig.identify.figures import damping_figure, decay_fit_figure
-from virtualrig.identify.frf import half_power_estimate, pole_fits, survey_frequency, survey_mobility
+from virtualrig.identify.frf import half_power_estimate, pole_fits, survey_frequency, survey_mobility, window_check
 from virtualrig.identify.methods import (
     Estimate,
     amplitude_dependence,
@@ -232,6 +232,13 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
         steady, ctx = steady_estimates(data, dwell, basis, omega_n, shape_draws)
         decay, dctx = decay_estimates(data, mode, basis, omega_n, shape_draws)
         hp = half_power_estimate(data, rec, f_table, survey)  # on the survey's FRF, round its own peak
+        warnings = []
+        frf_estimates = []
+        for e in (hp, poles[mode]):
+            e, warning = window_check(e, survey[2], f_table)
+            frf_estimates.append(e)
+            warnings += [warning] if warning else []
+        hp, poles[mode] = frf_estimates
         estimates = decay + steady + [hp, poles[mode]]
         scored_on = {e.method: "decay" for e in decay} | {e.method: "dwell" for e in steady} | {
             hp.method: "survey", poles[mode].method: "survey"}
@@ -250,7 +257,7 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
             "modal_filter": {"steady_modes": [m["label"] for m in basis], "decay_channels": dctx["source"],
                              "decay_condition_number": dctx["condition"]},
             "methods": [e.as_dict(truth[scored_on[e.method]]) | {"scored_on": scored_on[e.method]} for e in estimates],
-            "consistency": checks,
+            "consistency": checks, "warnings": warnings,
         })
     result = {"modes": out_modes, "rigid_body": rigid_body_estimates(data), "tolerances": TOLERANCES,
               "shape_uncertainty": shape_draws.uncertainty,
@@ -261,6 +268,7 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
         result["frequency_dependence"] = _frequency_fit(data, mu)
     if len(mu) >= 3:
         result["distribution"] = damping_distribution(data, mu)
+        _uniform_damping_check(result["frequency_dependence"], result["distribution"])
     result["_decay_traces"] = decay_traces
     return result
 
@@ -348,6 +356,21 @@ def _frequency_fit(data: RunData, mu: dict) -> dict:
         out["error"] = {"kelvin_voigt": (out["kelvin_voigt_s"] / ck_true - 1) if ck_true else None,
                         "viscous": (cv / cv_true - 1) if cv_true else None}
     return out
+
+
+def _uniform_damping_check(fit: dict, distribution: dict) -> None:
+    """Eq. 2-28's single C_v assumes the viscous damping uniform along the hull.  Where the distribution's
+    resolved intervals are disjoint it is not: the fit's values are then the least-squares mean of a model that
+    does not hold, and their intervals (noise only) would not cover the truth, so they are withdrawn."""
+    intervals = [iv for iv in distribution.get("viscous_interval_N_s_m2") or [] if iv is not None]
+    disjoint = any(a[1] < b[0] or b[1] < a[0] for k, a in enumerate(intervals) for b in intervals[k + 1:])
+    fit["uniform_damping"] = not disjoint
+    if disjoint:
+        fit["viscous_interval_N_s_m2"] = None
+        fit["kelvin_voigt_interval_s"] = None
+        fit["warnings"].append("the distribution finds the viscous damping not uniform along the hull (its intervals "
+                               "are disjoint): eq. 2-28's one C_v and C_k are a mean of a model that does not hold; "
+                               "no interval is given, read the distribution instead")
 
 
 def _consistency(data: RunData, dwell, ctx, dctx, fit: Estimate, by_method, omega_n, f_survey) -> dict:

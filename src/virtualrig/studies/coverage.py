@@ -21,6 +21,7 @@ import numpy as np
 from virtualrig.description.scenario import scenario_from_dict
 from virtualrig.errors import InputError, VirtualrigError
 from virtualrig.identify.data import load_run
+from virtualrig.identify.frf import WINDOW_SHARE_LIMIT
 from virtualrig.identify.pipeline import identify_run
 from virtualrig.identify.uncertainty import check_shape_uncertainty, perturbed_modal_model
 from virtualrig.output.results import write_run
@@ -49,7 +50,8 @@ def _one_run(payload: tuple) -> list[dict]:
             scored = e.get("truth") is not None and e["interval"] is not None
             rows.append({"seed": seed, "mode": mode["mode"], "method": e["method"], "zeta": e["zeta"],
                          "truth": e.get("truth"), "interval": e["interval"],
-                         "covers": e["covers_truth"] if scored else None})
+                         "covers": e["covers_truth"] if scored else None,
+                         "flagged": bool(e.get("window_share", 0.0) > WINDOW_SHARE_LIMIT)})
     return rows
 
 
@@ -119,9 +121,12 @@ def summarise(rows: list[dict], keys: tuple[str, ...]) -> list[dict]:
         error = np.array([r["zeta"] / r["truth"] - 1 for r in items if r["truth"] and np.isfinite(r["zeta"])])
         half = np.array([(r["interval"][1] - r["interval"][0]) / 2 / r["truth"] for r in scored])
         coverage = float(np.mean([r["covers"] for r in scored])) if scored else None
+        unflagged = [r["covers"] for r in scored if not r.get("flagged")]
         out.append(dict(zip(keys, key, strict=True)) | {
             "scored": len(scored), "estimates": len(items), "coverage": coverage,
             "honest": None if coverage is None else bool(ACCEPTABLE[0] <= coverage <= ACCEPTABLE[1]),
+            "flagged": len(scored) - len(unflagged),
+            "coverage_unflagged": float(np.mean(unflagged)) if unflagged else None,
             "mean_error": float(np.mean(error)) if error.size else None,
             "error_sd": float(np.std(error, ddof=1)) if error.size > 1 else None,
             "mean_half_width": float(np.mean(half)) if half.size else None})
@@ -132,7 +137,8 @@ def coverage_markdown(study: dict) -> str:
     """The per-method table of a coverage study, as Markdown."""
     lines = [f"Coverage of the 95 % intervals: `{study['scenario']}`, {study['runs']} runs, shape error "
              f"{study['shape_error']:g} drawn, {study['shape_uncertainty']:g} stated.", "",
-             "| method | intervals | coverage | mean error | error sd | mean half-width |", "|---|---|---|---|---|---|"]
+             "| method | intervals | coverage | mean error | error sd | mean half-width | flagged (coverage without) |",
+             "|---|---|---|---|---|---|---|"]
 
     def pct(v):
         return "–" if v is None else f"{100 * v:+.2f} %"
@@ -141,5 +147,7 @@ def coverage_markdown(study: dict) -> str:
         cov = "–" if m["coverage"] is None else f"{m['coverage']:.2f}" + ("" if m["honest"] else " (not honest)")
         half = "–" if m["mean_half_width"] is None else f"{100 * m['mean_half_width']:.2f} %"
         sd = "–" if m["error_sd"] is None else f"{100 * m['error_sd']:.2f} %"
-        lines.append(f"| `{m['method']}` | {m['scored']} | {cov} | {pct(m['mean_error'])} | {sd} | {half} |")
+        without = "–" if m["coverage_unflagged"] is None else f"{m['coverage_unflagged']:.2f}"
+        flagged = "–" if not m["flagged"] else f"{m['flagged']} ({without})"
+        lines.append(f"| `{m['method']}` | {m['scored']} | {cov} | {pct(m['mean_error'])} | {sd} | {half} | {flagged} |")
     return "\n".join(lines) + "\n"

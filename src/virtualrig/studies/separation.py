@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from virtualrig.spectral import mac
 from virtualrig.studies.program_file import Component, Program
 from virtualrig.studies.supports import support_zeta
 
@@ -39,7 +40,10 @@ def mode_table(run: dict) -> dict[int | str, dict]:
     for m in ident["modes"]:
         methods = {e["method"]: e["zeta"] for e in m["methods"]}
         ld = next((e for e in m["methods"] if e["method"] == "log_decrement"), {})
+        cosine = next((e for e in m["methods"] if e["method"] == SEPARATION_METHOD), {})
         out[m["mode"]] = {"label": m["label"], "frequency_hz": m["frequency_hz"], "methods": methods,
+                          "error": cosine.get("error"), "consistency_pass": (m.get("consistency") or {}).get("pass"),
+                          "poorly_observed": (m.get("observability") or {}).get("poorly_observed"),
                           "zeta": methods.get(SEPARATION_METHOD), "truth_zeta": m["truth_zeta"],
                           "truth_by_mechanism": truth.get(m["mode"], {}).get("zeta_by_mechanism", {}),
                           "truth_total_uncoupled": truth.get(m["mode"], {}).get("zeta_uncoupled"),
@@ -100,9 +104,14 @@ def separate(program: Program, runs: dict, spring: dict | None) -> list[dict]:
                 # A rigid model in water: its rigid-body ζ is the water's alone (no structural damping acts).
                 entry["measured"] = row["zeta"]
             else:
-                other = without_t.get(mode)
-                if other is None:
+                other_key, similarity = tracked_mode(row, without_t)
+                if other_key is None:  # no shape alike: the mode itself changed (the verdict says how)
+                    other_key = mode if mode in without_t else None
+                if other_key is None:
                     continue
+                other = without_t[other_key]
+                entry["tracked_to"] = {"mode": other_key, "mac": similarity, "by": "number" if similarity < MAC_MATCH
+                                       else "shape"}
                 if comp.kind == "hydrodynamic":
                     reference, share = structural_part(comp.without_condition, mode, other)
                     entry["support_share"] = share
@@ -118,12 +127,58 @@ def separate(program: Program, runs: dict, spring: dict | None) -> list[dict]:
                     entry["truth_of_difference"] = row["truth_total_uncoupled"] - (other["truth_total_uncoupled"]
                                                                                   - other_parts)
             entry["error"] = (entry["measured"] / truth - 1) if truth and np.isfinite(entry["measured"]) else None
+            failures = [_failed_measurement(comp.with_condition, row)]
+            if comp.without_condition is not None and comp.kind != "structural":
+                failures.append(_failed_measurement(comp.without_condition, other))
+            failures = [f for f in failures if f]
+            if failures:
+                entry["failed"] = "; ".join(failures)
             modes.append(entry)
         verdict, reason = _verdict(comp, modes, cargo_kinds.get(comp.with_condition, set()), tables)
         out.append({"name": comp.name, "kind": comp.kind, "with": comp.with_condition,
                     "without": comp.without_condition, "truth_mechanisms": list(TRUTH_MECHANISMS[comp.kind]),
                     "modes": modes, "verdict": verdict, "reason": reason})
     return out
+
+
+MAC_MATCH = 0.9
+"""A mode of one condition is the same mode in another where their shapes' MAC is at least this."""
+FAILED_MEASUREMENT = 0.02
+"""A decay whose ζ misses its own condition's truth by more than this share failed: the decay methods are
+within 0.1 % on every shipped condition, so a miss this large is a measurement gone wrong, not a bias of the
+separation."""
+
+
+def tracked_mode(row: dict, table: dict) -> tuple[int | str | None, float]:
+    """The mode of another condition's ``table`` that is ``row``'s mode: the mode whose shape on the grid has the
+    largest MAC with ``row``'s, where that MAC is at least :data:`MAC_MATCH` (the number alone can pair
+    different modes when a condition reorders them).  Returns (key or None, best MAC); None where no shape is
+    alike (a mode the other condition changed, such as a coupled pair, is then paired by number and the
+    verdict says why the difference is not the component's alone)."""
+    shape = row.get("shape")
+    if shape is None:
+        return None, 0.0
+    shape = np.asarray(shape, dtype=float)
+    best, best_mac = None, 0.0
+    for key, other in table.items():
+        if other.get("shape") is None or len(other["shape"]) != len(shape):
+            continue
+        value = mac(shape, np.asarray(other["shape"], dtype=float))
+        if value > best_mac:
+            best, best_mac = key, value
+    return (best if best_mac >= MAC_MATCH else None), best_mac
+
+
+def _failed_measurement(condition: str, row: dict) -> str | None:
+    """Why a condition's own decay measurement of a mode failed (it misses its own truth), or None."""
+    error = row.get("error")
+    if error is None or abs(error) <= FAILED_MEASUREMENT or (row.get("amplitude_dependence") or {}).get("amplitude_dependent"):
+        return None  # within its truth, or amplitude-dependent damping with no single linear truth to miss
+    causes = [c for c, on in (("the stations hardly see the mode", row.get("poorly_observed")),
+                              ("its consistency checks fail", row.get("consistency_pass") is False)) if on]
+    return (f"condition {condition}, {row['label']}: the decay measured zeta {100 * row['zeta']:.3f} % against its "
+            f"own truth {100 * row['truth_zeta']:.3f} % ({100 * error:+.1f} %)"
+            + (f"; {' and '.join(causes)}" if causes else ""))
 
 
 def _verdict(comp: Component, modes: list[dict], cargo_kinds: set, tables: dict) -> tuple[str, str]:
@@ -137,6 +192,10 @@ def _verdict(comp: Component, modes: list[dict], cargo_kinds: set, tables: dict)
                 + (f"; the decay's amplitude-dependence detector flags mode(s) {flagged}" if flagged else "")
                 + ". Fix: repeat the dwell and decay at two or more drive levels ([sequence.dwell] drive_level or "
                 "amplitude) and fit ζ against amplitude (see the amplitude comparison)")
+    failed = [m for m in modes if m.get("failed")]
+    if failed:
+        return "failed measurement", "; ".join(f"mode {m['mode']}: {m['failed']}" for m in failed) + (
+            " (a measurement that missed its own condition's truth says nothing about the separation; repeat it)")
     errors = [m["error"] for m in modes if m["error"] is not None]
     if not errors:
         return "no truth", "the configured truth of this component is zero, so there is nothing to score against"
