@@ -262,10 +262,13 @@ def decaying_cosine_fit(times: np.ndarray, signal: np.ndarray, omega: float, zet
         starts = [[a0, zeta * omega, omega * np.sqrt(max(1 - zeta**2, 1e-6)), phase, 0.0]
                   for phase in np.linspace(-np.pi, np.pi, 4, endpoint=False)]
     best = None
-    for start in starts:
-        fit = scipy.optimize.least_squares(lambda p: model(p) - signal, start, x_scale="jac", method="lm")
-        if best is None or fit.cost < best.cost:
-            best = fit
+    with np.errstate(over="ignore", invalid="ignore"):  # a start that diverges is just not the best
+        for start in starts:
+            fit = scipy.optimize.least_squares(lambda p: model(p) - signal, start, x_scale="jac", method="lm")
+            if np.isfinite(fit.cost) and (best is None or fit.cost < best.cost):
+                best = fit
+    if best is None:
+        return Estimate("decaying_cosine", float("nan"), note="the fit diverged from every start: not a decaying mode")
     amp, sigma, wd, _, _ = best.x
     dof = max(len(signal) - 5, 1)
     residual_var = 2 * best.cost / dof
@@ -277,7 +280,9 @@ def decaying_cosine_fit(times: np.ndarray, signal: np.ndarray, omega: float, zet
     grad = np.array([0.0, wd**2 / np.hypot(sigma, wd) ** 3, -sigma * wd / np.hypot(sigma, wd) ** 3, 0.0, 0.0])
     sd = float(np.sqrt(max(grad @ cov @ grad, 0.0)))
     quantile = float(scipy.stats.norm.ppf(0.5 + CONFIDENCE / 2))
-    return Estimate("decaying_cosine", float(z), float(z - quantile * sd), float(z + quantile * sd),
-                    note="least-squares exponentially decaying cosine on the modal-filtered decay",
+    note = "least-squares exponentially decaying cosine on the modal-filtered decay"
+    if not z > 0:
+        note += "; it found no decay (zeta <= 0): the signal is not one decaying mode (a beating pair?)"
+    return Estimate("decaying_cosine", float(z), float(z - quantile * sd), float(z + quantile * sd), note=note,
                     extra={"damped_frequency_hz": float(wd / (2 * np.pi)),
                            "parameters": dict(zip(FIT_PARAMETERS, map(float, best.x), strict=True))})

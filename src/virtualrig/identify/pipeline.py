@@ -239,6 +239,7 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
             frf_estimates.append(e)
             warnings += [warning] if warning else []
         hp, poles[mode] = frf_estimates
+        warnings += [f"{e.method}: no valid decay ({e.note})" for e in decay if not e.zeta > 0]
         estimates = decay + steady + [hp, poles[mode]]
         scored_on = {e.method: "decay" for e in decay} | {e.method: "dwell" for e in steady} | {
             hp.method: "survey", poles[mode].method: "survey"}

@@ -145,8 +145,9 @@ MAC_MATCH = 0.9
 """A mode of one condition is the same mode in another where their shapes' MAC is at least this."""
 FAILED_MEASUREMENT = 0.02
 """A decay whose ζ misses its own condition's truth by more than this share failed: the decay methods are
-within 0.1 % on every shipped condition, so a miss this large is a measurement gone wrong, not a bias of the
-separation."""
+within 0.1 % on every shipped condition but one (the C6-S-85a containers' 5-node decay, which beats with a
+container mode), so a miss this large is a measurement gone wrong, not a bias of the separation.  Bulk cargo,
+with no linear truth to miss, is "confounded" before this is asked."""
 
 
 def tracked_mode(row: dict, table: dict) -> tuple[int | str | None, float]:
@@ -172,10 +173,14 @@ def tracked_mode(row: dict, table: dict) -> tuple[int | str | None, float]:
 def _failed_measurement(condition: str, row: dict) -> str | None:
     """Why a condition's own decay measurement of a mode failed (it misses its own truth), or None."""
     error = row.get("error")
-    if error is None or abs(error) <= FAILED_MEASUREMENT or (row.get("amplitude_dependence") or {}).get("amplitude_dependent"):
-        return None  # within its truth, or amplitude-dependent damping with no single linear truth to miss
+    if error is None or abs(error) <= FAILED_MEASUREMENT:
+        return None
     causes = [c for c, on in (("the stations hardly see the mode", row.get("poorly_observed")),
-                              ("its consistency checks fail", row.get("consistency_pass") is False)) if on]
+                              ("its consistency checks fail", row.get("consistency_pass") is False),
+                              ("its decrement changes along the decay (a beating pair, not one mode)",
+                               (row.get("amplitude_dependence") or {}).get("amplitude_dependent")),
+                              ("the decay fit found no decay (zeta <= 0)", row["zeta"] is not None and row["zeta"] <= 0))
+              if on]
     return (f"condition {condition}, {row['label']}: the decay measured zeta {100 * row['zeta']:.3f} % against its "
             f"own truth {100 * row['truth_zeta']:.3f} % ({100 * error:+.1f} %)"
             + (f"; {' and '.join(causes)}" if causes else ""))
