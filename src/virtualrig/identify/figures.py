@@ -30,14 +30,18 @@ def damping_figure(identification: dict, path: Path) -> Path:
             xs.append(i + (k - len(methods) / 2 + 0.5) * width)
             ys.append(100 * e["zeta"])
             interval = e["interval"] or [e["zeta"], e["zeta"]]
-            # An interval from a different estimator (the bootstrap of per-cycle decrements) may not straddle
-            # the point value; draw what lies on each side.
+            # Every interval is centred on its estimate; draw what lies on each side all the same.
             lo.append(max(0.0, 100 * (e["zeta"] - interval[0])))
             hi.append(max(0.0, 100 * (interval[1] - e["zeta"])))
         ax.errorbar(xs, ys, yerr=[lo, hi], fmt="o", ms=4, capsize=2, label=method.replace("_", " "))
     for i, mode in enumerate(modes):
         if mode["truth_zeta"] is not None:
-            ax.hlines(100 * mode["truth_zeta"], i - 0.45, i + 0.45, color="k", lw=2, label="truth" if i == 0 else None)
+            ax.hlines(100 * mode["truth_zeta"], i - 0.45, i + 0.45, color="k", lw=2,
+                      label="truth, masses held (decays)" if i == 0 else None)
+        below = (mode.get("truth_zeta_by_phase") or {}).get("dwell")
+        if below is not None:
+            ax.hlines(100 * below, i - 0.45, i + 0.45, color="0.4", lw=1.5, ls="--",
+                      label="truth below the load cells (dwell, survey)" if i == 0 else None)
     ax.set_xticks(range(len(modes)), [f"mode {m['mode']}\n{m['label']}" if m["mode"] != m["label"] else m["label"]
                                       for m in modes])
     ax.set_ylabel("damping ratio ζ (%)")
