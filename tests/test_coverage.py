@@ -2,9 +2,9 @@
 in air, 10 segments, modes 1 to 3, 40 dB), each identified with the model's shapes off by a drawn 3 % (the
 stated uncertainty), every interval scored against the exact ζ of the model its measurement saw.
 
-The methods whose intervals are honest (0.90 to 0.98 of them cover the truth) are held to it.  Half power,
-the pole fit and the bending-moment magnification are not yet (README, "How far each method can be trusted");
-their numbers are printed, not asserted.
+The methods whose intervals are honest (0.90 to 0.98 of them cover the truth) are held to it.  Half power
+and the pole fit are not yet on this short survey (README, "How far each method can be trusted"); their
+numbers are printed, not asserted.
 """
 
 import json
@@ -20,7 +20,7 @@ SHORT = {"hull": {"segments": 10}, "instruments": {"snr_db": 40.0},
          "sequence": {"survey": {"duration": "12 s"}, "dwell": {"modes": [1, 2, 3], "record_cycles": 6},
                       "decay": {"cycles": 10}}}
 HONEST = ("decaying_cosine", "log_decrement", "magnification_displacement", "magnification_acceleration",
-          "energy_balance")
+          "magnification_bending_moment", "energy_balance")
 
 
 @pytest.fixture(scope="module")

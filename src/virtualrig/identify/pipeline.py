@@ -229,7 +229,9 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
         omega_n = 2 * np.pi * f_survey
         basis = filter_basis(data, rec, len(stations))
         truth = {phase: _truth(data, mode, phase) for phase in ("decay", "dwell", "survey")}
-        steady, ctx = steady_estimates(data, dwell, basis, omega_n, shape_draws)
+        bm_basis = (filter_basis(data, rec, len(data.names("bm_")), "bending_moment_at_joints")
+                    if data.names("bm_") and rec["bending_moment_at_joints"] else None)
+        steady, ctx = steady_estimates(data, dwell, basis, omega_n, shape_draws, bm_basis)
         decay, dctx = decay_estimates(data, mode, basis, omega_n, shape_draws)
         hp = half_power_estimate(data, rec, f_table, survey)  # on the survey's FRF, round its own peak
         warnings = []

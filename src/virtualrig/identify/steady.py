@@ -26,8 +26,16 @@ STEADY_INTERVAL_NOTE = ("; interval: the record's estimate +- t x the standard e
                         "by the stated shape uncertainty carried through the modal filter")
 
 
-def steady_estimates(data: RunData, dwell: dict, basis: list[dict], omega_n: float, shape_draws: ShapeDraws
-                      ) -> tuple[list[Estimate], dict]:
+def steady_estimates(data: RunData, dwell: dict, basis: list[dict], omega_n: float, shape_draws: ShapeDraws,
+                     bm_basis: list[dict] | None = None) -> tuple[list[Estimate], dict]:
+    """The dwell's steady-state estimates of its mode: magnification (displacement, acceleration and, with
+    dynamometers, bending moment) and energy balance, with their intervals.
+
+    ``basis`` is the modal filter of the stations (target first), ``bm_basis`` that of the dynamometers
+    (target first; its own choice, since modes that barely bend, heave and pitch, make a moment filter
+    ill-conditioned: condition 5 × 10⁵ on the 1/100 CORT's 2-node mode against 13); ``omega_n`` the tuned
+    resonance in rad/s; ``shape_draws`` carries the stated shape uncertainty into the intervals.
+    """
     phase = data.phase(f"dwell_{dwell['mode']}")
     t = phase["time"]
     w = (t >= dwell["record_start_s"]) & (t < dwell["stop_s"])
@@ -35,7 +43,7 @@ def steady_estimates(data: RunData, dwell: dict, basis: list[dict], omega_n: flo
     omega = 2 * np.pi * dwell["frequency_hz"]
     model = {"shapes": np.array([m["deflection_at_stations"] for m in basis]).T,
              "at_exciters": np.array([m["deflection_at_exciters"] for m in basis]).T,
-             "bm_shapes": np.array([m["bending_moment_at_joints"] for m in basis]).T}
+             "bm_shapes": np.array([m["bending_moment_at_joints"] for m in (bm_basis or basis)]).T}
     disp = data.block(f"dwell_{dwell['mode']}", "disp_")[w]
     acc = data.block(f"dwell_{dwell['mode']}", "acc_")[w]
     forces = data.block(f"dwell_{dwell['mode']}", "force_")[w]
