@@ -17,7 +17,7 @@ import scipy.optimize
 import scipy.stats
 
 from virtualrig.errors import InputError
-from virtualrig.identify.methods import CONFIDENCE, Estimate
+from virtualrig.identify.methods import CONFIDENCE, NORMAL_QUANTILE, Estimate
 
 DECAY_METHODS = ("decaying_cosine", "log_decrement")
 """The methods :func:`decay` knows."""
@@ -279,10 +279,9 @@ def decaying_cosine_fit(times: np.ndarray, signal: np.ndarray, omega: float, zet
     z = sigma / np.hypot(sigma, wd)
     grad = np.array([0.0, wd**2 / np.hypot(sigma, wd) ** 3, -sigma * wd / np.hypot(sigma, wd) ** 3, 0.0, 0.0])
     sd = float(np.sqrt(max(grad @ cov @ grad, 0.0)))
-    quantile = float(scipy.stats.norm.ppf(0.5 + CONFIDENCE / 2))
     note = "least-squares exponentially decaying cosine on the modal-filtered decay"
     if not z > 0:
         note += "; it found no decay (zeta <= 0): the signal is not one decaying mode (a beating pair?)"
-    return Estimate("decaying_cosine", float(z), float(z - quantile * sd), float(z + quantile * sd), note=note,
+    return Estimate("decaying_cosine", float(z), float(z - NORMAL_QUANTILE * sd), float(z + NORMAL_QUANTILE * sd), note=note,
                     extra={"damped_frequency_hz": float(wd / (2 * np.pi)),
                            "parameters": dict(zip(FIT_PARAMETERS, map(float, best.x), strict=True))})

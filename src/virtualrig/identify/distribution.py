@@ -117,7 +117,8 @@ def damping_distribution(data: RunData, mu: dict, intervals: int = INTERVALS) ->
     normal = an.T @ an + lam * np.eye(an.shape[1])
     gain = np.linalg.solve(normal, an.T) / scale[:, None]  # solution = gain @ b; b has unit variance
     solution = gain @ b
-    resolution = np.diag(np.linalg.solve(normal, an.T @ an))
+    resolution_matrix = np.linalg.solve(normal, an.T @ an)
+    resolution = np.diag(resolution_matrix)
     condition = float(np.linalg.cond(an))
     out = {"interval_edges_m": edges.tolist(), "viscous_N_s_m2": solution[:-1].tolist(),
            "kelvin_voigt_s": float(solution[-1]), "condition_number": condition,
@@ -132,7 +133,7 @@ def damping_distribution(data: RunData, mu: dict, intervals: int = INTERVALS) ->
                                    "with other values, so it has no interval of its own")
     if weighted:
         # The regularisation's own bias, (R - I) x, estimated at the solution, is added to the noise's half-width.
-        bias = np.abs(np.linalg.solve(normal, an.T @ an) @ (solution * scale) / scale - solution)
+        bias = np.abs(resolution_matrix @ (solution * scale) / scale - solution)
         half = 1.96 * np.sqrt(np.diag(gain @ gain.T)) + bias
         low, high = solution - half, solution + half
         out["viscous_interval_N_s_m2"] = [[float(lo), float(hi)] if ok else None

@@ -11,6 +11,8 @@ import numpy as np
 import scipy.stats
 
 CONFIDENCE = 0.95
+NORMAL_QUANTILE = float(scipy.stats.norm.ppf(0.5 + CONFIDENCE / 2))
+"""z of a two-sided normal interval at CONFIDENCE (1.96)."""
 
 
 def descriptors(zeta: float) -> dict[str, float]:
@@ -249,7 +251,7 @@ def pole_fit(frequency: np.ndarray, frf: np.ndarray, targets_hz: list[float], *,
                     for w_o, z_o in [min(poles, key=lambda p, w=w_: abs(p[0] / w - 1))] if abs(w_o / w_ - 1) < freq_tol]
         spread_orders = float(np.std(by_order, ddof=1)) if len(by_order) > 1 else 0.0
         spread_outputs = _jackknife_outputs(frequency, frf, history[-1][0], w_, window_sigma)
-        half = float(scipy.stats.norm.ppf(0.5 + CONFIDENCE / 2)) * float(np.hypot(spread_orders, spread_outputs))
+        half = NORMAL_QUANTILE * float(np.hypot(spread_orders, spread_outputs))
         out.append(Estimate("pole_fit", zeta, zeta - half, zeta + half, note="least-squares complex-frequency fit "
                             f"(orders 4 to {max_order}, stability diagram) on the survey H1, window removed; interval "
                             "from the spread over orders and a delete-one-output jackknife",

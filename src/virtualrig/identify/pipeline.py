@@ -152,8 +152,8 @@ def _fit_decay(t: np.ndarray, y: np.ndarray, omega_n: float, near: Estimate | No
     a decaying-cosine fit of a nearby signal, starts the fit from its parameters."""
     f_start = omega_n / (2 * np.pi)
     ld = decay(t, y, f_start, "log_decrement")
-    if near is None:
-        fit = decay(t, y, f_start, "decaying_cosine")
+    if near is None:  # what decay(..., "decaying_cosine") does, without its second log decrement
+        fit = decaying_cosine_fit(t, y, omega_n, ld.zeta if np.isfinite(ld.zeta) else 0.01)
     else:
         fit = decaying_cosine_fit(t, y, omega_n, near.zeta, initial=near.extra["parameters"])
     dependence = amplitude_dependence(np.array(ld.extra.get("amplitudes", [])), np.array(ld.extra.get("decrements", [])))

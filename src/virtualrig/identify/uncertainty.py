@@ -19,11 +19,10 @@ import zlib
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.stats
 
 from virtualrig.constants import DEFAULT_SHAPE_UNCERTAINTY
 from virtualrig.errors import InputError
-from virtualrig.identify.methods import CONFIDENCE, Estimate
+from virtualrig.identify.methods import NORMAL_QUANTILE, Estimate
 
 SHAPE_DRAWS = 32
 """Perturbed filters per estimate: the spread's own relative error is about 1/√(2 · 32) = 13 %."""
@@ -83,11 +82,10 @@ class ShapeDraws:
         if len(values) < 2 or not np.isfinite(estimate.zeta):
             return estimate
         spread = float(np.std(values, ddof=1))
-        z = float(scipy.stats.norm.ppf(0.5 + CONFIDENCE / 2))
         below = 0.0 if estimate.low is None else estimate.zeta - estimate.low
         above = 0.0 if estimate.high is None else estimate.high - estimate.zeta
-        return dataclasses.replace(estimate, low=estimate.zeta - float(np.hypot(below, z * spread)),
-                                   high=estimate.zeta + float(np.hypot(above, z * spread)),
+        return dataclasses.replace(estimate, low=estimate.zeta - float(np.hypot(below, NORMAL_QUANTILE * spread)),
+                                   high=estimate.zeta + float(np.hypot(above, NORMAL_QUANTILE * spread)),
                                    extra=estimate.extra | {"shape_sd": spread, "shape_uncertainty": self.uncertainty})
 
 
