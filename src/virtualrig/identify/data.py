@@ -55,8 +55,21 @@ class RunData:
 
     @property
     def modal_model(self) -> dict:
-        """The model's mode shapes (see :func:`virtualrig.output.results.modal_model_dict`)."""
+        """The model's mode shapes (see :func:`virtualrig.output.results.modal_model_dict`); an InputError where
+        the test has no model (see :attr:`has_model`)."""
+        if "modal_model" not in self.results:
+            raise InputError("this test has no model of the test article: give one (a model file or a scenario)")
         return self.results["modal_model"]
+
+    @property
+    def has_model(self) -> bool:
+        """Whether the test article's mode shapes are known (a simulation's model, or a model file)."""
+        return "modal_model" in self.results
+
+    @property
+    def has_truth(self) -> bool:
+        """Whether the run's ground truth is at hand (a simulation's results, never a measured test)."""
+        return "ground_truth" in self.results
 
     def records(self, flexible_mode: int | str | None = None, held: bool = False) -> list[dict]:
         """The modal model's mode records that a measurement of ``flexible_mode`` was made on: its own model's

@@ -7,18 +7,23 @@ from pathlib import Path
 import numpy as np
 
 from virtualrig.constants import DEFAULT_SHAPE_UNCERTAINTY
+from virtualrig.errors import InputError
 from virtualrig.identify.bending import bending_moment_method
 from virtualrig.identify.data import RunData, load_run
 from virtualrig.identify.decay import decay, decaying_cosine_fit
 from virtualrig.identify.distribution import damping_distribution, true_interval_means
 from virtualrig.identify.figures import damping_figure, decay_fit_figure
 from virtualrig.identify.frf import half_power_estimate, pole_fits, survey_frequency, survey_mobility, window_check
+from virtualrig.identify.measured import FILE_NAME as MEASURED_FILE
+from virtualrig.identify.measured import read_measured
 from virtualrig.identify.methods import (
     Estimate,
     amplitude_dependence,
     cycle_peaks,
     modal_filter,
 )
+from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
+from virtualrig.identify.model_file import check_model_fits, read_model
 from virtualrig.identify.steady import steady_estimates
 from virtualrig.identify.uncertainty import ShapeDraws, check_shape_uncertainty
 from virtualrig.io import write_json_atomic
@@ -276,19 +281,58 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
     return result
 
 
-def identify_folder(folder, shape_uncertainty: float | None = None) -> dict:
-    """Identify a saved run (no simulation): add ``identification`` to its results.json and write the
-    figures ``figures/damping.png`` and ``figures/decay_fits.png``; ``shape_uncertainty`` as in
-    :func:`identify_run`."""
+def load_test(folder, model: dict | None = None) -> tuple[RunData, str]:
+    """The data of a run folder (``results.json``, ``timeseries.npz``) or of a measured-test folder
+    (``measured.nc``, with ``model.json`` where there is one), and which of the two it is (``"run"``,
+    ``"measured"``).  ``model`` (a model file's modal model) replaces the folder's own."""
     folder = Path(folder)
-    manifest = read_manifest(folder)  # files of different runs, or an unfinished run, are refused here
-    data = load_run(folder)
+    if (folder / "results.json").exists():
+        data = load_run(folder)
+        if model is not None:
+            data.results = dict(data.results) | {"modal_model": model}
+        return data, "run"
+    if (folder / MEASURED_FILE).exists():
+        if model is None and (folder / MODEL_FILE).exists():
+            model = read_model(folder / MODEL_FILE)
+        data = read_measured(folder / MEASURED_FILE, model)
+        if data.has_model:
+            check_model_fits(data, str(folder / MODEL_FILE) if model is None else "the model")
+        return data, "measured"
+    raise InputError(f"must be a run folder (results.json) or a measured-test folder ({MEASURED_FILE}), found neither",
+                     source=str(folder))
+
+
+def identify_folder(folder, shape_uncertainty: float | None = None, out=None, model: dict | None = None) -> dict:
+    """Identify a saved run or measured test (no simulation) and write the identification and its figures.
+
+    Parameters
+    ----------
+    folder
+        A run folder (``virtualrig run``) or a measured-test folder (``measured.nc``, optional ``model.json``:
+        ``virtualrig import`` or ``virtualrig export --format netcdf``).
+    shape_uncertainty
+        As in :func:`identify_run`.
+    out
+        Where to write ``identification.json`` and ``figures/damping.png``, ``figures/decay_fits.png``; the input
+        folder is then left untouched.  None: a run folder's ``results.json`` gains ``identification`` (its
+        manifest refreshed), a measured-test folder gains ``identification.json``.
+    model
+        The test article's modal model (:func:`virtualrig.identify.model_file.read_model`), in place of the
+        folder's.
+    """
+    folder = Path(folder)
+    manifest = read_manifest(folder) if (folder / "results.json").exists() else None  # mixed runs refused here
+    data, kind = load_test(folder, model)
     ident = identify_run(data, shape_uncertainty)
     traces = ident.pop("_decay_traces")
+    target = folder if out is None else Path(out)
     if ident["modes"] or ident["rigid_body"]:
-        damping_figure(ident, folder / "figures" / "damping.png")
+        damping_figure(ident, target / "figures" / "damping.png")
     if traces:
-        decay_fit_figure(traces, folder / "figures" / "decay_fits.png")
+        decay_fit_figure(traces, target / "figures" / "decay_fits.png")
+    if out is not None or kind == "measured":
+        write_json_atomic(target / "identification.json", {"source": str(folder), "identification": ident})
+        return ident
     doc = dict(data.results)
     doc["identification"] = ident
     write_json_atomic(folder / "results.json", doc)

@@ -15,6 +15,11 @@ from pathlib import Path
 import numpy as np
 
 from virtualrig.errors import InputError, ModelError
+from virtualrig.identify.data import RunData
+from virtualrig.identify.measured import FILE_NAME as MEASURED_FILE
+from virtualrig.identify.measured import write_measured
+from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
+from virtualrig.identify.model_file import write_model
 from virtualrig.io import write_bytes_atomic, write_json_atomic
 from virtualrig.model.modal import mode_index
 from virtualrig.output.report import flexible_mode_number
@@ -372,4 +377,19 @@ def write_run(exp: Experiment, out_dir: str | Path) -> dict:
     write_bytes_atomic(out / "timeseries.npz", _npz_bytes(timeseries_arrays(exp)))
     write_bytes_atomic(out / "truth.npz", _npz_bytes(truth_arrays(exp)))
     write_json_atomic(out / "results.json", doc)
+    # The measured test as a real test would have it, and the model as an analyst would: no truth in either.
+    write_measured(measured_data(exp, doc), out / MEASURED_FILE)
+    write_model(doc["modal_model"], out / MODEL_FILE, source=f"virtualrig {doc['software']['virtualrig']} model of "
+                                                             f"scenario {exp.scenario.name} ({exp.scenario.source})")
     return doc
+
+
+def measured_data(exp: Experiment, doc: dict) -> RunData:
+    """The run's measured channels and test log as identification reads them (what ``load_run`` would read
+    back from the files ``write_run`` writes)."""
+    phases = {p.name: {"time": p.times, **{c.name: column for c, column in zip(exp.channels, p.values.T, strict=True)}}
+              for p in exp.phases}
+    return RunData(results={k: v for k, v in doc.items() if k != "ground_truth"}, channels=[c.name for c in exp.channels],
+                   units=[c.unit for c in exp.channels],
+                   x=np.array([np.nan if c.x is None else c.x for c in exp.channels]), sample_rate=exp.sample_rate,
+                   phases=phases)
