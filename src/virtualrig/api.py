@@ -20,6 +20,7 @@ from virtualrig.rig.experiment import run_experiment
 from virtualrig.rig.records import Experiment
 from virtualrig.studies.program import write_and_identify
 from virtualrig.studies.program_file import merge
+from virtualrig.version import VERSION as __version__
 
 
 def shipped_or_path(name_or_path: str | Path, folder: Path, what: str) -> Path:
@@ -90,6 +91,25 @@ def run(scenario: Scenario | str | Path, out: str | Path | None = None, *, ident
     if out is not None:
         write_and_identify(exp, Path(out), identify=identify)
     return exp
+
+
+def model_of(scenario: Scenario | str | Path) -> dict:
+    """The test article's modal model as a run writes it to ``model.json`` (mass-normalised shapes at the
+    stations, exciters and joints, on a grid, the mass and buoyancy distributions), built from a scenario
+    without a simulation: the hull, its condition, exciters and instruments; each dwell mode's own model where
+    the water is evaluated per mode.  What to give ``identify`` for a real test of a hull you have described."""
+    from virtualrig.output.results import modal_model_dict
+    from virtualrig.rig.dwell import prepare_mode_model
+    from virtualrig.rig.experiment import setup_experiment
+
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario)
+    exp = setup_experiment(scenario)
+    if not scenario.rigid:
+        for mode in scenario.sequence.dwell_modes:
+            prepare_mode_model(exp, mode)
+    return modal_model_dict(exp) | {"source": f"virtualrig {__version__} model of scenario {scenario.name} "
+                                              f"({scenario.source}), no simulation"}
 
 
 def load_run(folder: str | Path) -> RunData:

@@ -147,16 +147,44 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.add_argument("--no-identify", action="store_true", help="skip damping identification")
 
-    p = sub.add_parser("identify", help="identify damping from a saved run (no simulation)",
-                       description="Re-run every damping identification method of SSC-306 on a saved run's measured "
-                                   "channels (timeseries.npz) and its model shapes (results.json): log decrement, "
-                                   "decaying-cosine fit, magnification, half-power, energy balance, eq. 2-28 and the "
-                                   "distribution; scored against the truth where the run has it.")
-    p.add_argument("folder", type=Path, help="a run folder written by 'virtualrig run'")
+    p = sub.add_parser("identify", help="identify damping from a saved run or a measured test (no simulation)",
+                       description="Run every damping identification method of SSC-306 on a run folder "
+                                   "(results.json, timeseries.npz) or a measured-test folder (measured.nc, written by "
+                                   "'virtualrig import' or 'export --format netcdf', with model.json where the test "
+                                   "article's model is known): log decrement, decaying-cosine fit, magnification, "
+                                   "half power, energy balance, pole fit, eq. 2-28 and the distribution; scored against "
+                                   "the truth only where a run folder has it.")
+    p.add_argument("folder", type=Path, help="a run folder or a measured-test folder")
+    p.add_argument("--model", type=Path, default=None, metavar="FILE",
+                   help="the test article's model: a model file (model.json) or a scenario file (TOML) whose model "
+                        "is built without a simulation; in place of the folder's")
+    p.add_argument("--out", type=Path, default=None, metavar="DIR",
+                   help="write identification.json and the figures here and leave the input untouched")
     p.add_argument("--shape-uncertainty", type=float, default=None, metavar="E",
                    help="relative rms error of the model's mode shapes, carried into every modal-filtered "
-                        "interval (default: the run's scenario's, else 0.03)")
+                        "interval (default: the test's stated one, else 0.03)")
     p.add_argument("--quiet", action="store_true", help="no table")
+
+    p = sub.add_parser("export", help="export a run or measured test: UFF 58, netCDF or CSV",
+                       description="Write a run folder's or measured-test folder's time histories (every channel, "
+                                   "every phase), the survey's FRFs with their Welch-averaged coherence, the station "
+                                   "geometry with node numbers and the identified modal parameters, in a format "
+                                   "modal-test software or xarray reads; UFF and CSV exports come with the layout file "
+                                   "that imports them back. No truth is exported.")
+    p.add_argument("folder", type=Path, help="a run folder or a measured-test folder")
+    p.add_argument("--format", required=True, choices=("uff58", "netcdf", "csv"), help="what to write")
+    p.add_argument("--out", type=Path, default=None, metavar="DIR", help="output folder (default FOLDER/export-FORMAT)")
+
+    p = sub.add_parser("import", help="build a measured-test folder from UFF 58 or CSV files and a layout file",
+                       description="Read time histories from UFF 58 (function type 1) or CSV files; the layout file "
+                                   "(TOML) says which channel is which (kind, station, unit, exciter) and where each "
+                                   "phase lies (survey, dwells, decays). Writes measured.nc (and model.json with "
+                                   "--model) into the output folder, ready for 'virtualrig identify'.")
+    p.add_argument("files", type=Path, nargs="+", help="data files: .uff/.unv (UFF 58) or .csv")
+    p.add_argument("--layout", type=Path, required=True, metavar="FILE", help="the layout file (TOML)")
+    p.add_argument("--out", type=Path, required=True, metavar="DIR", help="the measured-test folder to write")
+    p.add_argument("--model", type=Path, default=None, metavar="FILE",
+                   help="also write the test article's model: a model file or a scenario file")
 
     p = sub.add_parser("coverage", help="how often each method's interval covers the truth (Monte Carlo)",
                        description="Run a scenario many times (one noise seed each), give identification the model's "
@@ -429,7 +457,7 @@ def _print_identification(ident: dict) -> None:
         parts = [f"{e['method'].replace('magnification_', 'mag_')} {100 * e['zeta']:.3f}"
                  + (f" ({100 * e['error']:+.1f}%)" if "error" in e else "") for e in m["methods"]]
         by_phase = m.get("truth_zeta_by_phase") or {}
-        truth = "" if m["truth_zeta"] is None else (
+        truth = " (no truth: a measured test)" if m.get("truth_zeta") is None else (
             f" truth {100 * m['truth_zeta']:.3f} masses held (decay), {100 * by_phase.get('dwell', m['truth_zeta']):.3f} "
             f"below the load cells (dwell), {100 * by_phase.get('survey', m['truth_zeta']):.3f} as the survey saw it")
         seen = m.get("observability", {})
@@ -442,12 +470,65 @@ def _print_identification(ident: dict) -> None:
             print(f"      warning: {warning}")
 
 
+def _model_argument(path: Path | None) -> dict | None:
+    """--model: a model file, or a scenario file whose model is built (no simulation)."""
+    if path is None:
+        return None
+    if path.suffix.lower() == ".toml":
+        from virtualrig.api import model_of
+
+        return model_of(path)
+    from virtualrig.identify.model_file import read_model
+
+    return read_model(path)
+
+
 def _cmd_identify(args) -> int:
     from virtualrig.identify.pipeline import identify_folder
 
-    ident = identify_folder(args.folder, shape_uncertainty=args.shape_uncertainty)
+    ident = identify_folder(args.folder, shape_uncertainty=args.shape_uncertainty, out=args.out,
+                            model=_model_argument(args.model))
     if not args.quiet:
         _print_identification(ident)
+        where = args.out / "identification.json" if args.out else None
+        if where is not None:
+            print(f"wrote {where} and {args.out}/figures/")
+    return 0
+
+
+def _cmd_export(args) -> int:
+    import json
+
+    from virtualrig.identify.pipeline import load_test
+    from virtualrig.output.export import export
+
+    data, kind = load_test(args.folder)
+    data.results.pop("ground_truth", None)  # nothing of the truth leaves the rig
+    ident = data.results.get("identification")
+    if ident is None and (args.folder / "identification.json").exists():
+        ident = json.loads((args.folder / "identification.json").read_text(encoding="utf-8"))["identification"]
+    out = args.out or args.folder / f"export-{args.format}"
+    name = args.folder.resolve().name
+    for path in export(data, args.format, out, name, ident):
+        print(f"wrote {path}")
+    return 0
+
+
+def _cmd_import(args) -> int:
+    from virtualrig.identify.importer import import_test
+    from virtualrig.identify.measured import FILE_NAME, write_measured
+    from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
+    from virtualrig.identify.model_file import check_model_fits, write_model
+
+    data = import_test(args.files, args.layout)
+    model = _model_argument(args.model)
+    if model is not None:
+        data.results["modal_model"] = model
+        check_model_fits(data, str(args.model))
+    print(f"read {len(data.channels)} channels, phases {', '.join(data.phases)} at {data.sample_rate:.6g} Hz")
+    print(f"wrote {write_measured(data, args.out / FILE_NAME)}")
+    if model is not None:
+        print(f"wrote {write_model(model, args.out / MODEL_FILE, source=model.get('source', str(args.model)))}")
     return 0
 
 
@@ -489,7 +570,8 @@ def _cmd_scenarios(args) -> int:
     return 0
 
 
-_COMMANDS = {"scenarios": _cmd_scenarios, "identify": _cmd_identify, "run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes,
+_COMMANDS = {"scenarios": _cmd_scenarios, "identify": _cmd_identify, "export": _cmd_export, "import": _cmd_import,
+             "run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes,
              "size-exciter": _cmd_size_exciter, "plan": _cmd_plan, "speed-sweep": _cmd_speed_sweep,
              "program": _cmd_program, "water": _cmd_water, "coverage": _cmd_coverage}
 

@@ -2,8 +2,9 @@
 
 ``manifest.json`` names the run (a fresh id), the content hash of the scenario it ran (the checked document
 and the bytes of every hull file it read, so an edit of either changes it), the software version, and the
-SHA-256 of each data file (``results.json``, ``timeseries.npz``, ``truth.npz``, ``measured.nc``, ``model.json``).  A run first removes any
-earlier manifest and the outputs it owns (never other files), writes its files one by one (each atomically),
+SHA-256 of each data file (``results.json``, ``timeseries.npz``, ``truth.npz``, ``measured.nc``, ``model.json``).
+A run first removes any earlier manifest and the outputs it owns (never other files), writes its files one by
+one (each atomically),
 and writes the manifest last: a folder without a manifest, or whose files no longer match it, is a run that
 did not finish or files that do not belong together.  ``virtualrig identify`` and ``program --reuse``
 check it.

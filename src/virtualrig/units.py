@@ -49,6 +49,8 @@ DIMENSIONS: dict[str, str] = {
     "velocity": "m/s",
     "flow": "m**3/s",
     "power": "W",
+    "moment": "N*m",
+    "rate": "1/s",
 }
 
 

@@ -35,7 +35,7 @@ def damping_figure(identification: dict, path: Path) -> Path:
             hi.append(max(0.0, 100 * (interval[1] - e["zeta"])))
         ax.errorbar(xs, ys, yerr=[lo, hi], fmt="o", ms=4, capsize=2, label=method.replace("_", " "))
     for i, mode in enumerate(modes):
-        if mode["truth_zeta"] is not None:
+        if mode.get("truth_zeta") is not None:
             ax.hlines(100 * mode["truth_zeta"], i - 0.45, i + 0.45, color="k", lw=2,
                       label="truth, masses held (decays)" if i == 0 else None)
         below = (mode.get("truth_zeta_by_phase") or {}).get("dwell")

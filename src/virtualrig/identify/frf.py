@@ -80,3 +80,28 @@ def pole_fits(data: RunData, survey, targets: list[float]) -> list[Estimate]:
     stride = max(1, int(band.sum() / 600))
     idx = np.nonzero(band)[0][::stride]
     return pole_fit(frequency[idx], mobility[idx], targets, window_sigma=sigma)
+
+
+WELCH_SEGMENTS = 8
+"""Welch segments (Hann, half overlap) of the survey's coherence: one segment would give 1 by construction."""
+
+
+def survey_frf(data: RunData, f_max_hz: float | None = None) -> dict:
+    """The survey's FRFs as they are exchanged: the H1 accelerance from the survey exciter's load cell to every
+    accelerometer (m/s²/N) under the recorded exponential window σ (1/s; every pole's ζ reads σ/ω high, the FRF
+    methods take it away), the exact FRF the methods fit, and the Welch-averaged coherence of the unwindowed
+    record (:data:`WELCH_SEGMENTS` Hann segments) on its own, coarser, frequency lines; both up to ``f_max_hz``
+    (None: the survey's top frequency, 1.1 times, or Nyquist)."""
+    survey = data.results["survey"]
+    phase = data.phase("survey")
+    force = phase[f"force_{survey['exciter']}"]
+    sigma = survey["exponential_window_per_s"]
+    window = np.exp(-sigma * phase["time"])
+    acc = data.block("survey", "acc_")
+    frf = h1_estimate(force * window, acc * window[:, None], data.sample_rate)
+    welch = h1_estimate(force, acc, data.sample_rate, segments=WELCH_SEGMENTS, oversample=1)
+    top = f_max_hz or min(1.1 * survey.get("f_stop_hz", np.inf), data.sample_rate / 2)
+    keep, keep_w = frf.frequency <= top, welch.frequency <= top
+    return {"frequency_hz": frf.frequency[keep], "accelerance": frf.h1[keep], "window_per_s": float(sigma),
+            "coherence_frequency_hz": welch.frequency[keep_w], "coherence": welch.coherence[keep_w],
+            "exciter": int(survey["exciter"]), "channels": data.names("acc_")}

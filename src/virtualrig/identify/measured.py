@@ -9,7 +9,8 @@ there is one, is a separate file (:mod:`virtualrig.identify.model_file`).  The l
     attributes ``format`` (``"virtualrig measured test"``), ``format_version`` (1), ``title``,
     ``sample_rate_hz``, ``survey_exciter`` (the exciter that drove the survey, -1: none),
     ``survey_exponential_window_per_s`` (the exponential window σ, 1/s, the FRFs are computed under; it adds
-    σ/ω to every pole's ζ and the FRF methods take it away again), optionally
+    σ/ω to every pole's ζ and the FRF methods take it away again), ``survey_f_start_hz`` and
+    ``survey_f_stop_hz`` (the band the survey swept, where known), optionally
     ``identification_shape_uncertainty`` (the relative rms error of the model's shapes the analyst states);
     the channel table on dimension ``channel`` (the channels' names): ``channel_kind`` (``acceleration``,
     ``displacement``, ``bending_moment``, ``force``, ``stroke``), ``channel_units``, ``channel_x_m`` (station
@@ -108,14 +109,16 @@ def measured_tree(data: RunData, title: str | None = None):
     rows = phase_table(data)
     names = list(data.channels)
     kinds = [channel_kind(c) for c in names]
-    stations = sorted({float(x) for c, x in zip(names, data.x, strict=True) if c.startswith(("acc_", "disp_"))})
-    nodes = [_node(c, x, stations) for c, x in zip(names, data.x, strict=True)]
+    nodes = channel_nodes(names, data.x)
     survey = results.get("survey") or {}
     attrs = {"format": FORMAT, "format_version": FORMAT_VERSION,
              "title": title if title is not None else results.get("scenario", {}).get("title", ""),
              "sample_rate_hz": float(data.sample_rate), "survey_exciter": int(survey.get("exciter", -1)),
              "survey_exponential_window_per_s": float(survey.get("exponential_window_per_s", 0.0)),
              "conventions": "SI units; x from the aft end; vertical, up +; bending moments sagging +"}
+    for key in ("f_start_hz", "f_stop_hz"):
+        if key in survey:
+            attrs[f"survey_{key}"] = float(survey[key])
     shape_uncertainty = (results.get("scenario", {}).get("identification") or {}).get("shape_uncertainty")
     if shape_uncertainty is not None:
         attrs["identification_shape_uncertainty"] = float(shape_uncertainty)
@@ -142,12 +145,17 @@ def measured_tree(data: RunData, title: str | None = None):
     return xr.DataTree.from_dict(groups)
 
 
-def _node(name: str, x: float, stations: list[float]) -> int:
-    """UFF node numbers: stations 1.., joints 101.., exciters 201.. (1-based in each)."""
-    index = int(name.rsplit("_", 1)[1])
-    if name.startswith(("acc_", "disp_")):
-        return stations.index(float(x)) + 1
-    return index + (101 if name.startswith("bm_") else 201)
+def channel_nodes(names: list[str], x) -> list[int]:
+    """UFF node numbers of channels: stations 1.. (from aft), dynamometer joints 101.., exciters 201..
+    (``bm_J`` and ``force_K``: 1-based J and K)."""
+    stations = sorted({float(v) for c, v in zip(names, x, strict=True) if c.startswith(("acc_", "disp_"))})
+    nodes = []
+    for name, v in zip(names, x, strict=True):
+        if name.startswith(("acc_", "disp_")):
+            nodes.append(stations.index(float(v)) + 1)
+        else:
+            nodes.append(int(name.rsplit("_", 1)[1]) + (101 if name.startswith("bm_") else 201))
+    return nodes
 
 
 def write_measured(data: RunData, path: str | Path, title: str | None = None) -> Path:
@@ -234,6 +242,8 @@ def test_log_results(rows: list[dict], attrs: dict, channels: list[str], x: np.n
         if row["kind"] == "survey":
             results["survey"] = {"exciter": int(attrs.get("survey_exciter", -1)), "modes": survey_modes,
                                  "exponential_window_per_s": float(attrs.get("survey_exponential_window_per_s", 0.0))}
+            results["survey"] |= {key: float(attrs[f"survey_{key}"]) for key in ("f_start_hz", "f_stop_hz")
+                                  if f"survey_{key}" in attrs}
         elif row["kind"] == "dwell":
             results["dwell"].append({"mode": row["mode"], "frequency_hz": row["drive_frequency_hz"],
                                      "survey_frequency_hz": row["tuned_frequency_hz"],

@@ -277,8 +277,21 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
     if len(mu) >= 3:
         result["distribution"] = damping_distribution(data, mu)
         _uniform_damping_check(result["frequency_dependence"], result["distribution"])
+    if not data.has_truth:  # a measured test: nothing in the output may look like a truth
+        result = _without_truth(result)
+        result["note"] = ("inputs: the measured channels and the model's mode shapes only; no truth is known, so no "
+                          "estimate is scored")
     result["_decay_traces"] = decay_traces
     return result
+
+
+def _without_truth(value):
+    """``value`` less every key that names a truth or an error against one (``truth*``, ``error``)."""
+    if isinstance(value, dict):
+        return {k: _without_truth(v) for k, v in value.items() if "truth" not in k and k != "error"}
+    if isinstance(value, list):
+        return [_without_truth(v) for v in value]
+    return value
 
 
 def load_test(folder, model: dict | None = None) -> tuple[RunData, str]:
