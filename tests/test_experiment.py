@@ -252,7 +252,7 @@ def test_decay_intervals_cover_the_truth_under_rig_noise(clean_run, tmp_path):
     """The rig's own noise model, 100 seeds at 40 dB on the dynamometers and displacement gauges of a
     simulated decay: the decaying-cosine 95 % interval covers the true ζ in at least 90 of them."""
     from virtualrig.identify import load_run
-    from virtualrig.identify.pipeline import decay_estimates, filter_basis
+    from virtualrig.identify.modal_decay import decay_estimates, filter_basis
     from virtualrig.identify.uncertainty import ShapeDraws
 
     write_run(clean_run, tmp_path)

@@ -271,7 +271,7 @@ cycles = 20
 def test_a_mode_the_stations_hardly_see_is_flagged_poorly_observed():
     """sin(2πx/L) sampled at 0.1, 0.3, 0.5, 0.7, 0.9 L reaches sin(0.6π) = 0.951 of its peak: seen; sampled at
     0, 0.5 and 0.98 L (its nodes and near one) it is not."""
-    from virtualrig.identify.pipeline import observability
+    from virtualrig.identify.modal_decay import observability
 
     grid = np.linspace(0.0, 1.0, 201)
     shape = np.sin(2 * np.pi * grid)

@@ -452,22 +452,27 @@ def _cmd_run(args) -> int:
 
 
 def _print_identification(ident: dict) -> None:
-    print("  identification (zeta %, error against the truth of the model each phase ran on):")
+    scored = any(m.get("truth_zeta") is not None for m in ident["modes"])
+    print("  identification (zeta %, error against the truth of the model each phase ran on):" if scored else
+          "  identification (zeta %; a measured test: no truth to score against):")
     for m in ident["modes"]:
         parts = [f"{e['method'].replace('magnification_', 'mag_')} {100 * e['zeta']:.3f}"
                  + (f" ({100 * e['error']:+.1f}%)" if "error" in e else "") for e in m["methods"]]
         by_phase = m.get("truth_zeta_by_phase") or {}
-        truth = " (no truth: a measured test)" if m.get("truth_zeta") is None else (
+        truth = "" if m.get("truth_zeta") is None else (
             f" truth {100 * m['truth_zeta']:.3f} masses held (decay), {100 * by_phase.get('dwell', m['truth_zeta']):.3f} "
             f"below the load cells (dwell), {100 * by_phase.get('survey', m['truth_zeta']):.3f} as the survey saw it")
         seen = m.get("observability", {})
         note = (f"; poorly observed (the stations see {100 * seen['largest_station_share']:.0f} % of its peak: "
                 "displacement-based steady methods unreliable)" if seen.get("poorly_observed") else "")
-        print(f"    mode {m['mode']} {m['label']}:{truth}; consistency {'pass' if m['consistency']['pass'] else 'FAIL'}"
+        checks = m.get("consistency")
+        verdict = "not checked (no dwell or no model)" if checks is None else "pass" if checks["pass"] else "FAIL"
+        print(f"    mode {m['mode']} {m['label']}:{truth}; consistency {verdict}"
               f"{note}")
         print("      " + "; ".join(parts))
-        for warning in m.get("warnings", []):
-            print(f"      warning: {warning}")
+        for warning in m.get("warnings", []):  # on stderr, where a script's warnings go, beside the table
+            sys.stdout.flush()
+            print(f"      warning: {warning}", file=sys.stderr)
 
 
 def _model_argument(path: Path | None) -> dict | None:

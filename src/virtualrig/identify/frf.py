@@ -33,7 +33,7 @@ def window_check(estimate: Estimate, sigma: float, frequency_hz: float) -> tuple
 
 
 def survey_frequency(data: RunData, flexible: int, fallback: float) -> float:
-    for m in data.results["survey"]["modes"]:
+    for m in data.results.get("survey", {}).get("modes", []):
         if f"{flexible + 1}-node" in m["kinds"]:
             return float(m["frequency_hz"])
     return fallback

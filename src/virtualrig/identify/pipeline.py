@@ -10,7 +10,6 @@ from virtualrig.constants import DEFAULT_SHAPE_UNCERTAINTY
 from virtualrig.errors import InputError
 from virtualrig.identify.bending import bending_moment_method
 from virtualrig.identify.data import RunData, load_run
-from virtualrig.identify.decay import decay, decaying_cosine_fit
 from virtualrig.identify.distribution import damping_distribution, true_interval_means
 from virtualrig.identify.figures import damping_figure, decay_fit_figure
 from virtualrig.identify.frf import half_power_estimate, pole_fits, survey_frequency, survey_mobility, window_check
@@ -18,9 +17,16 @@ from virtualrig.identify.measured import FILE_NAME as MEASURED_FILE
 from virtualrig.identify.measured import read_measured
 from virtualrig.identify.methods import (
     Estimate,
-    amplitude_dependence,
-    cycle_peaks,
     modal_filter,
+)
+from virtualrig.identify.modal_decay import (
+    decay_estimates,
+    decay_mu,
+    decay_window,
+    filter_basis,
+    fit_decay,
+    observability,
+    single_channel_decay,
 )
 from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
 from virtualrig.identify.model_file import check_model_fits, read_model
@@ -29,33 +35,8 @@ from virtualrig.identify.uncertainty import ShapeDraws, check_shape_uncertainty
 from virtualrig.io import write_json_atomic
 from virtualrig.manifest import read_manifest, refresh_manifest
 
-FILTER_MODES = 5
-"""Largest number of modes in the modal filter (it needs no more modes than stations)."""
-DECAY_FILTER_MODES = 8
-"""Modes in the decay's modal filter on the dynamometers."""
-FILTER_CONDITION = 30.0
-"""Largest condition number of the modal filter's shape matrix."""
-DECAY_FLOOR = 0.02
-"""The decay is analysed until the modal amplitude falls below this share of its first peak."""
 TOLERANCES = {"response": 0.05, "energy": 0.10, "transient_vs_steady": 0.10, "frequency": 0.01}
 """Consistency tolerances (section 3.6.5): relative differences that pass."""
-
-
-def filter_basis(data: RunData, target: dict, n_stations: int, key: str = "deflection_at_stations",
-                 most: int = FILTER_MODES) -> list[dict]:
-    """The target and, nearest in frequency first, each further mode that keeps the filter well conditioned
-    (condition number below FILTER_CONDITION), no more modes than stations; all from the model the target
-    was measured on."""
-    others = sorted((m for m in data.records(target.get("flexible_mode")) if m is not target and m[key]),
-                    key=lambda m: abs(np.log(m["frequency_hz"] / target["frequency_hz"])))
-    basis = [target]
-    for m in others:
-        if len(basis) >= min(most, n_stations):
-            break
-        trial = np.array([b[key] for b in [*basis, m]]).T
-        if np.linalg.cond(trial) < FILTER_CONDITION:
-            basis.append(m)
-    return basis
 
 
 def _truth(data: RunData, flexible: int, phase: str = "decay") -> float | None:
@@ -70,102 +51,6 @@ def _truth(data: RunData, flexible: int, phase: str = "decay") -> float | None:
                 return float(m.get("survey_model", load_cells)["zeta"])
             return float((load_cells if phase == "dwell" else m)["zeta"])
     return None
-
-
-def decay_mu(fit: Estimate) -> tuple[float, float, float | None]:
-    """μₙ = 2ζωₙ (1/s) of a decaying-cosine fit at the decay's own undamped frequency ωₙ = ω_d/√(1 − ζ²)
-    (rad/s), and the standard deviation of μₙ from the fit's interval (1/s; None without one).
-
-    The decay's own frequency, not the survey's peak: a peak 0.2 to 1.2 % off (a poorly observed mode) turned a
-    distribution's aft damping negative on a real-shaped hull through a system of condition number 200."""
-    omega_n = 2 * np.pi * fit.extra["damped_frequency_hz"] / np.sqrt(1 - fit.zeta**2)
-    sd = None if fit.low is None else 2 * omega_n * (fit.high - fit.low) / (2 * 1.96)
-    return 2 * fit.zeta * omega_n, omega_n, sd
-
-
-def decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float, shape_draws: ShapeDraws
-                    ) -> tuple[list[Estimate], dict]:
-    """Log decrement and decaying-cosine fit of flexible mode ``mode``'s free decay, through the modal filter
-    of ``basis`` (:func:`filter_basis`); ``omega_n`` is the dwell's tuned frequency in rad/s; ``shape_draws``
-    widens each interval by the stated shape uncertainty.  Returns the estimates and facts about the filter
-    used (channels, condition number)."""
-    phase = data.phase(f"decay_{mode}")
-    rec = basis[0]
-    if data.names("bm_") and rec["bending_moment_at_joints"]:
-        # The dynamometers at every joint make a better-conditioned modal filter than five accelerometers.
-        joints = len(data.names("bm_"))
-        bm_basis = filter_basis(data, rec, joints, "bending_moment_at_joints", most=DECAY_FILTER_MODES)
-        shapes = np.array([m["bending_moment_at_joints"] for m in bm_basis]).T
-        eta, cond = modal_filter(shapes, data.block(f"decay_{mode}", "bm_"))
-        source = "bending moments"
-    else:
-        shapes = np.array([m["deflection_at_stations"] for m in basis]).T
-        eta, cond = modal_filter(shapes, data.block(f"decay_{mode}", "disp_"))
-        source = "displacements"
-    t, y = _decay_window(phase["time"], eta[:, 0], omega_n)
-    ld, fit = _fit_decay(t, y, omega_n)
-    channels = data.block(f"decay_{mode}", "bm_" if source == "bending moments" else "disp_")
-    drawn = []
-    for draw in shape_draws.of({"shapes": shapes}, ("decay", mode)):
-        window = _decay_window(phase["time"], modal_filter(draw["shapes"], channels)[0][:, 0], omega_n)
-        fits = _fit_decay(*window, omega_n, near=fit)
-        drawn.append([f.zeta for f in fits])
-    ld, fit = (shape_draws.widen(e, [d[k] for d in drawn]) for k, e in enumerate((ld, fit)))
-    return [ld, fit], {"condition": cond, "times": t, "eta": y, "fit": fit, "source": source}
-
-
-POORLY_OBSERVED = 0.5
-"""A mode whose largest deflection at the displacement stations is below this share of its peak is poorly
-observed there: its displacement-based steady estimates take in the neighbouring modes."""
-
-
-def observability(record: dict) -> dict:
-    """How well the displacement stations see a mode: its largest |deflection| at them over its peak on the hull.
-
-    Near the mode's nodes the stations see little of it, and the modal filter's small errors in the other
-    modes' shapes become a large share of it (the 1/100 CORT's 5-node mode at stations 0.1 to 0.9 L: 0.32,
-    and its displacement-based magnification reads 6 % low).  A test planner moves stations towards the
-    antinodes; the dynamometers (every joint) are unaffected.
-    """
-    grid = np.abs(np.asarray(record.get("deflection_on_grid") or [np.nan]))
-    share = float(np.max(np.abs(record["deflection_at_stations"])) / np.max(grid))
-    return {"largest_station_share": share, "poorly_observed": bool(share < POORLY_OBSERVED)}
-
-
-def _decay_window(t: np.ndarray, y: np.ndarray, omega_n: float) -> tuple[np.ndarray, np.ndarray]:
-    """The part of a modal decay the methods analyse: after its first cycle (the release's transient), turned
-    to start with a positive crest, and ended where the amplitude falls below :data:`DECAY_FLOOR` of its
-    first peak (below that, other modes and noise take over; a heavily damped mode gets there in a few
-    cycles)."""
-    period = 2 * np.pi / omega_n
-    start = t >= period
-    t, y = t[start], y[start]
-    one_cycle = max(2, int(period / (t[1] - t[0])))
-    if y[np.argmax(np.abs(y[:one_cycle]))] < 0:
-        y = -y
-    t_peaks, a_peaks = cycle_peaks(t, y, omega_n)
-    if len(a_peaks):
-        low = np.nonzero(a_peaks < DECAY_FLOOR * a_peaks[0])[0]
-        if low.size:
-            keep = t <= t_peaks[low[0]]
-            t, y = t[keep], y[keep]
-    return t, y
-
-
-def _fit_decay(t: np.ndarray, y: np.ndarray, omega_n: float, near: Estimate | None = None) -> tuple[Estimate, Estimate]:
-    """Log decrement (with its amplitude-dependence test) and decaying-cosine fit of one modal decay; ``near``,
-    a decaying-cosine fit of a nearby signal, starts the fit from its parameters."""
-    f_start = omega_n / (2 * np.pi)
-    ld = decay(t, y, f_start, "log_decrement")
-    if near is None:  # what decay(..., "decaying_cosine") does, without its second log decrement
-        fit = decaying_cosine_fit(t, y, omega_n, ld.zeta if np.isfinite(ld.zeta) else 0.01)
-    else:
-        fit = decaying_cosine_fit(t, y, omega_n, near.zeta, initial=near.extra["parameters"])
-    dependence = amplitude_dependence(np.array(ld.extra.get("amplitudes", [])), np.array(ld.extra.get("decrements", [])))
-    ld = Estimate(ld.method, ld.zeta, ld.low, ld.high, ld.note,
-                  {"cycles": ld.extra.get("cycles"), "damped_frequency_hz": ld.extra.get("damped_frequency_hz"),
-                   "amplitude_dependence": dependence})
-    return ld, fit
 
 
 def rigid_body_estimates(data: RunData) -> list[dict]:
@@ -186,7 +71,7 @@ def rigid_body_estimates(data: RunData) -> list[dict]:
         y = eta[:, [m["label"] for m in basis].index(label)]
         t = data.phase(item["phase"])["time"]
         omega = 2 * np.pi * item["frequency_hz"]
-        estimates = _fit_decay(*_decay_window(t, y, omega), omega)
+        estimates = fit_decay(*decay_window(t, y, omega), omega)
         z_true = truth.get(label, {}).get("zeta")
         out.append({"label": label, "frequency_hz": item["frequency_hz"], "truth_zeta": z_true,
                     "modal_filter_condition_number": cond, "methods": [e.as_dict(z_true) for e in estimates],
@@ -216,15 +101,25 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
             "shape_uncertainty", DEFAULT_SHAPE_UNCERTAINTY)
     shape_draws = ShapeDraws(check_shape_uncertainty(shape_uncertainty))
     stations = data.results["model"]["stations_m"]
-    survey = survey_mobility(data)
-    targets = [survey_frequency(data, d["mode"], d["frequency_hz"]) for d in data.results["dwell"]]
-    poles = dict(zip([d["mode"] for d in data.results["dwell"]], pole_fits(data, survey, targets) if targets else [],
-                     strict=True))
+    survey = survey_mobility(data) if "survey" in data.phases and "survey" in data.results else None
+    # Every method on a dwelt mode of a test with a model; the decay (and FRF) methods alone on the others.
+    full = data.results["dwell"] if data.has_model else []
+    done = {d["mode"] for d in full}
+    reduced = []
+    items = [*((d, True) for d in data.results["dwell"]), *((d, False) for d in data.results.get("decay", []))]
+    for item, has_dwell in items:
+        if item["mode"] not in done:
+            done.add(item["mode"])
+            reduced.append((item["mode"], survey_frequency(data, item["mode"], item["frequency_hz"]), has_dwell))
+    targets = [survey_frequency(data, d["mode"], d["frequency_hz"]) for d in full] + [f for _, f, _ in reduced]
+    modes_fitted = [d["mode"] for d in full] + [m for m, _, _ in reduced]
+    fitted = pole_fits(data, survey, targets) if targets and survey is not None else [None] * len(targets)
+    poles = dict(zip(modes_fitted, fitted, strict=True))
     out_modes = []
     mu = {}
     decay_traces = []
     bending = []
-    for dwell in data.results["dwell"]:
+    for dwell in full:
         mode = dwell["mode"]
         rec = data.mode_record(mode)
         f_table = survey_frequency(data, mode, dwell["frequency_hz"])
@@ -239,7 +134,7 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
         steady, ctx = steady_estimates(data, dwell, basis, omega_n, shape_draws, bm_basis)
         decay, dctx = decay_estimates(data, mode, basis, omega_n, shape_draws)
         hp = half_power_estimate(data, rec, f_table, survey)  # on the survey's FRF, round its own peak
-        warnings = []
+        warnings = list(dctx["warnings"])
         frf_estimates = []
         for e in (hp, poles[mode]):
             e, warning = window_check(e, survey[2], f_table)
@@ -267,7 +162,15 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
             "methods": [e.as_dict(truth[scored_on[e.method]]) | {"scored_on": scored_on[e.method]} for e in estimates],
             "consistency": checks, "warnings": warnings,
         })
-    result = {"modes": out_modes, "rigid_body": rigid_body_estimates(data), "tolerances": TOLERANCES,
+    for mode, f_hz, has_dwell in reduced:
+        entry, trace, fit = _reduced_mode(data, mode, f_hz, has_dwell, survey, poles[mode], shape_draws)
+        out_modes.append(entry)
+        if trace is not None:
+            decay_traces.append(trace)
+        if fit is not None and data.has_model and np.isfinite(fit.zeta):
+            mu[mode] = decay_mu(fit)
+    result = {"modes": out_modes, "rigid_body": rigid_body_estimates(data) if data.has_model else [],
+              "tolerances": TOLERANCES,
               "shape_uncertainty": shape_draws.uncertainty,
               "bending_moment_method": bending,
               "note": "inputs: measured channels of timeseries.npz and the model's mode shapes only; truth is used for "
@@ -283,6 +186,63 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
                           "estimate is scored")
     result["_decay_traces"] = decay_traces
     return result
+
+
+def _reduced_mode(data: RunData, mode: int, f_hz: float, has_dwell: bool, survey, pole: Estimate | None,
+                  shape_draws: ShapeDraws) -> tuple[dict, tuple | None, Estimate | None]:
+    """A mode that cannot have every method: a decay without a dwell, or a test without a model.  The decay
+    methods (modal-filtered with a model, on the best single channel without), the FRF methods where there
+    is a survey, and a warning for each method that could not run and why."""
+    omega_n = 2 * np.pi * f_hz
+    warnings, estimates, trace, fit, rec, source = [], [], None, None, None, None
+    scored_on = {}
+    if data.has_model:
+        rec = data.mode_record(mode)
+        label = rec["label"]
+    else:
+        label = f"{mode + 1}-node"
+        if has_dwell:
+            warnings.append("no model of the test article: the steady-state methods (magnification, energy balance), "
+                            "the 3.6.5 checks, eq. 2-28 and the distribution need its mass-normalised shapes and did "
+                            "not run (give --model)")
+    if not has_dwell:
+        warnings.append("no dwell: magnification, energy balance and the 3.6.5 consistency checks need one; the decay "
+                        "methods (and the survey's FRF methods) alone")
+    if f"decay_{mode}" in data.phases:
+        if data.has_model:
+            basis = filter_basis(data, rec, len(data.results["model"]["stations_m"]))
+            decay_list, dctx = decay_estimates(data, mode, basis, omega_n, shape_draws)
+            warnings += dctx["warnings"]
+            source = dctx["source"]
+        else:
+            decay_list, dctx = single_channel_decay(data, mode, omega_n)
+            source = f"one channel, {dctx['channel']}"
+            warnings.append(f"decay: no model, so the free decay is fitted on the single channel {dctx['channel']} (the "
+                            "one that sees the mode most); the other modes in it are not filtered out and bias both "
+                            "decay methods where they are strong: their intervals cover noise only")
+        estimates += decay_list
+        scored_on |= {e.method: "decay" for e in decay_list}
+        fit = decay_list[1]
+        trace = (mode, dctx["times"], dctx["eta"], fit.zeta, omega_n)
+    if survey is not None:
+        frequency, mobility, sigma = survey
+        seen = rec if rec is not None else {"deflection_at_stations": np.abs(
+            mobility[np.argmin(np.abs(frequency - f_hz))])}
+        for e in (half_power_estimate(data, seen, f_hz, survey), pole):
+            e, warning = window_check(e, sigma, f_hz)
+            estimates.append(e)
+            scored_on[e.method] = "survey"
+            warnings += [warning] if warning else []
+    warnings += [f"{e.method}: no valid decay ({e.note})" for e in estimates
+                 if scored_on[e.method] == "decay" and not e.zeta > 0]
+    truth = {phase: _truth(data, mode, phase) for phase in ("decay", "dwell", "survey")}
+    methods = [e.as_dict(truth[scored_on[e.method]]) | {"scored_on": scored_on[e.method]} for e in estimates]
+    entry = {"mode": mode, "label": label, "frequency_hz": f_hz, "truth_zeta": truth["decay"],
+             "truth_zeta_by_phase": truth, "methods": methods, "modal_filter": {"decay_channels": source},
+             "consistency": None, "warnings": warnings}
+    if rec is not None:
+        entry["observability"] = observability(rec)
+    return entry, trace, fit
 
 
 def _without_truth(value):
