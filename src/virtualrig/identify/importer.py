@@ -98,6 +98,9 @@ def _read_uff(path: Path) -> dict:
         name = name if name and name != "NONE" else str(s.get("rsp_ent_name", "")).strip()
         unit = str(s.get("ordinate_axis_units_lab", "")).strip()
         out.setdefault(record, {})[name] = (np.asarray(s["x"], dtype=float), np.asarray(s["data"], dtype=float), unit)
+    if not out:
+        raise InputError(f"must hold UFF 58 time histories (function type 1), got none among its {len(sets)} data sets",
+                         source=str(path))
     return out
 
 

@@ -10,7 +10,9 @@ parameters where the folder has an identification.  Node numbers (as in the meas
 from __future__ import annotations
 
 import csv
+import gc
 import io
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -98,7 +100,12 @@ def uff_bytes(data: RunData, ident: dict | None = None) -> bytes:
     sets += _uff55(data, ident, nodes)
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "export.uff"
-        pyuff.UFF(str(path)).write_sets(sets, mode="overwrite")
+        # pyuff 2.5's binary 58 writer closes and reopens the file for the data and leaves a handle per set to the
+        # garbage collector: collected here, where its ResourceWarnings say nothing the user could act on.
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", ResourceWarning)
+            pyuff.UFF(str(path)).write_sets(sets, mode="overwrite")
+            gc.collect()
         return path.read_bytes()
 
 
