@@ -12,7 +12,16 @@ The Python API (loaded on first use, so ``import virtualrig`` stays light)::
     ident = virtualrig.identify_folder("out/quick")      # again, from the files alone
     data = virtualrig.load_run("out/quick")              # measured channels and model, no mujoco
 
-``load_hull``, ``load_scenario``, ``run``, ``identify_folder`` and ``load_run`` are in :mod:`virtualrig.api`
+Real test data (no simulation)::
+
+    virtualrig.export("out/quick", "uff58", "out/quick-uff")            # UFF 58 + the layout that reads it
+    test = virtualrig.import_test(["out/quick-uff/quick.uff"], "out/quick-uff/layout.toml",
+                                  model="scenarios/cort-model-air.toml") # the test article's model, no run
+    ident = virtualrig.identify_test(test)                               # every method, no truth
+    tree = virtualrig.measured_dataset(test)                             # an xarray DataTree with units
+    virtualrig.save_test(test, "out/my-test")                            # measured.nc + model.json
+
+Every name is in :mod:`virtualrig.api`
 (``virtualrig.identify`` is the identification subpackage, whose ``identify_run`` works on a loaded run);
 errors derive from :class:`virtualrig.errors.VirtualrigError`.
 """
@@ -21,9 +30,10 @@ from __future__ import annotations
 
 from virtualrig.version import VERSION as __version__
 
-__all__ = ["__version__", "identify_folder", "load_hull", "load_run", "load_scenario", "run"]
+_API = {"export", "identify_folder", "identify_test", "import_test", "load_hull", "load_run", "load_scenario",
+        "load_test", "measured_dataset", "model_of", "run", "save_test"}
 
-_API = {"identify_folder", "load_hull", "load_run", "load_scenario", "run"}
+__all__ = ["__version__", *sorted(_API)]
 
 
 def __getattr__(name: str):

@@ -5,6 +5,7 @@ Everything here is re-exported from :mod:`virtualrig`; the stages it calls stay 
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 from virtualrig.description.hull import Hull
@@ -13,7 +14,14 @@ from virtualrig.description.scenario import Scenario, scenario_from_dict
 from virtualrig.errors import InputError
 from virtualrig.identify.data import RunData
 from virtualrig.identify.data import load_run as _load_run
+from virtualrig.identify.importer import import_test as _import_test
+from virtualrig.identify.measured import FILE_NAME as MEASURED_FILE
+from virtualrig.identify.measured import measured_tree, write_measured
+from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
+from virtualrig.identify.model_file import check_model_fits, read_model, write_model
 from virtualrig.identify.pipeline import identify_folder as _identify_folder
+from virtualrig.identify.pipeline import identify_run
+from virtualrig.identify.pipeline import load_test as _load_test
 from virtualrig.io import read_toml
 from virtualrig.paths import hull_file, scenarios_dir
 from virtualrig.rig.experiment import run_experiment
@@ -117,14 +125,88 @@ def load_run(folder: str | Path) -> RunData:
     return _load_run(Path(folder))
 
 
-def identify_folder(folder: str | Path, shape_uncertainty: float | None = None) -> dict:
-    """Identify the damping of a saved run folder by every SSC-306 method (no simulation).
+def identify_folder(folder: str | Path, shape_uncertainty: float | None = None, out: str | Path | None = None,
+                    model: dict | str | Path | None = None) -> dict:
+    """Identify the damping of a run folder or a measured-test folder by every SSC-306 method (no simulation).
 
-    ``shape_uncertainty`` is the relative rms error of the model's mode shapes that every modal-filtered
-    method's interval allows for (None: the run's scenario's ``identification.shape_uncertainty``, else 0.03).
+    Parameters
+    ----------
+    folder
+        A run folder (``virtualrig run``) or a measured-test folder (``measured.nc``, optional ``model.json``).
+    shape_uncertainty
+        The relative rms error of the model's mode shapes that every modal-filtered method's interval allows
+        for (None: the test's stated one, else 0.03).
+    out
+        Write ``identification.json`` and the figures there and leave ``folder`` untouched; None: a run
+        folder's ``results.json`` gains ``identification``, a measured-test folder ``identification.json``.
+    model
+        The test article's model in place of the folder's: a model dictionary, a model file or a scenario file.
 
-    Adds ``identification`` to the folder's ``results.json``, writes ``figures/damping.png`` and
-    ``figures/decay_fits.png``, and returns the identification: per mode, each method's ζ with its 95 %
-    interval, and where the folder holds the truth, the error against it.
+    Returns
+    -------
+    dict
+        Per mode, each method's ζ with its 95 % interval and, only where the folder holds the truth (a run), the
+        error against it; the checks of section 3.6.5, eq. 2-28 and the distribution where they could run.
     """
-    return _identify_folder(Path(folder), shape_uncertainty)
+    return _identify_folder(Path(folder), shape_uncertainty, out=out, model=_model(model))
+
+
+def _model(model: dict | str | Path | None) -> dict | None:
+    if model is None or isinstance(model, dict):
+        return model
+    path = Path(model)
+    return model_of(path) if path.suffix.lower() == ".toml" else read_model(path)
+
+
+def load_test(folder: str | Path, model: dict | str | Path | None = None) -> RunData:
+    """A run folder's or measured-test folder's data as identification sees it (no mujoco); ``model`` as in
+    :func:`identify_folder`."""
+    return _load_test(Path(folder), _model(model))[0]
+
+
+def import_test(files: list[str | Path], layout: str | Path, model: dict | str | Path | None = None) -> RunData:
+    """A measured test from UFF 58 or CSV files and a layout file (:mod:`virtualrig.identify.importer`), with
+    the test article's model where one is given (a model dictionary, a model file or a scenario file)."""
+    data = _import_test(files, layout)
+    model = _model(model)
+    if model is not None:
+        data.results["modal_model"] = model
+        check_model_fits(data, "the model")
+    return data
+
+
+def identify_test(data: RunData, shape_uncertainty: float | None = None) -> dict:
+    """Every SSC-306 method on a test already in memory (:func:`load_test`, :func:`import_test`); as
+    :func:`identify_folder` returns, nothing written."""
+    ident = identify_run(data, shape_uncertainty)
+    ident.pop("_decay_traces")
+    return ident
+
+
+def measured_dataset(data: RunData):
+    """The measured test as an :class:`xarray.DataTree`: channels with units, phases, test log; no truth, no model
+    (the layout of :mod:`virtualrig.identify.measured`)."""
+    return measured_tree(data)
+
+
+def save_test(data: RunData, folder: str | Path) -> Path:
+    """Write a test as a measured-test folder (``measured.nc``, and ``model.json`` where it has a model)."""
+    folder = Path(folder)
+    write_measured(data, folder / MEASURED_FILE)
+    if data.has_model:
+        write_model(data.modal_model, folder / MODEL_FILE, source=data.modal_model.get("source", "virtualrig"))
+    return folder
+
+
+def export(folder: str | Path, fmt: str, out: str | Path) -> list[Path]:
+    """Export a run or measured-test folder as ``uff58``, ``netcdf`` or ``csv`` into ``out`` (no truth);
+    returns the files written.  UFF and CSV come with the ``layout.toml`` that imports them back."""
+    from virtualrig.output.export import export as _export
+
+    folder = Path(folder)
+    data = load_test(folder)
+    data.results.pop("ground_truth", None)
+    ident = data.results.get("identification")
+    if ident is None and (folder / "identification.json").exists():
+        ident = json.loads((folder / "identification.json").read_text(encoding="utf-8"))["identification"]
+    return _export(data, fmt, Path(out), folder.resolve().name, ident)

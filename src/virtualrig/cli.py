@@ -475,65 +475,32 @@ def _print_identification(ident: dict) -> None:
             print(f"      warning: {warning}", file=sys.stderr)
 
 
-def _model_argument(path: Path | None) -> dict | None:
-    """--model: a model file, or a scenario file whose model is built (no simulation)."""
-    if path is None:
-        return None
-    if path.suffix.lower() == ".toml":
-        from virtualrig.api import model_of
-
-        return model_of(path)
-    from virtualrig.identify.model_file import read_model
-
-    return read_model(path)
-
-
 def _cmd_identify(args) -> int:
-    from virtualrig.identify.pipeline import identify_folder
+    from virtualrig.api import identify_folder
 
-    ident = identify_folder(args.folder, shape_uncertainty=args.shape_uncertainty, out=args.out,
-                            model=_model_argument(args.model))
+    ident = identify_folder(args.folder, shape_uncertainty=args.shape_uncertainty, out=args.out, model=args.model)
     if not args.quiet:
         _print_identification(ident)
-        where = args.out / "identification.json" if args.out else None
-        if where is not None:
-            print(f"wrote {where} and {args.out}/figures/")
+        if args.out is not None:
+            print(f"wrote {args.out / 'identification.json'} and {args.out}/figures/")
     return 0
 
 
 def _cmd_export(args) -> int:
-    import json
+    from virtualrig.api import export
 
-    from virtualrig.identify.pipeline import load_test
-    from virtualrig.output.export import export
-
-    data, kind = load_test(args.folder)
-    data.results.pop("ground_truth", None)  # nothing of the truth leaves the rig
-    ident = data.results.get("identification")
-    if ident is None and (args.folder / "identification.json").exists():
-        ident = json.loads((args.folder / "identification.json").read_text(encoding="utf-8"))["identification"]
-    out = args.out or args.folder / f"export-{args.format}"
-    name = args.folder.resolve().name
-    for path in export(data, args.format, out, name, ident):
+    for path in export(args.folder, args.format, args.out or args.folder / f"export-{args.format}"):
         print(f"wrote {path}")
     return 0
 
 
 def _cmd_import(args) -> int:
-    from virtualrig.identify.importer import import_test
-    from virtualrig.identify.measured import FILE_NAME, write_measured
-    from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
-    from virtualrig.identify.model_file import check_model_fits, write_model
+    from virtualrig.api import import_test, save_test
 
-    data = import_test(args.files, args.layout)
-    model = _model_argument(args.model)
-    if model is not None:
-        data.results["modal_model"] = model
-        check_model_fits(data, str(args.model))
+    data = import_test(args.files, args.layout, model=args.model)
     print(f"read {len(data.channels)} channels, phases {', '.join(data.phases)} at {data.sample_rate:.6g} Hz")
-    print(f"wrote {write_measured(data, args.out / FILE_NAME)}")
-    if model is not None:
-        print(f"wrote {write_model(model, args.out / MODEL_FILE, source=model.get('source', str(args.model)))}")
+    save_test(data, args.out)
+    print(f"wrote {args.out / 'measured.nc'}" + (f" and {args.out / 'model.json'}" if data.has_model else ""))
     return 0
 
 
