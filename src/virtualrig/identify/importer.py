@@ -295,7 +295,7 @@ def _phase_specs(layout: dict, src: str) -> list[dict]:
             raise InputError(f"must be heave or pitch, got {table.get('label')!r}", source=src, key=f"{where}.label")
         row = {"kind": "rigid_decay", "mode": 0, "label": table["label"],
                "drive_frequency_hz": _quantity(table, "frequency", "frequency", src, where)}
-        specs.append(common(table, where, f"rigid_decay_{table['label']}") | {"row": row})
+        specs.append(common(table, where, f"decay_{table['label']}") | {"row": row})
     names = [s["name"] for s in specs]
     twice = sorted({n for n in names if names.count(n) > 1})
     if twice:
