@@ -43,7 +43,7 @@ def test_the_manifest_is_written_last_and_matches_the_files(tiny, tmp_path):
     write_and_identify(exp, out)
     manifest = read_manifest(out)
     assert manifest["scenario_hash"] == scenario_hash(scenario)
-    assert set(manifest["files"]) == {"results.json", "timeseries.npz", "truth.npz", "measured.nc", "model.json"}
+    assert set(manifest["files"]) == {"results.json", "timeseries.npz", "truth.npz", "measured.nc", "model.json", "frf.nc"}
     assert (out / "notes.txt").exists()  # never another file
     assert not (out / ".results.json.abc.tmp").exists()
     assert not (out / "figures" / "shapes.png").exists() or (out / "figures" / "shapes.png").stat().st_size > 100

@@ -140,9 +140,11 @@ def test_netcdf_export_opens_in_xarray_with_units(tiny, tmp_path):
         survey = tree["phases/survey"].ds
         assert survey["acc_0"].attrs["units"] == "m/s^2" and survey["time"].attrs["units"] == "s"
         assert set(tree.ds["phase_kind"].values) == {"survey", "dwell", "decay"}
-    with xr.open_dataset(tmp_path / "frf.nc", engine="h5netcdf") as frf:
-        assert frf["accelerance_real"].attrs["units"] == "m/s^2/N"
-        assert 0 < float(frf["coherence"].min()) <= float(frf["coherence"].max()) <= 1 + 1e-12
+    for folder in (tmp_path, run):  # the run saves its FRFs itself, as exported
+        with xr.open_dataset(folder / "frf.nc", engine="h5netcdf") as frf:
+            assert frf["accelerance_real"].attrs["units"] == "m/s^2/N"
+            assert 0 < float(frf["coherence"].min()) < 0.99 and float(frf["coherence"].max()) <= 1 + 1e-12
+            assert frf.attrs["exponential_window_per_s"] > 0
     assert read_model(tmp_path / "model.json")["stations_m"]
 
 

@@ -2,7 +2,7 @@
 
 ``manifest.json`` names the run (a fresh id), the content hash of the scenario it ran (the checked document
 and the bytes of every hull file it read, so an edit of either changes it), the software version, and the
-SHA-256 of each data file (``results.json``, ``timeseries.npz``, ``truth.npz``, ``measured.nc``, ``model.json``).
+SHA-256 of each data file (``results.json``, ``timeseries.npz``, ``truth.npz``, ``measured.nc``, ``model.json``, ``frf.nc``).
 A run first removes any earlier manifest and the outputs it owns (never other files), writes its files one by
 one (each atomically),
 and writes the manifest last: a folder without a manifest, or whose files no longer match it, is a run that
@@ -23,7 +23,7 @@ from virtualrig.version import VERSION
 
 MANIFEST = "manifest.json"
 SCHEMA_VERSION = 1
-DATA_FILES = ("results.json", "timeseries.npz", "truth.npz", "measured.nc", "model.json")
+DATA_FILES = ("results.json", "timeseries.npz", "truth.npz", "measured.nc", "model.json", "frf.nc")
 #: Every output a run writes into its folder; a new run removes those of an earlier one first.
 OWNED_OUTPUTS = (*DATA_FILES, "figures/frf.png", "figures/shapes.png", "figures/dwell.png", "figures/decay.png",
                  "figures/damping.png", "figures/decay_fits.png")

@@ -142,28 +142,41 @@ def _uff55(data: RunData, ident: dict | None, nodes: dict[str, int]) -> list[dic
     return sets
 
 
+FRF_FILE = "frf.nc"
+"""The survey's FRFs with their coherence, in a run folder and a netCDF export."""
+
+
+def write_frf(data: RunData, path: Path) -> Path | None:
+    """The survey's H1 accelerance and Welch-averaged coherence (:func:`virtualrig.identify.frf.survey_frf`) as
+    netCDF: ``accelerance_real``, ``accelerance_imag`` (frequency × station, m/s²/N), ``coherence``
+    (coherence_frequency × station); None where the test has no survey."""
+    import xarray as xr
+
+    if "survey" not in data.phases or not data.results.get("survey"):
+        return None
+    frf = survey_frf(data)
+    ds = xr.Dataset(
+        {"accelerance_real": (("frequency", "station"), frf["accelerance"].real, {"units": "m/s^2/N"}),
+         "accelerance_imag": (("frequency", "station"), frf["accelerance"].imag, {"units": "m/s^2/N"}),
+         "coherence": (("coherence_frequency", "station"), frf["coherence"], {"units": "1"})},
+        coords={"frequency": ("frequency", frf["frequency_hz"], {"units": "Hz"}),
+                "coherence_frequency": ("coherence_frequency", frf["coherence_frequency_hz"], {"units": "Hz"}),
+                "station": ("station", frf["channels"])},
+        attrs={"title": "survey H1 accelerance, load cell of the survey exciter to each accelerometer",
+               "reference": f"force_{frf['exciter']}", "exponential_window_per_s": frf["window_per_s"],
+               "note": "the FRF is computed under the exponential window (every pole's zeta reads sigma/omega high); "
+                       "the coherence is Welch-averaged over 8 Hann segments of the unwindowed record"})
+    return write_bytes_atomic(path, bytes(ds.to_netcdf(engine="h5netcdf")))
+
+
 def export_netcdf(data: RunData, out: Path, ident: dict | None = None) -> list[Path]:
     """``measured.nc`` (the measured test), ``frf.nc`` (the survey's FRFs), ``model.json`` where there is a
     model, ``identification.json`` where there is an identification."""
-    import xarray as xr
-
     from virtualrig.identify.model_file import FILE_NAME, write_model
 
     files = [write_bytes_atomic(out / "measured.nc", bytes(measured_tree(data).to_netcdf(engine="h5netcdf")))]
-    if "survey" in data.phases and data.results.get("survey"):
-        frf = survey_frf(data)
-        ds = xr.Dataset(
-            {"accelerance_real": (("frequency", "station"), frf["accelerance"].real, {"units": "m/s^2/N"}),
-             "accelerance_imag": (("frequency", "station"), frf["accelerance"].imag, {"units": "m/s^2/N"}),
-             "coherence": (("coherence_frequency", "station"), frf["coherence"], {"units": "1"})},
-            coords={"frequency": ("frequency", frf["frequency_hz"], {"units": "Hz"}),
-                    "coherence_frequency": ("coherence_frequency", frf["coherence_frequency_hz"], {"units": "Hz"}),
-                    "station": ("station", frf["channels"])},
-            attrs={"title": "survey H1 accelerance, load cell of the survey exciter to each accelerometer",
-                   "reference": f"force_{frf['exciter']}", "exponential_window_per_s": frf["window_per_s"],
-                   "note": "the FRF is computed under the exponential window (every pole's zeta reads sigma/omega high);"
-                           " the coherence is Welch-averaged over 8 Hann segments of the unwindowed record"})
-        files.append(write_bytes_atomic(out / "frf.nc", bytes(ds.to_netcdf(engine="h5netcdf"))))
+    frf = write_frf(data, out / FRF_FILE)
+    files += [frf] if frf is not None else []
     if data.has_model:
         files.append(write_model(data.modal_model, out / FILE_NAME, source=data.modal_model.get("source", "exported")))
     if ident:

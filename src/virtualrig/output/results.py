@@ -22,6 +22,7 @@ from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
 from virtualrig.identify.model_file import write_model
 from virtualrig.io import write_bytes_atomic, write_json_atomic
 from virtualrig.model.modal import mode_index
+from virtualrig.output.export import FRF_FILE, write_frf
 from virtualrig.output.report import flexible_mode_number
 from virtualrig.rig.records import Experiment, Phase
 from virtualrig.spectral import harmonic_amplitudes
@@ -378,7 +379,9 @@ def write_run(exp: Experiment, out_dir: str | Path) -> dict:
     write_bytes_atomic(out / "truth.npz", _npz_bytes(truth_arrays(exp)))
     write_json_atomic(out / "results.json", doc)
     # The measured test as a real test would have it, and the model as an analyst would: no truth in either.
-    write_measured(measured_data(exp, doc), out / MEASURED_FILE)
+    measured = measured_data(exp, doc)
+    write_measured(measured, out / MEASURED_FILE)
+    write_frf(measured, out / FRF_FILE)  # the survey's FRFs and coherence, as exported
     write_model(doc["modal_model"], out / MODEL_FILE, source=f"virtualrig {doc['software']['virtualrig']} model of "
                                                              f"scenario {exp.scenario.name} ({exp.scenario.source})")
     return doc
