@@ -176,6 +176,27 @@ def test_a_decay_only_test_identifies_with_and_without_a_model(tiny, tmp_path, c
     assert all("no dwell" in " ".join(m["warnings"]) for m in with_model["modes"])
 
 
+def test_the_surveys_operating_shapes_stand_in_for_a_model(tiny, tmp_path):
+    """No model: the survey's operating shapes filter the decays (decay and FRF methods only, said), close to
+    the model's decay (the 40 dB noise and the shapes' neighbours, within 2 %)."""
+    _, run = tiny
+    ident = identify_folder(run, out=tmp_path, model="survey")
+    reference = json.loads((run / "results.json").read_text())["identification"]
+    for mode, ref in zip(ident["modes"], reference["modes"], strict=True):
+        methods = {e["method"]: e for e in mode["methods"]}
+        assert set(methods) == {"log_decrement", "decaying_cosine", "half_power", "pole_fit"}
+        assert any("not mass-normalised" in w for w in mode["warnings"])
+        ref_fit = next(e for e in ref["methods"] if e["method"] == "decaying_cosine")
+        assert methods["decaying_cosine"]["zeta"] == pytest.approx(ref_fit["zeta"], rel=0.02)
+    empty = tmp_path / "decays-only"
+    data = load_run(run)
+    data.phases = {k: v for k, v in data.phases.items() if k.startswith("decay_")}
+    data.results = {k: v for k, v in data.results.items() if k not in ("survey", "dwell", "modal_model")}
+    write_measured(data, empty / "measured.nc")
+    with pytest.raises(InputError, match="decays-only: shapes from the survey: the test has no survey phase"):
+        identify_folder(empty, model="survey")
+
+
 def _toml(doc: dict) -> str:
     """A small TOML writer for the layout documents of these tests (tables, arrays of tables, scalars)."""
     lines = [f"{k} = {json.dumps(v)}" for k, v in doc.items() if not isinstance(v, dict | list)]
@@ -367,6 +388,18 @@ def test_an_independent_reader_finds_the_pole_fits_modes_in_the_exported_frfs(de
         f_ema, zeta_ema = np.median(np.array(picks), axis=0)
         assert f_ema == pytest.approx(pole["frequency_hz"], rel=0.01)
         assert zeta_ema == pytest.approx(pole["zeta"], rel=0.01)
+
+
+@pytest.mark.slow
+def test_with_the_surveys_shapes_every_interval_covers_the_truth(default_run, tmp_path):
+    """The default run identified with the survey's operating shapes in place of the model: every decay and FRF
+    interval covers the truth of the model its phase ran on."""
+    ident = identify_folder(default_run, out=tmp_path, model="survey")
+    assert len(ident["modes"]) == 5
+    for mode in ident["modes"]:
+        assert {e["method"] for e in mode["methods"]} == {"log_decrement", "decaying_cosine", "half_power", "pole_fit"}
+        for e in mode["methods"]:
+            assert e["covers_truth"], (mode["mode"], e["method"], e["zeta"], e["truth"])
 
 
 @pytest.mark.slow

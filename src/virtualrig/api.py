@@ -19,9 +19,10 @@ from virtualrig.identify.measured import FILE_NAME as MEASURED_FILE
 from virtualrig.identify.measured import measured_tree, write_measured
 from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
 from virtualrig.identify.model_file import check_model_fits, read_model, write_model
+from virtualrig.identify.pipeline import SURVEY_SHAPES, identify_run
 from virtualrig.identify.pipeline import identify_folder as _identify_folder
-from virtualrig.identify.pipeline import identify_run
 from virtualrig.identify.pipeline import load_test as _load_test
+from virtualrig.identify.survey_shapes import mass_normalised, survey_shape_model
 from virtualrig.io import read_toml
 from virtualrig.paths import hull_file, scenarios_dir
 from virtualrig.rig.experiment import run_experiment
@@ -140,7 +141,9 @@ def identify_folder(folder: str | Path, shape_uncertainty: float | None = None, 
         Write ``identification.json`` and the figures there and leave ``folder`` untouched; None: a run
         folder's ``results.json`` gains ``identification``, a measured-test folder ``identification.json``.
     model
-        The test article's model in place of the folder's: a model dictionary, a model file or a scenario file.
+        The test article's model in place of the folder's: a model dictionary, a model file, a scenario file, or
+        ``"survey"`` for the survey's operating shapes (decay and FRF methods only: they are not
+        mass-normalised).
 
     Returns
     -------
@@ -151,9 +154,13 @@ def identify_folder(folder: str | Path, shape_uncertainty: float | None = None, 
     return _identify_folder(Path(folder), shape_uncertainty, out=out, model=_model(model))
 
 
-def _model(model: dict | str | Path | None) -> dict | None:
+def _model(model: dict | str | Path | None) -> dict | str | None:
+    """A model argument as the pipeline takes it: a modal model, ``"survey"`` (the survey's operating shapes,
+    :mod:`virtualrig.identify.survey_shapes`) or None."""
     if model is None or isinstance(model, dict):
         return model
+    if str(model) == SURVEY_SHAPES:
+        return SURVEY_SHAPES
     path = Path(model)
     return model_of(path) if path.suffix.lower() == ".toml" else read_model(path)
 
@@ -169,7 +176,9 @@ def import_test(files: list[str | Path], layout: str | Path, model: dict | str |
     the test article's model where one is given (a model dictionary, a model file or a scenario file)."""
     data = _import_test(files, layout)
     model = _model(model)
-    if model is not None:
+    if model == SURVEY_SHAPES:
+        data.results["modal_model"] = survey_shape_model(data)
+    elif model is not None:
         data.results["modal_model"] = model
         check_model_fits(data, "the model")
     return data
@@ -193,7 +202,7 @@ def save_test(data: RunData, folder: str | Path) -> Path:
     """Write a test as a measured-test folder (``measured.nc``, and ``model.json`` where it has a model)."""
     folder = Path(folder)
     write_measured(data, folder / MEASURED_FILE)
-    if data.has_model:
+    if mass_normalised(data):  # the survey's shapes are made again from the measured test when asked for
         write_model(data.modal_model, folder / MODEL_FILE, source=data.modal_model.get("source", "virtualrig"))
     return folder
 

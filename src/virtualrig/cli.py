@@ -156,8 +156,9 @@ def _parser() -> argparse.ArgumentParser:
                                    "the truth only where a run folder has it.")
     p.add_argument("folder", type=Path, help="a run folder or a measured-test folder")
     p.add_argument("--model", type=Path, default=None, metavar="FILE",
-                   help="the test article's model: a model file (model.json) or a scenario file (TOML) whose model "
-                        "is built without a simulation; in place of the folder's")
+                   help="the test article's model: a model file (model.json), a scenario file (TOML) whose model "
+                        "is built without a simulation, or the word 'survey' for the survey's operating shapes "
+                        "(decay and FRF methods only); in place of the folder's")
     p.add_argument("--out", type=Path, default=None, metavar="DIR",
                    help="write identification.json and the figures here and leave the input untouched")
     p.add_argument("--shape-uncertainty", type=float, default=None, metavar="E",

@@ -120,6 +120,21 @@ def pick_peaks(frequency: np.ndarray, indicator: np.ndarray, f_min: float, f_max
     return np.array(found)
 
 
+SWEEP_EDGE_MARGIN = 0.1
+"""Share of frequency at each end of a swept survey where peaks are not searched: the force is still ramping."""
+
+
+def survey_peaks(frf: FrequencyResponse, mobility: np.ndarray, f_start: float, f_stop: float, n_peaks: int) -> np.ndarray:
+    """The resonance peaks of a swept survey's mobility (Hz): the summed magnitude over the stations as the
+    indicator, bins where the force had power (PSD above 10⁻³ of its in-band median), the sweep's ends
+    (:data:`SWEEP_EDGE_MARGIN`) left out; see :func:`pick_peaks`."""
+    indicator = np.sum(np.abs(mobility), axis=1)
+    in_band = (frf.frequency >= f_start) & (frf.frequency <= f_stop)
+    valid = frf.force_psd > 1e-3 * np.median(frf.force_psd[in_band])
+    return pick_peaks(frf.frequency, indicator, f_start * (1 + SWEEP_EDGE_MARGIN), f_stop / (1 + SWEEP_EDGE_MARGIN),
+                      n_peaks, valid=valid)
+
+
 def operating_shapes(frequency: np.ndarray, mobility: np.ndarray, peaks: np.ndarray) -> np.ndarray:
     """Operating deflection shapes: the real (in-phase with force) mobility at each peak, unit peak.
 

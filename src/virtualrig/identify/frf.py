@@ -39,8 +39,9 @@ def survey_frequency(data: RunData, flexible: int, fallback: float) -> float:
     return fallback
 
 
-def survey_mobility(data: RunData) -> tuple[np.ndarray, np.ndarray, float]:
-    """The survey's H1 mobility from the measured channels, under the recorded exponential window."""
+def survey_h1(data: RunData):
+    """The survey's H1 accelerance (:class:`virtualrig.spectral.FrequencyResponse`) and mobility (m/s/N) from the
+    measured channels, under the recorded exponential window σ (1/s), and σ."""
     survey = data.results["survey"]
     phase = data.phase("survey")
     force = phase[f"force_{survey['exciter']}"]
@@ -48,7 +49,13 @@ def survey_mobility(data: RunData) -> tuple[np.ndarray, np.ndarray, float]:
     window = np.exp(-sigma * phase["time"])
     acc = data.block("survey", "acc_")
     frf = h1_estimate(force * window, acc * window[:, None], data.sample_rate)
-    return frf.frequency, mobility_from_accelerance(frf), sigma
+    return frf, mobility_from_accelerance(frf), sigma
+
+
+def survey_mobility(data: RunData) -> tuple[np.ndarray, np.ndarray, float]:
+    """The survey's H1 mobility from the measured channels, under the recorded exponential window."""
+    frf, mobility, sigma = survey_h1(data)
+    return frf.frequency, mobility, sigma
 
 
 HALF_POWER_STATIONS = 0.5
@@ -94,11 +101,8 @@ def survey_frf(data: RunData, f_max_hz: float | None = None) -> dict:
     (None: the survey's top frequency, 1.1 times, or Nyquist)."""
     survey = data.results["survey"]
     phase = data.phase("survey")
-    force = phase[f"force_{survey['exciter']}"]
-    sigma = survey["exponential_window_per_s"]
-    window = np.exp(-sigma * phase["time"])
-    acc = data.block("survey", "acc_")
-    frf = h1_estimate(force * window, acc * window[:, None], data.sample_rate)
+    frf, _, sigma = survey_h1(data)
+    force, acc = phase[f"force_{survey['exciter']}"], data.block("survey", "acc_")
     welch = h1_estimate(force, acc, data.sample_rate, segments=WELCH_SEGMENTS, oversample=1)
     top = f_max_hz or min(1.1 * survey.get("f_stop_hz", np.inf), data.sample_rate / 2)
     keep, keep_w = frf.frequency <= top, welch.frequency <= top

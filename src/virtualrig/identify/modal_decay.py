@@ -82,6 +82,7 @@ def decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float,
     warnings = []
     if source == "displacements":
         why = ("the test has no bending-moment channels" if not data.names("bm_") else
+               "the survey's operating shapes are known at the stations only" if data.modal_model.get("kind") else
                "the model has no bending moments at the joints")
         before = [e.high - e.low if e.low is not None else np.nan for e in (ld, fit)]
         ld, fit = (_station_jackknife(data, mode, rec, omega_n, e, k, fit) for k, e in enumerate((ld, fit)))

@@ -31,10 +31,13 @@ from virtualrig.identify.modal_decay import (
 from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
 from virtualrig.identify.model_file import check_model_fits, read_model
 from virtualrig.identify.steady import steady_estimates
+from virtualrig.identify.survey_shapes import mass_normalised, survey_shape_model
 from virtualrig.identify.uncertainty import ShapeDraws, check_shape_uncertainty
 from virtualrig.io import write_json_atomic
 from virtualrig.manifest import read_manifest, refresh_manifest
 
+SURVEY_SHAPES = "survey"
+"""The model argument that asks for the survey's operating shapes in place of a model."""
 TOLERANCES = {"response": 0.05, "energy": 0.10, "transient_vs_steady": 0.10, "frequency": 0.01}
 """Consistency tolerances (section 3.6.5): relative differences that pass."""
 
@@ -103,7 +106,7 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
     stations = data.results["model"]["stations_m"]
     survey = survey_mobility(data) if "survey" in data.phases and "survey" in data.results else None
     # Every method on a dwelt mode of a test with a model; the decay (and FRF) methods alone on the others.
-    full = data.results["dwell"] if data.has_model else []
+    full = data.results["dwell"] if mass_normalised(data) else []
     done = {d["mode"] for d in full}
     reduced = []
     items = [*((d, True) for d in data.results["dwell"]), *((d, False) for d in data.results.get("decay", []))]
@@ -167,9 +170,9 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
         out_modes.append(entry)
         if trace is not None:
             decay_traces.append(trace)
-        if fit is not None and data.has_model and np.isfinite(fit.zeta):
+        if fit is not None and mass_normalised(data) and np.isfinite(fit.zeta):
             mu[mode] = decay_mu(fit)
-    result = {"modes": out_modes, "rigid_body": rigid_body_estimates(data) if data.has_model else [],
+    result = {"modes": out_modes, "rigid_body": rigid_body_estimates(data) if mass_normalised(data) else [],
               "tolerances": TOLERANCES,
               "shape_uncertainty": shape_draws.uncertainty,
               "bending_moment_method": bending,
@@ -199,6 +202,9 @@ def _reduced_mode(data: RunData, mode: int, f_hz: float, has_dwell: bool, survey
     if data.has_model:
         rec = data.mode_record(mode)
         label = rec["label"]
+        if has_dwell and not mass_normalised(data):
+            warnings.append("the survey's operating shapes are not mass-normalised and not known at the exciters: the "
+                            "steady-state methods, the 3.6.5 checks, eq. 2-28 and the distribution did not run")
     else:
         label = f"{mode + 1}-node"
         if has_dwell:
@@ -240,7 +246,7 @@ def _reduced_mode(data: RunData, mode: int, f_hz: float, has_dwell: bool, survey
     entry = {"mode": mode, "label": label, "frequency_hz": f_hz, "truth_zeta": truth["decay"],
              "truth_zeta_by_phase": truth, "methods": methods, "modal_filter": {"decay_channels": source},
              "consistency": None, "warnings": warnings}
-    if rec is not None:
+    if rec is not None and rec.get("deflection_on_grid"):
         entry["observability"] = observability(rec)
     return entry, trace, fit
 
@@ -257,22 +263,27 @@ def _without_truth(value):
 def load_test(folder, model: dict | None = None) -> tuple[RunData, str]:
     """The data of a run folder (``results.json``, ``timeseries.npz``) or of a measured-test folder
     (``measured.nc``, with ``model.json`` where there is one), and which of the two it is (``"run"``,
-    ``"measured"``).  ``model`` (a model file's modal model) replaces the folder's own."""
+    ``"measured"``).  ``model`` (a model file's modal model, or :data:`SURVEY_SHAPES` for the survey's
+    operating shapes, :mod:`virtualrig.identify.survey_shapes`) replaces the folder's own."""
     folder = Path(folder)
+    from_survey = isinstance(model, str) and model == SURVEY_SHAPES
     if (folder / "results.json").exists():
-        data = load_run(folder)
-        if model is not None:
+        data, kind = load_run(folder), "run"
+        if model is not None and not from_survey:
             data.results = dict(data.results) | {"modal_model": model}
-        return data, "run"
-    if (folder / MEASURED_FILE).exists():
+    elif (folder / MEASURED_FILE).exists():
+        given = model is not None
         if model is None and (folder / MODEL_FILE).exists():
             model = read_model(folder / MODEL_FILE)
-        data = read_measured(folder / MEASURED_FILE, model)
+        data, kind = read_measured(folder / MEASURED_FILE, None if from_survey else model), "measured"
         if data.has_model:
-            check_model_fits(data, str(folder / MODEL_FILE) if model is None else "the model")
-        return data, "measured"
-    raise InputError(f"must be a run folder (results.json) or a measured-test folder ({MEASURED_FILE}), found neither",
-                     source=str(folder))
+            check_model_fits(data, "the model" if given else str(folder / MODEL_FILE))
+    else:
+        raise InputError(f"must be a run folder (results.json) or a measured-test folder ({MEASURED_FILE}), found "
+                         "neither", source=str(folder))
+    if from_survey:
+        data.results = dict(data.results) | {"modal_model": survey_shape_model(data, str(folder))}
+    return data, kind
 
 
 def identify_folder(folder, shape_uncertainty: float | None = None, out=None, model: dict | None = None) -> dict:

@@ -18,11 +18,7 @@ from virtualrig.rig.simulate import (
     ramp,
     sine_coefficients,
 )
-from virtualrig.spectral import h1_estimate, mac, mobility_from_accelerance, operating_shapes, pick_peaks
-
-EDGE_MARGIN = 0.1
-"""Share of frequency at each end of the survey sweep where peaks are not searched."""
-
+from virtualrig.spectral import h1_estimate, mac, mobility_from_accelerance, operating_shapes, survey_peaks
 
 UNMATCHED = 0.05
 """A survey peak further than this (relative) from every model frequency is reported as unmatched."""
@@ -131,12 +127,7 @@ def _analyse_survey(exp: Experiment, phase: Phase) -> None:
     frf = h1_estimate(force, phase.values[:, acc] * window[:, None], exp.sample_rate)
     mobility = mobility_from_accelerance(frf)
     indicator = np.sum(np.abs(mobility), axis=1)
-    s_ff = frf.force_psd
-    in_band = (frf.frequency >= phase.info.f_start_hz) & (frf.frequency <= phase.info.f_stop_hz)
-    valid = s_ff > 1e-3 * np.median(s_ff[in_band])
-    # Peaks within EDGE_MARGIN of either end of the sweep are not trusted: the force is still ramping there.
-    peaks = pick_peaks(frf.frequency, indicator, phase.info.f_start_hz * (1 + EDGE_MARGIN),
-                       phase.info.f_stop_hz / (1 + EDGE_MARGIN), SURVEY_MODES, valid=valid)
+    peaks = survey_peaks(frf, mobility, phase.info.f_start_hz, phase.info.f_stop_hz, SURVEY_MODES)
     reference = distinct_frequencies(exp.modal_driven, SURVEY_MODES)  # the survey runs with masses driven
     modes = []
     shapes = operating_shapes(frf.frequency, mobility, peaks) if len(peaks) else np.zeros((0, len(acc)))
