@@ -219,7 +219,7 @@ def test_a_decay_start_is_detected_from_the_load_cells(tmp_path):
     rows = "\n".join(f"{a!r},{b!r},{c!r}" for a, b, c in zip(t.tolist(), force.tolist(), acc.tolist(), strict=True))
     (tmp_path / "rec.csv").write_text("time [s],f [N],a [m/s^2]\n" + rows + "\n")
     (tmp_path / "layout.toml").write_text(_toml({
-        "format_version": 1, "sample_rate": rate,
+        "schema_version": 1, "sample_rate": rate,
         "channels": [{"source": "f", "kind": "force", "station": 1.0, "unit": "N", "exciter": 0},
                      {"source": "a", "kind": "acceleration", "station": 1.0, "unit": "m/s^2"}],
         "decays": [{"record": "rec", "mode": 1, "frequency": f, "start": "detect"}]}))
@@ -232,7 +232,7 @@ def test_a_decay_start_is_detected_from_the_load_cells(tmp_path):
 
 
 def _layout(tmp_path: Path, name: str = "layout.toml", **changes) -> Path:
-    doc = {"format_version": 1, "channels": [{"source": "a", "kind": "acceleration", "station": "1 m", "unit": "m/s^2"}],
+    doc = {"schema_version": 1, "channels": [{"source": "a", "kind": "acceleration", "station": "1 m", "unit": "m/s^2"}],
            "decays": [{"record": "rec", "mode": 1, "frequency": "2 Hz"}]}
     for key, value in changes.items():
         if value is DELETE:
@@ -253,7 +253,7 @@ def record_csv(tmp_path):
 
 
 @pytest.mark.parametrize(("changes", "match"), [
-    ({"format_version": 2}, r"layout.toml, key 'format_version': must be 1, got 2"),
+    ({"schema_version": 2}, r"layout.toml, key 'schema_version': must be 1, got 2"),
     ({"colour": "red"}, r"colour"),
     ({"channels": [{"source": "a", "kind": "velocity", "station": 1.0}]}, r"key 'channels\[0\].kind': must be one of"),
     ({"channels": [{"source": "a", "kind": "acceleration", "station": 1.0, "unit": "N"}]}, r"key 'channels\[0\].unit'"),

@@ -11,7 +11,6 @@ from pathlib import Path
 from virtualrig.description.hull import Hull
 from virtualrig.description.hull_file import load_hull as _load_hull_file
 from virtualrig.description.scenario import Scenario, scenario_from_dict
-from virtualrig.errors import InputError
 from virtualrig.identify.data import RunData
 from virtualrig.identify.data import load_run as _load_run
 from virtualrig.identify.importer import import_test as _import_test
@@ -24,26 +23,12 @@ from virtualrig.identify.pipeline import identify_folder as _identify_folder
 from virtualrig.identify.pipeline import load_test as _load_test
 from virtualrig.identify.survey_shapes import mass_normalised, survey_shape_model
 from virtualrig.io import read_toml
-from virtualrig.paths import hull_file, scenarios_dir
+from virtualrig.paths import hull_file, scenarios_dir, shipped_or_path
 from virtualrig.rig.experiment import run_experiment
 from virtualrig.rig.records import Experiment
 from virtualrig.studies.program import write_and_identify
 from virtualrig.studies.program_file import merge
 from virtualrig.version import VERSION as __version__
-
-
-def shipped_or_path(name_or_path: str | Path, folder: Path, what: str) -> Path:
-    """A file: ``name_or_path`` itself where it is a TOML file or exists, else the shipped ``folder/NAME.toml``;
-    an :class:`~virtualrig.errors.InputError` listing the shipped names where it is neither."""
-    path = Path(name_or_path)
-    if path.suffix == ".toml" or path.exists():
-        return path
-    shipped = folder / f"{name_or_path}.toml"
-    if shipped.exists():
-        return shipped
-    known = sorted(p.stem for p in folder.glob("*.toml"))
-    raise InputError(f"{what} {str(name_or_path)!r}: must be a file or a shipped name ({', '.join(known)}), "
-                     "found neither")
 
 
 def load_hull(name_or_path: str | Path) -> Hull:

@@ -187,6 +187,22 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--model", type=Path, default=None, metavar="FILE",
                    help="also write the test article's model: a model file or a scenario file")
 
+    p = sub.add_parser("campaign", help="many rehearsals over a design of factors, on Dask, resumable",
+                       description="Run a campaign file: a base scenario, its factors (any scenario key) and a design "
+                                   "(factorial, Latin hypercube, Monte Carlo, with noise replications), each run keyed "
+                                   "by the content hash of its resolved scenario and the software version, on a local "
+                                   "Dask cluster or an existing one. Writes runs/, campaign.nc (every estimate against "
+                                   "the truth), summary.json (bias, sd, RMS error, coverage, width per factor level) "
+                                   "and figures/.")
+    p.add_argument("campaign", type=Path, help="campaign file (TOML)")
+    p.add_argument("--out", type=Path, default=None, metavar="DIR", help="campaign folder (default out/campaign-NAME)")
+    group = p.add_mutually_exclusive_group()
+    group.add_argument("--workers", type=int, default=2, metavar="N", help="local Dask worker processes (default 2)")
+    group.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                       help="an existing Dask scheduler to run on (tcp://host:8786)")
+    p.add_argument("--resume", action="store_true", help="reuse the stored runs whose keys match")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
     p = sub.add_parser("coverage", help="how often each method's interval covers the truth (Monte Carlo)",
                        description="Run a scenario many times (one noise seed each), give identification the model's "
                                    "shapes with a drawn error, and count how often each method's 95 %% interval holds "
@@ -238,8 +254,7 @@ def _quantity(text: str, dimension: str, option: str) -> float:
 
 
 def _cmd_program(args) -> int:
-    from virtualrig.api import shipped_or_path
-    from virtualrig.paths import scenarios_dir
+    from virtualrig.paths import scenarios_dir, shipped_or_path
     from virtualrig.studies.program import run_program
     from virtualrig.studies.program_file import load_program
 
@@ -505,10 +520,25 @@ def _cmd_import(args) -> int:
     return 0
 
 
+def _cmd_campaign(args) -> int:
+    from virtualrig.studies.campaign import load_campaign, load_records, run_campaign
+    from virtualrig.studies.campaign_results import write_campaign_results
+
+    campaign = load_campaign(args.campaign)
+    out = args.out or Path("out") / f"campaign-{args.campaign.stem}"
+    print(f"campaign {args.campaign}: {len(campaign.runs)} runs ({campaign.design}; factors "
+          f"{', '.join(campaign.factors) or 'none'})")
+    done = run_campaign(campaign, out, workers=args.workers, scheduler=args.scheduler, resume=args.resume,
+                        progress=not args.quiet)
+    write_campaign_results(campaign, load_records(campaign, out), out)
+    print(f"computed {done['computed']}, reused {done['reused']}, failed {len(done['failed'])}; wrote "
+          f"{out}/campaign.nc, summary.json and figures/")
+    return 1 if done["failed"] else 0
+
+
 def _cmd_coverage(args) -> int:
-    from virtualrig.api import shipped_or_path
     from virtualrig.io import read_toml, write_json_atomic, write_text_atomic
-    from virtualrig.paths import scenarios_dir
+    from virtualrig.paths import scenarios_dir, shipped_or_path
     from virtualrig.studies.coverage import coverage_markdown, coverage_study
 
     path = shipped_or_path(args.scenario, scenarios_dir(), "scenario")
@@ -535,7 +565,8 @@ def _cmd_scenarios(args) -> int:
     from virtualrig.paths import scenarios_dir
 
     root = scenarios_dir()
-    for heading, folder in (("scenarios", root), ("programmes", root / "programs"), ("hulls", root / "hulls")):
+    for heading, folder in (("scenarios", root), ("programmes", root / "programs"), ("campaigns", root / "campaigns"),
+                            ("hulls", root / "hulls")):
         print(f"{heading} ({folder}):")
         for path in sorted(folder.glob("*.toml")):
             title = read_toml(path, "shipped file").get("title", "")
@@ -546,7 +577,7 @@ def _cmd_scenarios(args) -> int:
 _COMMANDS = {"scenarios": _cmd_scenarios, "identify": _cmd_identify, "export": _cmd_export, "import": _cmd_import,
              "run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes,
              "size-exciter": _cmd_size_exciter, "plan": _cmd_plan, "speed-sweep": _cmd_speed_sweep,
-             "program": _cmd_program, "water": _cmd_water, "coverage": _cmd_coverage}
+             "program": _cmd_program, "water": _cmd_water, "coverage": _cmd_coverage, "campaign": _cmd_campaign}
 
 
 def _check_options(args) -> None:

@@ -11,20 +11,33 @@ from pathlib import Path
 
 import numpy as np
 
-from virtualrig.errors import InputError
+from virtualrig.errors import InputError, unknown_key_message
 
 
 def write_bytes_atomic(path: str | Path, payload: bytes) -> Path:
     """Write ``payload`` to ``path`` atomically; the folder must exist or be creatable."""
+
+    def write(tmp: str) -> None:
+        with open(tmp, "wb") as handle:
+            handle.write(payload)
+
+    return write_file_atomic(path, write)
+
+
+def write_file_atomic(path: str | Path, write) -> Path:
+    """Have ``write(tmp)`` write the file at the temporary path ``tmp`` (in the same folder), then rename it to
+    ``path``: whole or not at all.  For writers that want a file name rather than bytes (netCDF through
+    xarray: inside a Dask worker, xarray takes a distributed lock keyed by its target, which an in-memory
+    buffer cannot be)."""
     path = Path(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+        os.close(fd)
     except OSError as exc:
         raise InputError(f"cannot write there: {exc.strerror}", source=str(path)) from None
     try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(payload)
+        write(tmp)
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)
@@ -103,3 +116,12 @@ def json_default(value):
     if isinstance(value, np.ndarray):
         return value.tolist()
     raise TypeError(f"not JSON serialisable: {type(value).__name__}")
+
+
+def check_document(data: dict, allowed: set[str], version: int, source: str) -> None:
+    """The checks every input file (TOML) starts with: known top-level keys and ``schema_version``."""
+    for key in data:
+        if key not in allowed:
+            raise InputError(unknown_key_message(key, allowed), source=source, key=key)
+    if data.get("schema_version") != version:
+        raise InputError(f"must be {version}, got {data.get('schema_version')!r}", source=source, key="schema_version")

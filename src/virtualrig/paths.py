@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from virtualrig.errors import InputError
+
 _PACKAGE = Path(__file__).resolve().parent
 
 
@@ -29,3 +31,17 @@ def scenarios_dir() -> Path:
 def hull_file(name: str) -> Path:
     """A shipped hull file by name (``cort`` → ``scenarios/hulls/cort.toml``)."""
     return scenarios_dir() / "hulls" / f"{name}.toml"
+
+
+def shipped_or_path(name_or_path: str | Path, folder: Path, what: str) -> Path:
+    """A file: ``name_or_path`` itself where it is a TOML file or exists, else the shipped ``folder/NAME.toml``;
+    an :class:`~virtualrig.errors.InputError` listing the shipped names where it is neither."""
+    path = Path(name_or_path)
+    if path.suffix == ".toml" or path.exists():
+        return path
+    shipped = folder / f"{name_or_path}.toml"
+    if shipped.exists():
+        return shipped
+    known = sorted(p.stem for p in folder.glob("*.toml"))
+    raise InputError(f"{what} {str(name_or_path)!r}: must be a file or a shipped name ({', '.join(known)}), "
+                     "found neither")

@@ -91,7 +91,7 @@ from virtualrig.description.hull import Hull
 from virtualrig.description.hull_file import load_hull
 from virtualrig.description.water_setup import J_FACTOR_SOURCES, WaterSetup
 from virtualrig.errors import InputError, unknown_key_message
-from virtualrig.io import read_toml
+from virtualrig.io import check_document, read_toml
 from virtualrig.units import check_quantity_text, registry, speed_from_froude, to_si
 
 SCHEMA_VERSION = 1
@@ -312,12 +312,7 @@ def check_header(data: dict, allowed: set[str], version: int, source: str) -> st
 
     Returns the name.
     """
-    for k in data:
-        if k not in allowed:
-            raise InputError(unknown_key_message(k, allowed), source=source, key=k)
-    if data.get("schema_version") != version:
-        raise InputError(f"must be {version}, got {data.get('schema_version')!r}", source=source,
-                         key="schema_version")
+    check_document(data, allowed, version, source)
     name = data.get("name")
     if not isinstance(name, str) or not name:
         raise InputError(f"must be a non-empty string, got {name!r}", source=source, key="name")

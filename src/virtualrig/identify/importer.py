@@ -1,9 +1,9 @@
 """A measured test built from a real test's files: UFF 58 time histories or CSV, and a layout file (TOML)
 that says which channel is which and where each phase lies.
 
-The layout file (format version 1; every quantity may carry a unit, SI where it has none)::
+The layout file (schema version 1; every quantity may carry a unit, SI where it has none)::
 
-    format_version = 1
+    schema_version = 1
     title = "1/100 CORT model, 16 December"
     sample_rate = "666.67 Hz" # optional: else from the records' times (the exact rate keeps a round trip exact)
 
@@ -51,15 +51,15 @@ import numpy as np
 from virtualrig.errors import InputError, unknown_key_message
 from virtualrig.identify.data import RunData
 from virtualrig.identify.measured import KINDS, test_log_results
-from virtualrig.io import read_toml
+from virtualrig.io import check_document, read_toml
 from virtualrig.units import to_si
 
-FORMAT_VERSION = 1
+SCHEMA_VERSION = 1
 _PREFIX = {kind: prefix for prefix, kind in KINDS.items()}
 _DIMENSION = {"acceleration": "acceleration", "displacement": "length", "bending_moment": "moment", "force": "force",
               "stroke": "length"}
 _SI_UNIT = {"acceleration": "m/s^2", "displacement": "m", "bending_moment": "N*m", "force": "N", "stroke": "m"}
-_TOP = {"format_version", "title", "sample_rate", "channels", "survey", "dwells", "decays", "rigid_decays"}
+_TOP = {"schema_version", "title", "sample_rate", "channels", "survey", "dwells", "decays", "rigid_decays"}
 DETECT_SHARE = 0.05
 """A decay detected in its record starts after the last load-cell force above this share of the record's largest."""
 
@@ -132,11 +132,7 @@ def import_test(paths: list[str | Path], layout_path: str | Path) -> RunData:
     layout_path = Path(layout_path)
     src = str(layout_path)
     layout = read_toml(layout_path, "layout file")
-    for key in layout:
-        if key not in _TOP:
-            raise InputError(unknown_key_message(key, sorted(_TOP)), source=src, key=key)
-    if layout.get("format_version") != FORMAT_VERSION:
-        raise InputError(f"must be {FORMAT_VERSION}, got {layout.get('format_version')!r}", source=src, key="format_version")
+    check_document(layout, _TOP, SCHEMA_VERSION, src)
     records = read_records([Path(p) for p in paths])
     specs = _channel_specs(layout, src)
     phases_in = _phase_specs(layout, src)

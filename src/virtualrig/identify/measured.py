@@ -39,7 +39,7 @@ import numpy as np
 
 from virtualrig.errors import InputError
 from virtualrig.identify.data import RunData
-from virtualrig.io import write_bytes_atomic
+from virtualrig.io import write_file_atomic
 
 FORMAT = "virtualrig measured test"
 FORMAT_VERSION = 1
@@ -160,8 +160,8 @@ def channel_nodes(names: list[str], x) -> list[int]:
 
 def write_measured(data: RunData, path: str | Path, title: str | None = None) -> Path:
     """Write a run's measured test to ``path`` (netCDF-4), whole or not at all."""
-    payload = measured_tree(data, title).to_netcdf(engine="h5netcdf")
-    return write_bytes_atomic(path, bytes(payload))
+    tree = measured_tree(data, title)
+    return write_file_atomic(path, lambda tmp: tree.to_netcdf(tmp, engine="h5netcdf"))
 
 
 def _fill_to_nan(values: np.ndarray) -> np.ndarray:

@@ -20,8 +20,8 @@ import numpy as np
 from virtualrig.errors import InputError
 from virtualrig.identify.data import RunData
 from virtualrig.identify.frf import survey_frf
-from virtualrig.identify.measured import channel_kind, channel_nodes, measured_tree, phase_table
-from virtualrig.io import write_bytes_atomic, write_json_atomic, write_text_atomic
+from virtualrig.identify.measured import channel_kind, channel_nodes, phase_table, write_measured
+from virtualrig.io import write_bytes_atomic, write_file_atomic, write_json_atomic, write_text_atomic
 from virtualrig.version import VERSION
 
 FORMATS = ("uff58", "netcdf", "csv")
@@ -166,7 +166,7 @@ def write_frf(data: RunData, path: Path) -> Path | None:
                "reference": f"force_{frf['exciter']}", "exponential_window_per_s": frf["window_per_s"],
                "note": "the FRF is computed under the exponential window (every pole's zeta reads sigma/omega high); "
                        "the coherence is Welch-averaged over 8 Hann segments of the unwindowed record"})
-    return write_bytes_atomic(path, bytes(ds.to_netcdf(engine="h5netcdf")))
+    return write_file_atomic(path, lambda tmp: ds.to_netcdf(tmp, engine="h5netcdf"))
 
 
 def export_netcdf(data: RunData, out: Path, ident: dict | None = None) -> list[Path]:
@@ -174,7 +174,7 @@ def export_netcdf(data: RunData, out: Path, ident: dict | None = None) -> list[P
     model, ``identification.json`` where there is an identification."""
     from virtualrig.identify.model_file import FILE_NAME, write_model
 
-    files = [write_bytes_atomic(out / "measured.nc", bytes(measured_tree(data).to_netcdf(engine="h5netcdf")))]
+    files = [write_measured(data, out / "measured.nc")]
     frf = write_frf(data, out / FRF_FILE)
     files += [frf] if frf is not None else []
     if data.has_model:
@@ -237,7 +237,7 @@ def layout_toml(data: RunData, title: str = "") -> str:
     """The import layout file (:mod:`virtualrig.identify.importer`) that reads this export back: one record
     per phase, every channel in SI, the test log's frequencies and windows in full precision."""
     lines = ["# virtualrig import layout, written by virtualrig export: `virtualrig import FILES --layout THIS`",
-             "format_version = 1", f"title = {_toml_string(title or data.results.get('scenario', {}).get('title', ''))}",
+             "schema_version = 1", f"title = {_toml_string(title or data.results.get('scenario', {}).get('title', ''))}",
              f"sample_rate = {float(data.sample_rate)!r}", ""]
     for c, u, x in zip(data.channels, data.units, data.x, strict=True):
         lines += ["[[channels]]", f"source = {_toml_string(c)}", f"kind = {_toml_string(channel_kind(c))}",
