@@ -189,7 +189,9 @@ def test_identification_runs_from_measured_files_alone(clean_run, tmp_path):
     (tmp_path / "results.json").write_text(json.dumps(doc))
     ident = identify_run(load_run(tmp_path))
     assert [m["mode"] for m in ident["modes"]] == [1, 2, 3]
-    assert all(m["truth_zeta"] is None and "error" not in m["methods"][0] for m in ident["modes"])
+    # No truth known: no key anywhere names one (issue 15), rather than keys holding None.
+    assert all("truth_zeta" not in m and not any("truth" in k or k == "error" for k in m["methods"][0])
+               for m in ident["modes"])
 
 
 def test_cli_identify_rewrites_results(clean_run, tmp_path, capsys):
