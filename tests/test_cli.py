@@ -109,3 +109,15 @@ def test_a_rotating_exciter_below_its_range_is_a_warning_not_a_crash(capsys):
     captured = capsys.readouterr()
     assert "can deliver no force" in captured.err
     assert all(e["force_margin"] is None for e in json.loads(captured.out)["exciters"])
+
+
+def test_a_closed_pipe_ends_quietly(monkeypatch, capsys):
+    """`virtualrig scenarios | head -1`: the reader went away; one exit status (141, as a shell's), no traceback."""
+    import os
+    import sys
+
+    read, write = os.pipe()
+    os.close(read)  # every write to `write` now fails with EPIPE (Python ignores SIGPIPE)
+    with capsys.disabled(), os.fdopen(write, "w", buffering=1) as stdout:
+        monkeypatch.setattr(sys, "stdout", stdout)
+        assert main(["scenarios"]) == 141

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import signal
 import sys
 from pathlib import Path
@@ -631,6 +632,11 @@ def main(argv: list[str] | None = None) -> int:
         print("error: terminated (SIGTERM); what was being written is incomplete and has no manifest",
               file=sys.stderr)
         return 143
+    except BrokenPipeError:
+        # The reader of stdout went away (`virtualrig identify DIR | head`): files are written whole regardless;
+        # stdout is pointed at /dev/null so that the interpreter's final flush does not fail again.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
     finally:
         signal.signal(signal.SIGTERM, previous)
 
