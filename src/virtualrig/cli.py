@@ -133,6 +133,19 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--growth", action="store_true", help="also report optimised purity for 1 to 5 exciters")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
 
+    p = sub.add_parser("stations", help="instrument stations that observe every target mode",
+                       description="Choose accelerometer and displacement stations for the target modes: effective "
+                                   "independence (Kammer), then exchanges that raise the smallest observability (the "
+                                   "largest deflection at the stations over the mode's peak) while the target shapes "
+                                   "stay well conditioned. Compared with the 0.1, 0.3, 0.5, 0.7, 0.9 L layout; the "
+                                   "fractions printed are ready for a scenario's or campaign's instruments.stations.")
+    _hull_argument(p)
+    p.add_argument("--targets", default="1,2,3,4,5", metavar="N,N,...",
+                   help="the flexible modes to observe, comma-separated (default 1,2,3,4,5)")
+    p.add_argument("--count", type=int, default=5, metavar="N", help="number of stations (default 5)")
+    p.add_argument("--allowed", help="ranges where stations may stand, 'a:b,c:d' in m")
+    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+
     p = sub.add_parser("run", help="run a scenario: survey, dwells, decays",
                        description="Run the SSC-306 measurement sequence of a scenario on the MuJoCo model: "
                                    "frequency survey, steady-state dwell on each mode, stop and free decay. "
@@ -349,6 +362,38 @@ def _split(text: str, option: str) -> list[str]:
     if not items:
         raise VirtualrigError(f"command line, {option}: must list values separated by commas, got {text!r}")
     return items
+
+
+def _cmd_stations(args) -> int:
+    import numpy as np
+
+    from virtualrig.errors import InputError
+    from virtualrig.excitation.stations import station_layout
+    from virtualrig.model.modal import modal_analysis
+
+    texts = _split(args.targets, "--targets")
+    if not all(t.isdigit() and int(t) >= 1 for t in texts):
+        raise InputError(f"must be flexible mode numbers (1 = 2-node) separated by commas, got {args.targets!r}",
+                         source="command line", key="--targets")
+    modes = [int(t) for t in texts]
+    hull_model = _load(args)
+    modal = modal_analysis(hull_model, max(modes) + 6)
+    columns = [modal.flexible_index(m) for m in modes]
+    length = hull_model.hull.length
+    allowed = None if args.allowed is None else [tuple(_quantity(v, "length", "--allowed") for v in part.split(":"))
+                                                  for part in _split(args.allowed, "--allowed")]
+    out = station_layout(lambda x: modal.deflection_at(np.asarray(x))[:, columns], length, args.count,
+                         allowed=allowed, reference=np.array([0.1, 0.3, 0.5, 0.7, 0.9]) * length)
+    out["modes"] = modes
+    if args.json:
+        print(json.dumps(out, indent=2))
+        return 0
+    for label, facts in (("0.1 ... 0.9 L", out["reference"]), ("chosen", out)):
+        seen = ", ".join(f"{m}: {100 * o:.0f} %" for m, o in zip(modes, facts["observability"], strict=True))
+        print(f"{label:14s} stations {', '.join(f'{f:.2f}' for f in facts['fractions'])} L; observability {seen}; "
+              f"condition {facts['condition']:.3g}")
+    print(f"instruments.stations = [{', '.join(f'{f:.3f}' for f in out['fractions'])}]")
+    return 0
 
 
 def _cmd_plan(args) -> int:
@@ -578,7 +623,8 @@ def _cmd_scenarios(args) -> int:
 _COMMANDS = {"scenarios": _cmd_scenarios, "identify": _cmd_identify, "export": _cmd_export, "import": _cmd_import,
              "run": _cmd_run, "build": _cmd_build, "modes": _cmd_modes,
              "size-exciter": _cmd_size_exciter, "plan": _cmd_plan, "speed-sweep": _cmd_speed_sweep,
-             "program": _cmd_program, "water": _cmd_water, "coverage": _cmd_coverage, "campaign": _cmd_campaign}
+             "program": _cmd_program, "water": _cmd_water, "coverage": _cmd_coverage, "campaign": _cmd_campaign,
+             "stations": _cmd_stations}
 
 
 def _check_options(args) -> None:
