@@ -152,3 +152,72 @@ def test_a_failed_run_is_recorded_and_does_not_stop_the_campaign(tmp_path):
     ds = campaign_dataset(campaign, records)
     assert list(ds["status"].values) == ["ok", "failed"]
     assert np.all(np.isnan(ds["zeta"].values[1]))
+
+
+def _records(campaign, error_of) -> list[dict]:
+    """Synthetic stored records: for each run, ζ = truth × (1 + error_of(levels, seed, mode)), interval ±2 %."""
+    records = []
+    for r in campaign.runs:
+        rows = []
+        for mode in (1, 2):
+            e = error_of(r.levels, r.seed, mode)
+            if e is None:
+                continue
+            zeta = 0.01 * (1 + e)
+            rows.append({"mode": mode, "label": f"{mode + 1}-node", "method": "decaying_cosine", "zeta": zeta,
+                         "low": zeta - 2e-4, "high": zeta + 2e-4, "truth": 0.01, "covers": abs(e) <= 0.02})
+        records.append({"key": r.key, "index": r.index, "levels": r.levels, "seed": r.seed,
+                        "status": "ok" if rows else "failed", "rows": rows, "error": "" if rows else "boom"})
+    return records
+
+
+PLANNED = ("kind = \"factorial\"\nreplications = 2",
+           "[[factors]]\nkey = \"instruments.snr_db\"\nlevels = [30, 40, 50]\ncost = [1, 2, 5]\n"
+           "[[factors]]\nkey = \"sequence.decay.cycles\"\nlevels = [5, 8]\ncost = [0, 0.5]\n"
+           "[target]\nmodes = [1, 2]\nrms_error = 0.02\ncoverage = 0.5")
+
+
+def test_the_planning_answer_names_the_cheapest_plan_that_meets_the_target(tmp_path):
+    from virtualrig.studies.campaign_results import planning_answer
+
+    campaign = load_campaign(campaign_file(tmp_path, *PLANNED))
+    # Error falls with SNR and with decay cycles; mode 2 is the harder one.
+    def error_of(levels, seed, mode):
+        base = {30: 0.08, 40: 0.03, 50: 0.01}[levels["instruments.snr_db"]]
+        base *= 0.5 if levels["sequence.decay.cycles"] == 8 else 1.0
+        return base * mode * (1 if seed == 1 else -1) / 2
+    answer = planning_answer(campaign, campaign_dataset(campaign, _records(campaign, error_of)))
+    # Meets (mode 2's RMS error <= 2 %): 40 dB with 8 cycles (1.5 %, cost 2.5), 50 dB with either (cost 5, 5.5).
+    assert answer["cheapest"] == {"instruments.snr_db": "40", "sequence.decay.cycles": "8", "cost": 2.5}
+    assert "instruments.snr_db = 40" in answer["answer"]
+    assert sum(p["meets"] for p in answer["plans"]) == 3
+
+
+def test_the_planning_answer_says_when_no_plan_meets_it_and_which_mode_fails(tmp_path):
+    from virtualrig.studies.campaign_results import planning_answer
+
+    campaign = load_campaign(campaign_file(tmp_path, *PLANNED))
+    answer = planning_answer(campaign, campaign_dataset(campaign, _records(
+        campaign, lambda levels, seed, mode: 0.001 if mode == 1 else 0.05)))
+    assert answer["cheapest"] is None
+    assert answer["answer"].startswith("no plan meets the target") and "mode 2 decaying_cosine" in answer["answer"]
+    assert "mode 1" not in answer["answer"]
+    # A failed run counts against its plan: nothing measured is not within the target.
+    answer = planning_answer(campaign, campaign_dataset(campaign, _records(
+        campaign, lambda levels, seed, mode: None if levels["instruments.snr_db"] == 30 else 0.0)))
+    assert answer["cheapest"]["instruments.snr_db"] == "40"
+
+
+@pytest.mark.parametrize(("target", "match"), [
+    ("[target]\nrms_error = 5", r"target.rms_error'"), ("[target]\nrms_error = 0.05\ncoverage = 2", r"target.coverage'"),
+    ("[target]\nrms_error = 0.05\nmodes = [0]", r"target.modes'"), ("[target]\nrms = 0.05", r"target.rms'"),
+])
+def test_a_bad_target_is_refused(tmp_path, target, match):
+    with pytest.raises(InputError, match=match):
+        load_campaign(campaign_file(tmp_path, FACTORIAL[0], FACTORIAL[1] + "\n" + target))
+
+
+def test_costs_must_match_the_levels(tmp_path):
+    with pytest.raises(InputError, match=r"factors\[0\].cost': must be one cost .* per level \(2\)"):
+        load_campaign(campaign_file(tmp_path, "kind = \"factorial\"", "[[factors]]\nkey = \"instruments.snr_db\"\n"
+                                                                     "levels = [30, 40]\ncost = [1]"))

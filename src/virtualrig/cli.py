@@ -576,9 +576,11 @@ def _cmd_campaign(args) -> int:
           f"{', '.join(campaign.factors) or 'none'})")
     done = run_campaign(campaign, out, workers=args.workers, scheduler=args.scheduler, resume=args.resume,
                         progress=not args.quiet)
-    write_campaign_results(campaign, load_records(campaign, out), out)
+    document = write_campaign_results(campaign, load_records(campaign, out), out)
     print(f"computed {done['computed']}, reused {done['reused']}, failed {len(done['failed'])}; wrote "
           f"{out}/campaign.nc, summary.json and figures/")
+    if "plan" in document:
+        print(f"plan: {document['plan']['answer']}")
     return 1 if done["failed"] else 0
 
 

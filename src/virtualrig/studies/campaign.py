@@ -54,9 +54,10 @@ from virtualrig.version import VERSION
 
 SCHEMA_VERSION = 1
 DESIGNS = ("factorial", "latin_hypercube", "monte_carlo")
-_TOP = {"schema_version", "title", "scenario", "overrides", "design", "factors"}
+_TOP = {"schema_version", "title", "scenario", "overrides", "design", "factors", "target"}
+_TARGET_KEYS = {"modes", "methods", "rms_error", "coverage"}
 _DESIGN_KEYS = {"kind", "replications", "first_seed", "samples", "seed"}
-_FACTOR_KEYS = {"key", "levels", "low", "high", "distribution", "mean", "sd"}
+_FACTOR_KEYS = {"key", "levels", "cost", "low", "high", "distribution", "mean", "sd"}
 _QUANTITY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
 
 
@@ -82,6 +83,10 @@ class Campaign:
     design: str
     factors: list[str]
     runs: list[CampaignRun] = field(default_factory=list)
+    target: dict | None = None
+    """What a plan must achieve (:func:`check_target`); None: no planning answer."""
+    costs: dict = field(default_factory=dict)
+    """Factor key → level (as text) → its cost (factorial designs), for the planning answer."""
 
 
 def _set(doc: dict, key: str, value) -> dict:
@@ -157,7 +162,16 @@ def _check_factor(k: int, factor: dict, kind: str, source: str) -> dict:
         if not isinstance(levels, list) or not levels:
             raise InputError("must list the factor's levels", source=source, key=f"{where}.levels")
         out["levels"] = levels
+        cost = factor.get("cost")
+        if cost is not None:
+            if (not isinstance(cost, list) or len(cost) != len(levels)
+                    or not all(isinstance(c, int | float) and not isinstance(c, bool) and c >= 0 for c in cost)):
+                raise InputError(f"must be one cost (a number, 0 or more) per level ({len(levels)}), got {cost!r}",
+                                 source=source, key=f"{where}.cost")
+            out["cost"] = [float(c) for c in cost]
         return out
+    if "cost" in factor:
+        raise InputError("costs belong to the levels of a factorial design", source=source, key=f"{where}.cost")
     if kind == "latin_hypercube" or factor.get("distribution", "uniform") == "uniform":
         names = ("low", "high")
     elif factor["distribution"] == "normal":
@@ -174,6 +188,33 @@ def _check_factor(k: int, factor: dict, kind: str, source: str) -> dict:
     if names == ("mean", "sd") and not b > 0:
         raise InputError(f"must be positive, got {b!r}", source=source, key=f"{where}.sd")
     return out | {"range": (a, b, unit_a), "distribution": factor.get("distribution", "uniform")}
+
+
+def check_target(target: dict, source: str) -> dict:
+    """A campaign's ``[target]``: ``rms_error`` (the largest RMS relative error of ζ a plan may have, e.g. 0.05),
+    optionally ``coverage`` (the least share of intervals that must hold the truth, e.g. 0.9), ``modes`` (the
+    flexible modes it applies to; default every mode) and ``methods`` (default ``["decaying_cosine"]``)."""
+    for key in target:
+        if key not in _TARGET_KEYS:
+            raise InputError(unknown_key_message(key, sorted(_TARGET_KEYS)), source=source, key=f"target.{key}")
+    rms = target.get("rms_error")
+    if isinstance(rms, bool) or not isinstance(rms, int | float) or not 0 < rms < 1:
+        raise InputError(f"must be a relative error between 0 and 1 (0.05 for 5 %), got {rms!r}", source=source,
+                         key="target.rms_error")
+    coverage = target.get("coverage")
+    if coverage is not None and (isinstance(coverage, bool) or not isinstance(coverage, int | float)
+                                 or not 0 < coverage <= 1):
+        raise InputError(f"must be a share between 0 and 1, got {coverage!r}", source=source, key="target.coverage")
+    modes = target.get("modes")
+    if modes is not None and (not isinstance(modes, list) or not modes
+                              or not all(isinstance(m, int) and not isinstance(m, bool) and m >= 1 for m in modes)):
+        raise InputError(f"must list flexible mode numbers (1 = 2-node), got {modes!r}", source=source,
+                         key="target.modes")
+    methods = target.get("methods", ["decaying_cosine"])
+    if not isinstance(methods, list) or not methods or not all(isinstance(m, str) for m in methods):
+        raise InputError(f"must list method names, got {methods!r}", source=source, key="target.methods")
+    return {"rms_error": float(rms), "coverage": None if coverage is None else float(coverage), "modes": modes,
+            "methods": methods}
 
 
 def load_campaign(path: str | Path) -> Campaign:
@@ -208,7 +249,10 @@ def load_campaign(path: str | Path) -> Campaign:
         raise InputError("the seed is a factor: replications must be 1", source=source, key="design.replications")
     points = _design_points(design, factors, source) if factors else [{}]
     campaign = Campaign(source=source, title=str(doc.get("title", "")), scenario_source=str(scenario_path),
-                        base_dir=scenario_path.parent, design=kind, factors=keys)
+                        base_dir=scenario_path.parent, design=kind, factors=keys,
+                        target=check_target(doc["target"], source) if "target" in doc else None,
+                        costs={f["key"]: dict(zip(map(str, f["levels"]), f["cost"], strict=True))
+                               for f in factors if "cost" in f})
     for point in points:
         for r in range(replications):
             seed = first_seed + r

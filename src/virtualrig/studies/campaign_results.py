@@ -94,20 +94,97 @@ def summaries(ds) -> dict:
     return out
 
 
+def planning_answer(campaign: Campaign, ds) -> dict:
+    """The cheapest design point (a combination of factor levels) whose runs meet the campaign's target, or that
+    none does and which mode and method fail it.
+
+    Per point, over its runs (its noise replications): the RMS relative error of ζ and, where the target asks,
+    the share of intervals that hold the truth, for every target mode and method.  A point meets the target
+    when every one is within it.  Its cost is the sum of its levels' costs (``cost`` beside each factor's
+    ``levels``; 0 where none is given); among the points that meet the target the cheapest is named, the one
+    with the smaller worst RMS error where costs tie.  A method a mode has not, or a run that failed, counts
+    against the point (nothing measured is not within a target).
+    """
+    target = campaign.target
+    modes = [int(m) for m in ds["mode"].values]
+    methods = [str(m) for m in ds["method"].values]
+    wanted_modes = target["modes"] or modes
+    points = {}
+    for i, record_levels in enumerate(_levels_per_run(campaign, ds)):
+        points.setdefault(record_levels, []).append(i)
+    plans = []
+    for levels, runs in points.items():
+        checks, meets, worst = [], True, 0.0
+        for mode in wanted_modes:
+            for method in target["methods"]:
+                if mode not in modes or method not in methods:
+                    checks.append({"mode": mode, "method": method, "measured": False})
+                    meets = False
+                    continue
+                m, k = modes.index(mode), methods.index(method)
+                error = ds["error"].values[runs, m, k]
+                covers = ds["covers"].values[runs, m, k]
+                ok_runs = np.isfinite(error)
+                rms = float(np.sqrt(np.mean(error[ok_runs] ** 2))) if ok_runs.all() else None
+                coverage = float(np.mean(covers[covers >= 0])) if np.any(covers >= 0) else None
+                within = rms is not None and rms <= target["rms_error"] and (
+                    target["coverage"] is None or (coverage is not None and coverage >= target["coverage"]))
+                checks.append({"mode": mode, "method": method, "rms_error": rms, "coverage": coverage, "meets": within})
+                meets &= within
+                worst = max(worst, np.inf if rms is None else rms)
+        cost = sum(campaign.costs.get(key, {}).get(value, 0.0) for key, value in zip(campaign.factors, levels,
+                                                                                       strict=True))
+        plans.append({"levels": dict(zip(campaign.factors, levels, strict=True)), "runs": len(runs), "cost": cost,
+                      "meets": meets, "worst_rms_error": worst, "checks": checks})
+    meeting = sorted((p for p in plans if p["meets"]), key=lambda p: (p["cost"], p["worst_rms_error"]))
+    answer = {"target": target, "plans": plans}
+    if meeting:
+        answer["cheapest"] = meeting[0]["levels"] | {"cost": meeting[0]["cost"]}
+        answer["answer"] = (f"the cheapest plan that meets the target: {_describe(meeting[0]['levels'])} "
+                            f"(cost {meeting[0]['cost']:g}, worst RMS error {100 * meeting[0]['worst_rms_error']:.2f} %)")
+    else:
+        best = min(plans, key=lambda p: p["worst_rms_error"])
+        failing = [c for c in best["checks"] if not c.get("meets")]
+        answer["cheapest"] = None
+        answer["answer"] = ("no plan meets the target; the closest, " + _describe(best["levels"]) + ", fails on " +
+                            "; ".join(_failure(c) for c in failing))
+    return answer
+
+
+def _levels_per_run(campaign: Campaign, ds) -> list[tuple]:
+    columns = [ds[_name(f)].values for f in campaign.factors]
+    return [tuple(str(c[i]) for c in columns) for i in range(ds.sizes["run"])]
+
+
+def _describe(levels: dict) -> str:
+    return ", ".join(f"{k} = {v}" for k, v in levels.items()) or "the base scenario"
+
+
+def _failure(check: dict) -> str:
+    if not check.get("measured", True):
+        return f"mode {check['mode']} {check['method']} (not measured)"
+    rms = "none" if check["rms_error"] is None else f"{100 * check['rms_error']:.2f} %"
+    coverage = "" if check["coverage"] is None else f", coverage {check['coverage']:.2f}"
+    return f"mode {check['mode']} {check['method']} (RMS error {rms}{coverage})"
+
+
 def write_campaign_results(campaign: Campaign, records: list[dict], out: str | Path) -> dict:
     """``campaign.nc``, ``summary.json`` and ``figures/FACTOR.png`` (RMS error, mean interval width and coverage
-    against the factor's levels, a line per method, a column per mode); returns the summaries."""
+    against the factor's levels, a line per method, a column per mode); returns the summary document (with
+    ``plan``, the planning answer, where the campaign states a target)."""
     out = Path(out)
     ds = campaign_dataset(campaign, records)
     write_file_atomic(out / "campaign.nc", lambda tmp: ds.to_netcdf(tmp, engine="h5netcdf"))
     summary = summaries(ds)
     failed = [{"run": r["index"], "key": r["key"], "error": r["error"]} for r in records if r["status"] != "ok"]
-    write_json_atomic(out / "summary.json", {"campaign": campaign.source, "runs": len(records), "failed": failed,
-                                            "summaries": summary})
+    document = {"campaign": campaign.source, "runs": len(records), "failed": failed, "summaries": summary}
+    if campaign.target is not None:
+        document["plan"] = planning_answer(campaign, ds)
+    write_json_atomic(out / "summary.json", document)
     for factor in campaign.factors:
         write_figure_atomic(_factor_figure(factor, summary[factor], list(ds["mode"].values)),
                             out / "figures" / f"{_name(factor)}.png")
-    return summary
+    return document
 
 
 def _factor_figure(factor: str, table: list[dict], modes: list[int]):
