@@ -82,6 +82,10 @@ def test_the_shipped_campaign_checks(tmp_path):
 
     campaign = load_campaign(scenarios_dir() / "campaigns" / "model-noise.toml")
     assert len(campaign.runs) == 8 and campaign.factors == ["instruments.snr_db"]
+    campaign = load_campaign(scenarios_dir() / "campaigns" / "default-noise.toml")
+    assert len(campaign.runs) == 20 and len({r.seed for r in campaign.runs}) == 20
+    campaign = load_campaign(scenarios_dir() / "campaigns" / "full-scale-stations.toml")
+    assert len(campaign.runs) == 8 and campaign.target["rms_error"] == 0.02
 
 
 def test_a_folder_with_runs_needs_resume(tmp_path):
@@ -221,3 +225,16 @@ def test_costs_must_match_the_levels(tmp_path):
     with pytest.raises(InputError, match=r"factors\[0\].cost': must be one cost .* per level \(2\)"):
         load_campaign(campaign_file(tmp_path, "kind = \"factorial\"", "[[factors]]\nkey = \"instruments.snr_db\"\n"
                                                                      "levels = [30, 40]\ncost = [1]"))
+
+
+@pytest.mark.slow
+def test_a_campaign_runs_on_an_existing_dask_cluster(tmp_path):
+    """--scheduler: the campaign goes to a cluster it did not start (here one the test starts, as a user's
+    dask-scheduler would be), and leaves it running."""
+    from distributed import LocalCluster
+
+    path = campaign_file(tmp_path, "kind = \"factorial\"\nreplications = 2", "")
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster:
+        done = run_campaign(load_campaign(path), tmp_path / "out", scheduler=cluster.scheduler_address, progress=False)
+        assert done == {"computed": 2, "reused": 0, "failed": {}}
+        assert cluster.scheduler_info["workers"]  # still there

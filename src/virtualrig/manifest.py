@@ -38,6 +38,12 @@ def scenario_hash(scenario) -> str:
     return digest.hexdigest()
 
 
+def run_key(scenario) -> str:
+    """The key of a run: the SHA-256 of its scenario's content (:func:`scenario_hash`) and the software version, so
+    that a stored run is reused only for the same inputs on the same software (campaigns, ``program --reuse``)."""
+    return hashlib.sha256(f"{scenario_hash(scenario)} {VERSION}".encode()).hexdigest()[:24]
+
+
 def _hull_files(path: Path) -> list[Path]:
     """A hull file and, through ``[scaled_from] hull``, the prototype files it is derived from."""
     files = []
@@ -70,7 +76,7 @@ def begin_run_folder(out: Path) -> None:
 def write_manifest(out: Path, scenario) -> dict:
     """Write ``out/manifest.json`` for the data files now in ``out`` (call it last)."""
     doc = {"schema_version": SCHEMA_VERSION, "run_id": uuid.uuid4().hex, "scenario": scenario.name,
-           "scenario_hash": scenario_hash(scenario), "software": {"virtualrig": VERSION},
+           "scenario_hash": scenario_hash(scenario), "run_key": run_key(scenario), "software": {"virtualrig": VERSION},
            "files": {name: _file_hash(out / name) for name in DATA_FILES if (out / name).exists()}}
     write_json_atomic(out / MANIFEST, doc)
     return doc

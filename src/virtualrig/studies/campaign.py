@@ -31,7 +31,6 @@ impossible level is refused with the campaign file and the factor's key.
 
 from __future__ import annotations
 
-import hashlib
 import itertools
 import json
 import re
@@ -47,7 +46,7 @@ import numpy as np
 from virtualrig.description.scenario import scenario_from_dict
 from virtualrig.errors import InputError, VirtualrigError, unknown_key_message
 from virtualrig.io import check_document, read_toml, write_json_atomic
-from virtualrig.manifest import scenario_hash
+from virtualrig.manifest import run_key
 from virtualrig.paths import scenarios_dir, shipped_or_path
 from virtualrig.studies.program_file import merge
 from virtualrig.version import VERSION
@@ -265,7 +264,7 @@ def load_campaign(path: str | Path) -> Campaign:
             # An impossible level is refused here, naming the campaign file, the run's levels and the key.
             scenario = scenario_from_dict(resolved, source=f"{source} (run {run.index}: {label}, seed {run.seed})",
                                           base_dir=campaign.base_dir)
-            run.key = hashlib.sha256(f"{scenario_hash(scenario)} {VERSION}".encode()).hexdigest()[:24]
+            run.key = run_key(scenario)
             campaign.runs.append(run)
     return campaign
 

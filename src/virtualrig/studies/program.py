@@ -33,7 +33,7 @@ from virtualrig.description.scenario import scenario_from_dict
 from virtualrig.errors import InputError, VirtualrigError
 from virtualrig.identify.pipeline import identify_folder
 from virtualrig.io import write_json_atomic, write_text_atomic
-from virtualrig.manifest import begin_run_folder, read_manifest, scenario_hash, write_manifest
+from virtualrig.manifest import begin_run_folder, read_manifest, run_key, write_manifest
 from virtualrig.output.figures import write_figures
 from virtualrig.output.program_figures import components_figure, damping_frequency_figure
 from virtualrig.output.results import write_run
@@ -152,12 +152,12 @@ def run_program(program: Program, out: str | Path, *, rrd_dir: str | Path | None
 def _saved_run(folder: Path, scenario) -> dict | None:
     """A condition's earlier run, if its folder holds a complete one (a valid manifest) of exactly this
     scenario (same content hash: the document and its hull files), identified; None otherwise, so that an
-    edited condition or an interrupted run is run again."""
+    edited condition, a new software version or an interrupted run is run again."""
     try:
         manifest = read_manifest(folder)
     except InputError:
         return None
-    if manifest is None or manifest.get("scenario_hash") != scenario_hash(scenario):
+    if manifest is None or manifest.get("run_key") != run_key(scenario):  # same inputs, same software
         return None
     results = json.loads((folder / "results.json").read_text(encoding="utf-8"))
     if "identification" not in results:
