@@ -238,3 +238,20 @@ def test_a_campaign_runs_on_an_existing_dask_cluster(tmp_path):
         done = run_campaign(load_campaign(path), tmp_path / "out", scheduler=cluster.scheduler_address, progress=False)
         assert done == {"computed": 2, "reused": 0, "failed": {}}
         assert cluster.scheduler_info["workers"]  # still there
+
+
+def test_the_hulls_damping_is_an_uncertain_input(tmp_path):
+    """Monte Carlo over the hull's Kelvin–Voigt damping (a uniform replacement of the hull file's, scenario key
+    hull.kelvin_voigt): each run's scenario carries its drawn value, and its key differs."""
+    from virtualrig.description.scenario import scenario_from_dict
+
+    campaign = load_campaign(campaign_file(tmp_path, "kind = \"monte_carlo\"\nsamples = 3\nseed = 7",
+                                           "[[factors]]\nkey = \"hull.kelvin_voigt\"\ndistribution = \"uniform\"\n"
+                                           "low = \"1e-5 s\"\nhigh = \"3e-5 s\""))
+    drawn = []
+    for run in campaign.runs:
+        scenario = scenario_from_dict(run.document, source="test", base_dir=campaign.base_dir)
+        value = float(np.unique(scenario.hull.damping.kelvin_voigt.values)[0])
+        assert value == pytest.approx(float(str(run.levels["hull.kelvin_voigt"]).split()[0]), rel=1e-12)
+        drawn.append(value)
+    assert all(1e-5 <= v <= 3e-5 for v in drawn) and len({r.key for r in campaign.runs}) == 3

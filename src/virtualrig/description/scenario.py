@@ -12,6 +12,8 @@ Schema version 1::
     segments = 20
     rigid = false                             # true: heave and pitch decays instead of dwells
     timestep = "0.2 ms"                       # optional: default from the model's own frequencies
+    # kelvin_voigt = "2e-5 s"                 # optional: uniform replacements of the hull file's structural
+    # structural_viscous = "25 N*s/m**2"      #   damping (a campaign's uncertain inputs)
 
     [condition]
     medium = "air"                            # "air": support springs and added-mass weights (3.5.5.1)
@@ -106,7 +108,7 @@ DEFAULT_STATIONS = (0.1, 0.3, 0.5, 0.7, 0.9)
 _TOP = {"schema_version", "name", "title", "notes", "seed", "hull", "condition", "exciters", "instruments",
         "sequence", "cargo", "identification"}
 _TABLES = {
-    "hull": {"file", "segments", "rigid", "timestep"},
+    "hull": {"file", "segments", "rigid", "timestep", "kelvin_voigt", "structural_viscous"},
     "condition": {"medium", "support_damping", "water", "speed", "froude_number"},
     "condition.water": {"added_mass", "density", "area_coefficient", "draught", "depth", "j_factor_nodes",
                         "radiation", "per_mode", "j_factor", "mesh"},
@@ -338,6 +340,15 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
         raise r.err("is required (the hull file, relative to the scenario)", "hull.file")
     hull_file = (Path(base_dir) / str(hull_table["file"])).resolve()
     hull = load_hull(hull_file)
+    # Uniform replacements of the hull file's structural damping: what a campaign draws as an uncertain input.
+    damping = {key: r.quantity(f"hull.{key}", dimension, None, positive=False)
+               for key, dimension in (("kelvin_voigt", "time"), ("structural_viscous", "damping_per_length"))}
+    for key, value in damping.items():
+        if value is not None and value < 0:
+            raise r.err(f"must be 0 or more, got {hull_table[key]!r}", f"hull.{key}")
+    damping = {key: value for key, value in damping.items() if value is not None}
+    if damping:
+        hull = hull.with_damping(**damping)
     r.length = hull.length
     segments = r.integer("hull.segments", DEFAULT_SEGMENTS, minimum=MIN_SEGMENTS, maximum=MAX_SEGMENTS)
     rigid = hull_table.get("rigid", False)
