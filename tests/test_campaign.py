@@ -255,3 +255,14 @@ def test_the_hulls_damping_is_an_uncertain_input(tmp_path):
         assert value == pytest.approx(float(str(run.levels["hull.kelvin_voigt"]).split()[0]), rel=1e-12)
         drawn.append(value)
     assert all(1e-5 <= v <= 3e-5 for v in drawn) and len({r.key for r in campaign.runs}) == 3
+
+
+def test_optimal_stations_are_a_campaign_level(tmp_path):
+    """instruments.stations = "optimal:5": resolved before anything runs into the five stations the optimiser
+    chooses for the run's dwell mode on its own model; a different key from the default layout's."""
+    factors = "[[factors]]\nkey = \"instruments.stations\"\nlevels = [[0.1, 0.3, 0.5, 0.7, 0.9], \"optimal:5\"]"
+    campaign = load_campaign(campaign_file(tmp_path, "kind = \"factorial\"", factors))
+    default, optimal = (r.document["instruments"]["stations"] for r in campaign.runs)
+    assert default == [0.1, 0.3, 0.5, 0.7, 0.9]
+    assert isinstance(optimal, list) and len(optimal) == 5 and all(0 < f < 1 for f in optimal)
+    assert optimal != default and campaign.runs[0].key != campaign.runs[1].key

@@ -20,6 +20,8 @@ A campaign file (TOML, schema version 1)::
     [[factors]]
     key = "instruments.snr_db"           # any scenario key path
     levels = [30, 40]                    # factorial: the levels
+    # (instruments.stations may take the level "optimal:N": the N stations virtualrig.excitation.stations
+    #  chooses for the run's dwell modes on its own model, resolved before anything runs)
     # low = 20, high = 40                # latin_hypercube: the range (numbers, or quantities in one unit)
     # distribution = "normal"            # monte_carlo: normal (mean, sd) or uniform (low, high)
 
@@ -252,12 +254,14 @@ def load_campaign(path: str | Path) -> Campaign:
                         target=check_target(doc["target"], source) if "target" in doc else None,
                         costs={f["key"]: dict(zip(map(str, f["levels"]), f["cost"], strict=True))
                                for f in factors if "cost" in f})
+    optimal_cache: dict = {}
     for point in points:
         for r in range(replications):
             seed = first_seed + r
             resolved = base if "seed" in point else _set(base, "seed", seed)
             for key, level in point.items():
                 resolved = _set(resolved, key, level)
+            resolved = _resolve_optimal_stations(resolved, source, campaign.base_dir, optimal_cache)
             run = CampaignRun(index=len(campaign.runs), levels=point, seed=int(resolved.get("seed", seed)),
                               document=resolved)
             label = ", ".join(f"{k} = {v!r}" for k, v in point.items()) or "the base scenario"
@@ -267,6 +271,35 @@ def load_campaign(path: str | Path) -> Campaign:
             run.key = run_key(scenario)
             campaign.runs.append(run)
     return campaign
+
+
+OPTIMAL = re.compile(r"^optimal:(\d+)$")
+"""An ``instruments.stations`` level ``"optimal:N"``: N stations chosen for the run's dwell modes."""
+
+
+def _resolve_optimal_stations(document: dict, source: str, base_dir: Path, cache: dict) -> dict:
+    """``document`` with an ``instruments.stations = "optimal:N"`` level replaced by the N stations (fractions of
+    the length) that :func:`virtualrig.excitation.stations.station_layout` chooses for the dwell modes on the
+    run's own model (its hull, condition and exciters), so that the run's key is that of explicit stations."""
+    level = document.get("instruments", {}).get("stations")
+    match = OPTIMAL.match(level) if isinstance(level, str) else None
+    if match is None:
+        return document
+    import numpy as np
+
+    from virtualrig.excitation.stations import station_layout
+    from virtualrig.rig.experiment import setup_experiment
+
+    placeholder = _set(document, "instruments.stations", [0.1, 0.3, 0.5, 0.7, 0.9])  # to build the model
+    signature = json.dumps(placeholder, sort_keys=True, default=str) + match.group(1)
+    if signature not in cache:
+        scenario = scenario_from_dict(placeholder, source=source, base_dir=base_dir)
+        modal = setup_experiment(scenario).modal_driven
+        columns = [modal.flexible_index(m) for m in scenario.sequence.dwell_modes]
+        length = scenario.hull.length
+        layout = station_layout(lambda x: modal.deflection_at(np.asarray(x))[:, columns], length, int(match.group(1)))
+        cache[signature] = [round(f, 6) for f in layout["fractions"]]
+    return _set(document, "instruments.stations", cache[signature])
 
 
 def run_point(payload: tuple) -> dict:
