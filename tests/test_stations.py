@@ -75,3 +75,17 @@ def test_stations_command(capsys):
     assert "instruments.stations = [" in printed and "chosen" in printed
     assert main(["stations", "--targets", "1,x"]) == 2
     assert "--targets" in capsys.readouterr().err
+
+
+def test_plan_chooses_instruments_for_the_target_and_the_suppressed_modes(capsys):
+    """virtualrig plan --instruments N: stations that see the target mode and every mode the exciters keep out."""
+    import json
+
+    assert main(["plan", "--mode", "3", "--exciters", "3", "--instruments", "5", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    instruments = doc["instruments"]
+    assert instruments["modes"][0] == doc["mode_label"] == "4-node"
+    assert instruments["modes"][1:] == [m["label"] for m in doc["suppressed_modes"]]
+    assert len(instruments["stations_m"]) == 5 and min(instruments["observability"]) > 0.5
+    assert main(["plan", "--mode", "1", "--exciters", "5", "--instruments", "3"]) == 2
+    assert "--instruments" in capsys.readouterr().err

@@ -131,6 +131,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--rotating", metavar="NAME", help="use a rotating-mass generator from Appendix A instead: "
                                                       "TMB-40000, TMB-5000, LAB-RVCG, LAB-A, LAB-AA, LAB-B, LAB-C")
     p.add_argument("--growth", action="store_true", help="also report optimised purity for 1 to 5 exciters")
+    p.add_argument("--instruments", type=int, default=None, metavar="N",
+                   help="also choose N accelerometer stations that observe the target and the suppressed modes "
+                        "(as 'virtualrig stations' does)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
 
     p = sub.add_parser("stations", help="instrument stations that observe every target mode",
@@ -434,6 +437,8 @@ def _cmd_plan(args) -> int:
         amplitude=_quantity(args.amplitude, "length", "--amplitude") if args.amplitude else None,
         force=_quantity(args.force, "force", "--force") if args.force else None)
     doc = report.as_dict()
+    if args.instruments is not None:
+        doc["instruments"] = _instrument_stations(hull, args.segments, args.mode, doc, args.instruments)
     for line in doc["warnings"]:
         print(f"warning: {line}", file=sys.stderr)
     if args.json:
@@ -454,7 +459,29 @@ def _cmd_plan(args) -> int:
     for g in doc["purity_vs_exciters"]:
         print(f"  optimised with {g['exciters']} exciter(s): purity {g['modal_purity']:.5f} at "
               + ", ".join(f"{x:.4g}" for x in g["stations_m"]) + " m")
+    if "instruments" in doc:
+        seen = ", ".join(f"{label} {100 * o:.0f} %" for label, o in zip(doc["instruments"]["modes"],
+                                                                       doc["instruments"]["observability"], strict=True))
+        print(f"  instruments at {', '.join(f'{f:.3f}' for f in doc['instruments']['fractions'])} L observe {seen} "
+              f"(condition {doc['instruments']['condition']:.3g})")
     return 0
+
+
+def _instrument_stations(hull, segments: int, mode: int, doc: dict, count: int) -> dict:
+    """The accelerometer stations that observe a plan's target mode and the modes it suppresses, on the bare
+    hull's shapes (:func:`virtualrig.excitation.stations.station_layout`)."""
+    import numpy as np
+
+    from virtualrig.excitation.stations import station_layout
+    from virtualrig.model.assembly import build
+    from virtualrig.model.modal import modal_analysis
+
+    modal = modal_analysis(build(hull, segments), 16)
+    labels = [doc["mode_label"], *(m["label"] for m in doc["suppressed_modes"])]
+    columns = [next(n for n in range(len(modal.omega)) if modal.label(n) == label) for label in labels]
+    layout = station_layout(lambda x: modal.deflection_at(np.asarray(x))[:, columns], hull.length, count,
+                            option="--instruments")
+    return layout | {"modes": labels}
 
 
 class _Progress:
@@ -640,7 +667,7 @@ def _check_options(args) -> None:
         value = getattr(args, option, None)
         if value is not None and not 0 <= value <= 0.5:
             refuse(f"--{option.replace('_', '-')}", f"must be a relative shape error from 0 to 0.5, got {value}")
-    for option, least in (("modes", 1), ("workers", 1), ("exciters", 1), ("runs", 2)):
+    for option, least in (("modes", 1), ("workers", 1), ("exciters", 1), ("runs", 2), ("count", 1), ("instruments", 1)):
         value = getattr(args, option, None)
         if value is not None and value < least:
             refuse(f"--{option}", f"must be at least {least}, got {value}")

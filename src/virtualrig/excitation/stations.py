@@ -31,12 +31,12 @@ GRID = 801
 """Points along the hull on which each mode's peak is found."""
 
 
-def effective_independence(shapes: np.ndarray, count: int) -> np.ndarray:
+def effective_independence(shapes: np.ndarray, count: int, option: str = "--count") -> np.ndarray:
     """The indices (rows of ``shapes``, candidates × modes) that effective independence keeps, ``count`` of them
-    (at least as many as modes), in ascending order."""
+    (at least as many as modes), in ascending order; ``option`` names the count in an error."""
     if count < shapes.shape[1]:
         raise InputError(f"must be at least the number of target modes ({shapes.shape[1]}), got {count}",
-                         key="--count")
+                         key=option)
     keep = np.arange(shapes.shape[0])
     while len(keep) > count:
         phi = shapes[keep]
@@ -75,7 +75,7 @@ def exchange(shapes: np.ndarray, rows: np.ndarray, limit: float = CONDITION_LIMI
 
 def station_layout(shape_at: Callable[[np.ndarray], np.ndarray], length: float, count: int, *,
                    allowed: list[tuple[float, float]] | None = None, limit: float = CONDITION_LIMIT,
-                   reference: np.ndarray | None = None) -> dict:
+                   reference: np.ndarray | None = None, option: str = "--count") -> dict:
     """Stations that observe every target mode, with the facts that justify them.
 
     Parameters
@@ -92,6 +92,8 @@ def station_layout(shape_at: Callable[[np.ndarray], np.ndarray], length: float, 
         Largest condition number of the target shapes at the stations.
     reference
         A layout to compare with (m), for example the scenario's stations.
+    option
+        The command-line option that gave ``count``, for the error where it is too small.
 
     Returns
     -------
@@ -109,7 +111,7 @@ def station_layout(shape_at: Callable[[np.ndarray], np.ndarray], length: float, 
         raise InputError(f"the allowed ranges hold {len(candidates)} candidate stations, fewer than {count}",
                          key="--allowed")
     shapes = shape_at(candidates) / peaks
-    first = effective_independence(shapes, count)
+    first = effective_independence(shapes, count, option)
     chosen = exchange(shapes, first, limit)
 
     def facts(x: np.ndarray) -> dict:
