@@ -360,6 +360,19 @@ def _cmd_size_exciter(args) -> int:
     return 0
 
 
+def _ranges(text: str | None) -> list[tuple[float, float]] | None:
+    """--allowed: ranges 'start:end,start:end' along the hull, in m or with units (None where not given)."""
+    if not text:
+        return None
+    ranges = []
+    for item in _split(text, "--allowed"):
+        a, sep, b = item.partition(":")
+        if not sep:
+            raise VirtualrigError(f"command line, --allowed: each range must be 'start:end', got {item!r}")
+        ranges.append((_quantity(a, "length", "--allowed"), _quantity(b, "length", "--allowed")))
+    return ranges
+
+
 def _split(text: str, option: str) -> list[str]:
     items = [t.strip() for t in text.split(",") if t.strip()]
     if not items:
@@ -383,8 +396,7 @@ def _cmd_stations(args) -> int:
     modal = modal_analysis(hull_model, max(modes) + 6)
     columns = [modal.flexible_index(m) for m in modes]
     length = hull_model.hull.length
-    allowed = None if args.allowed is None else [tuple(_quantity(v, "length", "--allowed") for v in part.split(":"))
-                                                  for part in _split(args.allowed, "--allowed")]
+    allowed = _ranges(args.allowed)
     out = station_layout(lambda x: modal.deflection_at(np.asarray(x))[:, columns], length, args.count,
                          allowed=allowed, reference=np.array([0.1, 0.3, 0.5, 0.7, 0.9]) * length)
     out["modes"] = modes
@@ -423,14 +435,7 @@ def _cmd_plan(args) -> int:
     stations = None
     if args.stations:
         stations = [_quantity(t, "length", "--stations") for t in _split(args.stations, "--stations")]
-    allowed = None
-    if args.allowed:
-        allowed = []
-        for item in _split(args.allowed, "--allowed"):
-            a, sep, b = item.partition(":")
-            if not sep:
-                raise VirtualrigError(f"command line, --allowed: each range must be 'start:end', got {item!r}")
-            allowed.append((_quantity(a, "length", "--allowed"), _quantity(b, "length", "--allowed")))
+    allowed = _ranges(args.allowed)
     report = plan_on_hull(
         hull, args.mode, template, n_exciters=args.exciters, n_segments=args.segments, stations=stations,
         optimise=args.optimise, allowed=allowed, growth=args.growth,

@@ -285,8 +285,6 @@ def _resolve_optimal_stations(document: dict, source: str, base_dir: Path, cache
     match = OPTIMAL.match(level) if isinstance(level, str) else None
     if match is None:
         return document
-    import numpy as np
-
     from virtualrig.excitation.stations import station_layout
     from virtualrig.rig.experiment import setup_experiment
 
