@@ -8,7 +8,8 @@ sine commands built with numpy, chunked rollout, MuJoCo sensors streamed through
 decimator, states kept for ground truth.  The ratio bare/rig is the rig's speed as a share of bare MuJoCo
 (target: 0.9 or better).  A plain Python ``mj_step`` loop is shown for reference.  Wall-clock numbers vary
 between machines and runs; only the ratios within one run mean something.  The forward-speed callback is
-timed the same way: bare rollout of the speed model with and without the compiled callback installed.
+and the bulk cargo's friction elements are timed the same way: bare rollout of the model with and without
+its compiled callbacks installed.
 """
 
 from __future__ import annotations
@@ -71,22 +72,36 @@ def bench_segments(n_segments: int, steps: int) -> dict:
             "rig_steps_per_s": steps / rig_t, "python_loop_steps_per_s": steps / loop_t, "ratio": bare_t / rig_t}
 
 
-def bench_speed(n_segments: int, steps: int, froude: float = 0.15) -> dict:
-    """The forward-speed callback's cost: bare rollout of the same model with and without it installed."""
-    from virtualrig.units import speed_from_froude
-
-    hull = load_hull(hull_file("cort"))
-    hm = build(hull, n_segments, speed=speed_from_froude(froude, hull.length))
+def bench_callbacks(hm, label: str, steps: int) -> dict:
+    """A model's compiled callbacks' cost: bare rollout of the same model with and without them installed."""
     model = hm.model
     bare = bare_rollout(hm, steps)
 
-    def with_speed():
-        with hm.speed_forces.installed():
+    def with_callbacks():
+        with hm.callbacks_installed():
             bare()
 
-    bare_t, speed_t = best_of(bare), best_of(with_speed)
-    return {"segments": n_segments, "dof": model.nv, "bare_steps_per_s": steps / bare_t,
-            "speed_steps_per_s": steps / speed_t, "ratio": bare_t / speed_t}
+    bare_t, callback_t = best_of(bare), best_of(with_callbacks)
+    return {"label": label, "segments": hm.n_segments, "dof": model.nv,
+            "bare_steps_per_s": steps / bare_t, "callback_steps_per_s": steps / callback_t, "ratio": bare_t / callback_t}
+
+
+def speed_model(n_segments: int, froude: float = 0.15):
+    """The CORT at forward speed (the numba ``mjcb_passive``)."""
+    from virtualrig.units import speed_from_froude
+
+    hull = load_hull(hull_file("cort"))
+    return build(hull, n_segments, speed=speed_from_froude(froude, hull.length))
+
+
+def ore_model(n_segments: int):
+    """The CORT programme's iron ore (bulk, 6 Hz bed, 1500 kN of friction): one friction element per share
+    (the numba ``mjcb_act_dyn`` and ``mjcb_act_bias``)."""
+    from virtualrig.description.cargo import Cargo, make_room
+
+    hull = load_hull(hull_file("cort"))
+    ore = Cargo("bulk", 0.12 * hull.length, 0.85 * hull.length, 50e6, frequency=6.0, friction=1.5e6)
+    return build(make_room(hull, [ore]), n_segments, cargo=[ore])
 
 
 def main() -> None:
@@ -99,11 +114,12 @@ def main() -> None:
         r = bench_segments(n, args.steps)
         print(f"{r['segments']:>4} {r['dof']:>4} {r['timestep_s']:>9.3g} {r['bare_steps_per_s']:>13.0f} "
               f"{r['rig_steps_per_s']:>12.0f} {r['python_loop_steps_per_s']:>9.0f} {r['ratio']:>9.3f}")
-    print("forward speed (numba mjcb_passive) against bare rollout of the same model:")
-    for n in (20, 50):
-        r = bench_speed(n, args.steps)
-        print(f"{r['segments']:>4} {r['dof']:>4} bare {r['bare_steps_per_s']:>9.0f} steps/s, with speed "
-              f"{r['speed_steps_per_s']:>9.0f} steps/s, ratio {r['ratio']:.3f}")
+    print("compiled callbacks against bare rollout of the same model:")
+    for label, make in (("forward speed", speed_model), ("ore friction", ore_model)):
+        for n in (20, 50):
+            r = bench_callbacks(make(n), label, args.steps)
+            print(f"{r['label']:>14} {r['segments']:>4} {r['dof']:>4} bare {r['bare_steps_per_s']:>9.0f} steps/s, "
+                  f"with callbacks {r['callback_steps_per_s']:>9.0f} steps/s, ratio {r['ratio']:.3f}")
     if args.scenarios:
         from virtualrig.description.scenario import load_scenario
         from virtualrig.rig.experiment import run_experiment

@@ -1,5 +1,6 @@
 """Water (Lewis forms, J-factor, finite depth), cargo with same-draft ballast, and the damping split."""
 
+import contextlib
 import dataclasses
 
 import mujoco
@@ -115,48 +116,49 @@ def test_cargo_and_ballast_conditions_float_at_the_same_displacement():
 
 
 def test_cargo_rests_at_equilibrium_on_its_bed():
-    """The bed springs carry the cargo's weight at q = 0: the loaded hull stays put.  (MuJoCo's frictionloss
-    constraint lets the frictional cargo creep by about 15 µm in 8 s; without friction the drift is 2 nm.)"""
+    """The bed springs carry the cargo's weight at q = 0: the loaded hull stays put (the friction elements
+    installed or not)."""
     cort = load_hull(hull_file("cort"))
     ore = Cargo("bulk", 0.1 * cort.length, 0.9 * cort.length, 40e6, frequency=8.0, friction=2e6)
     hm = build(make_room(cort, [ore]), 20, cargo=[ore])
-    data = mujoco.MjData(hm.model)
-    for _ in range(2000):
-        mujoco.mj_step(hm.model, data)
-    assert np.abs(data.qpos).max() < 1e-4
+    for installed in (False, True):
+        data = mujoco.MjData(hm.model)
+        with hm.callbacks_installed() if installed else contextlib.nullcontext():
+            for _ in range(2000):
+                mujoco.mj_step(hm.model, data)
+        assert np.abs(data.qpos).max() < 1e-8
 
 
 def test_coulomb_cargo_loss_factor_falls_as_four_fc_over_pi_k_x():
     """A bulk-cargo share on its bed, the hull held still (huge armature): the equivalent loss factor of each
-    cycle, η = ΔX/(πX), follows 4F_c/(πkX) within 10 % (frictionloss creeps a little).
-
-    Semi-implicit Euler here: with RK4 and the hull's DOFs made this heavy, MuJoCo's frictionloss constraint
-    was seen to *add* energy (the amplitude grew 20 % in three cycles); see the README's known issues."""
+    cycle, η = ΔX/(πX), follows 4F_c/(πkX) within 2 % (the friction elements of
+    :mod:`virtualrig.model.cargo_friction`, under RK4; MuJoCo's frictionloss, under Euler, was 10 % off)."""
     cort = load_hull(hull_file("cort"))
     ore = Cargo("bulk", 0.1 * cort.length, 0.9 * cort.length, 40e6, frequency=2.0, friction=4e6)
     hm = build(make_room(cort, [ore]), 20, cargo=[ore], timestep=0.002)
     model = hm.model
     hull_dofs = np.setdiff1d(np.arange(model.nv), hm.cargo_dofs)
     model.dof_armature[hull_dofs] = 1e15
-    model.opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
     share = hm.cargo_shares[3]
     dof = hm.cargo_dofs[3]
     data = mujoco.MjData(model)
-    mujoco.mj_setConst(model, data)  # the constraint weights follow the new armature
     x0 = 20 * 4 * share.friction / share.stiffness
     data.qpos[model.jnt_qposadr[model.dof_jntid[dof]]] = x0
+    element = model.actuator(hm.friction_elements[3].actuator)
+    data.act[model.actuator_actadr[element.id]] = x0  # its friction element starts unloaded
     omega = 2 * np.pi * 2.0
     steps = int(14 * 2 * np.pi / omega / model.opt.timestep)
     x = np.empty(steps)
-    for i in range(steps):
-        mujoco.mj_step(model, data)
-        x[i] = data.qpos[model.jnt_qposadr[model.dof_jntid[dof]]]
+    with hm.callbacks_installed():
+        for i in range(steps):
+            mujoco.mj_step(model, data)
+            x[i] = data.qpos[model.jnt_qposadr[model.dof_jntid[dof]]]
     from virtualrig.identify.methods import cycle_peaks
 
     _, peaks = cycle_peaks(np.arange(steps) * model.opt.timestep, x, omega)
     eta = -np.diff(peaks) / (np.pi * peaks[:-1])
     theory = 4 * share.friction / (np.pi * share.stiffness * peaks[:-1])
-    np.testing.assert_allclose(eta, theory, rtol=0.10)
+    np.testing.assert_allclose(eta, theory, rtol=0.02)
     assert eta[-1] > 2 * eta[0]  # amplitude-dependent: it grows as the motion dies
 
 

@@ -250,7 +250,7 @@ def _cmd_build(args) -> int:
     hull_model = _load(args)
     write_text_atomic(args.output, hull_model.xml())
     print(f"wrote {args.output} ({hull_model.model.nbody - 1} bodies, {hull_model.model.nv} DOF, "
-          f"{hull_model.model.nu} ground elements)")
+          f"{hull_model.model.nu} actuators: exciters, ground elements, cargo friction)")
     return 0
 
 

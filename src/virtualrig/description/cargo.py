@@ -7,7 +7,8 @@ Every kind is one mechanical element per segment in the hold: a mass on a vertic
 tuned to the cargo's own natural frequency, a viscous damper and a friction force.
 
 * ``solid`` — rigid: the mass rides with the segment (no guide).  Ballast is solid.
-* ``bulk`` — ore, grain, sand: bed spring plus Coulomb friction (MuJoCo ``frictionloss``).  Its damping
+* ``bulk`` — ore, grain, sand: bed spring plus Coulomb friction (the elastic-plastic element of
+  :mod:`virtualrig.model.cargo_friction`).  Its damping
   depends on amplitude: an equivalent loss factor 4F_c/(πkX) at relative amplitude X, so a test at a
   single amplitude cannot tell it from viscous damping.
 * ``liquid`` — an equivalent spring-mass with viscous damping (the sloshing or liquid-column model).

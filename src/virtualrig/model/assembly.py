@@ -16,6 +16,7 @@ from virtualrig.description.exciters import MovingMassExciter, RotatingExciter
 from virtualrig.description.hull import Hull
 from virtualrig.errors import InputError
 from virtualrig.model import names
+from virtualrig.model.cargo_friction import CargoFriction
 from virtualrig.model.mjcf import (
     AddedMassAs,
     HullModel,
@@ -79,6 +80,8 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
             spec.joint(names.exciter_stroke(e.index)).solref_limit = [max(0.002, 2 * timestep), 1.0]
     hull_model.model = compile_spec(spec)
     _finish_exciters(hull_model)
+    if hull_model.friction_elements:
+        hull_model.cargo_friction = CargoFriction(hull_model.model, hull_model.friction_elements)
     return hull_model
 
 

@@ -21,6 +21,7 @@ instruments) read in the order the model is built, each in a function of its own
 
 from __future__ import annotations
 
+import contextlib
 from dataclasses import dataclass, field
 from typing import Literal, get_args
 
@@ -33,6 +34,7 @@ from virtualrig.description.exciters import MovingMassExciter, RotatingExciter
 from virtualrig.description.hull import Hull, SegmentedHull, segment
 from virtualrig.errors import InputError, ModelError
 from virtualrig.model import names
+from virtualrig.model.cargo_friction import add_friction_elements
 from virtualrig.paths import mjcf_dir
 
 AddedMassAs = Literal["inertia", "weights"]
@@ -114,6 +116,10 @@ class HullModel:
         ``"driven"`` or ``"held"``.
     stations
         Instrument stations, in m.
+    friction_elements
+        The bulk cargo's friction elements (:class:`virtualrig.model.cargo_friction.FrictionElement`).
+    cargo_friction, speed_forces
+        The compiled callbacks a run of this model installs (friction elements, forward speed), or None.
     """
 
     spec: mujoco.MjSpec
@@ -129,6 +135,8 @@ class HullModel:
     cargo_dofs: list[int] = field(default_factory=list)
     speed: float = 0.0
     speed_forces: object | None = None
+    friction_elements: list = field(default_factory=list)
+    cargo_friction: object | None = None
 
     @property
     def hull(self) -> Hull:
@@ -169,6 +177,16 @@ class HullModel:
     def xml(self) -> str:
         """The model as MJCF text (6 significant digits)."""
         return self.spec.to_xml()
+
+    @contextlib.contextmanager
+    def callbacks_installed(self):
+        """Install the model's compiled MuJoCo callbacks (forward speed, cargo friction) for a ``with`` block:
+        every simulation of the model runs inside one."""
+        with contextlib.ExitStack() as stack:
+            for callbacks in (self.speed_forces, self.cargo_friction):
+                if callbacks is not None:
+                    stack.enter_context(callbacks.installed())
+            yield self
 
     def attached_dofs(self) -> np.ndarray:
         """DOF addresses of everything that rides on the hull but is not its shape: exciters and cargo."""
@@ -239,7 +257,8 @@ def build_mjcf(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = 
         modes (SSC-306 section 3.6.3).  The physics sits on the neutral axis; only the looks stand on deck.
     cargo
         :class:`virtualrig.description.cargo.Cargo` loads in the holds.  Each becomes one body per segment it overlaps:
-        rigid for solid cargo and ballast, else on a vertical guide with its bed spring, damper and friction.
+        rigid for solid cargo and ballast, else on a vertical guide with its bed spring, damper and friction
+        (:mod:`virtualrig.model.cargo_friction`).
         Their mass comes on top of the hull's (use :func:`virtualrig.description.cargo.make_room` for the same draft).
     stations
         Instrument stations (m): each gets a site with an accelerometer and a position sensor.  Every bending
@@ -304,19 +323,16 @@ def build_mjcf(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = 
         parent = body
 
     shares = _add_cargo(spec, seg, cargo, carried, beam, depth, draught)
-    if any(s.friction > 0 for s in shares):
-        # MuJoCo's RK4 with frictionloss constraints was seen to add energy (a Coulomb slider's amplitude grew
-        # instead of falling by 4F_c/k per cycle); semi-implicit Euler gets the Coulomb decay right.
-        spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
     installed = [_add_exciter(spec, seg, k, exciter, carried, depth - draught) for k, exciter in enumerate(exciters)]
     ground = _add_ground_elements(spec, seg, carried)
     stations = _add_instruments(spec, seg, rigid, installed, stations)
+    friction = add_friction_elements(spec, shares)
     model = compile_spec(spec)
     cargo_dofs = [int(model.jnt_dofadr[model.joint(names.cargo_joint(s.cargo_index, s.segment)).id])
                   for s in shares if not s.rigid]
     hull_model = HullModel(spec=spec, model=model, segmented=seg, rigid=rigid, added_mass_as=added_mass_as,
                            ground_elements=ground, exciters=installed, stations=stations, cargo_shares=shares,
-                           cargo_dofs=cargo_dofs)
+                           cargo_dofs=cargo_dofs, friction_elements=friction)
     record_addresses(hull_model)
     return hull_model
 
@@ -487,7 +503,6 @@ def _add_cargo(spec: mujoco.MjSpec, seg: SegmentedHull, cargo, carried, beam: fl
             joint.stiffness[0] = share.stiffness
             joint.springref = gravity * share.mass / share.stiffness  # the bed carries the weight at q = 0
             joint.damping[0] = share.damping
-            joint.frictionloss = share.friction
             joint.armature = 0.0
         carried[share.segment].append((share.mass, share.x))
     return cargo_shares

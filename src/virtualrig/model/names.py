@@ -62,6 +62,11 @@ def cargo_joint(cargo: int, i: int) -> str:
     return f"cargo_{cargo}_{i}_guide"
 
 
+def cargo_friction(cargo: int, i: int) -> str:
+    """Friction element (an actuator with user dynamics) of a bulk cargo share on its guide."""
+    return f"cargo_{cargo}_{i}_friction"
+
+
 def weight_body(i: int) -> str:
     """Added-mass weight body bolted to segment i (in-air test, SSC-306 section 3.5.5.1)."""
     return f"weight_{i}"

@@ -7,14 +7,13 @@ built, not before: it costs about a second.
 """
 from __future__ import annotations
 
-import contextlib
-import ctypes
 import threading
 
 import mujoco
 import numpy as np
 
 from virtualrig.errors import ModelError
+from virtualrig.model.compiled_callbacks import data_offsets, installed_exclusively, pointer_intrinsic
 from virtualrig.model.modal import station_jacobians
 from virtualrig.physics.speed import strip_speed_matrices
 
@@ -47,58 +46,6 @@ def speed_matrices(hull_model, speed: float) -> tuple[np.ndarray, np.ndarray]:
 # The compiled passive-force callback.
 
 _LOCK = threading.Lock()
-_OFFSETS: tuple[int, int, int] | None = None
-
-
-def _data_offsets() -> tuple[int, int, int]:
-    """Word offsets of the qpos, qvel and qfrc_passive pointers inside the C mjData struct.
-
-    Found at run time by looking for the arrays' addresses in the struct's memory, in two structurally
-    different models (a zero-size array shares its neighbour's address, so one model alone can be ambiguous,
-    and ``buffer`` points where ``qpos`` does); the layout is the library's, not the model's.  Refuses
-    loudly if the answer is not unique.  Tested against ``mj_forward`` in the test suite.
-    """
-    global _OFFSETS
-    if _OFFSETS is not None:
-        return _OFFSETS
-    xmls = ['<mujoco><worldbody><body><joint type="slide"/><geom size=".1"/></body></worldbody></mujoco>',
-            '<mujoco><worldbody><body><joint name="a" type="hinge"/><joint type="slide"/><geom size=".1"/>'
-            '<site name="s"/></body></worldbody><actuator><motor joint="a"/></actuator>'
-            '<sensor><accelerometer site="s"/></sensor><tendon><fixed name="t"><joint joint="a" coef="1"/>'
-            '</fixed></tendon></mujoco>']
-    found = []
-    for xml in xmls:
-        model = mujoco.MjModel.from_xml_string(xml)
-        data = mujoco.MjData(model)
-        targets = [getattr(data, name).ctypes.data for name in ("qpos", "qvel", "qfrc_passive")]
-        hits: list[set[int]] = [set(), set(), set()]
-        # Read the struct a chunk at a time, stopping a little past the last field found: reading far
-        # beyond the struct could touch unmapped memory.
-        chunk, start, stop = 1024, 0, None
-        while stop is None or start < stop:
-            words = np.ctypeslib.as_array((ctypes.c_uint64 * chunk).from_address(data._address + 8 * start))
-            for k, target in enumerate(targets):
-                hits[k] |= {start + int(i) for i in np.nonzero(words == target)[0]}
-            start += chunk
-            if stop is None and all(hits):
-                stop = max(max(h) for h in hits) + 64
-            if start > 4_000_000:
-                raise ModelError("forward speed: mjData's state arrays were not found in the first 32 MB of the "
-                                 "struct; the speed callback cannot run with this MuJoCo build")
-        found.append(hits)
-    common = [sorted(found[0][k] & found[1][k]) for k in range(3)]
-    # mjdata.h declares ``buffer`` (which points at the first array, qpos) two words before ``qpos``, and
-    # ``qpos`` directly before ``qvel``: take the qpos candidate next to qvel.
-    if len(common[1]) == 1 and common[1][0] - 1 in common[0]:
-        common[0] = [common[1][0] - 1]
-    offsets = []
-    for k, name in enumerate(("qpos", "qvel", "qfrc_passive")):
-        if len(common[k]) != 1:
-            raise ModelError(f"forward speed: could not locate mjData.{name} in this MuJoCo build "
-                             f"(candidates {common[k]}); the speed callback cannot run")
-        offsets.append(common[k][0])
-    _OFFSETS = tuple(offsets)
-    return _OFFSETS
 
 
 class SpeedForces:
@@ -114,8 +61,6 @@ class SpeedForces:
 
     def __init__(self, hull_model, damping: np.ndarray, stiffness: np.ndarray):
         from numba import carray, cfunc, types
-        from numba.core import cgutils
-        from numba.extending import intrinsic
 
         model = hull_model.model
         rows = np.nonzero(np.any(damping != 0, axis=1) | np.any(stiffness != 0, axis=1)
@@ -127,15 +72,12 @@ class SpeedForces:
         c = np.ascontiguousarray(damping[np.ix_(rows, rows)])
         k = np.ascontiguousarray(stiffness[np.ix_(rows, rows)])
         n = len(rows)
-        off_qpos, off_qvel, off_frc = _data_offsets()
+        offsets = data_offsets()
+        off_qpos, off_qvel, off_frc = offsets["qpos"], offsets["qvel"], offsets["qfrc_passive"]
         nq, nv = model.nq, model.nv
         header_len = max(off_qpos, off_qvel, off_frc) + 1
 
-        @intrinsic
-        def as_pointer(typingctx, address):
-            def codegen(context, builder, signature, args):
-                return builder.inttoptr(args[0], cgutils.voidptr_t)
-            return types.voidptr(address), codegen
+        as_pointer = pointer_intrinsic()
 
         @cfunc(types.void(types.voidptr, types.voidptr), nopython=True, cache=False)
         def callback(m, d):  # pragma: no cover - runs in C
@@ -152,14 +94,6 @@ class SpeedForces:
         self._callback = callback
         self.damping, self.stiffness = damping, stiffness
 
-    @contextlib.contextmanager
     def installed(self):
         """Install the callback for the duration of a ``with`` block (one at a time per process)."""
-        if not _LOCK.acquire(blocking=False):
-            raise ModelError("forward speed: another speed callback is already installed in this process")
-        try:
-            mujoco.set_mjcb_passive(self._callback.ctypes)
-            yield self
-        finally:
-            mujoco.set_mjcb_passive(None)
-            _LOCK.release()
+        return installed_exclusively(_LOCK, "forward speed", {mujoco.set_mjcb_passive: self._callback})

@@ -8,10 +8,13 @@ energy after 10 s at dt = 2 ms with the ``discrete`` (implicit) integrator, 99.5
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import scipy.linalg
 
 from virtualrig.errors import ModelError, SimulationError
+from virtualrig.model.cargo_friction import friction_stiffness
 from virtualrig.model.mjcf import HullModel
 from virtualrig.model.modal import Linearisation, linearise
 
@@ -32,10 +35,11 @@ def recommended_timestep(hull_model: HullModel, kept_modes: int = 10) -> float:
     model's highest mode (stable, RK4's limit is 2.8, ζ_num ≤ 0.7 % on modes nobody measures).  The result is
     rounded down to a 1-1.25-1.6-2-2.5-3.2-4-5-6.4-8 series.  ωₘₐₓ is the largest |λ| of the first-order
     system, so that heavily damped (overdamped) high modes, whose real eigenvalues reach −C_k ω², are stable
-    too.
+    too, and so is the stuck bulk cargo's mode on its friction element (:func:`stuck`).  The same rule serves
+    every model: all run under RK4, frictional ones included.
     """
     lin = linearise(hull_model)
-    omega_max = fastest_rate(lin)
+    omega_max = fastest_rate(stuck(hull_model, lin))
     keep = np.setdiff1d(np.arange(lin.mass.shape[0]), hull_model.exciter_dofs())
     hull_omega = np.sqrt(np.maximum(scipy.linalg.eigh(lin.stiffness[np.ix_(keep, keep)],
                                                       lin.mass[np.ix_(keep, keep)], eigvals_only=True), 0.0))
@@ -52,6 +56,15 @@ def recommended_timestep(hull_model: HullModel, kept_modes: int = 10) -> float:
     return float(10**exponent)
 
 
+def stuck(hull_model: HullModel, lin: Linearisation) -> Linearisation:
+    """The linear model with the bulk cargo stuck on its friction elements' stick stiffness and damping
+    (:mod:`virtualrig.model.cargo_friction`): the stiffest state a frictional model can be in."""
+    if not hull_model.friction_elements:
+        return lin
+    stiffness, damping = friction_stiffness(hull_model)
+    return dataclasses.replace(lin, stiffness=lin.stiffness + stiffness, damping=lin.damping + damping)
+
+
 def fastest_rate(lin: Linearisation) -> float:
     """Largest |λ| of the first-order system [[0, I], [−M⁻¹K, −M⁻¹C]], in 1/s."""
     nv = lin.mass.shape[0]
@@ -63,7 +76,7 @@ def fastest_rate(lin: Linearisation) -> float:
 def check_timestep(hull_model: HullModel, source: str = "") -> None:
     """Refuse a time step too coarse for the model's fastest mode, before running (RK4: |λ| h < 2.8)."""
     dt = hull_model.model.opt.timestep
-    fastest = fastest_rate(linearise(hull_model))
+    fastest = fastest_rate(stuck(hull_model, linearise(hull_model)))
     if fastest * dt > 2.5:
         raise SimulationError(f"{source}: time step {dt:g} s is too coarse for the model's fastest mode "
                               f"(|λ| = {fastest:.4g} 1/s, |λ|·dt = {fastest * dt:.3g}; RK4 diverges above 2.8): use at "

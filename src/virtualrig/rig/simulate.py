@@ -8,7 +8,6 @@ exciter's stroke or force limit returns the events, which callers report loudly.
 
 from __future__ import annotations
 
-import contextlib
 from dataclasses import dataclass
 
 import mujoco
@@ -92,15 +91,18 @@ def _state_slices(model: mujoco.MjModel) -> tuple[slice, slice]:
     return slice(start, start + model.nq), slice(start + model.nq, start + model.nq + model.nv)
 
 
-def initial_state(hull_model: HullModel, qpos: np.ndarray | None = None, qvel: np.ndarray | None = None
-                  ) -> np.ndarray:
-    """A full-physics state vector at rest (or at given qpos, qvel)."""
+def initial_state(hull_model: HullModel, qpos: np.ndarray | None = None, qvel: np.ndarray | None = None,
+                  act: np.ndarray | None = None) -> np.ndarray:
+    """A full-physics state vector at rest (or at given qpos, qvel and actuator activations ``act``: the
+    anchors of the cargo's friction elements, in m, :mod:`virtualrig.model.cargo_friction`)."""
     model = hull_model.model
     data = mujoco.MjData(model)
     if qpos is not None:
         data.qpos[:] = qpos
     if qvel is not None:
         data.qvel[:] = qvel
+    if act is not None:
+        data.act[:] = act
     state = np.empty(mujoco.mj_stateSize(model, _STATE))
     mujoco.mj_getState(model, data, state, _STATE)
     return state
@@ -150,8 +152,7 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
         ctrl = np.asarray(control(steps), dtype=float).reshape(n, model.nu)
         following = np.asarray(control(np.array([done + n])), dtype=float).reshape(1, model.nu)
         ctrl_at_state = 0.5 * (ctrl + np.concatenate((ctrl[1:], following)))
-        speed = getattr(hull_model, "speed_forces", None)
-        with speed.installed() if speed is not None else contextlib.nullcontext():
+        with hull_model.callbacks_installed():
             out, sensors = rollout.rollout(model, data, state[None, :], ctrl[None, :, :], nstep=n)
         out = out[0]
         if sensor_sink is not None:

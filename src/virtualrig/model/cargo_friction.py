@@ -1,0 +1,205 @@
+"""Coulomb friction of bulk cargo that sticks, slips and never gains energy: one elastic-plastic (Prandtl)
+friction element per cargo share, in numba-compiled actuator callbacks.
+
+Why not MuJoCo's ``frictionloss``: its soft friction constraint never truly holds (a stuck mass creeps to
+its bed's rest point, time constant about 6 s at dt = 1 ms), under semi-implicit Euler it interacts with the
+implicit joint dampers and drifts with energy gained from nowhere (0.32 → 0.50 F_c²/k in 40 s on the
+full-scale CORT), and under RK4, the integrator the hull needs, it is almost inactive in the coupled model
+(issue 20; measured in ``tests/test_cargo_friction.py``).
+
+The element.  Between the cargo (relative position q on its guide, velocity v) and the guide sits an elastic
+"bristle" of stiffness σ₀ whose far end, the *anchor* a, can slip.  With e = q − a and the slip deflection
+z_s = F_c/σ₀, the friction force on the cargo is
+
+    F = −σ₀ · clip(e, −z_s, z_s) − σ₁ v · [|e| < z_s]
+
+and the anchor follows ȧ = sgn(e) · max(|e| − z_s, 0) / τ.  While |e| < z_s the cargo is stuck on a linear
+spring: no creep, whatever the time.  When the load reaches F_c the force saturates at exactly F_c whatever
+the speed, and the anchor slips along.  The element is passive: with V(e) the saturated spring's energy,
+d(E_mech + V)/dt = −V′(e) ȧ − σ₁ v² [|e| < z_s] ≤ 0.  Its stiffness is bounded: the stuck cargo's mode
+√((k + σ₀)/m) enters the time-step rule (:func:`friction_stiffness`), and the anchor's rate 1/τ with
+τ = :data:`SLIP_TIME_STEPS` steps is inside RK4's stability region; a lagging anchor does not change the
+force while sliding (it is saturated), only how soon the stick band is re-entered after a reversal, and at a
+reversal the speed, hence the lag v·τ, goes to zero.
+
+The per-cycle loss of a cargo sliding with relative amplitude X is 4F_c(X − z_s) instead of Coulomb's
+4F_cX: with σ₀ = :data:`STICK_STIFFNESS_RATIO` · k the bristle's share is (F_c/kX)/100, under 1 % from
+X = F_c/k on, where the cargo first slips.
+
+State: the anchors are the model's actuator activations (``act``), integrated by MuJoCo with the rest of
+the state (``dyntype="user"``, ``biastype="user"``, gain 0), so the rollout state carries them.  The callbacks
+are process-global: :meth:`CargoFriction.installed` sets them only while a rollout of the model runs.
+Without them (linearisation, ``mj_forward`` outside a run) the elements exert no force and the anchors stay:
+the linear model is the frictionless one, as the modal truth defines it.
+"""
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from virtualrig.errors import ModelError
+from virtualrig.model import names
+from virtualrig.model.compiled_callbacks import data_offsets, installed_exclusively, pointer_intrinsic
+
+STICK_STIFFNESS_RATIO = 100.0
+"""σ₀/k: the friction element's stick stiffness over the cargo's bed stiffness.  The stuck cargo moves by at
+most F_c/σ₀ = 1 % of F_c/k under its load; the loss per cycle is short of Coulomb's by the same share of
+F_c/(kX)."""
+
+STICK_DAMPING_RATIO = 0.05
+"""Damping ratio of the stuck cargo's mode on its stick stiffness, σ₁ = 2·ζ·√(σ₀ m): enough that a cargo
+caught in stick does not ring undamped at 10 times its bed frequency, small enough that the loss per cycle
+stays within 0.2 % of Coulomb's (measured in the tests)."""
+
+SLIP_TIME_STEPS = 1.0
+"""τ/dt: the anchor's slip time constant in time steps (RK4 is stable on λ·dt = −1)."""
+
+
+@dataclass(frozen=True)
+class FrictionElement:
+    """One cargo share's friction element.
+
+    Parameters
+    ----------
+    actuator
+        Its actuator's name in the model.
+    joint
+        The cargo guide's joint name.
+    friction
+        Coulomb force F_c, in N.
+    stick_stiffness
+        σ₀, in N/m.
+    stick_damping
+        σ₁, in N·s/m.
+    """
+
+    actuator: str
+    joint: str
+    friction: float
+    stick_stiffness: float
+    stick_damping: float
+
+    @property
+    def slip_deflection(self) -> float:
+        """z_s = F_c/σ₀, in m: the bristle's deflection when it slips."""
+        return self.friction / self.stick_stiffness
+
+
+def add_friction_elements(spec: mujoco.MjSpec, shares) -> list[FrictionElement]:
+    """One user-dynamics actuator per frictional cargo share (add them last: the other actuators keep
+    their ids).  Returns the elements, in actuator order."""
+    elements = []
+    for share in shares:
+        if share.rigid or share.friction <= 0:
+            continue
+        if not share.stiffness > 0:
+            raise ModelError(f"cargo {share.cargo_index} on segment {share.segment}: Coulomb friction needs a bed "
+                             f"spring (frequency > 0), got stiffness {share.stiffness!r} N/m")
+        joint = names.cargo_joint(share.cargo_index, share.segment)
+        act = spec.add_actuator(name=names.cargo_friction(share.cargo_index, share.segment),
+                                trntype=mujoco.mjtTrn.mjTRN_JOINT, target=joint)
+        act.dyntype = mujoco.mjtDyn.mjDYN_USER
+        act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+        act.gainprm[0] = 0.0
+        act.biastype = mujoco.mjtBias.mjBIAS_USER
+        sigma = STICK_STIFFNESS_RATIO * share.stiffness
+        elements.append(FrictionElement(actuator=act.name, joint=joint, friction=share.friction,
+                                        stick_stiffness=sigma,
+                                        stick_damping=2 * STICK_DAMPING_RATIO * np.sqrt(sigma * share.mass)))
+    return elements
+
+
+def friction_stiffness(hull_model) -> tuple[np.ndarray, np.ndarray]:
+    """The stick stiffness σ₀ (N/m) and damping σ₁ (N·s/m) of the friction elements as diagonal DOF matrices:
+    what the stuck cargo adds to the linear model, for the time-step rule."""
+    nv = hull_model.model.nv
+    stiffness, damping = np.zeros((nv, nv)), np.zeros((nv, nv))
+    for element in hull_model.friction_elements:
+        dof = hull_model.dof(element.joint)
+        stiffness[dof, dof] += element.stick_stiffness
+        damping[dof, dof] += element.stick_damping
+    return stiffness, damping
+
+
+_LOCK = threading.Lock()
+
+
+class CargoFriction:
+    """The compiled ``mjcb_act_dyn`` (anchor rate) and ``mjcb_act_bias`` (friction force) of a built model.
+
+    Parameters
+    ----------
+    model
+        The compiled model, with its final time step.
+    elements
+        Its friction elements (:func:`add_friction_elements`).
+    """
+
+    def __init__(self, model: mujoco.MjModel, elements: list[FrictionElement]):
+        from numba import carray, cfunc, njit, types
+
+        if not elements:
+            raise ModelError("cargo friction: no friction elements in the model")
+        nu = model.nu
+        qadr = np.full(nu, -1, dtype=np.int64)
+        vadr = np.full(nu, -1, dtype=np.int64)
+        aadr = np.full(nu, -1, dtype=np.int64)
+        sigma = np.zeros(nu)
+        slip = np.zeros(nu)
+        damp = np.zeros(nu)
+        for element in elements:
+            aid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, element.actuator)
+            jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, element.joint)
+            if aid < 0 or jid < 0 or model.actuator_actadr[aid] < 0:
+                raise ModelError(f"cargo friction element '{element.actuator}' missing after compile")
+            qadr[aid], vadr[aid] = model.jnt_qposadr[jid], model.jnt_dofadr[jid]
+            aadr[aid] = model.actuator_actadr[aid]
+            sigma[aid], slip[aid], damp[aid] = element.stick_stiffness, element.slip_deflection, element.stick_damping
+        rate = 1.0 / (SLIP_TIME_STEPS * model.opt.timestep)
+        offsets = data_offsets()
+        off_qpos, off_qvel, off_act = offsets["qpos"], offsets["qvel"], offsets["act"]
+        header_len = max(off_qpos, off_qvel, off_act) + 1
+        nq, nv, na = model.nq, model.nv, model.na
+        as_pointer = pointer_intrinsic()
+
+        @njit(inline="always")
+        def deflection_and_rate(d, i):  # pragma: no cover - compiled into the callbacks
+            """e = q − a of element i, and its cargo's velocity q̇."""
+            header = carray(d, (header_len,), dtype=np.uint64)
+            qpos = carray(as_pointer(header[off_qpos]), (nq,), dtype=np.float64)
+            qvel = carray(as_pointer(header[off_qvel]), (nv,), dtype=np.float64)
+            act = carray(as_pointer(header[off_act]), (na,), dtype=np.float64)
+            return qpos[qadr[i]] - act[aadr[i]], qvel[vadr[i]]
+
+        @cfunc(types.float64(types.voidptr, types.voidptr, types.intc), nopython=True, cache=False)
+        def anchor_rate(m, d, i):  # pragma: no cover - runs in C
+            if i < 0 or i >= nu or aadr[i] < 0:
+                return 0.0
+            e, _ = deflection_and_rate(d, i)
+            if e > slip[i]:
+                return (e - slip[i]) * rate
+            if e < -slip[i]:
+                return (e + slip[i]) * rate
+            return 0.0
+
+        @cfunc(types.float64(types.voidptr, types.voidptr, types.intc), nopython=True, cache=False)
+        def friction_force(m, d, i):  # pragma: no cover - runs in C
+            if i < 0 or i >= nu or aadr[i] < 0:
+                return 0.0
+            e, v = deflection_and_rate(d, i)
+            if e >= slip[i]:
+                return -sigma[i] * slip[i]
+            if e <= -slip[i]:
+                return sigma[i] * slip[i]
+            return -sigma[i] * e - damp[i] * v
+
+        self._anchor_rate, self._friction_force = anchor_rate, friction_force
+        self.elements = list(elements)
+
+    def installed(self):
+        """Install the callbacks for the duration of a ``with`` block (one model at a time per process)."""
+        return installed_exclusively(_LOCK, "cargo friction", {mujoco.set_mjcb_act_dyn: self._anchor_rate,
+                                                               mujoco.set_mjcb_act_bias: self._friction_force})

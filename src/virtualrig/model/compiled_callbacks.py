@@ -1,0 +1,108 @@
+"""What the rig's numba-compiled MuJoCo callbacks share: where mjData keeps its state arrays, and a way to
+turn a stored address back into a pointer inside compiled code.
+
+A callback receives ``const mjData*`` only; the arrays it needs (``qpos``, ``qvel``, ``act``,
+``qfrc_passive``) are pointers inside that struct.  Their word offsets are the library's layout, not the
+model's, and are found at run time by looking for the arrays' addresses in the struct's memory
+(:func:`data_offsets`).  Used by :mod:`virtualrig.model.speed_forces` (the forward-speed forces) and
+:mod:`virtualrig.model.cargo_friction` (the bulk cargo's friction elements).  numba is imported by the
+callers when a model needs a callback, not before: it costs about a second.
+"""
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import threading
+
+import mujoco
+import numpy as np
+
+from virtualrig.errors import ModelError
+
+FIELDS = ("qpos", "qvel", "act", "qfrc_passive")
+"""The mjData arrays a compiled callback may read or write."""
+
+_OFFSETS: dict[str, int] | None = None
+
+
+def data_offsets() -> dict[str, int]:
+    """Word offsets of the :data:`FIELDS` pointers inside the C mjData struct, by field name.
+
+    Found by looking for the arrays' addresses in the struct's memory, in two structurally different models
+    (a zero-size array shares its neighbour's address, so one model alone can be ambiguous, and ``buffer``
+    points where ``qpos`` does).  Refuses loudly if an answer is not unique.  Tested against ``mj_forward``
+    in the test suite.
+    """
+    global _OFFSETS
+    if _OFFSETS is not None:
+        return _OFFSETS
+    xmls = ['<mujoco><worldbody><body><joint name="a" type="slide"/><geom size=".1"/></body></worldbody>'
+            '<actuator><general joint="a" dyntype="integrator"/></actuator></mujoco>',
+            '<mujoco><worldbody><body><joint name="a" type="hinge"/><joint name="b" type="slide"/>'
+            '<geom size=".1"/><site name="s"/></body></worldbody><actuator><motor joint="a"/>'
+            '<general joint="b" dyntype="filter" dynprm="0.1"/><general joint="a" dyntype="integrator"/>'
+            '</actuator><sensor><accelerometer site="s"/></sensor><tendon><fixed name="t">'
+            '<joint joint="a" coef="1"/></fixed></tendon></mujoco>']
+    found = []
+    for xml in xmls:
+        model = mujoco.MjModel.from_xml_string(xml)
+        data = mujoco.MjData(model)
+        targets = [getattr(data, name).ctypes.data for name in FIELDS]
+        hits: list[set[int]] = [set() for _ in FIELDS]
+        # Read the struct a chunk at a time, stopping a little past the last field found: reading far
+        # beyond the struct could touch unmapped memory.
+        chunk, start, stop = 1024, 0, None
+        while stop is None or start < stop:
+            words = np.ctypeslib.as_array((ctypes.c_uint64 * chunk).from_address(data._address + 8 * start))
+            for k, target in enumerate(targets):
+                hits[k] |= {start + int(i) for i in np.nonzero(words == target)[0]}
+            start += chunk
+            if stop is None and all(hits):
+                stop = max(max(h) for h in hits) + 64
+            if start > 4_000_000:
+                raise ModelError("mjData's state arrays were not found in the first 32 MB of the struct; the "
+                                 "compiled callbacks cannot run with this MuJoCo build")
+        found.append(hits)
+    common = {name: sorted(found[0][k] & found[1][k]) for k, name in enumerate(FIELDS)}
+    # mjdata.h declares ``buffer`` (which points at the first array, qpos) two words before ``qpos``, and
+    # ``qpos`` directly before ``qvel``: take the qpos candidate next to qvel.
+    if len(common["qvel"]) == 1 and common["qvel"][0] - 1 in common["qpos"]:
+        common["qpos"] = [common["qvel"][0] - 1]
+    for name, candidates in common.items():
+        if len(candidates) != 1:
+            raise ModelError(f"could not locate mjData.{name} in this MuJoCo build (candidates {candidates}); "
+                             "the compiled callbacks cannot run")
+    _OFFSETS = {name: candidates[0] for name, candidates in common.items()}
+    return _OFFSETS
+
+
+def pointer_intrinsic():
+    """A numba intrinsic ``as_pointer(address)`` that turns a uint64 address into a ``void*``."""
+    from numba import types
+    from numba.core import cgutils
+    from numba.extending import intrinsic
+
+    @intrinsic
+    def as_pointer(typingctx, address):
+        def codegen(context, builder, signature, args):
+            return builder.inttoptr(args[0], cgutils.voidptr_t)
+        return types.voidptr(address), codegen
+
+    return as_pointer
+
+
+@contextlib.contextmanager
+def installed_exclusively(lock: threading.Lock, what: str, callbacks: dict):
+    """Set each ``setter: cfunc`` of ``callbacks`` (for example ``mujoco.set_mjcb_passive``) for a ``with``
+    block and unset it after.  MuJoCo's callbacks are process-global, so ``lock`` (one per kind) refuses a
+    second model of the same kind while one is installed."""
+    if not lock.acquire(blocking=False):
+        raise ModelError(f"{what}: another model's callbacks are already installed in this process")
+    try:
+        for setter, function in callbacks.items():
+            setter(function.ctypes)
+        yield
+    finally:
+        for setter in callbacks:
+            setter(None)
+        lock.release()
