@@ -4,6 +4,7 @@ its own J-factor (Townsin's or the BEM's)."""
 
 from __future__ import annotations
 
+import contextlib
 import functools
 from dataclasses import dataclass, field, replace
 from typing import Literal
@@ -14,11 +15,11 @@ from virtualrig.condition.tested_hull import condition_hull, exciter_template, s
 from virtualrig.constants import SURVEY_MODES
 from virtualrig.description.hull import Hull
 from virtualrig.description.scenario import Scenario
-from virtualrig.errors import SimulationError
+from virtualrig.errors import ModelError, SimulationError
 from virtualrig.model.assembly import build
 from virtualrig.model.mjcf import AddedMassAs, HullModel
 from virtualrig.model.modal import ModalModel, modal_analysis, mode_index
-from virtualrig.model.timestep import check_timestep
+from virtualrig.model.timestep import check_accuracy, check_timestep
 from virtualrig.physics.bem import segment_added_mass
 from virtualrig.physics.water import townsin_j_for, with_water
 
@@ -69,6 +70,9 @@ class ModeModel:
         capytaine matrix) or ``"none"``.
     iterations
         Model builds the frequency fixed point took.
+    accuracy_warnings
+        Measured modes on which the time-step rule's step exceeds RK4's accuracy tolerances
+        (:func:`virtualrig.model.timestep.check_accuracy`); a user-set step that does is refused instead.
     """
 
     key: int | str
@@ -80,6 +84,7 @@ class ModeModel:
     j_factor: float
     j_source: Literal["townsin", "bem", "none"]
     iterations: int
+    accuracy_warnings: list[str] = field(default_factory=list)
     _survey_models: dict = field(default_factory=dict, repr=False)
 
     @functools.cached_property
@@ -155,7 +160,8 @@ def _bem_j_factor(scenario: Scenario, bem, key: int | str) -> float:
                                modal.centre_jac_slope @ modal.shapes[:, [n]])[0])
 
 
-def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = None, bem=None) -> ModeModel:
+def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = None, bem=None,
+                        timestep_from_user: bool | None = None) -> ModeModel:
     """The condition's model with the water evaluated at mode ``key``'s own frequency (a fixed point).
 
     The coefficients depend on ω and the mode's frequency on the coefficients: starting from the
@@ -163,7 +169,9 @@ def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = 
     decay's state) until that changes by less than :data:`FREQUENCY_FIXED_POINT`.  Without radiation the
     coefficients do not depend on ω and one build (with the mode's J) is all.  ``nodes`` picks Townsin's J
     (None: the scenario's ``j_factor_nodes``; 0: none); with ``bem`` (:func:`bem_added_mass`) the J is
-    the mode's own from the BEM instead.
+    the mode's own from the BEM instead.  ``timestep_from_user`` says whether the scenario's time step was set
+    by the user (default: whether it is set), which decides whether a step beyond RK4's accuracy tolerance on a
+    measured mode is refused or reported (:func:`virtualrig.model.timestep.check_accuracy`).
     """
     water = scenario.water
     omega = None
@@ -192,10 +200,25 @@ def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = 
     hull_model = build_condition(scenario, hull, how)
     check_timestep(hull_model, scenario.source)
     modal, modal_driven = modal_pair(hull_model)
+    accuracy = check_accuracy(hull_model, modal, measured_modes(scenario, modal), scenario.source,
+                              user_set=(scenario.timestep is not None) if timestep_from_user is None
+                              else timestep_from_user)
     if j is None:
         j = 1.0 if water is None else townsin_j_for(hull, water, nodes)
         source = "none" if j == 1.0 else source
-    return ModeModel(key, hull, hull_model, modal, modal_driven, omega, float(j), source, iterations)
+    return ModeModel(key, hull, hull_model, modal, modal_driven, omega, float(j), source, iterations, accuracy)
+
+
+def measured_modes(scenario: Scenario, modal: ModalModel) -> list[int]:
+    """Indices in ``modal`` of the modes the scenario measures: its dwell modes present in the model (a
+    missing one is reported when its dwell starts), or heave and pitch for a rigid hull."""
+    if scenario.rigid:
+        return [int(n) for n in modal.hull_modes if modal.kinds[n] in ("heave", "pitch")]
+    found = []
+    for mode in scenario.sequence.dwell_modes:
+        with contextlib.suppress(ModelError):
+            found.append(modal.flexible_index(mode))
+    return found
 
 
 def survey_key(scenario: Scenario) -> int | str:

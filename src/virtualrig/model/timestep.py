@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import dataclasses
 
+import mujoco
 import numpy as np
 import scipy.linalg
 
-from virtualrig.errors import ModelError, SimulationError
+from virtualrig.errors import InputError, ModelError, SimulationError
 from virtualrig.model.cargo_friction import friction_stiffness
 from virtualrig.model.mjcf import HullModel
 from virtualrig.model.modal import Linearisation, linearise
@@ -81,3 +82,96 @@ def check_timestep(hull_model: HullModel, source: str = "") -> None:
         raise SimulationError(f"{source}: time step {dt:g} s is too coarse for the model's fastest mode "
                               f"(|λ| = {fastest:.4g} 1/s, |λ|·dt = {fastest * dt:.3g}; RK4 diverges above 2.8): use at "
                               f"most {MAX_OMEGA_STEP / fastest:.3g} s, or leave hull.timestep out")
+
+
+ZETA_TOLERANCE = 1e-4
+"""Largest relative error RK4 may make in a measured mode's ζ (the numerical damping of the step)."""
+
+FREQUENCY_TOLERANCE = 1e-5
+"""Largest relative error RK4 may make in a measured mode's damped frequency."""
+
+
+def rk4_mode_error(omega: float, zeta: float, dt: float) -> tuple[float, float]:
+    """The relative errors RK4 makes in a linear mode's ζ and damped frequency, exactly.
+
+    On a linear system RK4's step maps each eigenvalue λ to R(λh) = 1 + z + z²/2 + z³/6 + z⁴/24 (z = λh)
+    exactly, so the mode the integration follows has the eigenvalue λ̃ = ln R(λh) / h.  With
+    λ = −ζω + iω√(1 − ζ²):
+
+    Parameters
+    ----------
+    omega
+        Undamped natural frequency ω, in rad/s.
+    zeta
+        Damping ratio ζ (dimensionless, 0 ≤ ζ < 1).
+    dt
+        Time step h, in s.
+
+    Returns
+    -------
+    zeta_error, frequency_error
+        (ζ̃ − ζ)/ζ (the absolute ζ̃ where ζ = 0) and (ω̃_d − ω_d)/ω_d, dimensionless.
+    """
+    lam = complex(-zeta * omega, omega * np.sqrt(max(1.0 - zeta**2, 0.0)))
+    z = lam * dt
+    numerical = np.log(1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24) / dt
+    zeta_num = -numerical.real / abs(numerical)
+    zeta_error = (zeta_num - zeta) / zeta if zeta > 0 else zeta_num
+    return float(zeta_error), float(numerical.imag / lam.imag - 1.0)
+
+
+def largest_accurate_timestep(omega: float, zeta: float) -> float:
+    """The largest h (s) at which :func:`rk4_mode_error` stays within both tolerances for a mode of
+    frequency ω (rad/s) and damping ζ (bisection on ω·h; both errors grow monotonically with it)."""
+    lo, hi = 0.0, 2.0 / omega
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        zeta_error, frequency_error = rk4_mode_error(omega, zeta, mid)
+        if abs(zeta_error) <= ZETA_TOLERANCE and abs(frequency_error) <= FREQUENCY_TOLERANCE:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+def check_accuracy(hull_model: HullModel, modal, modes, source: str = "", user_set: bool = True) -> list[str]:
+    """RK4's error on each measured mode at the model's time step, against :data:`ZETA_TOLERANCE` and
+    :data:`FREQUENCY_TOLERANCE`.
+
+    Parameters
+    ----------
+    hull_model, modal
+        The built model and its modal model (:class:`virtualrig.model.modal.ModalModel`).
+    modes
+        Indices in ``modal`` of the modes the test measures.
+    source
+        The scenario file, for the message.
+    user_set
+        The step was set by the user (``hull.timestep``): a step beyond the tolerance is refused.  Otherwise
+        (the rule's step) it is reported as a warning, returned.
+
+    Raises
+    ------
+    virtualrig.errors.InputError
+        A user-set step that biases a measured mode's ζ or frequency beyond the tolerance.
+    """
+    if hull_model.model.opt.integrator != mujoco.mjtIntegrator.mjINT_RK4:
+        raise ModelError(f"the accuracy rule is RK4's; the model integrates with integrator "
+                         f"{hull_model.model.opt.integrator}")
+    dt = float(hull_model.model.opt.timestep)
+    failing = []
+    for n in modes:
+        omega, zeta = float(modal.omega[n]), float(max(modal.zeta[n], 0.0))
+        zeta_error, frequency_error = rk4_mode_error(omega, zeta, dt)
+        if abs(zeta_error) > ZETA_TOLERANCE or abs(frequency_error) > FREQUENCY_TOLERANCE:
+            failing.append((largest_accurate_timestep(omega, zeta), n, zeta_error, frequency_error))
+    if not failing:
+        return []
+    limit, n, zeta_error, frequency_error = min(failing)
+    what = (f"time step {dt:g} s makes RK4 bias the {modal.label(n)} mode's ζ by {zeta_error:+.2e} and its "
+            f"frequency by {frequency_error:+.2e} (relative; tolerances {ZETA_TOLERANCE:g} and "
+            f"{FREQUENCY_TOLERANCE:g})")
+    if user_set:
+        raise InputError(f"{what}: must be at most {limit:.4g} s for every measured mode, got {dt:g} s",
+                         source=source, key="hull.timestep")
+    return [f"{what}; the rule's step should be at most {limit:.4g} s"]

@@ -22,6 +22,7 @@ from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
 from virtualrig.identify.model_file import write_model
 from virtualrig.io import write_bytes_atomic, write_json_atomic
 from virtualrig.model.modal import mode_index
+from virtualrig.model.timestep import rk4_mode_error
 from virtualrig.output.export import FRF_FILE, write_frf
 from virtualrig.output.report import flexible_mode_number
 from virtualrig.rig.records import Experiment, Phase
@@ -142,6 +143,7 @@ def results_dict(exp: Experiment) -> dict:
         mine = exp.main if own is None else own
         record = {"index": int(n) + 1, "label": modal.label(n), "flexible_mode": flexible_mode_number(modal, n),
                   **_truth_of(mine.modal, key)}
+        record["integration"] = _integration_error(mine, key)
         # Exciter modes take slots in the driven and free models, so their top hull modes may be left out.
         if _has_mode(mine.modal_load_cells, key):
             record["load_cells"] = _truth_of(mine.modal_load_cells, key)
@@ -196,7 +198,9 @@ TRUTH_NOTE = ("each mode's truth on the model each measurement saw: zeta (and fr
               "driven.zeta - zeta, what the exciters add to the hull's own damping); survey_model as the survey's FRF "
               "sees it: the survey exciter's mass free, the others driven (their load cells are not its input), on "
               "the survey's model (the main one, where a mode's dwell and decay had their own). zeta is the exact "
-              "complex-mode value, zeta_uncoupled the diagonal one of eq. 2-19")
+              "complex-mode value, zeta_uncoupled the diagonal one of eq. 2-19. integration: the relative errors "
+              "RK4 makes in the mode's zeta and damped frequency at its model's time step (exact for the linear "
+              "model; a user-set step beyond 1e-4 in zeta or 1e-5 in frequency on a measured mode is refused)")
 """How ``ground_truth.modes`` is laid out, written beside it."""
 
 
@@ -217,6 +221,15 @@ def _truth_of(modal, key) -> dict:
 
 
 GRID_POINTS = 201
+
+
+def _integration_error(mine, key) -> dict:
+    """RK4's exact relative errors in this mode's ζ and damped frequency at its model's time step."""
+    n = mode_index(mine.modal, key)
+    dt = float(mine.hull_model.model.opt.timestep)
+    zeta_error, frequency_error = rk4_mode_error(float(mine.modal.omega[n]), float(max(mine.modal.zeta[n], 0)),
+                                                 dt)
+    return {"timestep_s": dt, "zeta_error": zeta_error, "frequency_error": frequency_error}
 
 
 def damping_truth(exp: Experiment) -> dict:

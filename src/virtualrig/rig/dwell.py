@@ -38,7 +38,9 @@ def prepare_mode_model(exp: Experiment, key: int | str) -> None:
         return
     nodes = 0 if isinstance(key, str) else key + 1
     sc = replace(exp.scenario, timestep=float(exp.hull_model.model.opt.timestep))
-    exp.mode_models[key] = evaluated_condition(sc, key, nodes, bem=exp.bem)
+    exp.mode_models[key] = evaluated_condition(sc, key, nodes, bem=exp.bem,
+                                               timestep_from_user=exp.scenario.timestep is not None)
+    exp.warnings.extend(exp.mode_models[key].accuracy_warnings)
 
 
 def run_dwell_and_decay(exp: Experiment, mode: int, index: int, progress=None) -> tuple[Phase, Phase]:

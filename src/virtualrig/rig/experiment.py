@@ -46,7 +46,7 @@ def setup_experiment(scenario: Scenario) -> Experiment:
                          f"({f_top:.4g} Hz) lies below the anti-alias filter at {ANTI_ALIAS_FRACTION:g} of the sample "
                          f"rate; got {chain.sample_rate:.4g} Hz", source=scenario.source, key="instruments.sample_rate")
     distinct = distinct_frequencies(modal, SURVEY_MODES)
-    warnings = local_resonance_warnings(exciters, (distinct[0][0], distinct[-1][0]))
+    warnings = local_resonance_warnings(exciters, (distinct[0][0], distinct[-1][0])) + main.accuracy_warnings
     exp = Experiment(scenario=scenario, main=main, channels=channel_list(hull_model), sample_rate=chain.sample_rate,
                      warnings=warnings)
     if scenario.water is not None and (scenario.water.radiation or bem is not None):
