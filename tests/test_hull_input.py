@@ -118,11 +118,13 @@ def test_too_many_segments_are_refused_at_once(capsys):
 
 
 def test_a_hull_without_positive_frequencies_is_a_clear_error(write_toml, capsys):
-    """A mass of 1e30 kg/m leaves no positive frequency: one line, not a ZeroDivisionError."""
+    """A mass of 1e30 kg/m left no positive frequency (a ZeroDivisionError); now it is refused at once as
+    implausible, in one line naming the key and the range."""
     doc = edited(tomllib.loads(GOOD), {"mass": {"structural_per_length": "1e30 kg/m"}}, must_exist=True)
     assert main(["modes", str(write_toml(toml_text(doc)))]) == 2
     err = capsys.readouterr().err
-    assert "frequencies are not positive" in err and err.count("\n") == 1
+    assert "key 'mass.structural_per_length': must be between" in err and "1e+08 kg/m" in err
+    assert err.count("\n") == 1
 
 
 def test_nan_in_a_station_table_with_a_unit_is_refused(write_toml):

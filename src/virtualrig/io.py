@@ -84,6 +84,22 @@ def write_figure_atomic(figure, path: str | Path, dpi: int = 110) -> Path:
     return write_bytes_atomic(path, buffer.getvalue())
 
 
+def read_text_input(path: str | Path, what: str) -> str:
+    """The UTF-8 text of an input file; a missing, unreadable, binary file or a folder is an InputError naming
+    it (``what`` says what kind of file it must be: "hull file", "run results")."""
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(f"{what} not found", source=str(path)) from None
+    except IsADirectoryError:
+        raise InputError(f"must be a {what}, got a directory", source=str(path)) from None
+    except PermissionError:
+        raise InputError(f"{what} cannot be read: permission denied", source=str(path)) from None
+    except UnicodeDecodeError as exc:
+        raise InputError(f"must be a {what} in UTF-8 text, got bytes that are not ({exc.reason} at byte "
+                         f"{exc.start})", source=str(path)) from None
+
+
 def read_toml(path: str | Path, what: str) -> dict:
     """Parse a TOML input file; a missing or malformed file is an InputError naming it.
 
@@ -94,19 +110,63 @@ def read_toml(path: str | Path, what: str) -> dict:
     what
         What kind of file it is, for the message ("hull file", "scenario file").
     """
+    text = read_text_input(path, what)
     try:
-        return tomllib.loads(Path(path).read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError(f"{what} not found", source=str(path)) from None
-    except IsADirectoryError:
-        raise InputError(f"must be a {what}, got a directory", source=str(path)) from None
-    except PermissionError:
-        raise InputError(f"{what} cannot be read: permission denied", source=str(path)) from None
-    except UnicodeDecodeError as exc:
-        raise InputError(f"must be a {what} in UTF-8 text, got bytes that are not ({exc.reason} at byte "
-                         f"{exc.start})", source=str(path)) from None
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"is not valid TOML: {exc}", source=str(path)) from None
+
+
+def referenced_file(base_dir: str | Path | None, written: object, what: str, *, source: str, key: str) -> Path:
+    """The file a key of an input file names (relative to ``base_dir``), which must exist: otherwise an
+    InputError naming the referring file and key, not only the missing file.
+
+    Parameters
+    ----------
+    base_dir
+        The folder relative paths are taken from (the referring file's), or None.
+    written
+        The value as written in the file.
+    what
+        What the file must be ("hull file", "scenario file").
+    source, key
+        The referring file and its key.
+    """
+    if not isinstance(written, str) or not written:
+        raise InputError(f"must be the path of a {what}, got {written!r}", source=source, key=key)
+    path = Path(written)
+    if not path.is_absolute() and base_dir is not None:
+        path = Path(base_dir) / path
+    path = path.resolve()
+    if not path.exists():
+        raise InputError(f"must name an existing {what}, got {written!r} ({path} not found)", source=source, key=key)
+    if path.is_dir():
+        raise InputError(f"must name a {what}, got the folder {path}", source=source, key=key)
+    return path
+
+
+def read_json(path: str | Path, what: str) -> dict:
+    """Parse a JSON document strictly (no NaN or Infinity, which strict readers refuse); it must be an object.
+    A missing, unreadable or malformed file is an InputError naming it.
+
+    Parameters
+    ----------
+    path
+        The file.
+    what
+        What kind of file it is, for the message ("run results", "modal model").
+    """
+    def refuse(constant):
+        raise ValueError(f"{constant} is not JSON")
+
+    text = read_text_input(path, what)
+    try:
+        doc = json.loads(text, parse_constant=refuse)
+    except ValueError as exc:  # json.JSONDecodeError is one
+        raise InputError(f"must be {what} in strict JSON, got text that is not ({exc})", source=str(path)) from None
+    if not isinstance(doc, dict):
+        raise InputError(f"must be {what} as a JSON object, got a {type(doc).__name__}", source=str(path))
+    return doc
 
 
 def json_default(value):

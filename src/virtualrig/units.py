@@ -22,6 +22,7 @@ import pint
 
 from virtualrig.constants import STANDARD_GRAVITY
 from virtualrig.errors import InputError
+from virtualrig.plausibility import check_plausible
 
 #: Named physical dimensions used by hull and scenario files, with their SI unit.
 DIMENSIONS: dict[str, str] = {
@@ -75,7 +76,8 @@ def to_si(value: object, dimension: str, *, source: str | None = None, key: str 
     Returns
     -------
     float
-        The value in the SI unit ``DIMENSIONS[dimension]``.
+        The value in the SI unit ``DIMENSIONS[dimension]``, inside its plausible range
+        (:func:`virtualrig.plausibility.check_plausible`).
     """
     if isinstance(value, bool):
         raise InputError(f"must be a number or a quantity string in {DIMENSIONS[dimension]}, got {value!r}",
@@ -93,6 +95,7 @@ def to_si(value: object, dimension: str, *, source: str | None = None, key: str 
             source=source, key=key)
     if not np.isfinite(result):
         raise InputError(f"must be finite, got {value!r}", source=source, key=key)
+    check_plausible(result, dimension, source=source, key=key, raw=value)
     return result
 
 

@@ -13,7 +13,8 @@ from virtualrig.description.hull import Hull, HullDamping
 from virtualrig.description.lines import LineProperty
 from virtualrig.description.scaling import _KEYS, SIMILITUDES, Similitude, scale_hull
 from virtualrig.errors import InputError, unknown_key_message
-from virtualrig.io import read_toml
+from virtualrig.io import read_toml, referenced_file
+from virtualrig.plausibility import check_plausible
 from virtualrig.units import to_si
 
 SCHEMA_VERSION = 1
@@ -138,6 +139,7 @@ class _Reader:
                     if isinstance(v, bool) or not isinstance(v, int | float) or not np.isfinite(v):
                         raise self.error(f"values with a 'unit' must be finite plain numbers, got {v!r}", key=key)
                     out.append(float(v) * factor)
+                    check_plausible(out[-1], dimension, source=self.source, key=key, raw=f"{v!r} {unit}")
                 return np.array(out)
         else:
             items = raw
@@ -247,6 +249,11 @@ def hull_from_dict(data: dict, *, source: str = "<dict>", base_dir: Path | None 
     if r.has("mass.added_per_length") and r.has("mass.total_per_length"):
         raise r.error("give either added_per_length or total_per_length, not both",
                       key="mass.total_per_length")
+    if displacement is not None:
+        carried = structural.moments(0.0, length)[0]
+        if not 0.5 <= displacement / carried <= 2.0:
+            raise r.error(f"must be within a factor 2 of the structural mass ∫m_s dx = {carried:.4g} kg (a floating "
+                          f"hull weighs its displacement), got {displacement:.4g} kg", key="dimensions.displacement")
     added = r.line("mass.added_per_length", default=0.0)
     total = r.line("mass.total_per_length")
     if total is not None:
@@ -312,9 +319,7 @@ def scaled_hull_from_table(table: object, *, source: str, base_dir: Path | None)
     for required in ("hull", "length_scale"):
         if required not in table:
             raise InputError("is required", source=source, key=f"{key}.{required}")
-    proto_path = Path(str(table["hull"]))
-    if not proto_path.is_absolute() and base_dir is not None:
-        proto_path = base_dir / proto_path
+    proto_path = referenced_file(base_dir, table["hull"], "hull file", source=source, key=f"{key}.hull")
     prototype = load_hull(proto_path)
     lam = to_si(table["length_scale"], "dimensionless", source=source, key=f"{key}.length_scale")
     if not 0 < lam:
