@@ -93,7 +93,7 @@ from virtualrig.description.hull import Hull
 from virtualrig.description.hull_file import load_hull
 from virtualrig.description.water_setup import J_FACTOR_SOURCES, WaterSetup
 from virtualrig.errors import InputError, unknown_key_message
-from virtualrig.io import check_document, read_toml
+from virtualrig.io import check_document, read_toml, referenced_file
 from virtualrig.units import check_quantity_text, registry, speed_from_froude, to_si
 
 SCHEMA_VERSION = 1
@@ -338,7 +338,7 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
     hull_table = r.table("hull")
     if "file" not in hull_table:
         raise r.err("is required (the hull file, relative to the scenario)", "hull.file")
-    hull_file = (Path(base_dir) / str(hull_table["file"])).resolve()
+    hull_file = referenced_file(base_dir, hull_table["file"], "hull file", source=source, key="hull.file")
     hull = load_hull(hull_file)
     # Uniform replacements of the hull file's structural damping: what a campaign draws as an uncertain input.
     damping = {key: r.quantity(f"hull.{key}", dimension, None, positive=False)

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-import json
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from virtualrig.errors import InputError
+from virtualrig.io import read_json
 
 
 @dataclass(eq=False)
@@ -95,20 +96,93 @@ class RunData:
         raise InputError(f"flexible mode {flexible_mode} is not in the run's modal model")
 
 
-def load_run(folder: str | Path) -> RunData:
-    """Read a run folder written by ``virtualrig run`` (results.json and timeseries.npz)."""
+#: The results.json entries identification reads, with the JSON type each must have.
+RESULTS_ENTRIES = {"scenario": dict, "model": dict, "survey": dict, "dwell": list, "decay": list}
+
+MIN_PHASE_SAMPLES = 32
+"""Fewest samples a phase may have: fewer cannot hold one cycle of any mode the rig measures at its 5 × f_max
+sample rate, so no method could read a decay or a dwell from it."""
+
+
+def load_run(folder: str | Path, require_model: bool = True) -> RunData:
+    """Read a run folder written by ``virtualrig run`` (results.json and timeseries.npz), checking what
+    identification will read: every malformed, missing or non-finite piece is an :class:`InputError` naming
+    the file and the entry, never a traceback or a quiet result.
+
+    Parameters
+    ----------
+    folder
+        The run folder.
+    require_model
+        Whether ``results.json`` must carry the ``modal_model`` (a run always has one; not needed when a
+        model is given in its place).
+    """
     folder = Path(folder)
-    try:
-        results = json.loads((folder / "results.json").read_text(encoding="utf-8"))
-        archive = np.load(folder / "timeseries.npz", allow_pickle=False)
-    except FileNotFoundError as exc:
-        raise InputError(f"not a run folder: {exc.filename} is missing", source=str(folder)) from None
-    channels = [str(c) for c in archive["channels"]]
+    if folder.is_file():
+        raise InputError("must be a run folder, got a file", source=str(folder))
+    results_path, archive_path = folder / "results.json", folder / "timeseries.npz"
+    for path in (results_path, archive_path):
+        if not path.exists():
+            raise InputError(f"not a run folder: {path.name} is missing", source=str(folder))
+    results = read_json(results_path, "run results")
+    needed = RESULTS_ENTRIES | ({"modal_model": dict} if require_model else {})
+    for key, kind in needed.items():
+        if not isinstance(results.get(key), kind):
+            got = "nothing" if key not in results else f"a {type(results[key]).__name__}"
+            raise InputError(f"must be a JSON {'object' if kind is dict else 'array'}, got {got}",
+                             source=str(results_path), key=key)
+    arrays = _read_archive(archive_path)
+
+    def array(name: str, numeric: bool = True) -> np.ndarray:
+        if name not in arrays:
+            raise InputError("is missing from the archive", source=str(archive_path), key=name)
+        value = arrays[name]
+        if numeric:
+            if value.dtype.kind not in "fiu":
+                raise InputError(f"must be numbers, got dtype {value.dtype}", source=str(archive_path), key=name)
+            bad = np.flatnonzero(~np.isfinite(np.asarray(value, dtype=float)))
+            if bad.size:
+                raise InputError(f"must be finite, got {value.flat[bad[0]]} at index {bad[0]} "
+                                 f"({bad.size} non-finite samples)", source=str(archive_path), key=name)
+        elif value.dtype.kind not in "US":
+            raise InputError(f"must be names, got dtype {value.dtype}", source=str(archive_path), key=name)
+        return value
+
+    channels = [str(c) for c in array("channels", numeric=False)]
+    units = [str(u) for u in array("units", numeric=False)]
+    x = arrays.get("stations_x_m")
+    if x is None or x.dtype.kind not in "fiu":  # NaN marks a channel without a station
+        raise InputError("must be the channels' stations in m", source=str(archive_path), key="stations_x_m")
+    if len(units) != len(channels) or len(x) != len(channels):
+        raise InputError(f"must have one unit and one station per channel ({len(channels)}), got {len(units)} "
+                         f"and {len(x)}", source=str(archive_path), key="units")
+    rate = array("sample_rate_hz")
+    if rate.size != 1 or not float(rate) > 0:
+        raise InputError(f"must be one positive rate in Hz, got {rate!r}", source=str(archive_path),
+                         key="sample_rate_hz")
     phases: dict[str, dict[str, np.ndarray]] = {}
-    for name in (str(p) for p in archive["phases"]):
-        phases[name] = {"time": archive[f"{name}/time"]}
+    for name in (str(p) for p in array("phases", numeric=False)):
+        time = array(f"{name}/time")
+        if time.ndim != 1 or time.size < MIN_PHASE_SAMPLES:
+            raise InputError(f"must be a record of at least {MIN_PHASE_SAMPLES} samples, got shape {time.shape}",
+                             source=str(archive_path), key=f"{name}/time")
+        phases[name] = {"time": time}
         for c in channels:
-            phases[name][c] = archive[f"{name}/{c}"]
-    return RunData(results=results, channels=channels, units=[str(u) for u in archive["units"]],
-                   x=np.asarray(archive["stations_x_m"], dtype=float), sample_rate=float(archive["sample_rate_hz"]),
-                   phases=phases)
+            samples = array(f"{name}/{c}")
+            if samples.shape != time.shape:
+                raise InputError(f"must have one sample per time ({time.size}), got shape {samples.shape}",
+                                 source=str(archive_path), key=f"{name}/{c}")
+            phases[name][c] = samples
+    return RunData(results=results, channels=channels, units=units, x=np.asarray(x, dtype=float),
+                   sample_rate=float(rate), phases=phases)
+
+
+def _read_archive(path: Path) -> dict[str, np.ndarray]:
+    """Every array of an npz archive, read without pickles; a damaged archive is an InputError."""
+    try:
+        with open(path, "rb") as handle, np.load(handle, allow_pickle=False) as archive:
+            return {name: archive[name] for name in archive.files}
+    except ValueError as exc:  # object arrays (pickles) among them, or a malformed header
+        raise InputError(f"must hold plain numeric arrays only, got one that is not ({exc})", source=str(path)) from None
+    except (OSError, EOFError, zipfile.BadZipFile, KeyError) as exc:
+        raise InputError(f"is not a readable npz archive ({type(exc).__name__}: {exc})", source=str(path)) from None

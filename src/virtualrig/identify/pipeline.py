@@ -268,7 +268,7 @@ def load_test(folder, model: dict | None = None) -> tuple[RunData, str]:
     folder = Path(folder)
     from_survey = isinstance(model, str) and model == SURVEY_SHAPES
     if (folder / "results.json").exists():
-        data, kind = load_run(folder), "run"
+        data, kind = load_run(folder, require_model=model is None), "run"
         if model is not None and not from_survey:
             data.results = dict(data.results) | {"modal_model": model}
     elif (folder / MEASURED_FILE).exists():

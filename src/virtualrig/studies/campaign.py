@@ -228,6 +228,9 @@ def load_campaign(path: str | Path) -> Campaign:
         raise InputError("must name the base scenario (a shipped name or a file)", source=source, key="scenario")
     scenario_path = shipped_or_path(path.parent / doc["scenario"] if (path.parent / doc["scenario"]).exists()
                                     else doc["scenario"], scenarios_dir(), "scenario")
+    if not Path(scenario_path).is_file():
+        raise InputError(f"must name an existing scenario file or a shipped scenario, got {doc['scenario']!r}",
+                         source=source, key="scenario")
     base = merge(read_toml(scenario_path, "scenario file"), doc.get("overrides", {}))
     design = doc.get("design", {"kind": "factorial"})
     for key in design:

@@ -10,7 +10,7 @@ from pathlib import Path
 
 from virtualrig.description.scenario import check_header, scenario_from_dict
 from virtualrig.errors import InputError, unknown_key_message
-from virtualrig.io import read_toml
+from virtualrig.io import read_toml, referenced_file
 
 SCHEMA_VERSION = 1
 
@@ -89,7 +89,7 @@ def load_program(path: str | Path) -> Program:
     if "base" not in data:
         raise InputError("is required (the scenario every condition starts from, relative to this file)",
                          source=source, key="base")
-    base_path = (path.parent / str(data["base"])).resolve()
+    base_path = referenced_file(path.parent, data["base"], "scenario file", source=source, key="base")
     base = read_toml(base_path, "scenario file")
     workers = data.get("workers", 2)
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
