@@ -79,9 +79,8 @@ def test_plan_over_the_stroke_warns_on_stderr(capsys):
 def test_version_and_the_shipped_files_by_name(capsys):
     import virtualrig
 
-    with pytest.raises(SystemExit) as info:
-        main(["--version"])
-    assert info.value.code == 0 and capsys.readouterr().out.strip() == f"virtualrig {virtualrig.__version__}"
+    assert main(["--version"]) == 0
+    assert capsys.readouterr().out.strip() == f"virtualrig {virtualrig.__version__}"
     assert main(["scenarios"]) == 0
     listing = capsys.readouterr().out
     for name in ("cort-model-air", "cort-full-scale", "c6-s-85a", "illustrative-bulker"):

@@ -10,11 +10,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import signal
 import sys
 from pathlib import Path
 
-from virtualrig.constants import DEFAULT_SEGMENTS
+from virtualrig.constants import DEFAULT_SEGMENTS, MAX_SEGMENTS, MIN_SEGMENTS
 from virtualrig.errors import VirtualrigError
 
 DEFAULT_HULL = "cort"
@@ -33,8 +34,21 @@ def _hull_argument(parser: argparse.ArgumentParser) -> None:
                              "(the in-air test of section 3.5.5.1); default inertia")
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse's own errors (a missing or unknown option, a value of the wrong type) in the rig's one-line form,
+    status 2, instead of a usage block."""
+
+    def error(self, message: str):
+        option = re.match(r"argument ([^:]+): (.*)", message)
+        if option is not None:  # "argument --segments: invalid int value: 'ten'"
+            names = option.group(1).split("/")
+            message = f"option '{names[-1]}': {option.group(2)}"
+        print(f"error: command line, {message} (see '{self.prog} --help')", file=sys.stderr)
+        raise SystemExit(2)
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="virtualrig",
         description="A MuJoCo virtual test rig for the SSC-306 hull damping experiments. "
                     "A hull file becomes a segmented MuJoCo model (build), whose modes are checked against "
@@ -672,10 +686,15 @@ def _check_options(args) -> None:
         value = getattr(args, option, None)
         if value is not None and not 0 <= value <= 0.5:
             refuse(f"--{option.replace('_', '-')}", f"must be a relative shape error from 0 to 0.5, got {value}")
-    for option, least in (("modes", 1), ("workers", 1), ("exciters", 1), ("runs", 2), ("count", 1), ("instruments", 1)):
+    for option, least in (("modes", 1), ("workers", 1), ("exciters", 1), ("runs", 2), ("count", 1), ("instruments", 1),
+                          ("mode", 1)):
         value = getattr(args, option, None)
         if value is not None and value < least:
             refuse(f"--{option}", f"must be at least {least}, got {value}")
+    segments = getattr(args, "segments", None)
+    if segments is not None and not MIN_SEGMENTS <= segments <= MAX_SEGMENTS:
+        refuse("--segments", f"must be {MIN_SEGMENTS} to {MAX_SEGMENTS} segments (at least {MIN_SEGMENTS}: SSC-306 "
+                             f"section 3.5.1; at most {MAX_SEGMENTS}: the time step falls as N⁴), got {segments}")
     out = getattr(args, "out", None)
     if out is not None and out.exists() and not out.is_dir():
         refuse("--out", f"must be a folder, got the file {out}")
@@ -696,7 +715,10 @@ def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status (2 for a virtualrig error, 130 after SIGINT, 143 after
     SIGTERM: one line, no traceback; every file is written whole or not at all, and a run folder stopped
     before its end has no manifest, so it is visibly incomplete)."""
-    args = _parser().parse_args(argv)
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as exc:  # --help and --version (0), a malformed command line (2, one line said)
+        return int(exc.code or 0)
     previous = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         _check_options(args)
