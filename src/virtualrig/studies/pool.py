@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 import signal
@@ -36,8 +37,23 @@ def _die_with_parent(parent: int, period_s: float = 1.0) -> None:
     threading.Thread(target=watch, name="die-with-parent", daemon=True).start()
 
 
-def worker_pool(workers: int) -> ProcessPoolExecutor:
+@contextlib.contextmanager
+def worker_pool(workers: int):
     """A pool of ``workers`` spawned processes (no fork of a process that holds MuJoCo models and threads),
-    each of which ends if this process is killed."""
-    return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
+    each of which ends if this process is killed, for a ``with`` block.  Leaving the block by an exception
+    (an interrupt, SIGTERM, a failed condition) cancels what has not started and terminates the workers at
+    once, instead of waiting for their runs to end: a folder a worker was writing is left without a manifest,
+    visibly incomplete."""
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
                                initializer=_die_with_parent, initargs=(os.getpid(),))
+    try:
+        yield pool
+    except BaseException:
+        processes = list((getattr(pool, "_processes", None) or {}).values())  # the executor names none publicly
+        pool.shutdown(wait=False, cancel_futures=True)
+        for process in processes:
+            process.terminate()
+        for process in processes:
+            process.join(timeout=10)
+        raise
+    pool.shutdown(wait=True)
