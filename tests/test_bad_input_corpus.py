@@ -1,5 +1,5 @@
 """A generated corpus of bad inputs, across every input kind (issue 16): hull files, scenario files,
-programme files, command-line options, and run folders given to ``identify``.
+programme files, command-line options, run folders given to ``identify`` and records given to ``import``.
 
 Each case is made by mutating one value of a good input in one way (the mutations are applied to every
 key of a kind, not written one by one), and each must give exactly one line on stderr, ``error: WHERE:
@@ -373,12 +373,61 @@ def test_identify_of_a_file_and_of_an_intact_copy(run_folder, tmp_path, capsys):
     assert main(["identify", str(folder), "--quiet"]) == 0
 
 
+# ---------------------------------------------------------------------------------------------------------
+# Measured data given to `virtualrig import` (CSV records and their layout file).
+
+GOOD_ROWS = [(k * 0.01, float(np.cos(12 * k * 0.01))) for k in range(200)]
+
+
+def _csv(rows, header: str = "time [s],a [m/s^2]") -> str:
+    return header + "\n" + "\n".join(",".join(repr(v) if isinstance(v, float) else str(v) for v in row)
+                                      for row in rows) + "\n"
+
+
+IMPORT_CASES = {
+    "a NaN sample": _csv([*GOOD_ROWS[:50], (0.5, "nan"), *GOOD_ROWS[51:]]),
+    "an infinite sample": _csv([*GOOD_ROWS[:50], (0.5, "inf"), *GOOD_ROWS[51:]]),
+    "a word among the samples": _csv([*GOOD_ROWS[:50], (0.5, "x"), *GOOD_ROWS[51:]]),
+    "times not uniform": _csv([*GOOD_ROWS[:50], *[(t + 0.003, a) for t, a in GOOD_ROWS[50:]]]),
+    "times decreasing": _csv(list(reversed(GOOD_ROWS))),
+    "a row too short": _csv([*GOOD_ROWS[:50], (0.5,), *GOOD_ROWS[51:]]),
+    "header only": _csv([]),
+    "empty file": "",
+    "the channel missing": _csv(GOOD_ROWS, header="time [s],b [m/s^2]"),
+    "a unit the layout contradicts": _csv(GOOD_ROWS, header="time [s],a [N]"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(IMPORT_CASES))
+def test_imported_record(case, tmp_path, capsys):
+    record = tmp_path / "rec.csv"
+    record.write_text(IMPORT_CASES[case], encoding="utf-8")
+    layout = tmp_path / "layout.toml"
+    layout.write_text(toml_text({"schema_version": 1,
+                                 "channels": [{"source": "a", "kind": "acceleration", "station": "1 m",
+                                               "unit": "m/s^2"}],
+                                 "decays": [{"record": "rec", "mode": 1, "frequency": "2 Hz"}]}), encoding="utf-8")
+    out = tmp_path / "measured"
+    _one_line_error(capsys, main(["import", str(record), "--layout", str(layout), "--out", str(out)]), "rec", None)
+    assert not out.exists()
+
+
+def test_a_binary_record_is_refused(tmp_path, capsys):
+    (tmp_path / "rec.csv").write_bytes(bytes(range(256)))
+    (tmp_path / "layout.toml").write_text(toml_text({"schema_version": 1, "channels": [
+        {"source": "a", "kind": "acceleration", "station": "1 m"}], "decays": [
+        {"record": "rec", "mode": 1, "frequency": "2 Hz"}]}), encoding="utf-8")
+    _one_line_error(capsys, main(["import", str(tmp_path / "rec.csv"), "--layout", str(tmp_path / "layout.toml"),
+                                  "--out", str(tmp_path / "m")]), "rec.csv", None)
+
+
 def corpus_classes() -> dict[str, int]:
     """The corpus by input kind: how many cases each generates."""
     return {"hull file values (keys × mutations)": len(HULL_CASES), "hull file relations": len(HULL_RELATIONS),
             "scenario file values": len(SCENARIO_CASES), "programme files": len(PROGRAM_CASES),
             "command-line options": len(OPTION_CASES) + 4,
-            "identify folders (content and manifest)": 2 * len(IDENTIFY_CASES) + 1}
+            "identify folders (content and manifest)": 2 * len(IDENTIFY_CASES) + 1,
+            "imported records": len(IMPORT_CASES) + 1}
 
 
 if __name__ == "__main__":

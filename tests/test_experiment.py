@@ -8,7 +8,7 @@ import pytest
 from scenario_files import DELETE, edited, scenario_file, shipped
 from virtualrig.cli import main
 from virtualrig.description.scenario import load_scenario
-from virtualrig.errors import InputError, SimulationError
+from virtualrig.errors import InputError
 from virtualrig.output.results import results_dict, validate_results, write_run
 from virtualrig.rig.experiment import run_experiment
 from virtualrig.rig.instruments import NoiseModel, channel_list
@@ -135,7 +135,8 @@ def test_exciter_limit_hit_is_reported_in_results_and_on_stderr(tmp_path, capsys
 
 def test_too_coarse_a_time_step_fails_clearly(tmp_path):
     doc = edited(BASE, {"hull": {"timestep": "5 ms"}})
-    with pytest.raises(SimulationError, match=r"time step 0.005 s is too coarse.*use at most"):
+    with pytest.raises(InputError, match=r"key 'hull.timestep': time step 0.005 s is too coarse.*allows 2.5\): "
+                                         r"must be at most [0-9.e-]+ s, got 0.005 s"):
         run_experiment(load_scenario(scenario_file(tmp_path, doc)))
 
 

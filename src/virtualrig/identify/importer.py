@@ -97,7 +97,11 @@ def _read_uff(path: Path) -> dict:
         name = str(s.get("id2", "")).strip()
         name = name if name and name != "NONE" else str(s.get("rsp_ent_name", "")).strip()
         unit = str(s.get("ordinate_axis_units_lab", "")).strip()
-        out.setdefault(record, {})[name] = (np.asarray(s["x"], dtype=float), np.asarray(s["data"], dtype=float), unit)
+        times, samples = np.asarray(s["x"], dtype=float), np.asarray(s["data"], dtype=float)
+        if not (np.all(np.isfinite(times)) and np.all(np.isfinite(samples))):
+            raise InputError(f"every value must be finite, got {int(np.sum(~np.isfinite(samples)))} non-finite samples "
+                             f"in record '{record}', channel '{name}' (clean or cut the record)", source=str(path))
+        out.setdefault(record, {})[name] = (times, samples, unit)
     if not out:
         raise InputError(f"must hold UFF 58 time histories (function type 1), got none among its {len(sets)} data sets",
                          source=str(path))
@@ -119,6 +123,11 @@ def _read_csv(path: Path) -> dict:
         raise InputError(f"every value must be a number: {exc}", source=str(path)) from None
     if values.shape[1] != len(header):
         raise InputError(f"must have {len(header)} values in every row, got {values.shape[1]}", source=str(path))
+    bad = np.argwhere(~np.isfinite(values))
+    if bad.size:
+        row, column = (int(v) for v in bad[0])
+        raise InputError(f"every value must be finite, got {values[row, column]} in column '{header[column]}' at data "
+                         f"row {row + 1} ({len(bad)} non-finite values; clean or cut the record)", source=str(path))
     channels = {}
     for k, heading in enumerate(header[1:], start=1):
         name, _, unit = heading.partition(" [")

@@ -198,11 +198,11 @@ def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = 
                                   f"fixed point in {MAX_FIXED_POINT_ITERATIONS} builds (last {omega:.6g} rad/s)")
     hull, how = condition_hull(scenario, omega, nodes, j)
     hull_model = build_condition(scenario, hull, how)
-    check_timestep(hull_model, scenario.source)
+    user_set = (scenario.timestep is not None) if timestep_from_user is None else timestep_from_user
+    check_timestep(hull_model, scenario.source, user_set=user_set)
     modal, modal_driven = modal_pair(hull_model)
     accuracy = check_accuracy(hull_model, modal, measured_modes(scenario, modal), scenario.source,
-                              user_set=(scenario.timestep is not None) if timestep_from_user is None
-                              else timestep_from_user)
+                              user_set=user_set)
     if j is None:
         j = 1.0 if water is None else townsin_j_for(hull, water, nodes)
         source = "none" if j == 1.0 else source

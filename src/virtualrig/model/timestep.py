@@ -74,14 +74,23 @@ def fastest_rate(lin: Linearisation) -> float:
     return float(np.max(np.abs(np.linalg.eigvals(a))))
 
 
-def check_timestep(hull_model: HullModel, source: str = "") -> None:
-    """Refuse a time step too coarse for the model's fastest mode, before running (RK4: |λ| h < 2.8)."""
+STABLE_RATE_STEP = 2.5
+"""Largest |λ|ₘₐₓ·dt a user-set step may reach (RK4 diverges above about 2.8 on the negative real axis)."""
+
+
+def check_timestep(hull_model: HullModel, source: str = "", user_set: bool = True) -> None:
+    """Refuse, before running, a time step too coarse for the model's fastest eigenvalue: |λ|ₘₐₓ·dt at most
+    :data:`STABLE_RATE_STEP`.  A user-set step (``hull.timestep``) is an input error naming the key; the
+    rule's own step failing would be a modelling error."""
     dt = hull_model.model.opt.timestep
     fastest = fastest_rate(stuck(hull_model, linearise(hull_model)))
-    if fastest * dt > 2.5:
-        raise SimulationError(f"{source}: time step {dt:g} s is too coarse for the model's fastest mode "
-                              f"(|λ| = {fastest:.4g} 1/s, |λ|·dt = {fastest * dt:.3g}; RK4 diverges above 2.8): use at "
-                              f"most {MAX_OMEGA_STEP / fastest:.3g} s, or leave hull.timestep out")
+    if fastest * dt > STABLE_RATE_STEP:
+        what = (f"time step {dt:g} s is too coarse for the model's fastest mode (|λ| = {fastest:.4g} 1/s, "
+                f"|λ|·dt = {fastest * dt:.3g}; RK4 is stable to about 2.8, the rig allows {STABLE_RATE_STEP:g})")
+        if user_set:
+            raise InputError(f"{what}: must be at most {STABLE_RATE_STEP / fastest:.4g} s, got {dt:g} s, or leave "
+                             "hull.timestep out", source=source or None, key="hull.timestep")
+        raise SimulationError(f"{source}: {what}")
 
 
 ZETA_TOLERANCE = 1e-4
