@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import os
+import signal
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -11,6 +15,14 @@ from virtualrig.paths import scenarios_dir
 
 HULLS_DIR = scenarios_dir() / "hulls"
 SHIPPED_HULLS = sorted(p.stem for p in HULLS_DIR.glob("*.toml"))
+
+def cli_process(*argv: str, **popen) -> subprocess.Popen:
+    """``python -m virtualrig.cli ARGV`` as a child process that a test can signal.  SIGINT is reset to its default
+    in the child: a shell without job control (a CI script that backgrounds its job) starts children with SIGINT
+    ignored, and Python then never raises KeyboardInterrupt, so a test's SIGINT would do nothing."""
+    return subprocess.Popen([sys.executable, "-m", "virtualrig.cli", *argv], env=dict(os.environ),
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL), **popen)
+
 
 #: Fixtures that run a whole default-size scenario or programme: every test using one is in the slow lane
 #: (``pytest -m "not slow"`` is the fast lane, under two minutes; CI runs everything).

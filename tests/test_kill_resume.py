@@ -6,15 +6,14 @@ clean up) and SIGINT (the orderly stop)."""
 from __future__ import annotations
 
 import json
-import os
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
 
+from conftest import cli_process
 from scenario_files import DELETE, edited, scenario_file, shipped, toml_text
 from virtualrig.cli import main
 from virtualrig.manifest import MANIFEST, read_manifest
@@ -27,8 +26,7 @@ TINY = {"hull": {"segments": 10}, "instruments": {"snr_db": DELETE},
 
 
 def _command(*argv: str) -> subprocess.Popen:
-    return subprocess.Popen([sys.executable, "-m", "virtualrig.cli", *argv], stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, text=True, env=dict(os.environ))
+    return cli_process(*argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
 
 
 def _complete_or_visibly_incomplete(folder: Path) -> str:

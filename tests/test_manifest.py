@@ -3,15 +3,14 @@
 from __future__ import annotations
 
 import json
-import os
 import shutil
 import signal
 import subprocess
-import sys
 import time
 
 import pytest
 
+from conftest import cli_process
 from scenario_files import DELETE, edited, scenario_file, shipped
 from virtualrig.description.scenario import load_scenario
 from virtualrig.errors import InputError
@@ -92,8 +91,7 @@ def test_a_run_stopped_by_a_signal_says_so_in_one_line_and_leaves_no_manifest(tm
     path = scenario_file(tmp_path, edited(shipped("cort-model-air"), {"sequence": {"dwell": {"modes": [1, 2]}}}))
     out = tmp_path / "out"
     shutil.rmtree(out, ignore_errors=True)
-    process = subprocess.Popen([sys.executable, "-m", "virtualrig.cli", "run", str(path), "--out", str(out),
-                                "--quiet"], stderr=subprocess.PIPE, text=True, env=dict(os.environ))
+    process = cli_process("run", str(path), "--out", str(out), "--quiet", stderr=subprocess.PIPE, text=True)
     time.sleep(12)  # well inside the survey (model build and survey take longer than that)
     process.send_signal(signum)
     _, err = process.communicate(timeout=120)
@@ -114,8 +112,8 @@ def test_programme_workers_die_with_their_parent(tmp_path):
     from scenario_files import toml_text
 
     (tmp_path / "program.toml").write_text(toml_text(program))
-    process = subprocess.Popen([sys.executable, "-m", "virtualrig.cli", "program", str(tmp_path / "program.toml"),
-                                "--out", str(tmp_path / "out")], stderr=subprocess.DEVNULL)
+    process = cli_process("program", str(tmp_path / "program.toml"), "--out", str(tmp_path / "out"),
+                          stderr=subprocess.DEVNULL)
     parent = psutil.Process(process.pid)
     deadline = time.time() + 60
     workers = []
