@@ -191,10 +191,12 @@ def test_merge_replaces_arrays_and_merges_tables():
 
 
 @pytest.mark.slow
-def test_bulk_cargo_is_reported_as_confounded_by_amplitude(tmp_path, capsys):
-    """Ore on frictional sliders against solid ballast at the same draft, at two drive levels: the programme
-    must not claim a separated cargo damping; it says why (amplitude dependence) and how to fix it."""
-    ore = '{ kind = "bulk", start = 0.12, end = 0.85, mass = "50000 t", frequency = "6 Hz", friction = "1500 kN" }'
+def test_bulk_cargo_is_confounded_where_its_friction_damps_and_negligible_where_it_holds(tmp_path, capsys):
+    """Ore on frictional guides against solid ballast at the same draft.  With the programme's 1500 kN the ore
+    holds (its inertia load stays below F_c): no measurable friction damping, said as such.  With 15 kN at a
+    quarter of the drive it slips and damps (its ζ difference grows as the amplitude falls, 4F_c/(πkX)): the
+    programme must not claim a separated cargo damping; it says why (amplitude dependence) and how to fix it."""
+    ore = '{{ kind = "bulk", start = 0.12, end = 0.85, mass = "50000 t", frequency = "6 Hz", friction = "{}" }}'
     program = f"""schema_version = 1
 name = "ore"
 base = "base.toml"
@@ -205,11 +207,15 @@ cargo = [{{ kind = "solid", start = 0.12, end = 0.85, mass = "50000 t" }}]
 [[conditions]]
 name = "ore"
 [conditions.overrides]
-cargo = [{ore}]
+cargo = [{ore.format("1500 kN")}]
 [[conditions]]
-name = "ore-low"
+name = "ore-slip"
 [conditions.overrides]
-cargo = [{ore}]
+cargo = [{ore.format("15 kN")}]
+[[conditions]]
+name = "ore-slip-low"
+[conditions.overrides]
+cargo = [{ore.format("15 kN")}]
 sequence.dwell = {{ modes = [1, 2], drive_level = 0.25 }}
 [[components]]
 name = "ore"
@@ -217,17 +223,25 @@ kind = "cargo"
 with = "ore"
 without = "ballasted"
 [[components]]
-name = "ore low"
+name = "ore slip"
 kind = "cargo"
-with = "ore-low"
+with = "ore-slip"
+without = "ballasted"
+[[components]]
+name = "ore slip low"
+kind = "cargo"
+with = "ore-slip-low"
 without = "ballasted"
 """
     path = _folder(tmp_path, edited(FULL_BASE, NOISE_FREE_TWO_MODES), program)
     assert main(["program", str(path), "--out", str(tmp_path / "out")]) == 0
     doc = json.loads((tmp_path / "out" / "program.json").read_text())
-    for comp in doc["components"]:
-        assert comp["verdict"] == "confounded"
-        assert "amplitude" in comp["reason"] and "drive level" in comp["reason"]
+    verdicts = {comp["name"]: comp for comp in doc["components"]}
+    assert verdicts["ore"]["verdict"] == "negligible" and "drive" in verdicts["ore"]["reason"]
+    low = verdicts["ore slip low"]
+    assert low["verdict"] == "confounded" and "amplitude" in low["reason"] and "drive level" in low["reason"]
+    full = {m["mode"]: m["measured"] for m in verdicts["ore slip"]["modes"]}
+    assert all(m["measured"] > full[m["mode"]] for m in low["modes"])  # Coulomb: more ζ at less amplitude
     assert doc["amplitude_comparison"] and len(doc["amplitude_comparison"][0]["modes"]) == 2
     assert "confounded" in capsys.readouterr().out
 

@@ -150,6 +150,13 @@ container mode), so a miss this large is a measurement gone wrong, not a bias of
 with no linear truth to miss, is "confounded" before this is asked."""
 
 
+STUCK_ZETA = 5e-5
+"""A bulk cargo whose with-minus-without ζ is at most this (absolute) on every mode, with no amplitude dependence
+flagged, damped nothing measurable: stuck on its friction elements it rides with the hull and dissipates nothing,
+or slips under too weak a friction (the CORT programme's ore, 1500 kN on 50 000 t, gives 0.0001 % at full drive;
+with 15 kN it gives 0.002 % at full drive and 0.021 % at a quarter, where it is confounded)."""
+
+
 def tracked_mode(row: dict, table: dict) -> tuple[int | str | None, float]:
     """The mode of another condition's ``table`` that is ``row``'s mode: the mode whose shape on the grid has the
     largest MAC with ``row``'s, where that MAC is at least :data:`MAC_MATCH` (the number alone can pair
@@ -192,6 +199,13 @@ def _verdict(comp: Component, modes: list[dict], cargo_kinds: set, tables: dict)
     if comp.kind == "cargo" and "bulk" in cargo_kinds:
         flagged = [m["mode"] for m in modes if (tables[comp.with_condition][m["mode"]]["amplitude_dependence"] or {})
                    .get("amplitude_dependent")]
+        measured = [abs(m["measured"]) for m in modes if m.get("measured") is not None and np.isfinite(m["measured"])]
+        if not flagged and measured and max(measured) <= STUCK_ZETA:
+            return ("negligible", f"the bulk cargo's friction damped nothing measurable at this drive level: the ζ "
+                    f"difference is at most {100 * max(measured):.4f} % on every mode and no decay's decrement changes "
+                    "with amplitude (the cargo stuck, its inertia load below F_c, or its friction is too weak to "
+                    "matter here). Fix: to measure the friction, drive harder or softer ([sequence.dwell] "
+                    "drive_level or amplitude) at two or more levels")
         return ("confounded", "bulk cargo damps by Coulomb friction: its ζ depends on amplitude (4F_c/(πkX)), so one "
                 "dwell amplitude gives one point of a curve, and there is no single true ζ to score it on"
                 + (f"; the decay's amplitude-dependence detector flags mode(s) {flagged}" if flagged else "")
