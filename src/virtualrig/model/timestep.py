@@ -129,6 +129,12 @@ def rk4_mode_error(omega: float, zeta: float, dt: float) -> tuple[float, float]:
     return float(zeta_error), float(numerical.imag / lam.imag - 1.0)
 
 
+def modal_rk4_error(modal, n: int, dt: float) -> tuple[float, float]:
+    """:func:`rk4_mode_error` for mode ``n`` of a :class:`virtualrig.model.modal.ModalModel` (its ω in rad/s and
+    exact ζ) at the step ``dt`` (s)."""
+    return rk4_mode_error(float(modal.omega[n]), float(max(modal.zeta[n], 0.0)), dt)
+
+
 def largest_accurate_timestep(omega: float, zeta: float) -> float:
     """The largest h (s) at which :func:`rk4_mode_error` stays within both tolerances for a mode of
     frequency ω (rad/s) and damping ζ (bisection on ω·h; both errors grow monotonically with it)."""
@@ -170,10 +176,10 @@ def check_accuracy(hull_model: HullModel, modal, modes, source: str = "", user_s
     dt = float(hull_model.model.opt.timestep)
     failing = []
     for n in modes:
-        omega, zeta = float(modal.omega[n]), float(max(modal.zeta[n], 0.0))
-        zeta_error, frequency_error = rk4_mode_error(omega, zeta, dt)
+        zeta_error, frequency_error = modal_rk4_error(modal, n, dt)
         if abs(zeta_error) > ZETA_TOLERANCE or abs(frequency_error) > FREQUENCY_TOLERANCE:
-            failing.append((largest_accurate_timestep(omega, zeta), n, zeta_error, frequency_error))
+            limit = largest_accurate_timestep(float(modal.omega[n]), float(max(modal.zeta[n], 0.0)))
+            failing.append((limit, n, zeta_error, frequency_error))
     if not failing:
         return []
     limit, n, zeta_error, frequency_error = min(failing)

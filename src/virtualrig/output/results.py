@@ -22,7 +22,7 @@ from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
 from virtualrig.identify.model_file import write_model
 from virtualrig.io import write_bytes_atomic, write_json_atomic
 from virtualrig.model.modal import mode_index
-from virtualrig.model.timestep import rk4_mode_error
+from virtualrig.model.timestep import modal_rk4_error
 from virtualrig.output.export import FRF_FILE, write_frf
 from virtualrig.output.report import flexible_mode_number
 from virtualrig.rig.records import Experiment, Phase
@@ -225,10 +225,8 @@ GRID_POINTS = 201
 
 def _integration_error(mine, key) -> dict:
     """RK4's exact relative errors in this mode's ζ and damped frequency at its model's time step."""
-    n = mode_index(mine.modal, key)
     dt = float(mine.hull_model.model.opt.timestep)
-    zeta_error, frequency_error = rk4_mode_error(float(mine.modal.omega[n]), float(max(mine.modal.zeta[n], 0)),
-                                                 dt)
+    zeta_error, frequency_error = modal_rk4_error(mine.modal, mode_index(mine.modal, key), dt)
     return {"timestep_s": dt, "zeta_error": zeta_error, "frequency_error": frequency_error}
 
 
