@@ -47,22 +47,7 @@ def data_offsets() -> dict[str, int]:
     for xml in xmls:
         model = mujoco.MjModel.from_xml_string(xml)
         data = mujoco.MjData(model)
-        targets = [getattr(data, name).ctypes.data for name in FIELDS]
-        hits: list[set[int]] = [set() for _ in FIELDS]
-        # Read the struct a chunk at a time, stopping a little past the last field found: reading far
-        # beyond the struct could touch unmapped memory.
-        chunk, start, stop = 1024, 0, None
-        while stop is None or start < stop:
-            words = np.ctypeslib.as_array((ctypes.c_uint64 * chunk).from_address(data._address + 8 * start))
-            for k, target in enumerate(targets):
-                hits[k] |= {start + int(i) for i in np.nonzero(words == target)[0]}
-            start += chunk
-            if stop is None and all(hits):
-                stop = max(max(h) for h in hits) + 64
-            if start > 4_000_000:
-                raise ModelError("mjData's state arrays were not found in the first 32 MB of the struct; the "
-                                 "compiled callbacks cannot run with this MuJoCo build")
-        found.append(hits)
+        found.append(_pointer_hits(data, [getattr(data, name).ctypes.data for name in FIELDS]))
     common = {name: sorted(found[0][k] & found[1][k]) for k, name in enumerate(FIELDS)}
     # mjdata.h declares ``buffer`` (which points at the first array, qpos) two words before ``qpos``, and
     # ``qpos`` directly before ``qvel``: take the qpos candidate next to qvel.
@@ -74,6 +59,33 @@ def data_offsets() -> dict[str, int]:
                              "the compiled callbacks cannot run")
     _OFFSETS = {name: candidates[0] for name, candidates in common.items()}
     return _OFFSETS
+
+
+SCAN_CHUNK_WORDS = 8
+"""Words read at a time while looking for the pointers, and how far past the last one found the scan goes.
+The C struct is about 160 kB and may sit alone in its own memory mapping, so a read that runs more than a
+few words past its array pointers can touch an unmapped page and kill the process (a 1024-word chunk once
+did, in a worker of the test suite).  mjdata.h declares over a dozen more ``mjtNum*`` arrays directly after
+``qfrc_passive``, so 16 words past it stay inside the struct."""
+
+
+def _pointer_hits(data: mujoco.MjData, targets: list[int]) -> list[set[int]]:
+    """Word offsets inside ``data``'s C struct that hold each address of ``targets``, reading forward a few
+    words at a time and stopping :data:`SCAN_CHUNK_WORDS` words (at most twice that) past the point where
+    every target has been seen."""
+    hits: list[set[int]] = [set() for _ in targets]
+    start, stop = 0, None
+    while stop is None or start < stop:
+        words = np.ctypeslib.as_array((ctypes.c_uint64 * SCAN_CHUNK_WORDS).from_address(data._address + 8 * start))
+        for k, target in enumerate(targets):
+            hits[k] |= {start + int(i) for i in np.nonzero(words == target)[0]}
+        start += SCAN_CHUNK_WORDS
+        if stop is None and all(hits):
+            stop = max(max(h) for h in hits) + 1 + SCAN_CHUNK_WORDS
+        if start > 4_000_000:
+            raise ModelError("mjData's state arrays were not found in the first 32 MB of the struct; the "
+                             "compiled callbacks cannot run with this MuJoCo build")
+    return hits
 
 
 def pointer_intrinsic():
