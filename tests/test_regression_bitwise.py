@@ -5,12 +5,17 @@ Every array of ``timeseries.npz`` and ``truth.npz`` and every leaf of ``results.
 included; the software versions left out; a list of numbers counts as one leaf, an array) is hashed; the
 hashes are compared with ``tests/data/regression_hashes.json``.  A failure names the leaves that changed.
 
-The hashes hold on one machine kind (same CPU family, numpy and BLAS builds, MuJoCo release).  After a
-deliberate behaviour change, or on a new toolchain, regenerate them with::
+The hashes hold on one machine kind only (CPU family, numpy and BLAS builds, MuJoCo release): two x86-64
+machines of this project's, an AMD EPYC and the one the first hashes were recorded on, differ in most leaves.
+So the file keeps one set per machine kind (:func:`machine_kind`), and a machine whose kind has none compares
+against the ``reference`` set, the kind CI ran on when the hashes were first recorded.  After a deliberate
+behaviour change, or on a new toolchain, regenerate the current kind's set with::
 
     VIRTUALRIG_UPDATE_HASHES=1 python -m pytest tests/test_regression_bitwise.py
 
-and say in the commit which leaves changed and why.
+and say in the commit which leaves changed and why.  The leaves a change moved are then unknown on the other
+kinds: they are stored as ``null`` there (compared again once someone records that kind), which the commit
+also says.
 """
 
 from __future__ import annotations
@@ -18,6 +23,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import platform
 from pathlib import Path
 
 import numpy as np
@@ -82,6 +88,23 @@ def run_hashes(out: Path) -> dict[str, str]:
     return hashes
 
 
+def machine_kind() -> str:
+    """What the hashes depend on besides the code: the processor's model name and architecture."""
+    model = platform.processor() or ""
+    try:
+        for line in Path("/proc/cpuinfo").read_text(encoding="utf-8").splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{platform.machine()} {model}".strip()
+
+
+REFERENCE = "reference"
+"""The set recorded first, on the machine kind CI ran on then (its model name was not recorded)."""
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_reduced_scenarios_are_bit_for_bit_unchanged(case, tmp_path):
@@ -91,12 +114,15 @@ def test_reduced_scenarios_are_bit_for_bit_unchanged(case, tmp_path):
     run_and_write(scenario, tmp_path / case)
     got = run_hashes(tmp_path / case)
     stored = json.loads(HASHES.read_text(encoding="utf-8")) if HASHES.exists() else {}
+    kind = machine_kind()
     if os.environ.get("VIRTUALRIG_UPDATE_HASHES"):
-        stored[case] = got
+        stored.setdefault(kind, {})[case] = got
         HASHES.parent.mkdir(exist_ok=True)
         HASHES.write_text(json.dumps(stored, indent=1, sort_keys=True) + "\n", encoding="utf-8")
-        pytest.skip("hashes regenerated")
-    expected = stored.get(case)
+        pytest.skip(f"hashes regenerated for {kind!r}")
+    expected = stored.get(kind, stored.get(REFERENCE, {})).get(case)
     assert expected is not None, f"no stored hashes for {case}: regenerate (see the module docstring)"
-    changed = sorted(k for k in expected.keys() | got.keys() if expected.get(k) != got.get(k))
+    assert not (got.keys() - expected.keys()) and not (expected.keys() - got.keys()), \
+        f"leaves added {sorted(got.keys() - expected.keys())[:12]}, gone {sorted(expected.keys() - got.keys())[:12]}"
+    changed = sorted(k for k, v in expected.items() if v is not None and v != got[k])
     assert not changed, f"{len(changed)} of {len(expected)} leaves changed, first: {changed[:12]}"
