@@ -2,9 +2,9 @@
 in air, 10 segments, modes 1 to 3, 40 dB), each identified with the model's shapes off by a drawn 3 % (the
 stated uncertainty), every interval scored against the exact ζ of the model its measurement saw.
 
-The methods whose intervals are honest (0.90 to 0.98 of them cover the truth) are held to it.  Half power
-and the pole fit are not yet on this short survey (README, "How far each method can be trusted"); their
-numbers are printed, not asserted.
+Every method is held to honest intervals (0.90 to 0.98 of them cover the truth), half power and the pole fit
+included: the survey bootstrap (:mod:`virtualrig.identify.survey_bootstrap`) takes off the short survey's bias
+that their own spreads cannot see (README, "How far each method can be trusted").
 """
 
 import json
@@ -20,7 +20,7 @@ SHORT = {"hull": {"segments": 10}, "instruments": {"snr_db": 40.0},
          "sequence": {"survey": {"duration": "12 s"}, "dwell": {"modes": [1, 2, 3], "record_cycles": 6},
                       "decay": {"cycles": 10}}}
 HONEST = ("decaying_cosine", "log_decrement", "magnification_displacement", "magnification_acceleration",
-          "magnification_bending_moment", "energy_balance")
+          "magnification_bending_moment", "energy_balance", "half_power", "pole_fit")
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +41,7 @@ def test_intervals_cover_the_truth_as_often_as_they_claim(study, method):
 
 @pytest.mark.slow
 def test_every_method_is_scored_and_the_study_is_deterministic(study):
-    assert {m["method"] for m in study["methods"]} >= {*HONEST, "half_power", "pole_fit"}
+    assert {m["method"] for m in study["methods"]} >= set(HONEST)
     assert all(m["scored"] > 0 for m in study["methods"])
     seeds = sorted({r["seed"] for r in study["rows"]})
     assert seeds == list(range(1, 51))

@@ -31,6 +31,7 @@ def tiny(tmp_path_factory):
     return scenario, run_experiment(scenario)
 
 
+@pytest.mark.slow  # identifies whole runs more than once (the survey bootstrap: 40 records each)
 def test_the_manifest_is_written_last_and_matches_the_files(tiny, tmp_path):
     scenario, exp = tiny
     out = tmp_path / "run"
@@ -50,6 +51,7 @@ def test_the_manifest_is_written_last_and_matches_the_files(tiny, tmp_path):
     assert read_manifest(out)["run_id"] == manifest["run_id"]
 
 
+@pytest.mark.slow  # identifies whole runs more than once (the survey bootstrap: 40 records each)
 def test_files_of_different_runs_are_refused(tiny, tmp_path):
     _, exp = tiny
     first, second = tmp_path / "a", tmp_path / "b"

@@ -86,6 +86,7 @@ def test_the_model_built_from_the_scenario_is_the_runs_model(tiny):
             assert built[key] == written[key], key
 
 
+@pytest.mark.slow  # identifies whole runs more than once (the survey bootstrap: 40 records each)
 @pytest.mark.parametrize("fmt", ["uff58", "csv"])
 def test_export_import_identify_round_trip_is_bit_for_bit_and_leaves_the_input_alone(tiny, tmp_path, fmt, capsys):
     _, run = tiny
@@ -104,6 +105,7 @@ def test_export_import_identify_round_trip_is_bit_for_bit_and_leaves_the_input_a
     assert not (tmp_path / "m" / "identification.json").exists()  # --out: the measured folder untouched too
 
 
+@pytest.mark.slow  # identifies whole runs more than once (the survey bootstrap: 40 records each)
 def test_the_exported_uff_holds_what_modal_software_expects(tiny, tmp_path):
     import pyuff
 
@@ -148,6 +150,7 @@ def test_netcdf_export_opens_in_xarray_with_units(tiny, tmp_path):
     assert read_model(tmp_path / "model.json")["stations_m"]
 
 
+@pytest.mark.slow  # identifies whole runs more than once (the survey bootstrap: 40 records each)
 def test_a_decay_only_test_identifies_with_and_without_a_model(tiny, tmp_path, capsys):
     _, run = tiny
     assert main(["export", str(run), "--format", "csv", "--out", str(tmp_path / "x")]) == 0

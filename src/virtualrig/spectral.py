@@ -8,6 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.fft
 import scipy.signal
 
 
@@ -62,6 +63,27 @@ def h1_estimate(force: np.ndarray, responses: np.ndarray, sample_rate: float, *,
         h1 = s_fy / s_ff[:, None]
         coherence = np.abs(s_fy) ** 2 / (s_ff[:, None] * s_yy)
     return FrequencyResponse(f, h1, np.nan_to_num(coherence), s_ff)
+
+
+def h1_one_record(force: np.ndarray, responses: np.ndarray, sample_rate: float, *,
+                  oversample: int = 8) -> FrequencyResponse:
+    """:func:`h1_estimate` of one whole record (``segments=1``: boxcar, mean removed) straight from two real
+    FFTs, equal to it within 10⁻¹² and at about a third of the cost: identification reads the survey with it,
+    and the survey bootstrap runs it forty times per survey.  Parameters as :func:`h1_estimate`."""
+    nfft = int(2 ** np.ceil(np.log2(len(force) * oversample)))
+    spectrum_f = scipy.fft.rfft(force - force.mean(), nfft)
+    channels = np.ascontiguousarray((responses - responses.mean(axis=0)).T)  # one FFT per row: faster
+    spectrum_y = scipy.fft.rfft(channels, nfft, axis=1).T
+    power_f = spectrum_f.real**2 + spectrum_f.imag**2
+    one_sided = np.full(len(power_f), 2.0)
+    one_sided[0] = 1.0
+    if nfft % 2 == 0:
+        one_sided[-1] = 1.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        h1 = spectrum_y / spectrum_f[:, None]  # S_fy/S_ff = conj(F)·Y/|F|² = Y/F for one record
+    coherence = ((power_f > 0)[:, None] & (spectrum_y != 0)).astype(float)
+    return FrequencyResponse(np.fft.rfftfreq(nfft, 1.0 / sample_rate), h1, coherence,
+                             one_sided * power_f / (sample_rate * len(force)))
 
 
 def mobility_from_accelerance(frf: FrequencyResponse) -> np.ndarray:

@@ -9,13 +9,14 @@ import scipy.stats
 
 from virtualrig.identify.data import RunData
 from virtualrig.identify.methods import CONFIDENCE, Estimate, half_power, pole_fit
-from virtualrig.spectral import h1_estimate, mobility_from_accelerance
+from virtualrig.spectral import FrequencyResponse, h1_estimate, h1_one_record, mobility_from_accelerance
 
 WINDOW_SHARE_LIMIT = 0.5
-"""Above this share of a mode's ζ added by the survey's exponential window, the FRF methods are biased: on a
-12 s survey of the 1/100 CORT (window 100 % of the 2-node mode's ζ, 53 % of the 3-node's) half power read +6.7 %
-and +2.2 % and the pole fit +1.0 % on the 3-node mode over 50 runs; on the default 66 s survey (20 % and 11 %)
-both are within 0.5 %."""
+"""Above this share of a mode's ζ added by the survey's exponential window, the FRF methods are biased by more
+than their noise: on a 12 s survey of the 1/100 CORT (window 100 % of the 2-node mode's ζ, 53 % of the 3-node's)
+half power read +6.7 % and +2.2 % and the pole fit +1.0 % on the 3-node mode over 50 runs; on the default 66 s
+survey (20 % and 11 %) both are within 0.5 %.  The survey bootstrap corrects that bias
+(:mod:`virtualrig.identify.survey_bootstrap`); above the limit the answer rests on its model of the survey."""
 
 
 def window_check(estimate: Estimate, sigma: float, frequency_hz: float) -> tuple[Estimate, str | None]:
@@ -27,9 +28,12 @@ def window_check(estimate: Estimate, sigma: float, frequency_hz: float) -> tuple
     estimate = dataclasses.replace(estimate, extra=estimate.extra | {"window_share": share})
     if share <= WINDOW_SHARE_LIMIT:
         return estimate, None
+    corrected = ("" if "bootstrap_bias" not in estimate.extra else
+                 f", {100 * estimate.extra['bootstrap_bias'] / estimate.zeta:+.2g} % here, taken off by the survey "
+                 "bootstrap, whose correction the estimate now rests on")
     return estimate, (f"{estimate.method}: the survey's exponential window added {100 * share:.0f} % of this mode's "
-                      f"zeta (above {100 * WINDOW_SHARE_LIMIT:.0f} %), so the FRF methods are biased by up to a few "
-                      "per cent beyond their interval; lengthen the survey ([sequence.survey] duration)")
+                      f"zeta (above {100 * WINDOW_SHARE_LIMIT:.0f} %), so the FRF methods are biased by the short "
+                      f"record{corrected}; lengthen the survey ([sequence.survey] duration)")
 
 
 def survey_frequency(data: RunData, flexible: int, fallback: float) -> float:
@@ -39,17 +43,34 @@ def survey_frequency(data: RunData, flexible: int, fallback: float) -> float:
     return fallback
 
 
+def windowed_h1(force: np.ndarray, acc: np.ndarray, time: np.ndarray, sample_rate: float, sigma: float,
+                f_max_hz: float | None = None):
+    """The H1 accelerance (:class:`virtualrig.spectral.FrequencyResponse`, m/s²/N) and mobility (m/s/N) of a
+    survey record, force (N) and accelerations (samples × channels, m/s²) at ``time`` (s), both under the
+    exponential window exp(−σt) (σ in 1/s); up to ``f_max_hz`` (Hz; None: Nyquist)."""
+    window = np.exp(-sigma * time)
+    frf = h1_one_record(force * window, acc * window[:, None], sample_rate)
+    if f_max_hz is not None:
+        keep = frf.frequency <= f_max_hz
+        frf = FrequencyResponse(frf.frequency[keep], frf.h1[keep], frf.coherence[keep], frf.force_psd[keep])
+    return frf, mobility_from_accelerance(frf)
+
+
+def survey_record(data: RunData) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """The survey's load-cell force (N), accelerations (samples × channels, m/s²), time (s) and exponential
+    window σ (1/s), as the FRF methods read them."""
+    survey = data.results["survey"]
+    phase = data.phase("survey")
+    return (phase[f"force_{survey['exciter']}"], data.block("survey", "acc_"), phase["time"],
+            float(survey["exponential_window_per_s"]))
+
+
 def survey_h1(data: RunData):
     """The survey's H1 accelerance (:class:`virtualrig.spectral.FrequencyResponse`) and mobility (m/s/N) from the
     measured channels, under the recorded exponential window σ (1/s), and σ."""
-    survey = data.results["survey"]
-    phase = data.phase("survey")
-    force = phase[f"force_{survey['exciter']}"]
-    sigma = survey["exponential_window_per_s"]
-    window = np.exp(-sigma * phase["time"])
-    acc = data.block("survey", "acc_")
-    frf = h1_estimate(force * window, acc * window[:, None], data.sample_rate)
-    return frf, mobility_from_accelerance(frf), sigma
+    force, acc, time, sigma = survey_record(data)
+    frf, mobility = windowed_h1(force, acc, time, data.sample_rate, sigma)
+    return frf, mobility, sigma
 
 
 def survey_mobility(data: RunData) -> tuple[np.ndarray, np.ndarray, float]:
@@ -62,9 +83,10 @@ HALF_POWER_STATIONS = 0.5
 """Stations whose |deflection| in the mode is at least this share of the largest give the half-power spread."""
 
 
-def half_power_estimate(data: RunData, rec: dict, f_survey: float, survey) -> Estimate:
-    """Half power at the station that sees the mode most; its interval from the spread of the same method at
-    every station that sees at least :data:`HALF_POWER_STATIONS` as much (each sees other neighbours' tails)."""
+def half_power_estimate(data: RunData | None, rec: dict, f_survey: float, survey) -> Estimate:
+    """Half power at the station that sees the mode most (``rec["deflection_at_stations"]``: the mode's shape
+    at the stations); its interval from the spread of the same method at every station that sees at least
+    :data:`HALF_POWER_STATIONS` as much (each sees other neighbours' tails).  ``data`` is not read."""
     frequency, mobility, sigma = survey
     shape = np.abs(rec["deflection_at_stations"])
     station = int(np.argmax(shape))
@@ -80,13 +102,19 @@ def half_power_estimate(data: RunData, rec: dict, f_survey: float, survey) -> Es
                                extra=estimate.extra | {"stations_used": len(others)})
 
 
-def pole_fits(data: RunData, survey, targets: list[float]) -> list[Estimate]:
-    """Pole fit on a band around the dwell modes, thinned to about 600 lines."""
+def fit_band(frequency: np.ndarray, targets: list[float]) -> np.ndarray:
+    """The lines the pole fit reads: 0.85 times the lowest target to 1.15 times the highest (Hz)."""
+    return (frequency >= 0.85 * min(targets)) & (frequency <= 1.15 * max(targets))
+
+
+def pole_fits(data: RunData | None, survey, targets: list[float], *, interval: bool = True) -> list[Estimate]:
+    """Pole fit on a band around the dwell modes (:func:`fit_band`), thinned to about 600 lines; ``data`` is
+    not read.  ``interval=False``: the poles alone (no order spread, no jackknife)."""
     frequency, mobility, sigma = survey
-    band = (frequency >= 0.85 * min(targets)) & (frequency <= 1.15 * max(targets))
+    band = fit_band(frequency, targets)
     stride = max(1, int(band.sum() / 600))
     idx = np.nonzero(band)[0][::stride]
-    return pole_fit(frequency[idx], mobility[idx], targets, window_sigma=sigma)
+    return pole_fit(frequency[idx], mobility[idx], targets, window_sigma=sigma, interval=interval)
 
 
 WELCH_SEGMENTS = 8

@@ -190,27 +190,44 @@ def lscf_poles(frequency: np.ndarray, frf: np.ndarray, order: int) -> tuple[np.n
     omega_n, zeta
         Natural frequencies (rad/s) and damping ratios of the stable, positive-frequency poles.
     """
-    dt = 1.0 / (2.0 * frequency[-1])
-    omega = 2 * np.pi * frequency
-    basis = np.exp(-1j * np.outer(omega * dt, np.arange(order + 1)))
-    m = np.zeros((order + 1, order + 1))
-    r = np.real(basis.conj().T @ basis)
-    r_inv = np.linalg.pinv(r)
-    for o in range(frf.shape[1]):
-        y = -frf[:, o][:, None] * basis
-        s = np.real(basis.conj().T @ y)
-        t = np.real(y.conj().T @ y)
-        m += t - s.T @ r_inv @ s
-    alpha = np.append(np.linalg.solve(m[:order, :order], -m[:order, order]), 1.0)
-    roots = np.roots(alpha[::-1])
-    poles = -np.log(roots.astype(complex)) / dt
-    keep = (poles.imag > 0) & (poles.real < 0)
-    poles = poles[keep]
-    return np.abs(poles), -poles.real / np.abs(poles)
+    return LscfNormalEquations(frequency, frf, order).poles(order)
+
+
+class LscfNormalEquations:
+    """The least-squares complex-frequency normal equations of one band up to ``max_order``, from which the
+    poles of every lower order follow by slicing: each order's matrices are the leading blocks of the
+    highest's (the basis of order p is the first p + 1 columns), so a stability diagram costs one set of
+    products instead of one per order."""
+
+    def __init__(self, frequency: np.ndarray, frf: np.ndarray, max_order: int):
+        self.dt = 1.0 / (2.0 * frequency[-1])
+        basis = np.exp(-1j * np.outer(2 * np.pi * frequency * self.dt, np.arange(max_order + 1)))
+        self.r = np.real(basis.conj().T @ basis)
+        # Per output o, with Y = −H_o·basis: s = Re(basisᴴ Y), t = Re(Yᴴ Y).
+        self.s = np.array([-np.real(basis.conj().T @ (frf[:, o][:, None] * basis)) for o in range(frf.shape[1])])
+        self.t = np.array([np.real(basis.conj().T @ ((np.abs(frf[:, o]) ** 2)[:, None] * basis))
+                           for o in range(frf.shape[1])])
+
+    def poles(self, order: int, without_output: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Natural frequencies (rad/s) and ζ of the stable, positive-frequency poles at ``order``, from every
+        output or all but ``without_output``."""
+        k = order + 1
+        r_inv = np.linalg.pinv(self.r[:k, :k])
+        outputs = [o for o in range(len(self.s)) if o != without_output]
+        m = np.zeros((k, k))
+        for o in outputs:
+            s = self.s[o, :k, :k]
+            m += self.t[o, :k, :k] - s.T @ r_inv @ s
+        alpha = np.append(np.linalg.solve(m[:order, :order], -m[:order, order]), 1.0)
+        roots = np.roots(alpha[::-1])
+        poles = -np.log(roots.astype(complex)) / self.dt
+        poles = poles[(poles.imag > 0) & (poles.real < 0)]
+        return np.abs(poles), -poles.real / np.abs(poles)
 
 
 def pole_fit(frequency: np.ndarray, frf: np.ndarray, targets_hz: list[float], *, max_order: int = 40,
-             window_sigma: float = 0.0, freq_tol: float = 0.01, damp_tol: float = 0.05) -> list[Estimate]:
+             window_sigma: float = 0.0, freq_tol: float = 0.01, damp_tol: float = 0.05,
+             interval: bool = True) -> list[Estimate]:
     """Least-squares complex-frequency poles with a stability diagram, picked at the survey peaks.
 
     A pole counts when it reappears, within ``freq_tol`` in frequency and ``damp_tol`` in damping, at the
@@ -220,12 +237,14 @@ def pole_fit(frequency: np.ndarray, frf: np.ndarray, targets_hz: list[float], *,
     The 95 % interval is ±z·√(s_o² + s_j²): s_o the spread of the pole's ζ over the stable orders of the upper
     half of the diagram (how much the answer depends on the order chosen), s_j the delete-one-output
     jackknife at the chosen order (how much it depends on any one channel's noise and leakage).  What every
-    order and channel share, the finite record's truncation under the exponential window, it cannot see.
+    order and channel share, the finite record's truncation under the exponential window, it cannot see
+    (:mod:`virtualrig.identify.survey_bootstrap` can).  ``interval=False`` skips both (the pole alone).
     """
     history: list[tuple[int, list[tuple[float, float]]]] = []
     previous = None
+    normal = LscfNormalEquations(frequency, frf, max_order)
     for order in range(4, max_order + 1, 2):
-        wn, z = lscf_poles(frequency, frf, order)
+        wn, z = normal.poles(order)
         if previous is not None:
             current = []
             for w_, z_ in zip(wn, z, strict=True):
@@ -247,10 +266,13 @@ def pole_fit(frequency: np.ndarray, frf: np.ndarray, targets_hz: list[float], *,
             out.append(Estimate("pole_fit", float("nan"), note=f"no stable pole within 2 % of {f:.4g} Hz"))
             continue
         zeta = float(z_ - window_sigma / w_)
+        if not interval:
+            out.append(Estimate("pole_fit", zeta, extra={"frequency_hz": float(w_ / (2 * np.pi))}))
+            continue
         by_order = [z_o - window_sigma / w_o for order, poles in history if order >= max_order // 2
                     for w_o, z_o in [min(poles, key=lambda p, w=w_: abs(p[0] / w - 1))] if abs(w_o / w_ - 1) < freq_tol]
         spread_orders = float(np.std(by_order, ddof=1)) if len(by_order) > 1 else 0.0
-        spread_outputs = _jackknife_outputs(frequency, frf, history[-1][0], w_, window_sigma)
+        spread_outputs = _jackknife_outputs(normal, frf.shape[1], history[-1][0], w_, window_sigma)
         half = NORMAL_QUANTILE * float(np.hypot(spread_orders, spread_outputs))
         out.append(Estimate("pole_fit", zeta, zeta - half, zeta + half, note="least-squares complex-frequency fit "
                             f"(orders 4 to {max_order}, stability diagram) on the survey H1, window removed; interval "
@@ -260,14 +282,14 @@ def pole_fit(frequency: np.ndarray, frf: np.ndarray, targets_hz: list[float], *,
     return out
 
 
-def _jackknife_outputs(frequency: np.ndarray, frf: np.ndarray, order: int, omega: float, window_sigma: float) -> float:
-    """Delete-one-output jackknife standard deviation of the ζ of the pole nearest ``omega`` (rad/s)."""
-    n = frf.shape[1]
+def _jackknife_outputs(normal: LscfNormalEquations, n: int, order: int, omega: float, window_sigma: float) -> float:
+    """Delete-one-output jackknife standard deviation of the ζ of the pole nearest ``omega`` (rad/s), over the
+    ``n`` outputs of ``normal``."""
     if n < 3:
         return 0.0
     values = []
     for o in range(n):
-        wn, z = lscf_poles(frequency, np.delete(frf, o, axis=1), order)
+        wn, z = normal.poles(order, without_output=o)
         keep = (wn > 0) & (np.abs(wn / omega - 1) < 0.02)
         if not np.any(keep):
             return float("inf")  # the pole hangs on one channel: no interval can be trusted

@@ -12,7 +12,14 @@ from virtualrig.identify.bending import bending_moment_method
 from virtualrig.identify.data import RunData, load_run
 from virtualrig.identify.distribution import damping_distribution, true_interval_means
 from virtualrig.identify.figures import damping_figure, decay_fit_figure
-from virtualrig.identify.frf import half_power_estimate, pole_fits, survey_frequency, survey_mobility, window_check
+from virtualrig.identify.frf import (
+    half_power_estimate,
+    pole_fits,
+    survey_frequency,
+    survey_mobility,
+    survey_record,
+    window_check,
+)
 from virtualrig.identify.measured import FILE_NAME as MEASURED_FILE
 from virtualrig.identify.measured import read_measured
 from virtualrig.identify.methods import (
@@ -31,6 +38,7 @@ from virtualrig.identify.modal_decay import (
 from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
 from virtualrig.identify.model_file import check_model_fits, read_model
 from virtualrig.identify.steady import steady_estimates
+from virtualrig.identify.survey_bootstrap import bootstrap_survey_methods
 from virtualrig.identify.survey_shapes import mass_normalised, survey_shape_model
 from virtualrig.identify.uncertainty import ShapeDraws, check_shape_uncertainty
 from virtualrig.io import write_json_atomic
@@ -116,8 +124,7 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
             reduced.append((item["mode"], survey_frequency(data, item["mode"], item["frequency_hz"]), has_dwell))
     targets = [survey_frequency(data, d["mode"], d["frequency_hz"]) for d in full] + [f for _, f, _ in reduced]
     modes_fitted = [d["mode"] for d in full] + [m for m, _, _ in reduced]
-    fitted = pole_fits(data, survey, targets) if targets and survey is not None else [None] * len(targets)
-    poles = dict(zip(modes_fitted, fitted, strict=True))
+    frf_methods = _survey_methods(data, survey, modes_fitted, targets)
     out_modes = []
     mu = {}
     decay_traces = []
@@ -136,18 +143,12 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
                     if data.names("bm_") and rec["bending_moment_at_joints"] else None)
         steady, ctx = steady_estimates(data, dwell, basis, omega_n, shape_draws, bm_basis)
         decay, dctx = decay_estimates(data, mode, basis, omega_n, shape_draws)
-        hp = half_power_estimate(data, rec, f_table, survey)  # on the survey's FRF, round its own peak
-        warnings = list(dctx["warnings"])
-        frf_estimates = []
-        for e in (hp, poles[mode]):
-            e, warning = window_check(e, survey[2], f_table)
-            frf_estimates.append(e)
-            warnings += [warning] if warning else []
-        hp, poles[mode] = frf_estimates
+        hp, pole, frf_warnings = frf_methods[mode]  # on the survey's FRF, round its own peak
+        warnings = list(dctx["warnings"]) + frf_warnings
         warnings += [f"{e.method}: no valid decay ({e.note})" for e in decay if not e.zeta > 0]
-        estimates = decay + steady + [hp, poles[mode]]
+        estimates = decay + steady + [hp, pole]
         scored_on = {e.method: "decay" for e in decay} | {e.method: "dwell" for e in steady} | {
-            hp.method: "survey", poles[mode].method: "survey"}
+            hp.method: "survey", pole.method: "survey"}
         by_method = {e.method: e for e in estimates}
         fit = by_method["decaying_cosine"]
         if np.isfinite(fit.zeta):
@@ -166,7 +167,7 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
             "consistency": checks, "warnings": warnings,
         })
     for mode, f_hz, has_dwell in reduced:
-        entry, trace, fit = _reduced_mode(data, mode, f_hz, has_dwell, survey, poles[mode], shape_draws)
+        entry, trace, fit = _reduced_mode(data, mode, f_hz, has_dwell, frf_methods.get(mode), shape_draws)
         out_modes.append(entry)
         if trace is not None:
             decay_traces.append(trace)
@@ -191,7 +192,31 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
     return result
 
 
-def _reduced_mode(data: RunData, mode: int, f_hz: float, has_dwell: bool, survey, pole: Estimate | None,
+def _survey_methods(data: RunData, survey, modes: list[int], targets: list[float]) -> dict:
+    """Half power and the pole fit of every mode on the survey's FRF, corrected for the chain's bias and given
+    intervals by the parametric bootstrap (:mod:`virtualrig.identify.survey_bootstrap`), each with its survey
+    window warning: per mode, ``(half_power, pole_fit, warnings)``; empty without a survey."""
+    if survey is None or not targets:
+        return {}
+    frequency, mobility, sigma = survey
+    shapes = [np.asarray(data.mode_record(mode)["deflection_at_stations"]) if data.has_model
+              else np.abs(mobility[np.argmin(np.abs(frequency - f_hz))]) for mode, f_hz in zip(modes, targets, strict=True)]
+    half = [half_power_estimate(data, {"deflection_at_stations": shape}, f_hz, survey)
+            for shape, f_hz in zip(shapes, targets, strict=True)]
+    force, acc, time, _ = survey_record(data)
+    sweep = data.results["survey"]
+    half, poles, _ = bootstrap_survey_methods(
+        force, acc, time, data.sample_rate, sigma,
+        (sweep["f_start_hz"], sweep["f_stop_hz"]) if "f_start_hz" in sweep and "f_stop_hz" in sweep else None,
+        targets, shapes, half, pole_fits(data, survey, targets))
+    out = {}
+    for mode, f_hz, pair in zip(modes, targets, zip(half, poles, strict=True), strict=True):
+        checked = [window_check(e, sigma, f_hz) for e in pair]
+        out[mode] = (checked[0][0], checked[1][0], [w for _, w in checked if w])
+    return out
+
+
+def _reduced_mode(data: RunData, mode: int, f_hz: float, has_dwell: bool, frf_methods: tuple | None,
                   shape_draws: ShapeDraws) -> tuple[dict, tuple | None, Estimate | None]:
     """A mode that cannot have every method: a decay without a dwell, or a test without a model.  The decay
     methods (modal-filtered with a model, on the best single channel without), the FRF methods where there
@@ -230,15 +255,12 @@ def _reduced_mode(data: RunData, mode: int, f_hz: float, has_dwell: bool, survey
         scored_on |= {e.method: "decay" for e in decay_list}
         fit = decay_list[1]
         trace = (mode, dctx["times"], dctx["eta"], fit.zeta, omega_n)
-    if survey is not None:
-        frequency, mobility, sigma = survey
-        seen = rec if rec is not None else {"deflection_at_stations": np.abs(
-            mobility[np.argmin(np.abs(frequency - f_hz))])}
-        for e in (half_power_estimate(data, seen, f_hz, survey), pole):
-            e, warning = window_check(e, sigma, f_hz)
+    if frf_methods is not None:
+        *pair, frf_warnings = frf_methods
+        for e in pair:
             estimates.append(e)
             scored_on[e.method] = "survey"
-            warnings += [warning] if warning else []
+        warnings += frf_warnings
     warnings += [f"{e.method}: no valid decay ({e.note})" for e in estimates
                  if scored_on[e.method] == "decay" and not e.zeta > 0]
     truth = {phase: _truth(data, mode, phase) for phase in ("decay", "dwell", "survey")}
