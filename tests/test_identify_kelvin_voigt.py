@@ -3,8 +3,9 @@ and 2 %, dwell and decay on modes 1 to 5, noise-free, accelerometers at every se
 
 Ground truth ζₙ comes from the modal model (for Kelvin–Voigt, ζₙ ≈ C_k φᵀK_bend φ/(2ωₙ), rising with ω).
 Every method recovers it within its tolerance, except where theory says it is biased: the half-power
-bandwidth once neighbouring resonances overlap (ζ above about 3 %), which the test asserts; above ζ = 10 %
-the steady-state methods are not held to 3 % and the pole fit to 6 %.
+bandwidth once neighbouring resonances overlap (ζ above about 10 %), which the test asserts of the uncorrected
+value; the survey bootstrap takes that bias off (measured: 0.03 % left on the 5-node mode at ζ₁ = 2 %), and the
+corrected value is held to 6 %, as the pole fit; above ζ = 10 % the steady-state methods are not held to 3 %.
 """
 
 from pathlib import Path
@@ -51,7 +52,10 @@ def test_every_method_recovers_kelvin_voigt_damping(tmp_path, zeta_1):
         if truth < 0.03:
             assert errors["half_power"] < 0.03, (mode["mode"], errors)
         elif truth > 0.10:
-            assert not errors["half_power"] < 0.03  # overlapping resonances: biased (or no half-power points)
+            half = next(e for e in mode["methods"] if e["method"] == "half_power")
+            raw = half.get("uncorrected_zeta", half["zeta"])
+            assert not abs(raw / truth - 1) < 0.03  # overlapping resonances: biased (or no half-power points)
+            assert not errors["half_power"] >= 0.06, (mode["mode"], errors)  # the bootstrap took the bias off
     # Kelvin–Voigt damping only: eq. 2-28 finds it all in C_k.
     fit = ident["frequency_dependence"]
     assert fit["kelvin_voigt_s"] == pytest.approx(fit["truth"]["kelvin_voigt_s"], rel=0.10)
