@@ -719,6 +719,9 @@ def main(argv: list[str] | None = None) -> int:
         args = _parser().parse_args(argv)
     except SystemExit as exc:  # --help and --version (0), a malformed command line (2, one line said)
         return int(exc.code or 0)
+    except KeyboardInterrupt:  # a SIGINT this early (a loaded machine) is still one line, not a traceback
+        print("error: interrupted (SIGINT) before the command started; nothing was written", file=sys.stderr)
+        return 130
     previous = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         _check_options(args)
