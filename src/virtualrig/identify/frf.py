@@ -83,13 +83,18 @@ HALF_POWER_STATIONS = 0.5
 """Stations whose |deflection| in the mode is at least this share of the largest give the half-power spread."""
 
 
+def half_power_station(shape: np.ndarray) -> int:
+    """The station half power reads for a mode: the one its shape at the stations moves most."""
+    return int(np.argmax(np.abs(shape)))
+
+
 def half_power_estimate(data: RunData | None, rec: dict, f_survey: float, survey) -> Estimate:
     """Half power at the station that sees the mode most (``rec["deflection_at_stations"]``: the mode's shape
     at the stations); its interval from the spread of the same method at every station that sees at least
     :data:`HALF_POWER_STATIONS` as much (each sees other neighbours' tails).  ``data`` is not read."""
     frequency, mobility, sigma = survey
     shape = np.abs(rec["deflection_at_stations"])
-    station = int(np.argmax(shape))
+    station = half_power_station(shape)
     estimate = half_power(frequency, np.abs(mobility[:, station]), f_survey, sigma)
     others = [half_power(frequency, np.abs(mobility[:, k]), f_survey, sigma).zeta
               for k in np.nonzero(shape >= HALF_POWER_STATIONS * shape.max())[0]]

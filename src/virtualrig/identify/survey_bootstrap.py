@@ -44,7 +44,7 @@ import scipy.signal
 import scipy.stats
 
 from virtualrig.constants import SURVEY_MODES
-from virtualrig.identify.frf import fit_band, half_power_estimate, pole_fits, windowed_h1
+from virtualrig.identify.frf import fit_band, half_power_estimate, half_power_station, pole_fits, windowed_h1
 from virtualrig.identify.methods import CONFIDENCE, Estimate, half_power
 from virtualrig.spectral import survey_peaks
 
@@ -243,7 +243,7 @@ def bootstrap_survey_methods(force: np.ndarray, acc: np.ndarray, time: np.ndarra
     else:
         source = f"white floor above {above:.4g} Hz (1.3 times the sweep's top)"
     rng = np.random.default_rng(record_seed(force, acc))
-    stations = [int(np.argmax(np.abs(shape))) for shape in shapes]  # as half_power_estimate chooses
+    stations = [half_power_station(shape) for shape in shapes]
     half_reps, pole_reps = [], []
     for _ in range(replicates):
         noisy_force = force + force_noise[0] * rng.standard_normal(len(force))
