@@ -5,7 +5,7 @@ import pytest
 
 from virtualrig.description.exciters import seed_exciter
 from virtualrig.errors import InputError
-from virtualrig.excitation.plan import default_stations, make_plan, optimise_stations, plan_on_hull
+from virtualrig.excitation.plan import _interval_map, default_stations, make_plan, optimise_stations, plan_on_hull, station_cost
 from virtualrig.model.assembly import build
 from virtualrig.model.modal import linearise, modal_analysis
 from virtualrig.rig.simulate import hull_forces, limit_events, plan_command, run
@@ -121,6 +121,29 @@ def test_purity_grows_with_the_number_of_exciters(cort):
     assert all(b >= a - 5e-4 for a, b in zip(purities, purities[1:], strict=False))
     assert purities[-1] > purities[0] and purities[2] > purities[0]
     assert report.plan.modal_purity > purities[0]
+
+
+def test_the_station_map_of_several_ranges_inverts():
+    allowed = [(10.0, 40.0), (100.0, 120.0), (200.0, 290.0)]
+    to_x, to_u = _interval_map(allowed)
+    x = np.array([10.0, 25.0, 39.5, 100.0, 119.0, 200.0, 290.0])  # (a range's end is the next one's start)
+    np.testing.assert_allclose(to_x(to_u(x)), x, atol=1e-9)
+    np.testing.assert_allclose(to_u(np.array([0.0, 70.0, 300.0])), [0.0, 30.0 / 140.0, 1.0])  # outside: nearest end
+
+
+@pytest.mark.slow
+def test_a_search_started_from_good_stations_ends_no_worse(cort):
+    """The second pass of :func:`plan_on_hull` (on the hull that carries the exciters) starts from the first
+    pass: on one machine kind its search, started afresh, had ended at 0.9971 purity where the first pass's
+    stations gave 0.9999."""
+    bare = build(cort, 20)
+    modal = modal_analysis(bare, 16)
+    cost = station_cost(modal, modal.linear, 3, 3)
+    good = np.array([25.0, 150.6, 276.3])
+    found = optimise_stations(modal, modal.linear, 3, 3, [(0.0, cort.length)], start=good, seed=7)
+    assert cost(found) <= cost(good)
+    with pytest.raises(InputError, match="one per exciter"):
+        optimise_stations(modal, modal.linear, 3, 3, [(0.0, cort.length)], start=good[:2])
 
 
 def test_a_plan_beyond_the_stroke_is_flagged_before_and_during_the_run(cort):

@@ -301,17 +301,57 @@ def _interval_map(allowed: list[tuple[float, float]]):
         k = np.clip(np.searchsorted(cumulative, s, side="right") - 1, 0, len(allowed) - 1)
         return np.array([allowed[i][0] for i in k]) + (s - cumulative[k])
 
-    return to_x
+    def to_u(x: np.ndarray) -> np.ndarray:
+        """The inverse of ``to_x``; a station outside every range goes to the nearest range's nearest end."""
+        x = np.asarray(x, dtype=float)
+        starts, ends = np.array([a for a, _ in allowed]), np.array([b for _, b in allowed])
+        distance = np.maximum(starts[None, :] - x[:, None], 0.0) + np.maximum(x[:, None] - ends[None, :], 0.0)
+        k = np.argmin(distance, axis=1)
+        return (cumulative[k] + np.clip(x, starts[k], ends[k]) - starts[k]) / cumulative[-1]
+
+    return to_x, to_u
+
+
+def station_cost(modal: ModalModel, linear: Linearisation, mode: int, n_exciters: int, *,
+                 force_weight: float = 0.01, min_spacing: float | None = None):
+    """The objective that :func:`optimise_stations` minimises, as a function of the stations (m).
+
+    (1 − purity) + force_weight · max|Fᵢ| / F_ref, with the forces that drive the target mode and suppress its
+    K − 1 neighbours (unit modal force) and F_ref the force one exciter at the target's largest deflection would
+    need for the same modal force; 10 (worse than any plan) where two stations stand closer than
+    ``min_spacing`` (m, default 2 % of the length) or the station matrix is singular (condition number > 10⁸).
+    """
+    target = modal.flexible_index(mode)
+    suppressed = suppressed_modes(modal, target, n_exciters)
+    response = ResponseModel(modal, linear, float(modal.omega[target]))
+    length = modal.centres_x[-1] + modal.centres_x[0]  # equal segments: ℓ/2 and L − ℓ/2
+    spacing = 0.02 * length if min_spacing is None else min_spacing
+    f_ref = 1.0 / float(np.max(np.abs(modal.deflection[:, target])))
+
+    def cost(stations: np.ndarray) -> float:
+        x = np.sort(np.asarray(stations, dtype=float))
+        if len(x) > 1 and np.min(np.diff(x)) < spacing:
+            return 10.0
+        w = station_matrix(modal, x, target, suppressed)
+        if np.linalg.cond(w) > 1e8:
+            return 10.0
+        rhs = np.zeros(len(x))
+        rhs[0] = 1.0
+        forces = np.linalg.solve(w, rhs)
+        purity = response.purity(response.response(x, forces), target)
+        return (1.0 - purity) + force_weight * float(np.max(np.abs(forces))) / f_ref
+
+    return cost
 
 
 def optimise_stations(modal: ModalModel, linear: Linearisation, mode: int, n_exciters: int,
                       allowed: list[tuple[float, float]], *, force_weight: float = 0.01, seed: int = 0,
-                      min_spacing: float | None = None) -> np.ndarray:
+                      min_spacing: float | None = None, start: np.ndarray | None = None) -> np.ndarray:
     """Choose exciter stations within allowed ranges that maximise purity and keep forces low.
 
-    The objective is (1 − purity) + force_weight · max|Fᵢ| / F_ref, with F_ref the force one exciter at the
-    target's largest deflection would need for the same modal force.  Differential evolution (scipy, with a
-    fixed seed, so the result is deterministic) searches the stations.
+    The objective is :func:`station_cost`: (1 − purity) + force_weight · max|Fᵢ| / F_ref.  Differential
+    evolution (scipy, with a fixed seed, so the result is deterministic on one machine kind) searches the
+    stations.
 
     Parameters
     ----------
@@ -329,35 +369,30 @@ def optimise_stations(modal: ModalModel, linear: Linearisation, mode: int, n_exc
         Random seed of the search.
     min_spacing
         Smallest distance between two exciters, in m (default: 2 % of the length).
+    start
+        Stations in m to start from (one per exciter): they replace the best member of the first population, and
+        the search keeps its best member, so the result costs no more than they do.  A second pass on a hull that
+        carries the exciters starts from the first pass's stations and so can only improve on them.
 
     Returns
     -------
     numpy.ndarray
         Stations in m, ascending.
     """
-    target = modal.flexible_index(mode)
-    suppressed = suppressed_modes(modal, target, n_exciters)
-    response = ResponseModel(modal, linear, float(modal.omega[target]))
-    to_x = _interval_map(allowed)
-    length = modal.centres_x[-1] + modal.centres_x[0]  # equal segments: ℓ/2 and L − ℓ/2
-    spacing = 0.02 * length if min_spacing is None else min_spacing
-    f_ref = 1.0 / float(np.max(np.abs(modal.deflection[:, target])))
+    to_x, to_u = _interval_map(allowed)
+    objective = station_cost(modal, linear, mode, n_exciters, force_weight=force_weight, min_spacing=min_spacing)
 
     def cost(u: np.ndarray) -> float:
-        x = np.sort(to_x(u))
-        if len(x) > 1 and np.min(np.diff(x)) < spacing:
-            return 10.0
-        w = station_matrix(modal, x, target, suppressed)
-        if np.linalg.cond(w) > 1e8:
-            return 10.0
-        rhs = np.zeros(len(x))
-        rhs[0] = 1.0
-        forces = np.linalg.solve(w, rhs)
-        purity = response.purity(response.response(x, forces), target)
-        return (1.0 - purity) + force_weight * float(np.max(np.abs(forces))) / f_ref
+        return objective(to_x(u))
 
+    x0 = None
+    if start is not None:
+        start = np.sort(np.asarray(start, dtype=float))
+        if start.shape != (n_exciters,):
+            raise InputError(f"start stations must be one per exciter ({n_exciters}), got {start.shape}")
+        x0 = to_u(start)
     result = scipy.optimize.differential_evolution(cost, [(0.0, 1.0)] * n_exciters, seed=seed, tol=1e-8,
-                                                   maxiter=200, popsize=20, polish=False)
+                                                   maxiter=200, popsize=20, polish=False, x0=x0)
     return np.sort(to_x(result.x))
 
 
@@ -461,7 +496,7 @@ def plan_on_hull(hull, mode: int, template, *, n_exciters: int = 3, n_segments: 
             first = build(hull, n_segments, exciters=[template.at(x) for x in stations])
             first_modal = modal_analysis(first, n_modes + n_exciters, exciter_state="driven")
             first.set_exciter_state("driven")
-            stations = optimise_stations(first_modal, linearise(first), mode, n_exciters, allowed)
+            stations = optimise_stations(first_modal, linearise(first), mode, n_exciters, allowed, start=stations)
         if growth:
             for k in range(1, 6):
                 xs = optimise_stations(bare_modal, bare_linear, mode, k, allowed)
