@@ -70,8 +70,10 @@ def test_a_killed_run_leaves_a_complete_or_visibly_incomplete_folder_and_a_rerun
     if process.returncode == 0:
         assert state == "complete"
     elif signum == signal.SIGINT and process.returncode == -signal.SIGINT:
-        # So early (a loaded machine) that the interpreter was not yet handling SIGINT: killed, nothing written.
-        assert not out.exists() or not any(out.iterdir())
+        # Outside the command's handling: so early (a loaded machine) that the interpreter was not yet handling
+        # SIGINT (nothing written), or in the few instructions between the command's end and the handler that
+        # keeps its status (all written).
+        assert state == "complete" or not out.exists() or not any(out.iterdir())
     elif signum == signal.SIGINT and state != "complete":  # a SIGINT after the last write finds nothing to stop
         assert process.returncode == 130 and err.strip().count("\n") == 0 and "Traceback" not in err
     assert main(["run", str(path), "--out", str(out), "--quiet"]) == 0

@@ -6,6 +6,7 @@ import json
 import shutil
 import signal
 import subprocess
+import sys
 import time
 
 import pytest
@@ -101,6 +102,22 @@ def test_a_run_stopped_by_a_signal_says_so_in_one_line_and_leaves_no_manifest(tm
     assert err.strip().startswith("error: ") and err.strip().count("\n") == 0 and "Traceback" not in err
     assert not (out / MANIFEST).exists()
     assert not list(out.glob(".*.tmp")) if out.exists() else True
+
+
+def test_a_sigint_after_the_command_ended_keeps_its_status():
+    """A Ctrl-C during the interpreter's shutdown killed the process by SIGINT (status −2) after a complete run;
+    the program now ends with the command's own status."""
+    code = ("import os, signal, sys, time\n"
+            "from virtualrig.cli import main\n"
+            "sys.argv = ['virtualrig', '--version']\n"
+            "status = main()\n"
+            "os.kill(os.getpid(), signal.SIGINT)\n"
+            "time.sleep(30)\n"
+            "sys.exit(99)\n")
+    process = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60,
+                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    assert process.returncode == 0, process.stderr
+    assert process.stdout.strip()  # the version, flushed before the exit
 
 
 @pytest.mark.slow

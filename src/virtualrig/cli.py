@@ -711,10 +711,33 @@ def _on_sigterm(signum, frame):
     raise _Terminated
 
 
+def _exit_with(status: int):
+    """A SIGINT handler for after the command ended: the outcome is settled, so the process ends at once with it
+    (the interpreter's default would turn a Ctrl-C during its shutdown into death by SIGINT, status −2)."""
+
+    def handler(signum, frame):
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):
+                pass
+        os._exit(status)
+
+    return handler
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status (2 for a virtualrig error, 130 after SIGINT, 143 after
     SIGTERM: one line, no traceback; every file is written whole or not at all, and a run folder stopped
-    before its end has no manifest, so it is visibly incomplete)."""
+    before its end has no manifest, so it is visibly incomplete).  Run as the program (``argv`` None), a SIGINT
+    after the command ended exits with the command's status."""
+    status = _main(argv)
+    if argv is None:
+        signal.signal(signal.SIGINT, _exit_with(status))
+    return status
+
+
+def _main(argv: list[str] | None) -> int:
     try:
         args = _parser().parse_args(argv)
     except SystemExit as exc:  # --help and --version (0), a malformed command line (2, one line said)
