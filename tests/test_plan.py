@@ -5,7 +5,8 @@ import pytest
 
 from virtualrig.description.exciters import seed_exciter
 from virtualrig.errors import InputError
-from virtualrig.excitation.plan import _interval_map, default_stations, make_plan, optimise_stations, plan_on_hull, station_cost
+from virtualrig.excitation.placement import _interval_map, optimise_stations, plan_on_hull, station_cost
+from virtualrig.excitation.plan import default_stations, make_plan
 from virtualrig.model.assembly import build
 from virtualrig.model.modal import linearise, modal_analysis
 from virtualrig.rig.simulate import hull_forces, limit_events, plan_command, run

@@ -430,7 +430,7 @@ def _cmd_plan(args) -> int:
 
     from virtualrig.api import load_hull
     from virtualrig.description.exciters import catalogue_exciter, seed_exciter
-    from virtualrig.excitation.plan import plan_on_hull
+    from virtualrig.excitation.placement import plan_on_hull
 
     hull = load_hull(args.hull if args.hull is not None else DEFAULT_HULL)
     if args.rotating:

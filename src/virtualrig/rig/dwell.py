@@ -8,7 +8,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from virtualrig.excitation.plan import make_plan, optimise_stations
+from virtualrig.excitation.placement import optimise_stations
+from virtualrig.excitation.plan import make_plan
 from virtualrig.model.condition_model import ModeModel, evaluated_condition
 from virtualrig.model.modal import linearise, mode_index
 from virtualrig.rig.instruments import SensorChain
