@@ -9,6 +9,7 @@ from conftest import HULLS_DIR, SHIPPED_HULLS
 from virtualrig.description.hull_file import load_hull
 from virtualrig.model import names
 from virtualrig.model.assembly import build
+from virtualrig.model.mjcf_export import model_xml, scene_xml
 from virtualrig.paths import mjcf_dir
 
 
@@ -16,9 +17,11 @@ from virtualrig.paths import mjcf_dir
 def test_generated_models_are_in_sync_with_the_builder(name):
     golden = mjcf_dir() / "generated" / f"{name}.xml"
     assert golden.exists(), f"missing {golden}: run `virtualrig build {HULLS_DIR / name}.toml -o {golden}`"
-    built = build(load_hull(HULLS_DIR / f"{name}.toml")).xml()
-    assert built == golden.read_text(encoding="utf-8"), (
-        f"{golden} is stale: regenerate it with `virtualrig build scenarios/hulls/{name}.toml -o {golden}`")
+    hull_model = build(load_hull(HULLS_DIR / f"{name}.toml"))
+    for built, path in ((model_xml(hull_model), golden),
+                        (scene_xml(hull_model, golden.name), golden.with_name(f"scene_{golden.name}"))):
+        assert built == path.read_text(encoding="utf-8"), (
+            f"{path} is stale: regenerate it with `virtualrig build scenarios/hulls/{name}.toml -o {golden}`")
 
 
 @pytest.mark.parametrize("name", SHIPPED_HULLS)

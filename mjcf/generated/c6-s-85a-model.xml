@@ -1,4 +1,6 @@
 <mujoco model="virtualrig_c6-s-85a-model">
+  <!-- virtualrig c6-s-85a-model: 20 segments, written from the MjSpec at 6 significant digits; load key 'rest' for
+       the rest state of this file. -->
   <!-- Radians everywhere: MuJoCo 4 reads angles as degrees unless told otherwise. -->
   <compiler angle="radian"/>
 
@@ -33,16 +35,11 @@
   </default>
 
   <asset>
-    <texture type="2d" colorspace="auto" name="grid" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3" markrgb="0.3 0.4 0.5" width="512" height="512"/>
-    <material name="floor" texture="grid" texrepeat="8 8" reflectance="0.05"/>
-    <material name="water" rgba="0.2 0.45 0.75 0.25"/>
     <material name="hull" rgba="0.55 0.25 0.2 1"/>
     <material name="weight" rgba="0.35 0.35 0.38 1"/>
   </asset>
 
   <worldbody>
-    <geom name="water_surface" size="1.42875 1.42875 0.0142875" pos="0.9525 0 0" type="plane" contype="0" conaffinity="0" material="water"/>
-    <geom name="floor" size="1.42875 1.42875 0.0142875" pos="0.9525 0 -0.323088" type="plane" contype="0" conaffinity="0" material="floor"/>
     <site name="buoyancy_0_aft_ground" class="spring_site" pos="0.0201287 0 0"/>
     <site name="buoyancy_0_fwd_ground" class="spring_site" pos="0.0751213 0 0"/>
     <site name="buoyancy_1_aft_ground" class="spring_site" pos="0.115379 0 0"/>
@@ -123,7 +120,6 @@
     <site name="structural_viscous_18_fwd_ground" class="spring_site" pos="1.78962 0 0"/>
     <site name="structural_viscous_19_aft_ground" class="spring_site" pos="1.82988 0 0"/>
     <site name="structural_viscous_19_fwd_ground" class="spring_site" pos="1.88487 0 0"/>
-    <light name="sun" pos="0 0 50" type="directional"/>
     <body name="segment_0" pos="0.047625 0 0">
       <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
       <joint name="root_heave" type="slide"/>
@@ -347,86 +343,86 @@
   </worldbody>
 
   <actuator>
-    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="buoyancy_0_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="buoyancy_4_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="buoyancy_4_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="buoyancy_5_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="buoyancy_5_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_6_aft" site="buoyancy_6_aft_site" refsite="buoyancy_6_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_6_fwd" site="buoyancy_6_fwd_site" refsite="buoyancy_6_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_7_aft" site="buoyancy_7_aft_site" refsite="buoyancy_7_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_7_fwd" site="buoyancy_7_fwd_site" refsite="buoyancy_7_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_8_aft" site="buoyancy_8_aft_site" refsite="buoyancy_8_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_8_fwd" site="buoyancy_8_fwd_site" refsite="buoyancy_8_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_9_aft" site="buoyancy_9_aft_site" refsite="buoyancy_9_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_9_fwd" site="buoyancy_9_fwd_site" refsite="buoyancy_9_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_10_aft" site="buoyancy_10_aft_site" refsite="buoyancy_10_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_10_fwd" site="buoyancy_10_fwd_site" refsite="buoyancy_10_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_11_aft" site="buoyancy_11_aft_site" refsite="buoyancy_11_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_11_fwd" site="buoyancy_11_fwd_site" refsite="buoyancy_11_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_12_aft" site="buoyancy_12_aft_site" refsite="buoyancy_12_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_12_fwd" site="buoyancy_12_fwd_site" refsite="buoyancy_12_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_13_aft" site="buoyancy_13_aft_site" refsite="buoyancy_13_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_13_fwd" site="buoyancy_13_fwd_site" refsite="buoyancy_13_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="buoyancy_14_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="buoyancy_14_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="buoyancy_15_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="buoyancy_15_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="structural_viscous_0_aft" site="structural_viscous_0_aft_site" refsite="structural_viscous_0_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_0_fwd" site="structural_viscous_0_fwd_site" refsite="structural_viscous_0_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_1_aft" site="structural_viscous_1_aft_site" refsite="structural_viscous_1_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_1_fwd" site="structural_viscous_1_fwd_site" refsite="structural_viscous_1_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_2_aft" site="structural_viscous_2_aft_site" refsite="structural_viscous_2_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_2_fwd" site="structural_viscous_2_fwd_site" refsite="structural_viscous_2_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_3_aft" site="structural_viscous_3_aft_site" refsite="structural_viscous_3_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_3_fwd" site="structural_viscous_3_fwd_site" refsite="structural_viscous_3_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_4_aft" site="structural_viscous_4_aft_site" refsite="structural_viscous_4_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_4_fwd" site="structural_viscous_4_fwd_site" refsite="structural_viscous_4_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_5_aft" site="structural_viscous_5_aft_site" refsite="structural_viscous_5_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_5_fwd" site="structural_viscous_5_fwd_site" refsite="structural_viscous_5_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_6_aft" site="structural_viscous_6_aft_site" refsite="structural_viscous_6_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_6_fwd" site="structural_viscous_6_fwd_site" refsite="structural_viscous_6_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_7_aft" site="structural_viscous_7_aft_site" refsite="structural_viscous_7_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_7_fwd" site="structural_viscous_7_fwd_site" refsite="structural_viscous_7_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_8_aft" site="structural_viscous_8_aft_site" refsite="structural_viscous_8_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_8_fwd" site="structural_viscous_8_fwd_site" refsite="structural_viscous_8_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_9_aft" site="structural_viscous_9_aft_site" refsite="structural_viscous_9_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_9_fwd" site="structural_viscous_9_fwd_site" refsite="structural_viscous_9_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_10_aft" site="structural_viscous_10_aft_site" refsite="structural_viscous_10_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_10_fwd" site="structural_viscous_10_fwd_site" refsite="structural_viscous_10_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_11_aft" site="structural_viscous_11_aft_site" refsite="structural_viscous_11_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_11_fwd" site="structural_viscous_11_fwd_site" refsite="structural_viscous_11_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_12_aft" site="structural_viscous_12_aft_site" refsite="structural_viscous_12_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_12_fwd" site="structural_viscous_12_fwd_site" refsite="structural_viscous_12_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_13_aft" site="structural_viscous_13_aft_site" refsite="structural_viscous_13_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_13_fwd" site="structural_viscous_13_fwd_site" refsite="structural_viscous_13_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_14_aft" site="structural_viscous_14_aft_site" refsite="structural_viscous_14_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_14_fwd" site="structural_viscous_14_fwd_site" refsite="structural_viscous_14_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_15_aft" site="structural_viscous_15_aft_site" refsite="structural_viscous_15_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_15_fwd" site="structural_viscous_15_fwd_site" refsite="structural_viscous_15_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_16_aft" site="structural_viscous_16_aft_site" refsite="structural_viscous_16_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_16_fwd" site="structural_viscous_16_fwd_site" refsite="structural_viscous_16_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_17_aft" site="structural_viscous_17_aft_site" refsite="structural_viscous_17_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_17_fwd" site="structural_viscous_17_fwd_site" refsite="structural_viscous_17_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_18_aft" site="structural_viscous_18_aft_site" refsite="structural_viscous_18_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_18_fwd" site="structural_viscous_18_fwd_site" refsite="structural_viscous_18_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_19_aft" site="structural_viscous_19_aft_site" refsite="structural_viscous_19_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_19_fwd" site="structural_viscous_19_fwd_site" refsite="structural_viscous_19_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="buoyancy_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="buoyancy_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="buoyancy_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="buoyancy_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="buoyancy_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_6_aft" site="buoyancy_6_aft_site" refsite="buoyancy_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_6_fwd" site="buoyancy_6_fwd_site" refsite="buoyancy_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_7_aft" site="buoyancy_7_aft_site" refsite="buoyancy_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_7_fwd" site="buoyancy_7_fwd_site" refsite="buoyancy_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_8_aft" site="buoyancy_8_aft_site" refsite="buoyancy_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_8_fwd" site="buoyancy_8_fwd_site" refsite="buoyancy_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_9_aft" site="buoyancy_9_aft_site" refsite="buoyancy_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_9_fwd" site="buoyancy_9_fwd_site" refsite="buoyancy_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_10_aft" site="buoyancy_10_aft_site" refsite="buoyancy_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_10_fwd" site="buoyancy_10_fwd_site" refsite="buoyancy_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_11_aft" site="buoyancy_11_aft_site" refsite="buoyancy_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_11_fwd" site="buoyancy_11_fwd_site" refsite="buoyancy_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_12_aft" site="buoyancy_12_aft_site" refsite="buoyancy_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_12_fwd" site="buoyancy_12_fwd_site" refsite="buoyancy_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_13_aft" site="buoyancy_13_aft_site" refsite="buoyancy_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_13_fwd" site="buoyancy_13_fwd_site" refsite="buoyancy_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="buoyancy_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="buoyancy_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="buoyancy_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="buoyancy_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
+    <general name="structural_viscous_0_aft" site="structural_viscous_0_aft_site" refsite="structural_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_0_fwd" site="structural_viscous_0_fwd_site" refsite="structural_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_1_aft" site="structural_viscous_1_aft_site" refsite="structural_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_1_fwd" site="structural_viscous_1_fwd_site" refsite="structural_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_2_aft" site="structural_viscous_2_aft_site" refsite="structural_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_2_fwd" site="structural_viscous_2_fwd_site" refsite="structural_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_3_aft" site="structural_viscous_3_aft_site" refsite="structural_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_3_fwd" site="structural_viscous_3_fwd_site" refsite="structural_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_4_aft" site="structural_viscous_4_aft_site" refsite="structural_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_4_fwd" site="structural_viscous_4_fwd_site" refsite="structural_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_5_aft" site="structural_viscous_5_aft_site" refsite="structural_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_5_fwd" site="structural_viscous_5_fwd_site" refsite="structural_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_6_aft" site="structural_viscous_6_aft_site" refsite="structural_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_6_fwd" site="structural_viscous_6_fwd_site" refsite="structural_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_7_aft" site="structural_viscous_7_aft_site" refsite="structural_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_7_fwd" site="structural_viscous_7_fwd_site" refsite="structural_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_8_aft" site="structural_viscous_8_aft_site" refsite="structural_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_8_fwd" site="structural_viscous_8_fwd_site" refsite="structural_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_9_aft" site="structural_viscous_9_aft_site" refsite="structural_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_9_fwd" site="structural_viscous_9_fwd_site" refsite="structural_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_10_aft" site="structural_viscous_10_aft_site" refsite="structural_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_10_fwd" site="structural_viscous_10_fwd_site" refsite="structural_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_11_aft" site="structural_viscous_11_aft_site" refsite="structural_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_11_fwd" site="structural_viscous_11_fwd_site" refsite="structural_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_12_aft" site="structural_viscous_12_aft_site" refsite="structural_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_12_fwd" site="structural_viscous_12_fwd_site" refsite="structural_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_13_aft" site="structural_viscous_13_aft_site" refsite="structural_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_13_fwd" site="structural_viscous_13_fwd_site" refsite="structural_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_14_aft" site="structural_viscous_14_aft_site" refsite="structural_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_14_fwd" site="structural_viscous_14_fwd_site" refsite="structural_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_15_aft" site="structural_viscous_15_aft_site" refsite="structural_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_15_fwd" site="structural_viscous_15_fwd_site" refsite="structural_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_16_aft" site="structural_viscous_16_aft_site" refsite="structural_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_16_fwd" site="structural_viscous_16_fwd_site" refsite="structural_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_17_aft" site="structural_viscous_17_aft_site" refsite="structural_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_17_fwd" site="structural_viscous_17_fwd_site" refsite="structural_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_18_aft" site="structural_viscous_18_aft_site" refsite="structural_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_18_fwd" site="structural_viscous_18_fwd_site" refsite="structural_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_19_aft" site="structural_viscous_19_aft_site" refsite="structural_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="structural_viscous_19_fwd" site="structural_viscous_19_fwd_site" refsite="structural_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
   </actuator>
 
   <sensor>
@@ -469,4 +465,7 @@
     <jointpos joint="bend_18" name="bend_18_angle"/>
     <jointvel joint="bend_18" name="bend_18_rate"/>
   </sensor>
+  <keyframe>
+    <key name="rest" qpos="-3.654569019561369e-07 2.826330511987434e-17 -1.0956777225562635e-17 -1.1832454156110669e-17 -7.783675632258954e-18 -5.836899971463328e-18 -5.5349007272622605e-18 -4.049864162372119e-18 -3.1135895951629332e-18 -2.0874573997595363e-18 -3.1600210463517634e-18 -1.8123802778929373e-18 -1.2373739202492113e-18 -1.4335071174607854e-18 -6.426617180020709e-19 -5.174633658971492e-19 -4.170874872485935e-19 -2.0296850713930595e-19 4.3911111549800496e-20 -8.262695377352321e-20 -1.0026272551312273e-20"/>
+  </keyframe>
 </mujoco>

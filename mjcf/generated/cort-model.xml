@@ -1,4 +1,6 @@
 <mujoco model="virtualrig_cort-model">
+  <!-- virtualrig cort-model: 20 segments, written from the MjSpec at 6 significant digits; load key 'rest' for the
+       rest state of this file. -->
   <!-- Radians everywhere: MuJoCo 4 reads angles as degrees unless told otherwise. -->
   <compiler angle="radian"/>
 
@@ -33,16 +35,11 @@
   </default>
 
   <asset>
-    <texture type="2d" colorspace="auto" name="grid" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3" markrgb="0.3 0.4 0.5" width="512" height="512"/>
-    <material name="floor" texture="grid" texrepeat="8 8" reflectance="0.05"/>
-    <material name="water" rgba="0.2 0.45 0.75 0.25"/>
     <material name="hull" rgba="0.55 0.25 0.2 1"/>
     <material name="weight" rgba="0.35 0.35 0.38 1"/>
   </asset>
 
   <worldbody>
-    <geom name="water_surface" size="2.25971 2.25971 0.0225971" pos="1.50647 0 0" type="plane" contype="0" conaffinity="0" material="water"/>
-    <geom name="floor" size="2.25971 2.25971 0.0225971" pos="1.50647 0 -0.298704" type="plane" contype="0" conaffinity="0" material="floor"/>
     <site name="buoyancy_0_aft_ground" class="spring_site" pos="0.0318355 0 0"/>
     <site name="buoyancy_0_fwd_ground" class="spring_site" pos="0.118812 0 0"/>
     <site name="buoyancy_1_aft_ground" class="spring_site" pos="0.182483 0 0"/>
@@ -163,7 +160,6 @@
     <site name="hydrodynamic_viscous_18_fwd_ground" class="spring_site" pos="2.83047 0 0"/>
     <site name="hydrodynamic_viscous_19_aft_ground" class="spring_site" pos="2.89414 0 0"/>
     <site name="hydrodynamic_viscous_19_fwd_ground" class="spring_site" pos="2.98111 0 0"/>
-    <light name="sun" pos="0 0 50" type="directional"/>
     <body name="segment_0" pos="0.0753237 0 0">
       <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
       <joint name="root_heave" type="slide"/>
@@ -427,126 +423,126 @@
   </worldbody>
 
   <actuator>
-    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="buoyancy_0_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="buoyancy_4_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="buoyancy_4_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="buoyancy_5_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="buoyancy_5_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_6_aft" site="buoyancy_6_aft_site" refsite="buoyancy_6_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_6_fwd" site="buoyancy_6_fwd_site" refsite="buoyancy_6_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_7_aft" site="buoyancy_7_aft_site" refsite="buoyancy_7_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_7_fwd" site="buoyancy_7_fwd_site" refsite="buoyancy_7_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_8_aft" site="buoyancy_8_aft_site" refsite="buoyancy_8_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_8_fwd" site="buoyancy_8_fwd_site" refsite="buoyancy_8_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_9_aft" site="buoyancy_9_aft_site" refsite="buoyancy_9_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_9_fwd" site="buoyancy_9_fwd_site" refsite="buoyancy_9_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_10_aft" site="buoyancy_10_aft_site" refsite="buoyancy_10_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_10_fwd" site="buoyancy_10_fwd_site" refsite="buoyancy_10_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_11_aft" site="buoyancy_11_aft_site" refsite="buoyancy_11_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_11_fwd" site="buoyancy_11_fwd_site" refsite="buoyancy_11_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_12_aft" site="buoyancy_12_aft_site" refsite="buoyancy_12_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_12_fwd" site="buoyancy_12_fwd_site" refsite="buoyancy_12_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_13_aft" site="buoyancy_13_aft_site" refsite="buoyancy_13_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_13_fwd" site="buoyancy_13_fwd_site" refsite="buoyancy_13_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="buoyancy_14_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="buoyancy_14_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="buoyancy_15_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="buoyancy_15_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
-    <general name="structural_viscous_0_aft" site="structural_viscous_0_aft_site" refsite="structural_viscous_0_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_0_fwd" site="structural_viscous_0_fwd_site" refsite="structural_viscous_0_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_1_aft" site="structural_viscous_1_aft_site" refsite="structural_viscous_1_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_1_fwd" site="structural_viscous_1_fwd_site" refsite="structural_viscous_1_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_2_aft" site="structural_viscous_2_aft_site" refsite="structural_viscous_2_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_2_fwd" site="structural_viscous_2_fwd_site" refsite="structural_viscous_2_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_3_aft" site="structural_viscous_3_aft_site" refsite="structural_viscous_3_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_3_fwd" site="structural_viscous_3_fwd_site" refsite="structural_viscous_3_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_4_aft" site="structural_viscous_4_aft_site" refsite="structural_viscous_4_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_4_fwd" site="structural_viscous_4_fwd_site" refsite="structural_viscous_4_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_5_aft" site="structural_viscous_5_aft_site" refsite="structural_viscous_5_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_5_fwd" site="structural_viscous_5_fwd_site" refsite="structural_viscous_5_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_6_aft" site="structural_viscous_6_aft_site" refsite="structural_viscous_6_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_6_fwd" site="structural_viscous_6_fwd_site" refsite="structural_viscous_6_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_7_aft" site="structural_viscous_7_aft_site" refsite="structural_viscous_7_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_7_fwd" site="structural_viscous_7_fwd_site" refsite="structural_viscous_7_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_8_aft" site="structural_viscous_8_aft_site" refsite="structural_viscous_8_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_8_fwd" site="structural_viscous_8_fwd_site" refsite="structural_viscous_8_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_9_aft" site="structural_viscous_9_aft_site" refsite="structural_viscous_9_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_9_fwd" site="structural_viscous_9_fwd_site" refsite="structural_viscous_9_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_10_aft" site="structural_viscous_10_aft_site" refsite="structural_viscous_10_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_10_fwd" site="structural_viscous_10_fwd_site" refsite="structural_viscous_10_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_11_aft" site="structural_viscous_11_aft_site" refsite="structural_viscous_11_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_11_fwd" site="structural_viscous_11_fwd_site" refsite="structural_viscous_11_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_12_aft" site="structural_viscous_12_aft_site" refsite="structural_viscous_12_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_12_fwd" site="structural_viscous_12_fwd_site" refsite="structural_viscous_12_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_13_aft" site="structural_viscous_13_aft_site" refsite="structural_viscous_13_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_13_fwd" site="structural_viscous_13_fwd_site" refsite="structural_viscous_13_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_14_aft" site="structural_viscous_14_aft_site" refsite="structural_viscous_14_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_14_fwd" site="structural_viscous_14_fwd_site" refsite="structural_viscous_14_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_15_aft" site="structural_viscous_15_aft_site" refsite="structural_viscous_15_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_15_fwd" site="structural_viscous_15_fwd_site" refsite="structural_viscous_15_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_16_aft" site="structural_viscous_16_aft_site" refsite="structural_viscous_16_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_16_fwd" site="structural_viscous_16_fwd_site" refsite="structural_viscous_16_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_17_aft" site="structural_viscous_17_aft_site" refsite="structural_viscous_17_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_17_fwd" site="structural_viscous_17_fwd_site" refsite="structural_viscous_17_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_18_aft" site="structural_viscous_18_aft_site" refsite="structural_viscous_18_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_18_fwd" site="structural_viscous_18_fwd_site" refsite="structural_viscous_18_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_19_aft" site="structural_viscous_19_aft_site" refsite="structural_viscous_19_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="structural_viscous_19_fwd" site="structural_viscous_19_fwd_site" refsite="structural_viscous_19_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
-    <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="hydrodynamic_viscous_0_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="hydrodynamic_viscous_0_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="hydrodynamic_viscous_1_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="hydrodynamic_viscous_1_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="hydrodynamic_viscous_2_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="hydrodynamic_viscous_2_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="hydrodynamic_viscous_3_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="hydrodynamic_viscous_3_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_4_aft" site="hydrodynamic_viscous_4_aft_site" refsite="hydrodynamic_viscous_4_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_4_fwd" site="hydrodynamic_viscous_4_fwd_site" refsite="hydrodynamic_viscous_4_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_5_aft" site="hydrodynamic_viscous_5_aft_site" refsite="hydrodynamic_viscous_5_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_5_fwd" site="hydrodynamic_viscous_5_fwd_site" refsite="hydrodynamic_viscous_5_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_6_aft" site="hydrodynamic_viscous_6_aft_site" refsite="hydrodynamic_viscous_6_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_6_fwd" site="hydrodynamic_viscous_6_fwd_site" refsite="hydrodynamic_viscous_6_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_7_aft" site="hydrodynamic_viscous_7_aft_site" refsite="hydrodynamic_viscous_7_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_7_fwd" site="hydrodynamic_viscous_7_fwd_site" refsite="hydrodynamic_viscous_7_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_8_aft" site="hydrodynamic_viscous_8_aft_site" refsite="hydrodynamic_viscous_8_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_8_fwd" site="hydrodynamic_viscous_8_fwd_site" refsite="hydrodynamic_viscous_8_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_9_aft" site="hydrodynamic_viscous_9_aft_site" refsite="hydrodynamic_viscous_9_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_9_fwd" site="hydrodynamic_viscous_9_fwd_site" refsite="hydrodynamic_viscous_9_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_10_aft" site="hydrodynamic_viscous_10_aft_site" refsite="hydrodynamic_viscous_10_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_10_fwd" site="hydrodynamic_viscous_10_fwd_site" refsite="hydrodynamic_viscous_10_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_11_aft" site="hydrodynamic_viscous_11_aft_site" refsite="hydrodynamic_viscous_11_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_11_fwd" site="hydrodynamic_viscous_11_fwd_site" refsite="hydrodynamic_viscous_11_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_12_aft" site="hydrodynamic_viscous_12_aft_site" refsite="hydrodynamic_viscous_12_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_12_fwd" site="hydrodynamic_viscous_12_fwd_site" refsite="hydrodynamic_viscous_12_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_13_aft" site="hydrodynamic_viscous_13_aft_site" refsite="hydrodynamic_viscous_13_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_13_fwd" site="hydrodynamic_viscous_13_fwd_site" refsite="hydrodynamic_viscous_13_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_14_aft" site="hydrodynamic_viscous_14_aft_site" refsite="hydrodynamic_viscous_14_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_14_fwd" site="hydrodynamic_viscous_14_fwd_site" refsite="hydrodynamic_viscous_14_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_15_aft" site="hydrodynamic_viscous_15_aft_site" refsite="hydrodynamic_viscous_15_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_15_fwd" site="hydrodynamic_viscous_15_fwd_site" refsite="hydrodynamic_viscous_15_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="hydrodynamic_viscous_16_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="hydrodynamic_viscous_16_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="hydrodynamic_viscous_17_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="hydrodynamic_viscous_17_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="hydrodynamic_viscous_18_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="hydrodynamic_viscous_18_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="hydrodynamic_viscous_19_aft_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
-    <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="hydrodynamic_viscous_19_fwd_ground" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="buoyancy_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="buoyancy_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="buoyancy_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="buoyancy_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="buoyancy_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_6_aft" site="buoyancy_6_aft_site" refsite="buoyancy_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_6_fwd" site="buoyancy_6_fwd_site" refsite="buoyancy_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_7_aft" site="buoyancy_7_aft_site" refsite="buoyancy_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_7_fwd" site="buoyancy_7_fwd_site" refsite="buoyancy_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_8_aft" site="buoyancy_8_aft_site" refsite="buoyancy_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_8_fwd" site="buoyancy_8_fwd_site" refsite="buoyancy_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_9_aft" site="buoyancy_9_aft_site" refsite="buoyancy_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_9_fwd" site="buoyancy_9_fwd_site" refsite="buoyancy_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_10_aft" site="buoyancy_10_aft_site" refsite="buoyancy_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_10_fwd" site="buoyancy_10_fwd_site" refsite="buoyancy_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_11_aft" site="buoyancy_11_aft_site" refsite="buoyancy_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_11_fwd" site="buoyancy_11_fwd_site" refsite="buoyancy_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_12_aft" site="buoyancy_12_aft_site" refsite="buoyancy_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_12_fwd" site="buoyancy_12_fwd_site" refsite="buoyancy_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_13_aft" site="buoyancy_13_aft_site" refsite="buoyancy_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_13_fwd" site="buoyancy_13_fwd_site" refsite="buoyancy_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="buoyancy_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="buoyancy_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="buoyancy_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="buoyancy_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="49.2773 -230.24"/>
+    <general name="structural_viscous_0_aft" site="structural_viscous_0_aft_site" refsite="structural_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_0_fwd" site="structural_viscous_0_fwd_site" refsite="structural_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_1_aft" site="structural_viscous_1_aft_site" refsite="structural_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_1_fwd" site="structural_viscous_1_fwd_site" refsite="structural_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_2_aft" site="structural_viscous_2_aft_site" refsite="structural_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_2_fwd" site="structural_viscous_2_fwd_site" refsite="structural_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_3_aft" site="structural_viscous_3_aft_site" refsite="structural_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_3_fwd" site="structural_viscous_3_fwd_site" refsite="structural_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_4_aft" site="structural_viscous_4_aft_site" refsite="structural_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_4_fwd" site="structural_viscous_4_fwd_site" refsite="structural_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_5_aft" site="structural_viscous_5_aft_site" refsite="structural_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_5_fwd" site="structural_viscous_5_fwd_site" refsite="structural_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_6_aft" site="structural_viscous_6_aft_site" refsite="structural_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_6_fwd" site="structural_viscous_6_fwd_site" refsite="structural_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_7_aft" site="structural_viscous_7_aft_site" refsite="structural_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_7_fwd" site="structural_viscous_7_fwd_site" refsite="structural_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_8_aft" site="structural_viscous_8_aft_site" refsite="structural_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_8_fwd" site="structural_viscous_8_fwd_site" refsite="structural_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_9_aft" site="structural_viscous_9_aft_site" refsite="structural_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_9_fwd" site="structural_viscous_9_fwd_site" refsite="structural_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_10_aft" site="structural_viscous_10_aft_site" refsite="structural_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_10_fwd" site="structural_viscous_10_fwd_site" refsite="structural_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_11_aft" site="structural_viscous_11_aft_site" refsite="structural_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_11_fwd" site="structural_viscous_11_fwd_site" refsite="structural_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_12_aft" site="structural_viscous_12_aft_site" refsite="structural_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_12_fwd" site="structural_viscous_12_fwd_site" refsite="structural_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_13_aft" site="structural_viscous_13_aft_site" refsite="structural_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_13_fwd" site="structural_viscous_13_fwd_site" refsite="structural_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_14_aft" site="structural_viscous_14_aft_site" refsite="structural_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_14_fwd" site="structural_viscous_14_fwd_site" refsite="structural_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_15_aft" site="structural_viscous_15_aft_site" refsite="structural_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_15_fwd" site="structural_viscous_15_fwd_site" refsite="structural_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_16_aft" site="structural_viscous_16_aft_site" refsite="structural_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_16_fwd" site="structural_viscous_16_fwd_site" refsite="structural_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_17_aft" site="structural_viscous_17_aft_site" refsite="structural_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_17_fwd" site="structural_viscous_17_fwd_site" refsite="structural_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_18_aft" site="structural_viscous_18_aft_site" refsite="structural_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_18_fwd" site="structural_viscous_18_fwd_site" refsite="structural_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_19_aft" site="structural_viscous_19_aft_site" refsite="structural_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="structural_viscous_19_fwd" site="structural_viscous_19_fwd_site" refsite="structural_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -1.93582"/>
+    <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="hydrodynamic_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="hydrodynamic_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="hydrodynamic_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="hydrodynamic_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="hydrodynamic_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="hydrodynamic_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="hydrodynamic_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="hydrodynamic_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_4_aft" site="hydrodynamic_viscous_4_aft_site" refsite="hydrodynamic_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_4_fwd" site="hydrodynamic_viscous_4_fwd_site" refsite="hydrodynamic_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_5_aft" site="hydrodynamic_viscous_5_aft_site" refsite="hydrodynamic_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_5_fwd" site="hydrodynamic_viscous_5_fwd_site" refsite="hydrodynamic_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_6_aft" site="hydrodynamic_viscous_6_aft_site" refsite="hydrodynamic_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_6_fwd" site="hydrodynamic_viscous_6_fwd_site" refsite="hydrodynamic_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_7_aft" site="hydrodynamic_viscous_7_aft_site" refsite="hydrodynamic_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_7_fwd" site="hydrodynamic_viscous_7_fwd_site" refsite="hydrodynamic_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_8_aft" site="hydrodynamic_viscous_8_aft_site" refsite="hydrodynamic_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_8_fwd" site="hydrodynamic_viscous_8_fwd_site" refsite="hydrodynamic_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_9_aft" site="hydrodynamic_viscous_9_aft_site" refsite="hydrodynamic_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_9_fwd" site="hydrodynamic_viscous_9_fwd_site" refsite="hydrodynamic_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_10_aft" site="hydrodynamic_viscous_10_aft_site" refsite="hydrodynamic_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_10_fwd" site="hydrodynamic_viscous_10_fwd_site" refsite="hydrodynamic_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_11_aft" site="hydrodynamic_viscous_11_aft_site" refsite="hydrodynamic_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_11_fwd" site="hydrodynamic_viscous_11_fwd_site" refsite="hydrodynamic_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_12_aft" site="hydrodynamic_viscous_12_aft_site" refsite="hydrodynamic_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_12_fwd" site="hydrodynamic_viscous_12_fwd_site" refsite="hydrodynamic_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_13_aft" site="hydrodynamic_viscous_13_aft_site" refsite="hydrodynamic_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_13_fwd" site="hydrodynamic_viscous_13_fwd_site" refsite="hydrodynamic_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_14_aft" site="hydrodynamic_viscous_14_aft_site" refsite="hydrodynamic_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_14_fwd" site="hydrodynamic_viscous_14_fwd_site" refsite="hydrodynamic_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_15_aft" site="hydrodynamic_viscous_15_aft_site" refsite="hydrodynamic_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_15_fwd" site="hydrodynamic_viscous_15_fwd_site" refsite="hydrodynamic_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="hydrodynamic_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="hydrodynamic_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="hydrodynamic_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="hydrodynamic_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="hydrodynamic_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="hydrodynamic_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="hydrodynamic_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
+    <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="hydrodynamic_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.25971"/>
   </actuator>
 
   <sensor>
@@ -589,4 +585,7 @@
     <jointpos joint="bend_18" name="bend_18_angle"/>
     <jointvel joint="bend_18" name="bend_18_rate"/>
   </sensor>
+  <keyframe>
+    <key name="rest" qpos="-5.888855096551056e-07 -6.729656409724468e-16 1.0918887499991844e-16 1.0636150325427934e-16 8.93634273672532e-17 9.821654390258452e-17 1.1348314707288364e-16 8.003371907999764e-17 7.345526847223242e-17 2.5522192680883084e-17 3.4586939265698374e-17 5.743629582503502e-18 3.406561044386269e-17 3.115142746322734e-17 2.419376971897939e-17 7.97606832270145e-18 5.456473133545707e-18 3.8352946285670985e-18 4.051574283966142e-20 7.944066354386369e-19 -1.2620778065325425e-19"/>
+  </keyframe>
 </mujoco>

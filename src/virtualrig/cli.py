@@ -62,10 +62,18 @@ def _parser() -> argparse.ArgumentParser:
                                "command that takes one also takes its name, e.g. 'virtualrig run "
                                "cort-full-scale' or 'virtualrig modes c6-s-85a'.")
 
-    p = sub.add_parser("build", help="write the MJCF of a hull",
-                       description="Build the segmented MuJoCo model of a hull and write it as MJCF, "
-                                   "loadable in MuJoCo's own viewer.")
+    p = sub.add_parser("build", help="write the MJCF of a hull or of a scenario's run model",
+                       description="Build the segmented MuJoCo model of a hull (or, with --scenario, the model a "
+                                   "scenario's run is measured on: exciters, instruments, cargo, weights, water and "
+                                   "time step) and write it as MJCF in MuJoCo Menagerie's layout: FILE.xml and "
+                                   "scene_FILE.xml beside it, which includes it. The file carries a keyframe 'rest' "
+                                   "at which it rests (the XML's 6 significant digits move the rest state off q = 0).",
+                       epilog="Example: virtualrig build --scenario cort-model-water -o out/mjcf/cort-model-water.xml; "
+                              "python -m mujoco.viewer --mjcf=out/mjcf/scene_cort-model-water.xml")
     _hull_argument(p)
+    p.add_argument("--scenario", default=None, metavar="SCENARIO",
+                   help="write the run model of this scenario (file or shipped name) instead of a bare hull; "
+                        "the hull options do not apply")
     p.add_argument("-o", "--output", required=True, type=Path, metavar="FILE.xml", help="where to write")
 
     p = sub.add_parser("modes", help="natural modes against beam theory",
@@ -176,7 +184,11 @@ def _parser() -> argparse.ArgumentParser:
     group.add_argument("--rrd", type=Path, metavar="FILE", help="also write a rerun recording")
     group.add_argument("--spawn", action="store_true", help="also open the rerun viewer")
     p.add_argument("--quiet", action="store_true", help="no progress display")
-    p.add_argument("--no-identify", action="store_true", help="skip damping identification")
+    p.add_argument("--no-identify", action="store_true",
+                   help="skip damping identification (run it later with 'virtualrig identify DIR')")
+    p.add_argument("--save-mjcf", action="store_true",
+                   help="also write the MJCF of the models the run was measured on into DIR/mjcf/ (Menagerie "
+                        "layout, with a rest keyframe; see 'virtualrig build')")
 
     p = sub.add_parser("identify", help="identify damping from a saved run or a measured test (no simulation)",
                        description="Run every damping identification method of SSC-306 on a run folder "
@@ -259,12 +271,23 @@ def _load(args):
 
 
 def _cmd_build(args) -> int:
-    from virtualrig.io import write_text_atomic
+    from virtualrig.model.mjcf_export import write_model_files
 
-    hull_model = _load(args)
-    write_text_atomic(args.output, hull_model.xml())
-    print(f"wrote {args.output} ({hull_model.model.nbody - 1} bodies, {hull_model.model.nv} DOF, "
-          f"{hull_model.model.nu} actuators: exciters, ground elements, cargo friction)")
+    if args.scenario is not None:
+        if args.hull is not None or args.rigid or args.added_mass != "inertia" or args.segments != DEFAULT_SEGMENTS:
+            from virtualrig.errors import InputError
+
+            raise InputError("takes the hull, --segments, --rigid and --added-mass from the scenario; give either "
+                             "a hull or --scenario", source="command line", key="--scenario")
+        from virtualrig.api import load_scenario
+        from virtualrig.model.condition_model import run_model
+
+        hull_model = run_model(load_scenario(args.scenario))
+    else:
+        hull_model = _load(args)
+    model_path, scene_path = write_model_files(hull_model, args.output)
+    print(f"wrote {model_path} ({hull_model.model.nbody - 1} bodies, {hull_model.model.nv} DOF, "
+          f"{hull_model.model.nu} actuators: exciters, ground elements, cargo friction) and {scene_path}")
     return 0
 
 
@@ -535,7 +558,7 @@ def _cmd_run(args) -> int:
     scenario = load_scenario(args.scenario if args.scenario is not None else DEFAULT_SCENARIO)
     out = args.out or Path("out") / scenario.name
     doc, ident = run_and_write(scenario, out, _Progress(not args.quiet), rrd=args.rrd, spawn=args.spawn,
-                               identify=not args.no_identify)
+                               identify=not args.no_identify, save_mjcf=args.save_mjcf)
     for line in doc["warnings"]:
         print(f"warning: {line}", file=sys.stderr)
     for event in doc["limits"]:

@@ -25,6 +25,8 @@ MANIFEST = "manifest.json"
 SCHEMA_VERSION = 1
 DATA_FILES = ("results.json", "timeseries.npz", "truth.npz", "measured.nc", "model.json", "frf.nc")
 #: Every output a run writes into its folder; a new run removes those of an earlier one first.
+MJCF_FOLDER = "mjcf"
+"""Where ``run --save-mjcf`` writes the run's models (every ``*.xml`` in it is the run's and in its manifest)."""
 OWNED_OUTPUTS = (*DATA_FILES, "figures/frf.png", "figures/shapes.png", "figures/dwell.png", "figures/decay.png",
                  "figures/damping.png", "figures/decay_fits.png")
 
@@ -67,7 +69,9 @@ def begin_run_folder(out: Path) -> None:
     (out / MANIFEST).unlink(missing_ok=True)
     for name in OWNED_OUTPUTS:
         (out / name).unlink(missing_ok=True)
-    for folder in (out, out / "figures"):
+    for model_file in (out / MJCF_FOLDER).glob("*.xml"):
+        model_file.unlink()
+    for folder in (out, out / "figures", out / MJCF_FOLDER):
         if folder.is_dir():
             for leftover in folder.glob(".*.tmp"):
                 leftover.unlink(missing_ok=True)
@@ -77,9 +81,14 @@ def write_manifest(out: Path, scenario) -> dict:
     """Write ``out/manifest.json`` for the data files now in ``out`` (call it last)."""
     doc = {"schema_version": SCHEMA_VERSION, "run_id": uuid.uuid4().hex, "scenario": scenario.name,
            "scenario_hash": scenario_hash(scenario), "run_key": run_key(scenario), "software": {"virtualrig": VERSION},
-           "files": {name: _file_hash(out / name) for name in DATA_FILES if (out / name).exists()}}
+           "files": {name: _file_hash(out / name) for name in _data_files(out)}}
     write_json_atomic(out / MANIFEST, doc)
     return doc
+
+
+def _data_files(out: Path) -> list[str]:
+    models = sorted(f"{MJCF_FOLDER}/{p.name}" for p in (out / MJCF_FOLDER).glob("*.xml"))
+    return [name for name in DATA_FILES if (out / name).exists()] + models
 
 
 def read_manifest(folder: Path) -> dict | None:

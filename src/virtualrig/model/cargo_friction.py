@@ -101,6 +101,7 @@ def add_friction_elements(spec: mujoco.MjSpec, shares) -> list[FrictionElement]:
         joint = names.cargo_joint(share.cargo_index, share.segment)
         act = spec.add_actuator(name=names.cargo_friction(share.cargo_index, share.segment),
                                 trntype=mujoco.mjtTrn.mjTRN_JOINT, target=joint)
+        act.group = names.HIDDEN_ACTUATOR_GROUP
         act.dyntype = mujoco.mjtDyn.mjDYN_USER
         act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
         act.gainprm[0] = 0.0

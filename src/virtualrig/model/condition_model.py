@@ -221,6 +221,12 @@ def measured_modes(scenario: Scenario, modal: ModalModel) -> list[int]:
     return found
 
 
+def run_model(scenario: Scenario) -> HullModel:
+    """The model a scenario's survey (and, unless the water is evaluated per mode, every phase) runs on, as
+    :func:`virtualrig.rig.experiment.setup_experiment` builds it; without a simulation."""
+    return evaluated_condition(scenario, survey_key(scenario), bem=bem_added_mass(scenario)).hull_model
+
+
 def survey_key(scenario: Scenario) -> int | str:
     """The mode the survey's (single) model is evaluated at: the J-factor's mode, or heave for a rigid hull."""
     return "heave" if scenario.rigid or scenario.water is None else scenario.water.j_factor_nodes - 1

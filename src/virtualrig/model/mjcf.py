@@ -13,7 +13,8 @@ The model is a chain of N rigid segments along x in the vertical (x–z) plane:
 * viscous damping to ground (structural C_v, eq. 2-25, and hydrodynamic) is built the same way, one
   actuator pair per mechanism, so the power each mechanism dissipates can be read apart.
 
-The MjSpec is the source of exact numbers; ``to_xml`` keeps 6 significant digits (docs/design.md).
+The MjSpec is the source of exact numbers; ``to_xml`` keeps 6 significant digits, and
+:mod:`virtualrig.model.mjcf_export` writes files that rest all the same (docs/design.md).
 
 This module is over 500 lines because the builder's steps (segments, cargo, exciters, ground elements,
 instruments) read in the order the model is built, each in a function of its own, in one place.
@@ -173,10 +174,6 @@ class HullModel:
         if sid < 0:
             raise ModelError(f"site '{name}' not in the model")
         return int(sid)
-
-    def xml(self) -> str:
-        """The model as MJCF text (6 significant digits)."""
-        return self.spec.to_xml()
 
     @contextlib.contextmanager
     def callbacks_installed(self):
@@ -544,6 +541,7 @@ def _add_ground_elements(spec: mujoco.MjSpec, seg: SegmentedHull, carried: list[
                                         target=names.ground_site(kind, i, side),
                                         refsite=names.ground_reference(kind, i, side))
                 act.gear = [0, 0, 1, 0, 0, 0]
+                act.group = names.HIDDEN_ACTUATOR_GROUP
                 act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
                 act.gainprm[0] = 0.0
                 act.biastype = mujoco.mjtBias.mjBIAS_AFFINE

@@ -10,6 +10,10 @@ HEAVE_JOINT = "root_heave"
 PITCH_JOINT = "root_pitch"
 WATER_GEOM = "water_surface"
 FLOOR_GEOM = "floor"
+HIDDEN_ACTUATOR_GROUP = 3
+"""The actuator group of the buoyancy springs, the dampers to ground and the cargo friction elements: MuJoCo's
+viewer shows groups 0 to 2 by default (``mjv_defaultOption``), so its control panel lists the exciters alone.
+A group has no effect on the physics."""
 
 SEGMENT_PATTERN = r"segment_(\d+)"
 BEND_PATTERN = r"bend_(\d+)"

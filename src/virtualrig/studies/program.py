@@ -33,7 +33,8 @@ from virtualrig.description.scenario import scenario_from_dict
 from virtualrig.errors import InputError, VirtualrigError
 from virtualrig.identify.pipeline import identify_folder
 from virtualrig.io import write_json_atomic, write_text_atomic
-from virtualrig.manifest import begin_run_folder, read_manifest, run_key, write_manifest
+from virtualrig.manifest import MJCF_FOLDER, begin_run_folder, read_manifest, run_key, write_manifest
+from virtualrig.model.mjcf_export import write_model_files
 from virtualrig.output.figures import write_figures
 from virtualrig.output.program_figures import components_figure, damping_frequency_figure
 from virtualrig.output.results import write_run
@@ -58,20 +59,23 @@ from virtualrig.units import to_si
 
 
 def run_and_write(scenario, out: Path, progress=None, rrd: Path | None = None, spawn: bool = False,
-                  identify: bool = True) -> tuple[dict, dict | None]:
-    """Run one scenario, write its folder (results, time series, truth, figures, optional recording) and
-    identify it.  Returns the results document and the identification (None when skipped)."""
-    return write_and_identify(run_experiment(scenario, progress), out, rrd=rrd, spawn=spawn, identify=identify)
+                  identify: bool = True, save_mjcf: bool = False) -> tuple[dict, dict | None]:
+    """Run one scenario, write its folder (results, time series, truth, figures, optional recording and MJCF)
+    and identify it.  Returns the results document and the identification (None when skipped)."""
+    return write_and_identify(run_experiment(scenario, progress), out, rrd=rrd, spawn=spawn, identify=identify,
+                              save_mjcf=save_mjcf)
 
 
 def write_and_identify(exp: Experiment, out: Path, *, rrd: Path | None = None, spawn: bool = False,
-                       identify: bool = True) -> tuple[dict, dict | None]:
-    """Write a finished run's folder (results, time series, truth, figures, optional recording) and identify
-    it from the files.  Returns the results document and the identification (None when skipped)."""
+                       identify: bool = True, save_mjcf: bool = False) -> tuple[dict, dict | None]:
+    """Write a finished run's folder (results, time series, truth, figures, optional recording and MJCF) and
+    identify it from the files.  Returns the results document and the identification (None when skipped)."""
     scenario = exp.scenario
     begin_run_folder(out)  # the folder is visibly incomplete (no manifest) until the end
     doc = write_run(exp, out)
     write_figures(exp, out)
+    if save_mjcf:
+        write_run_models(exp, out / MJCF_FOLDER)
     if rrd is not None or spawn:
         from virtualrig.output.recording import record
 
@@ -81,6 +85,21 @@ def write_and_identify(exp: Experiment, out: Path, *, rrd: Path | None = None, s
         ident = identify_folder(out)
     write_manifest(out, scenario)
     return doc, ident
+
+
+def write_run_models(exp: Experiment, folder: Path) -> list[Path]:
+    """The MJCF of every model the run was measured on (:mod:`virtualrig.model.mjcf_export`): ``NAME.xml`` for
+    the survey's (and, with one model, every phase's), ``NAME_mode_K.xml`` for each mode's own where the water is
+    evaluated per mode, each with its ``scene_*.xml``."""
+    name = exp.scenario.name
+    models = {name: exp.main.hull_model}
+    for key, mode_model in exp.mode_models.items():
+        if mode_model.hull_model is not exp.main.hull_model:
+            models[f"{name}_mode_{key}"] = mode_model.hull_model
+    written = []
+    for stem, hull_model in models.items():
+        written.extend(write_model_files(hull_model, folder / f"{stem}.xml"))
+    return written
 
 
 def _run_condition(payload: tuple) -> dict:
