@@ -2,7 +2,7 @@
 
 The stages, lowest first (a module may import from its own stage and any below it)::
 
-    base (errors, constants, units, io, paths, spectral, manifest) → description → physics → condition → model
+    base (errors, constants, units, io, paths, spectral, manifest, progress) → description → physics → condition → model
       → excitation → rig → identify → output → studies → api, cli
 
 ``description``, ``physics`` and ``identify`` never import mujoco or rerun (they run on real data and in
@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[1] / "src" / "virtualrig"
 
 STAGES = ["base", "description", "physics", "condition", "model", "excitation", "rig", "identify", "output",
           "studies", "top"]
-BASE = {"errors", "constants", "units", "plausibility", "io", "paths", "spectral", "manifest", "version"}
+BASE = {"errors", "constants", "units", "plausibility", "io", "paths", "spectral", "manifest", "version", "progress"}
 PURE = ("description", "physics", "identify")
 LONG_MODULE = 500
 

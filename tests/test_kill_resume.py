@@ -112,5 +112,6 @@ def test_a_programme_killed_after_its_first_condition_resumes_with_only_the_rest
     _, err = resumed.communicate(timeout=600)
     assert resumed.returncode == 0, err
     assert "condition first: reusing" in err and "1 condition(s) to run" in err
+    assert "condition second: mode 1: 100 %" in err  # the worker's phases, named by their condition
     assert json.loads((first / MANIFEST).read_text())["run_id"] == run_id  # not recomputed
     assert _complete_or_visibly_incomplete(second) == "complete"

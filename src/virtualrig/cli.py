@@ -8,7 +8,9 @@ command runs, so that ``--help`` and the light commands start fast).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import logging
 import os
 import re
 import signal
@@ -17,7 +19,9 @@ from pathlib import Path
 
 from virtualrig.constants import DEFAULT_SEGMENTS, MAX_SEGMENTS, MIN_SEGMENTS
 from virtualrig.errors import VirtualrigError
+from virtualrig.io import json_default
 
+LOG = logging.getLogger("virtualrig.cli")
 DEFAULT_HULL = "cort"
 DEFAULT_SCENARIO = "cort-model-air"
 
@@ -47,6 +51,17 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
+def _common_options() -> argparse.ArgumentParser:
+    """-v and -q, on every command."""
+    common = argparse.ArgumentParser(add_help=False)
+    group = common.add_mutually_exclusive_group()
+    group.add_argument("-v", "--verbose", action="store_true",
+                       help="also log the model builds, each phase's settings and timings")
+    group.add_argument("-q", "--quiet", action="store_true",
+                       help="warnings and errors only: no progress, no log lines, no summary table")
+    return common
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="virtualrig",
@@ -56,13 +71,17 @@ def _parser() -> argparse.ArgumentParser:
         epilog="Example: virtualrig modes scenarios/hulls/c6-s-85a.toml --segments 40 --json")
     parser.add_argument("--version", action="version", version=f"virtualrig {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    common = _common_options()
 
-    sub.add_parser("scenarios", help="list the shipped scenarios, programmes and hulls (usable by name)",
+    def command(name: str, **settings) -> argparse.ArgumentParser:
+        return sub.add_parser(name, parents=[common], **settings)
+
+    command("scenarios", help="list the shipped scenarios, programmes and hulls (usable by name)",
                    description="The scenarios, programmes and hull files that ship with virtualrig. Every "
                                "command that takes one also takes its name, e.g. 'virtualrig run "
                                "cort-full-scale' or 'virtualrig modes c6-s-85a'.")
 
-    p = sub.add_parser("build", help="write the MJCF of a hull or of a scenario's run model",
+    p = command("build", help="write the MJCF of a hull or of a scenario's run model",
                        description="Build the segmented MuJoCo model of a hull (or, with --scenario, the model a "
                                    "scenario's run is measured on: exciters, instruments, cargo, weights, water and "
                                    "time step) and write it as MJCF in MuJoCo Menagerie's layout: FILE.xml and "
@@ -76,7 +95,7 @@ def _parser() -> argparse.ArgumentParser:
                         "the hull options do not apply")
     p.add_argument("-o", "--output", required=True, type=Path, metavar="FILE.xml", help="where to write")
 
-    p = sub.add_parser("modes", help="natural modes against beam theory",
+    p = command("modes", help="natural modes against beam theory",
                        description="Linearise the MuJoCo model of a hull and list its natural modes: "
                                    "frequency, kind, modal mass and damping, with the continuous beam "
                                    "(uniform hulls) and published and empirical 2-node estimates beside.")
@@ -84,7 +103,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--modes", type=int, default=12, metavar="K", help="how many modes (default 12)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
 
-    p = sub.add_parser("program", help="run a test programme: conditions in parallel, damping separated",
+    p = command("program", help="run a test programme: conditions in parallel, damping separated",
                        description="Run every condition of a programme file (scenarios/programs/*.toml) through the "
                                    "survey-dwell-decay sequence in parallel processes, identify each, separate "
                                    "structural, hydrodynamic, cargo and forward-speed damping by comparing conditions "
@@ -96,8 +115,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, default=None, metavar="N", help="processes (default: the file's, 2)")
     p.add_argument("--reuse", action="store_true",
                    help="keep conditions already run in DIR (same scenario name, identified); re-separate only")
+    p.add_argument("--json", action="store_true", help="print program.json's document instead of the summary")
 
-    p = sub.add_parser("speed-sweep", help="frequency and damping against Froude number (eq. 2-2)",
+    p = command("speed-sweep", help="frequency and damping against Froude number (eq. 2-2)",
                        description="The analytical forward-speed investigation of SSC-306 section 3.1: the hull in "
                                    "water with the strip-theory speed terms (gyroscopic, transom, speed stiffness), "
                                    "its exact complex modes at each Froude number.")
@@ -109,7 +129,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--modes", type=int, default=5, metavar="K", help="flexible modes (default 5)")
     p.add_argument("--out", type=Path, default=None, metavar="DIR", help="write speed_sweep.json and a figure here")
 
-    p = sub.add_parser("water", help="what the water does to each mode of a condition (no run)",
+    p = command("water", help="what the water does to each mode of a condition (no run)",
                        description="For a scenario in water: each mode's own model (radiation coefficients at its "
                                    "frequency, its J-factor), the wave and viscous shares of its damping, Townsin's "
                                    "J beside the BEM's, and the midship section's added mass and wave damping over "
@@ -119,7 +139,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--bem", action="store_true", help="also compute the BEM J-factors (needs the bem extra)")
     p.add_argument("--out", type=Path, default=None, metavar="DIR", help="write water.json and water.png here")
 
-    p = sub.add_parser("size-exciter", help="size an electrohydraulic exciter (eqs. 3-8 to 3-11)",
+    p = command("size-exciter", help="size an electrohydraulic exciter (eqs. 3-8 to 3-11)",
                        description="Size an electrohydraulic moving-mass exciter by SSC-306 section 3.7.3.2: "
                                    "moving weight, piston area, servo-valve and supply flows. Values take units.",
                        epilog='Example (the seed\'s CORT case): virtualrig size-exciter --force "20 kip" '
@@ -130,7 +150,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--pressure", default="3000 psi", help="hydraulic pressure (default 3000 psi)")
     p.add_argument("--json", action="store_true", help="print JSON (SI units) instead of a table")
 
-    p = sub.add_parser("plan", help="mode-tuned exciter forces for one mode (eq. 3-6)",
+    p = command("plan", help="mode-tuned exciter forces for one mode (eq. 3-6)",
                        description="Place and phase exciters so that only one mode responds (SSC-306 section "
                                    "3.4.4): the target mode gets the modal force, the K-1 nearest modes none. "
                                    "Reports forces, strokes, limits and the modal purity.",
@@ -158,7 +178,7 @@ def _parser() -> argparse.ArgumentParser:
                         "(as 'virtualrig stations' does)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
 
-    p = sub.add_parser("stations", help="instrument stations that observe every target mode",
+    p = command("stations", help="instrument stations that observe every target mode",
                        description="Choose accelerometer and displacement stations for the target modes: effective "
                                    "independence (Kammer), then exchanges that raise the smallest observability (the "
                                    "largest deflection at the stations over the mode's peak) while the target shapes "
@@ -171,7 +191,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--allowed", help="ranges where stations may stand, 'a:b,c:d' in m")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
 
-    p = sub.add_parser("run", help="run a scenario: survey, dwells, decays",
+    p = command("run", help="run a scenario: survey, dwells, decays",
                        description="Run the SSC-306 measurement sequence of a scenario on the MuJoCo model: "
                                    "frequency survey, steady-state dwell on each mode, stop and free decay. "
                                    "Writes results.json, timeseries.npz (measured channels), truth.npz (ground "
@@ -183,14 +203,15 @@ def _parser() -> argparse.ArgumentParser:
     group = p.add_mutually_exclusive_group()
     group.add_argument("--rrd", type=Path, metavar="FILE", help="also write a rerun recording")
     group.add_argument("--spawn", action="store_true", help="also open the rerun viewer")
-    p.add_argument("--quiet", action="store_true", help="no progress display")
     p.add_argument("--no-identify", action="store_true",
                    help="skip damping identification (run it later with 'virtualrig identify DIR')")
+    p.add_argument("--json", action="store_true",
+                   help="print a JSON summary (survey, dwells, warnings, limits, identification) instead of the table")
     p.add_argument("--save-mjcf", action="store_true",
                    help="also write the MJCF of the models the run was measured on into DIR/mjcf/ (Menagerie "
                         "layout, with a rest keyframe; see 'virtualrig build')")
 
-    p = sub.add_parser("identify", help="identify damping from a saved run or a measured test (no simulation)",
+    p = command("identify", help="identify damping from a saved run or a measured test (no simulation)",
                        description="Run every damping identification method of SSC-306 on a run folder "
                                    "(results.json, timeseries.npz) or a measured-test folder (measured.nc, written by "
                                    "'virtualrig import' or 'export --format netcdf', with model.json where the test "
@@ -207,9 +228,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--shape-uncertainty", type=float, default=None, metavar="E",
                    help="relative rms error of the model's mode shapes, carried into every modal-filtered "
                         "interval (default: the test's stated one, else 0.03)")
-    p.add_argument("--quiet", action="store_true", help="no table")
+    p.add_argument("--json", action="store_true", help="print the identification document instead of the table")
 
-    p = sub.add_parser("export", help="export a run or measured test: UFF 58, netCDF or CSV",
+    p = command("export", help="export a run or measured test: UFF 58, netCDF or CSV",
                        description="Write a run folder's or measured-test folder's time histories (every channel, "
                                    "every phase), the survey's FRFs with their Welch-averaged coherence, the station "
                                    "geometry with node numbers and the identified modal parameters, in a format "
@@ -219,7 +240,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--format", required=True, choices=("uff58", "netcdf", "csv"), help="what to write")
     p.add_argument("--out", type=Path, default=None, metavar="DIR", help="output folder (default FOLDER/export-FORMAT)")
 
-    p = sub.add_parser("import", help="build a measured-test folder from UFF 58 or CSV files and a layout file",
+    p = command("import", help="build a measured-test folder from UFF 58 or CSV files and a layout file",
                        description="Read time histories from UFF 58 (function type 1) or CSV files; the layout file "
                                    "(TOML) says which channel is which (kind, station, unit, exciter) and where each "
                                    "phase lies (survey, dwells, decays). Writes measured.nc (and model.json with "
@@ -230,7 +251,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--model", type=Path, default=None, metavar="FILE",
                    help="also write the test article's model: a model file or a scenario file")
 
-    p = sub.add_parser("campaign", help="many rehearsals over a design of factors, on Dask, resumable",
+    p = command("campaign", help="many rehearsals over a design of factors, on Dask, resumable",
                        description="Run a campaign file: a base scenario, its factors (any scenario key) and a design "
                                    "(factorial, Latin hypercube, Monte Carlo, with noise replications), each run keyed "
                                    "by the content hash of its resolved scenario and the software version, on a local "
@@ -244,9 +265,8 @@ def _parser() -> argparse.ArgumentParser:
     group.add_argument("--scheduler", default=None, metavar="ADDRESS",
                        help="an existing Dask scheduler to run on (tcp://host:8786)")
     p.add_argument("--resume", action="store_true", help="reuse the stored runs whose keys match")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
 
-    p = sub.add_parser("coverage", help="how often each method's interval covers the truth (Monte Carlo)",
+    p = command("coverage", help="how often each method's interval covers the truth (Monte Carlo)",
                        description="Run a scenario many times (one noise seed each), give identification the model's "
                                    "shapes with a drawn error, and count how often each method's 95 %% interval holds "
                                    "the exact zeta of the model its measurement saw. Writes coverage.json (every "
@@ -314,7 +334,13 @@ def _cmd_program(args) -> int:
 
     program = load_program(shipped_or_path(args.program, scenarios_dir() / "programs", "programme"))
     out = args.out or Path("out") / program.name
-    doc = run_program(program, out, rrd_dir=args.rrd, workers=args.workers, reuse=args.reuse)
+    doc = run_program(program, out, rrd_dir=args.rrd, workers=args.workers, reuse=args.reuse,
+                      progress=not args.quiet and not args.json)
+    if args.json:
+        print(json.dumps(doc, indent=2, default=json_default))
+        return 0
+    if args.quiet:
+        return 0
     print(program.title)
     for comp in doc["components"]:
         print(f"  {comp['name']}: {comp['verdict']} ({comp['reason']})")
@@ -331,6 +357,8 @@ def _cmd_speed_sweep(args) -> int:
 
     hull = load_hull(args.hull if args.hull is not None else DEFAULT_HULL)
     sweep = speed_sweep(hull, args.froude, args.segments, args.modes)
+    for line in sweep["warnings"]:
+        LOG.warning(line)
     header = "mode      " + "".join(f"  Fn={fn:<5.3g}      " for fn in sweep["froude_number"])
     print(f"{hull.title}: damped frequency (Hz) / zeta (%) against Froude number")
     print(header)
@@ -482,7 +510,7 @@ def _cmd_plan(args) -> int:
     if args.instruments is not None:
         doc["instruments"] = _instrument_stations(hull, args.segments, args.mode, doc, args.instruments)
     for line in doc["warnings"]:
-        print(f"warning: {line}", file=sys.stderr)
+        LOG.warning(line)
     if args.json:
         print(json.dumps(doc, indent=2))
         return 0
@@ -526,46 +554,28 @@ def _instrument_stations(hull, segments: int, mode: int, doc: dict, count: int) 
     return layout | {"modes": labels}
 
 
-class _Progress:
-    """A progress bar on stderr (a line per 10 % when stderr is not a terminal)."""
-
-    def __init__(self, enabled: bool):
-        self.enabled = enabled
-        self.tty = sys.stderr.isatty()
-        self.last: dict[str, int] = {}
-
-    def __call__(self, label: str, done: int, total: int) -> None:
-        if not self.enabled:
-            return
-        share = done / max(total, 1)
-        if self.tty:
-            bar = "#" * int(30 * share)
-            sys.stderr.write(f"\r{label:>10} [{bar:<30}] {100 * share:5.1f}%")
-            if done >= total:
-                sys.stderr.write("\n")
-            sys.stderr.flush()
-        else:
-            tenth = int(10 * share)
-            if tenth > self.last.get(label, -1):
-                self.last[label] = tenth
-                print(f"{label}: {10 * tenth}%", file=sys.stderr)
-
-
 def _cmd_run(args) -> int:
     from virtualrig.api import load_scenario
+    from virtualrig.progress import PhaseProgress
     from virtualrig.studies.program import run_and_write
 
     scenario = load_scenario(args.scenario if args.scenario is not None else DEFAULT_SCENARIO)
     out = args.out or Path("out") / scenario.name
-    doc, ident = run_and_write(scenario, out, _Progress(not args.quiet), rrd=args.rrd, spawn=args.spawn,
-                               identify=not args.no_identify, save_mjcf=args.save_mjcf)
+    shown = PhaseProgress(not args.quiet and not args.json)
+    try:
+        doc, ident = run_and_write(scenario, out, shown, rrd=args.rrd, spawn=args.spawn,
+                                   identify=not args.no_identify, save_mjcf=args.save_mjcf)
+    finally:
+        shown.close()
     for line in doc["warnings"]:
-        print(f"warning: {line}", file=sys.stderr)
+        LOG.warning(line)
     for event in doc["limits"]:
         print(f"LIMIT: {event['phase']}: exciter {event['exciter']} {event['kind']} limit reached at "
               f"t = {event['time_s']:.4g} s (peak {event['peak']:.4g}, limit {event['limit']:.4g}, margin "
               f"{100 * event['margin']:+.1f} %)", file=sys.stderr)
-    if not args.quiet:
+    if args.json:
+        print(json.dumps(_run_summary(scenario, out, doc, ident), indent=2, default=json_default))
+    elif not args.quiet:
         print(f"{scenario.title}")
         print(f"  survey: {len(doc['survey']['modes'])} peaks")
         for m in doc["survey"]["modes"]:
@@ -580,6 +590,13 @@ def _cmd_run(args) -> int:
             _print_identification(ident)
         print(f"wrote {out}/results.json, timeseries.npz, truth.npz and the figures")
     return 0
+
+
+def _run_summary(scenario, out: Path, doc: dict, ident: dict | None) -> dict:
+    """``run --json``: what the table says, as data (SI units; ζ as a fraction)."""
+    return {"scenario": scenario.name, "title": scenario.title, "folder": str(out),
+            "survey": doc["survey"]["modes"], "dwell": doc["dwell"], "warnings": doc["warnings"],
+            "limits": doc["limits"], "identification": ident}
 
 
 def _print_identification(ident: dict) -> None:
@@ -610,7 +627,9 @@ def _cmd_identify(args) -> int:
     from virtualrig.api import identify_folder
 
     ident = identify_folder(args.folder, shape_uncertainty=args.shape_uncertainty, out=args.out, model=args.model)
-    if not args.quiet:
+    if args.json:
+        print(json.dumps(ident, indent=2, default=json_default))
+    elif not args.quiet:
         _print_identification(ident)
         if args.out is not None:
             print(f"wrote {args.out / 'identification.json'} and {args.out}/figures/")
@@ -726,6 +745,34 @@ def _check_options(args) -> None:
         refuse("--output", f"must be a file to write, got the folder {output}")
 
 
+class _LogFormat(logging.Formatter):
+    """Info lines as they are; the others named by level, in the rig's one-line form (``warning: …``)."""
+
+    def format(self, record: logging.LogRecord) -> str:
+        message = record.getMessage()
+        return message if record.levelno == logging.INFO else f"{record.levelname.lower()}: {message}"
+
+
+@contextlib.contextmanager
+def _logging(args):
+    """The ``virtualrig`` loggers to stderr for one command: warnings only with -q, debug with -v."""
+    logger = logging.getLogger("virtualrig")
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(_LogFormat())
+    level = logging.WARNING if getattr(args, "quiet", False) else (
+        logging.DEBUG if getattr(args, "verbose", False) else logging.INFO)
+    previous = logger.level, logger.propagate
+    logger.addHandler(handler)
+    logger.setLevel(level)
+    logger.propagate = False
+    try:
+        yield logger
+    finally:
+        logger.removeHandler(handler)
+        logger.setLevel(previous[0])
+        logger.propagate = previous[1]
+
+
 class _Terminated(Exception):
     """SIGTERM, raised where the process is, so that it unwinds like an interrupt."""
 
@@ -771,7 +818,8 @@ def _main(argv: list[str] | None) -> int:
     previous = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         _check_options(args)
-        return _COMMANDS[args.command](args)
+        with _logging(args):
+            return _COMMANDS[args.command](args)
     except VirtualrigError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

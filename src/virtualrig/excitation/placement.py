@@ -22,6 +22,7 @@ from virtualrig.excitation.plan import (
     ResponseModel,
     default_stations,
     make_plan,
+    measurability_warning,
     station_matrix,
     suppressed_modes,
 )
@@ -254,6 +255,8 @@ def plan_on_hull(hull, mode: int, template, *, n_exciters: int = 3, n_segments: 
     hull_idx = modal.hull_modes
     band = (float(modal.frequency_hz[hull_idx[0]]), float(modal.frequency_hz[hull_idx[min(9, len(hull_idx) - 1)]]))
     warnings = local_resonance_warnings(exciters, band)
+    if (unmeasurable := measurability_warning(plan)) is not None:
+        warnings.append(unmeasurable)
     for k, d in enumerate(plan.demands):
         if d.force_limit <= 0:
             warnings.append(f"exciter {k} at x = {d.x:.4g} m can deliver no force at {plan.omega / (2 * np.pi):.4g} Hz "

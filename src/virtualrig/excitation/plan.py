@@ -30,6 +30,10 @@ PURITY_DEFINITION = ("share of the time-averaged steady-state response energy, E
 MIN_PURITY_MODES = 10
 MIN_PLAN_ZETA = 1e-4
 """Below this damping ratio a resonance is too sharp to dwell on (an undamped model)."""
+MEASURABLE_ACCELERATION = 1e-4
+"""The smallest peak acceleration of the target mode, in m/s² (about 10 µg), that a plan calls measurable: ten
+times the resolution of a good servo accelerometer over a dwell's narrow band (about 1 µg); a judgement, not a
+figure of SSC-306.  Below it the plan is reported with a warning: it drives the mode, but no test could see it."""
 LIMIT_USE = 0.85
 """By default a plan uses at most 85 % of any exciter's force or stroke, leaving room for the start-up."""
 _SINGULAR = 1e10
@@ -206,6 +210,16 @@ class ResponseModel:
         """Modal purity of a response x for the target mode (see the module notes)."""
         shares = self.energy_shares(x)
         return float(shares[int(np.nonzero(self.hull == target)[0][0])])
+
+
+def measurability_warning(plan: ForcePlan) -> str | None:
+    """A warning where the plan's target-mode peak acceleration ω² a is below :data:`MEASURABLE_ACCELERATION`."""
+    acceleration = plan.omega**2 * plan.response_amplitude
+    if acceleration >= MEASURABLE_ACCELERATION:
+        return None
+    return (f"mode {plan.mode} would respond with {acceleration:.3g} m/s² at its peak ({plan.response_amplitude:.3g} m, "
+            f"largest force {np.max(np.abs(plan.forces)):.3g} N): below {MEASURABLE_ACCELERATION:g} m/s² (about 10 µg) "
+            "no accelerometer would measure it; use stronger exciters")
 
 
 def _limits(exciter, frequency_hz: float) -> tuple[float, float]:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import logging
+import time
 from pathlib import Path
 
 import numpy as np
@@ -43,6 +45,8 @@ from virtualrig.identify.survey_shapes import mass_normalised, survey_shape_mode
 from virtualrig.identify.uncertainty import ShapeDraws, check_shape_uncertainty
 from virtualrig.io import write_json_atomic
 from virtualrig.manifest import read_manifest, refresh_manifest
+
+LOG = logging.getLogger(__name__)
 
 SURVEY_SHAPES = "survey"
 """The model argument that asks for the survey's operating shapes in place of a model."""
@@ -327,9 +331,13 @@ def identify_folder(folder, shape_uncertainty: float | None = None, out=None, mo
         folder's.
     """
     folder = Path(folder)
+    started = time.perf_counter()
     manifest = read_manifest(folder) if (folder / "results.json").exists() else None  # mixed runs refused here
     data, kind = load_test(folder, model)
+    LOG.info(f"identification of {folder} ({'a run folder' if kind == 'run' else 'a measured test'}): "
+             f"{len(data.phases)} phase(s), {len(data.channels)} channel(s)")
     ident = identify_run(data, shape_uncertainty)
+    LOG.debug(f"identification: {time.perf_counter() - started:.1f} s")
     traces = ident.pop("_decay_traces")
     target = folder if out is None else Path(out)
     if ident["modes"] or ident["rigid_body"]:

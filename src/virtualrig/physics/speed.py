@@ -29,6 +29,20 @@ import numpy as np
 
 from virtualrig.description.lines import LineProperty
 
+STRIP_THEORY_FROUDE_LIMIT = 0.4
+"""The Froude number above which the strip-theory speed terms are not to be trusted.  Strip theory is a
+slender-body theory of moderate speed (Salvesen, Tuck & Faltinsen 1970); it is commonly held usable up to about
+Fn = 0.4 and not for high-speed craft, whose flow (dynamic lift, transom and bow waves) it leaves out."""
+
+
+def speed_validity_warning(froude_number: float) -> str | None:
+    """A warning where ``froude_number`` is beyond :data:`STRIP_THEORY_FROUDE_LIMIT`, else None."""
+    if froude_number <= STRIP_THEORY_FROUDE_LIMIT:
+        return None
+    return (f"Froude number {froude_number:.3g} is beyond strip theory's range (up to about "
+            f"{STRIP_THEORY_FROUDE_LIMIT:g}, Salvesen, Tuck & Faltinsen 1970): the eq. 2-2 speed terms there are an "
+            "extrapolation, not a prediction")
+
 
 def strip_speed_matrices(speed: float, edges: np.ndarray, centres: np.ndarray, added_mass: LineProperty,
                          hydrodynamic_damping: LineProperty, jac_w: np.ndarray, jac_slope: np.ndarray

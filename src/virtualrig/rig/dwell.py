@@ -44,6 +44,47 @@ def prepare_mode_model(exp: Experiment, key: int | str) -> None:
     exp.warnings.extend(exp.mode_models[key].accuracy_warnings)
 
 
+class SequenceProgress:
+    """One progress display, in integration steps, for runs whose total is known only as they go (a dwell
+    ends when it is steady): each run reports through :meth:`part`, which adds the steps expected after it.
+
+    Parameters
+    ----------
+    progress
+        ``progress(done, total)`` or None.
+    """
+
+    def __init__(self, progress):
+        self.progress = progress
+        self.done = 0
+
+    def part(self, expected_after: int):
+        """A ``progress(done, total)`` callable for the next run, with ``expected_after`` steps still to come
+        after it (None where there is no display).  Call :meth:`advance` with the run's steps when it ends."""
+        if self.progress is None:
+            return None
+        offset = self.done
+        return lambda done, total: self.progress(offset + done, offset + total + max(0, int(expected_after)))
+
+    def advance(self, steps: int) -> None:
+        self.done += int(steps)
+
+
+def build_up_estimate(zeta: float, omega: float, rise: float, tolerance: float) -> float:
+    """The time a dwell takes to come within ``tolerance`` of its steady amplitude, in s: the ramp ``rise`` (s)
+    and then ln(1/tolerance)/(ζω) (the build-up of a mode of damping ratio ζ at ω rad/s left to come decays as
+    e^(−ζωt)); a progress estimate, not a rule of the dwell."""
+    return rise + np.log(1.0 / tolerance) / (max(zeta, 1e-6) * omega)
+
+
+def decay_duration(exp: Experiment, f_dwell: float) -> float:
+    """The free decay's length after a dwell at ``f_dwell`` (Hz), in s: ``decay_cycles`` periods, at most
+    ``decay_max_duration``."""
+    sc = exp.scenario
+    period = 2 * np.pi / (2 * np.pi * f_dwell)  # as the dwell's own period, to the last bit
+    return min(sc.sequence.decay_cycles * period, sc.sequence.decay_max_duration or np.inf)
+
+
 def run_dwell_and_decay(exp: Experiment, mode: int, index: int, progress=None) -> tuple[Phase, Phase]:
     """Dwell on one flexible mode until steady, record, stop at a turning point, record the decay.
 
@@ -75,9 +116,13 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
                           coefficients=tracking_coefficients(hm, lin, plan.forces, omega))
     recorder = PhaseRecorder(bench)
     chain = SensorChain(hm, exp.sample_rate)
-    trajs, state, done, steady_at = _build_up_and_record(exp, bench, recorder, chain, command, plan, mode, progress)
+    shown = SequenceProgress(progress)
+    decay_steps = int(round(decay_duration(exp, f_survey) / dt))
+    trajs, state, done, steady_at = _build_up_and_record(exp, bench, recorder, chain, command, plan, mode, shown,
+                                                         decay_steps)
     state, done, first_hold, hold_positions = _stop_at_turning_points(exp, bench, recorder, chain, command, trajs,
                                                                       state, done)
+    shown.advance(done - shown.done)
     t_stop = done * dt
     t_first_hold = first_hold * dt
     dwell_traj = join_trajectories(trajs)
@@ -91,7 +136,7 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
     dwell = make_phase(exp, bench, f"dwell_{mode}", "dwell", mode, chain, dwell_traj, 0.0,
                        chain.limit_events(), info, 2 * index + 1)
     decay = _decay_after_stop(exp, bench, recorder, mode, index, state, t_stop, f_survey, hold_positions, done,
-                              progress)
+                              shown.part(0))
     exp.phases += [dwell, decay]
     return dwell, decay
 
@@ -112,11 +157,12 @@ def _dwell_plan(exp: Experiment, bench: ModeModel, mode: int):
 
 
 def _build_up_and_record(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder, chain: SensorChain,
-                         command: SineCommand, plan, mode: int, progress):
+                         command: SineCommand, plan, mode: int, shown: SequenceProgress, decay_steps: int):
     """Drive the dwell from rest in chunks of four cycles until less than the scenario's tolerance of the
     build-up remains (:func:`steady_remaining` on the strongest accelerometer's cycle amplitudes), then record
     ``dwell_record_cycles`` more.  Returns the trajectories, the final state, the steps done and the time the
-    steady state was reached (None, with a warning, if it never was)."""
+    steady state was reached (None, with a warning, if it never was).  ``shown`` gets each chunk with the
+    steps expected after it (the build-up's estimate, the record and ``decay_steps``)."""
     sc, hm = exp.scenario, bench.hull_model
     omega = command.omega
     period = 2 * np.pi / omega
@@ -129,11 +175,15 @@ def _build_up_and_record(exp: Experiment, bench: ModeModel, recorder: PhaseRecor
     done, steady_at, amplitudes = 0, None, []
     acc = [i for i, c in enumerate(exp.channels) if c.kind == "acc"]
     record_steps = int(np.ceil(sc.sequence.dwell_record_cycles * period / dt))
+    build_steps = int(min(max_duration, build_up_estimate(zeta, omega, command.rise, sc.sequence.dwell_tolerance))
+                      / dt)
     while done * dt < max_duration:
         steps = chunk if steady_at is None else record_steps
         start_step = done
+        after = (max(0, build_steps - done - steps) + record_steps if steady_at is None else 0) + decay_steps
         traj, state = recorder.run(lambda s, k0=start_step: command.controls(hm, (s + k0 + 0.5) * dt),
-                                   steps, state, chain, progress)
+                                   steps, state, chain, shown.part(after))
+        shown.advance(steps)
         trajs.append(traj)
         done += steps
         if steady_at is not None:
@@ -209,17 +259,16 @@ def _decay_after_stop(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder
                       progress) -> Phase:
     """The free decay after a dwell at ``f_dwell`` (Hz): the moving masses held where they stopped, no
     command, ``decay_cycles`` periods."""
-    sc, hm = exp.scenario, bench.hull_model
-    period = 2 * np.pi / (2 * np.pi * f_dwell)  # as the dwell's own period, to the last bit
+    hm = bench.hull_model
     dt = hm.model.opt.timestep
     hm.set_exciter_state("held", np.array(hold_positions))  # as the stop left them
-    decay_duration = min(sc.sequence.decay_cycles * period, sc.sequence.decay_max_duration or np.inf)
+    duration = decay_duration(exp, f_dwell)
     chain = SensorChain(hm, exp.sample_rate)
-    nstep = int(round(decay_duration / dt))
+    nstep = int(round(duration / dt))
     traj, state = recorder.run(lambda s: np.zeros((len(s), hm.model.nu)), nstep, state, chain, progress,
                                cadence_offset=dwell_steps)
     decay = make_phase(exp, bench, f"decay_{mode}", "decay", mode, chain, traj, t_stop, chain.limit_events(),
-                       DecayFacts(frequency_hz=f_dwell, duration_s=decay_duration, stop_s=t_stop), 2 * index + 2)
+                       DecayFacts(frequency_hz=f_dwell, duration_s=duration, stop_s=t_stop), 2 * index + 2)
     hm.set_exciter_state("driven")
     return decay
 

@@ -21,15 +21,22 @@ channels; identification may use only the latter.
 
 from __future__ import annotations
 
+import logging
+import time
+
 from virtualrig.constants import SURVEY_MODES
 from virtualrig.description.exciters import local_resonance_warnings
 from virtualrig.description.scenario import Scenario
 from virtualrig.errors import InputError, ModelError, SimulationError
 from virtualrig.model.condition_model import bem_added_mass, evaluated_condition, per_mode_j_check, survey_key
+from virtualrig.physics.speed import speed_validity_warning
 from virtualrig.rig.dwell import run_dwell_and_decay, run_rigid_decay
 from virtualrig.rig.instruments import ANTI_ALIAS_FRACTION, SensorChain, channel_list
 from virtualrig.rig.records import Experiment
 from virtualrig.rig.survey import distinct_frequencies, run_survey
+from virtualrig.units import froude_number
+
+LOG = logging.getLogger(__name__)
 
 
 def setup_experiment(scenario: Scenario) -> Experiment:
@@ -47,11 +54,20 @@ def setup_experiment(scenario: Scenario) -> Experiment:
                          f"rate; got {chain.sample_rate:.4g} Hz", source=scenario.source, key="instruments.sample_rate")
     distinct = distinct_frequencies(modal, SURVEY_MODES)
     warnings = local_resonance_warnings(exciters, (distinct[0][0], distinct[-1][0])) + main.accuracy_warnings
+    if scenario.speed > 0 and (beyond := speed_validity_warning(froude_number(scenario.speed, main.hull.length))):
+        warnings.append(beyond)
     exp = Experiment(scenario=scenario, main=main, channels=channel_list(hull_model), sample_rate=chain.sample_rate,
                      warnings=warnings)
     if scenario.water is not None and (scenario.water.radiation or bem is not None):
         exp.survey_model = main.describe()
     exp.bem = bem
+    model = hull_model.model
+    LOG.info(f"{scenario.name}: {hull_model.n_segments} segments, {model.nv} DOF, time step "
+             f"{1e3 * model.opt.timestep:.4g} ms, {len(hull_model.exciters)} exciter(s), {len(exp.channels)} channels "
+             f"at {exp.sample_rate:.4g} Hz")
+    if main.iterations:
+        LOG.debug(f"{scenario.name}: the water's coefficients took {main.iterations} model build(s) to their "
+                  "frequency fixed point")
     return exp
 
 
@@ -65,24 +81,39 @@ def run_experiment(scenario: Scenario, progress=None) -> Experiment:
     progress
         Optional callable ``progress(label, done_steps, total_steps)`` for a progress display.
     """
+    started = time.perf_counter()
     exp = setup_experiment(scenario)
+    LOG.debug(f"model and modal analysis: {time.perf_counter() - started:.1f} s")
 
     def reporter(label):
         if progress is None:
             return None
         return lambda done, total: progress(label, done, total)
 
+    def timed(what: str, phase_started: float) -> None:
+        LOG.debug(f"{what}: {time.perf_counter() - phase_started:.1f} s")
+
+    phase_started = time.perf_counter()
+    LOG.info("survey: swept sine from one exciter")
     run_survey(exp, reporter("survey"))
+    timed("survey", phase_started)
     if scenario.rigid:
         # A rigid hull has no flexible modes to dwell on: its heave and pitch are measured by free decays.
         for index, n in enumerate(n for n in exp.modal.hull_modes if exp.modal.kinds[n] in ("heave", "pitch")):
+            phase_started = time.perf_counter()
+            LOG.info(f"{exp.modal.label(n)}: free decay")
             run_rigid_decay(exp, int(n), index, reporter(exp.modal.label(n)))
+            timed(f"{exp.modal.label(n)} decay", phase_started)
         return exp
     for index, mode in enumerate(scenario.sequence.dwell_modes):
         try:
             exp.modal_driven.flexible_index(mode)
         except ModelError as exc:
             raise SimulationError(f"{scenario.source}: dwell mode {mode} is not in the model: {exc}") from None
+        phase_started = time.perf_counter()
+        LOG.info(f"mode {mode} ({exp.modal_driven.label(exp.modal_driven.flexible_index(mode))}): dwell, stop and "
+                 "free decay")
         run_dwell_and_decay(exp, mode, index, reporter(f"mode {mode}"))
+        timed(f"mode {mode} dwell and decay", phase_started)
     exp.water_j_check = per_mode_j_check(scenario)
     return exp

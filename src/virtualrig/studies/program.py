@@ -22,7 +22,7 @@ folder per condition in ``conditions/``.
 from __future__ import annotations
 
 import json
-import sys
+import logging
 import time
 from concurrent.futures import as_completed
 from pathlib import Path
@@ -38,6 +38,7 @@ from virtualrig.model.mjcf_export import write_model_files
 from virtualrig.output.figures import write_figures
 from virtualrig.output.program_figures import components_figure, damping_frequency_figure
 from virtualrig.output.results import write_run
+from virtualrig.progress import PhaseProgress
 from virtualrig.rig.experiment import run_experiment
 from virtualrig.rig.records import Experiment
 from virtualrig.studies.pool import worker_pool
@@ -56,6 +57,9 @@ from virtualrig.units import to_si
 
 # ---------------------------------------------------------------------------------------------------------
 # Running
+
+
+LOG = logging.getLogger(__name__)
 
 
 def run_and_write(scenario, out: Path, progress=None, rrd: Path | None = None, spawn: bool = False,
@@ -103,16 +107,18 @@ def write_run_models(exp: Experiment, folder: Path) -> list[Path]:
 
 
 def _run_condition(payload: tuple) -> dict:
-    """Worker process: one condition, start to finish."""
-    doc, source, base_dir, out, rrd = payload
+    """Worker process: one condition, start to finish; its phases' progress as lines on stderr, each named by
+    the condition (several workers write at once)."""
+    doc, source, base_dir, out, rrd, name, show = payload
     started = time.perf_counter()
     scenario = scenario_from_dict(doc, source=source, base_dir=base_dir)
-    results, ident = run_and_write(scenario, Path(out), rrd=None if rrd is None else Path(rrd))
+    progress = PhaseProgress(show, prefix=f"  condition {name}: ", bars=False)
+    results, ident = run_and_write(scenario, Path(out), progress, rrd=None if rrd is None else Path(rrd))
     return {"results": results, "identification": ident, "wall_s": time.perf_counter() - started}
 
 
 def run_program(program: Program, out: str | Path, *, rrd_dir: str | Path | None = None, workers: int | None = None,
-                log=None, reuse: bool = False) -> dict:
+                log=None, reuse: bool = False, progress: bool = True) -> dict:
     """Run every condition (in parallel processes), separate the components and write the report.
 
     Parameters
@@ -126,23 +132,25 @@ def run_program(program: Program, out: str | Path, *, rrd_dir: str | Path | None
     workers
         Processes (default: the programme's ``workers``).
     log
-        Callable taking a line of progress (default: print to stderr).
+        Callable taking a line of progress (default: the ``virtualrig.studies.program`` logger, at info).
+    progress
+        Each running condition's phases as lines on stderr with the time left (a tenth at a time).
     reuse
         Keep a condition's existing run folder (results.json with its identification, from the same
         scenario) instead of running it again: re-separate and re-report only.
     """
-    log = log or (lambda line: print(line, file=sys.stderr, flush=True))
+    log = log or LOG.info
     out = Path(out)
     (out / "conditions").mkdir(parents=True, exist_ok=True)
     payloads = {}
     for c in program.conditions:
         rrd = None if rrd_dir is None else str(Path(rrd_dir) / f"{c.name}.rrd")
         payloads[c.name] = (condition_document(program.base, c), f"{program.source} [condition {c.name}]",
-                            program.base_dir, str(out / "conditions" / c.name), rrd)
+                            program.base_dir, str(out / "conditions" / c.name), rrd, c.name, progress)
     runs: dict[str, dict] = {}
     if reuse:
         for name in list(payloads):
-            document, source, base_dir, folder, _ = payloads[name]
+            document, source, base_dir, folder, *_ = payloads[name]
             previous = _saved_run(Path(folder), scenario_from_dict(document, source=source, base_dir=base_dir))
             if previous is not None:
                 runs[name] = previous

@@ -9,6 +9,7 @@ from virtualrig.constants import DEFAULT_SEGMENTS
 from virtualrig.errors import ModelError
 from virtualrig.model.assembly import build
 from virtualrig.model.modal import modal_analysis
+from virtualrig.physics.speed import speed_validity_warning
 from virtualrig.units import speed_from_froude
 
 
@@ -32,9 +33,12 @@ def speed_sweep(hull, froude_numbers, n_segments: int = DEFAULT_SEGMENTS, modes:
     dict
         ``{"froude_number": [...], "speed_m_s": [...], "modes": [{"mode", "label", "frequency_hz": [...],
         "zeta": [...], "zeta_forward_speed": [...]}]}``: frequency is the damped one, |λ|√(1 − ζ²)/2π, and ζ
-        the exact complex-mode value; ``zeta_forward_speed`` is the uncoupled share of the transom term.
+        the exact complex-mode value; ``zeta_forward_speed`` is the uncoupled share of the transom term;
+        ``warnings`` names the Froude numbers beyond strip theory's range
+        (:func:`virtualrig.physics.speed.speed_validity_warning`).
     """
-    out = {"froude_number": [], "speed_m_s": [], "hull": hull.name, "segments": n_segments, "modes": []}
+    out = {"froude_number": [], "speed_m_s": [], "hull": hull.name, "segments": n_segments, "modes": [],
+           "warnings": [w for w in map(speed_validity_warning, froude_numbers) if w is not None]}
     rows: dict[int, dict] = {}
     for fn in froude_numbers:
         if not 0 <= fn < 1:
