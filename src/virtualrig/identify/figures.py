@@ -1,4 +1,5 @@
-"""Identification figures: damping per mode and method against the truth, and the fitted decay envelopes."""
+"""Identification figures: damping per mode and method (against the truth where there is one), and the fitted
+decay envelopes on a log-amplitude scale."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.ticker import ScalarFormatter  # noqa: E402
 
 from virtualrig.io import write_figure_atomic
 
@@ -16,24 +18,52 @@ _save = write_figure_atomic
 
 
 def damping_figure(identification: dict, path: Path) -> Path:
-    """ζ per mode and method with 95 % intervals; the truth as a black bar (rigid-body decays included)."""
-    modes = identification["modes"] + [dict(r, mode=r["label"]) for r in identification.get("rigid_body", [])]
+    """ζ per mode and method with 95 % intervals (and, where the truth is known, each method's error against it)."""
+    return _save(draw_damping(identification), path)
+
+
+def _modes(identification: dict) -> list[dict]:
+    return identification["modes"] + [dict(r, mode=r["label"]) for r in identification.get("rigid_body", [])]
+
+
+def _truth_of(mode: dict, estimate: dict) -> float | None:
+    """The truth a method is scored against: the model its phase ran on (decay, dwell or survey)."""
+    by_phase = mode.get("truth_zeta_by_phase") or {}
+    return by_phase.get(estimate.get("scored_on"), mode.get("truth_zeta"))
+
+
+def draw_damping(identification: dict):
+    """The figure of :func:`damping_figure`.  Top: ζ (%) on a log axis (1 to 25 % modes side by side), the truth
+    as bars.  Below, where every mode has a truth: each method's error against the truth of its own phase (%),
+    where the intervals can be seen.  Poorly observed modes are shaded and named."""
+    modes = _modes(identification)
     methods = list(dict.fromkeys(e["method"] for m in modes for e in m["methods"]))
-    fig, ax = plt.subplots(figsize=(10, 4.5))
-    width = 0.8 / len(methods)
+    scored = all(m.get("truth_zeta") is not None for m in modes)
+    fig, axes = plt.subplots(2 if scored else 1, 1, figsize=(10, 7.5 if scored else 4.5), sharex=True,
+                             squeeze=False)
+    ax, err_ax = axes[0, 0], axes[-1, 0] if scored else None
+    width = 0.8 / max(1, len(methods))
     for k, method in enumerate(methods):
-        xs, ys, lo, hi = [], [], [], []
+        xs, ys, lo, hi, e_x, errors, e_lo, e_hi = [], [], [], [], [], [], [], []
         for i, mode in enumerate(modes):
             e = next((e for e in mode["methods"] if e["method"] == method), None)
-            if e is None:
+            if e is None or not e["zeta"] or not np.isfinite(e["zeta"]):
                 continue
             xs.append(i + (k - len(methods) / 2 + 0.5) * width)
-            ys.append(100 * e["zeta"])
             interval = e["interval"] or [e["zeta"], e["zeta"]]
-            # Every interval is centred on its estimate; draw what lies on each side all the same.
+            ys.append(100 * e["zeta"])
             lo.append(max(0.0, 100 * (e["zeta"] - interval[0])))
             hi.append(max(0.0, 100 * (interval[1] - e["zeta"])))
-        ax.errorbar(xs, ys, yerr=[lo, hi], fmt="o", ms=4, capsize=2, label=method.replace("_", " "))
+            truth = _truth_of(mode, e)
+            if scored and truth:
+                e_x.append(xs[-1])
+                errors.append(100 * (e["zeta"] / truth - 1))
+                e_lo.append(lo[-1] / truth)
+                e_hi.append(hi[-1] / truth)
+        color = f"C{k % 10}"
+        ax.errorbar(xs, ys, yerr=[lo, hi], fmt="o", ms=4, capsize=2, color=color, label=method.replace("_", " "))
+        if err_ax is not None and errors:
+            err_ax.errorbar(e_x, errors, yerr=[e_lo, e_hi], fmt="o", ms=4, capsize=2, color=color)
     for i, mode in enumerate(modes):
         if mode.get("truth_zeta") is not None:
             ax.hlines(100 * mode["truth_zeta"], i - 0.45, i + 0.45, color="k", lw=2,
@@ -42,24 +72,54 @@ def damping_figure(identification: dict, path: Path) -> Path:
         if below is not None:
             ax.hlines(100 * below, i - 0.45, i + 0.45, color="0.4", lw=1.5, ls="--",
                       label="truth below the load cells (dwell, survey)" if i == 0 else None)
-    ax.set_xticks(range(len(modes)), [f"mode {m['mode']}\n{m['label']}" if m["mode"] != m["label"] else m["label"]
-                                      for m in modes])
+        if (mode.get("observability") or {}).get("poorly_observed"):
+            for a in axes[:, 0]:
+                a.axvspan(i - 0.5, i + 0.5, color="0.85", zorder=0)
+            ax.text(i, 1.0, "poorly observed", transform=ax.get_xaxis_transform(), ha="center", va="bottom",
+                    fontsize=7, color="0.3")
+    ax.set_yscale("log")
+    ax.yaxis.set_major_formatter(ScalarFormatter())
+    ax.yaxis.set_minor_formatter(ScalarFormatter())
+    ax.tick_params(axis="y", which="minor", labelsize=7)
     ax.set_ylabel("damping ratio ζ (%)")
-    ax.legend(fontsize=7, ncol=4, loc="upper left", bbox_to_anchor=(0.0, -0.18))
-    ax.set_title("Identified damping by method (95 % intervals) against the simulation's truth", fontsize=9)
-    return _save(fig, path)
+    labels = [f"mode {m['mode']}\n{m['label']}" if m["mode"] != m["label"] else m["label"] for m in modes]
+    axes[-1, 0].set_xticks(range(len(modes)), labels)
+    handles, names = ax.get_legend_handles_labels()
+    fig.legend(handles, names, fontsize=7, ncol=5, loc="lower center", bbox_to_anchor=(0.5, 0.0))
+    title = ("Identified damping by method (95 % intervals) against the simulation's truth" if scored else
+             "Identified damping by method (95 % intervals); a measured test: no truth")
+    ax.set_title(title, fontsize=9, pad=14)
+    if err_ax is not None:
+        err_ax.axhline(0, color="k", lw=1)
+        err_ax.set_ylabel("error against the truth of\nthe method's own phase (%)")
+        err_ax.grid(True, axis="y", alpha=0.3)
+    fig.tight_layout(rect=(0, 0.07 if scored else 0.12, 1, 1))
+    return fig
 
 
-def decay_fit_figure(decays: list[tuple[int, np.ndarray, np.ndarray, float, float]], path: Path) -> Path:
-    """Modal-filtered decays with the fitted envelope A e^{−ζωt}."""
-    fig, axes = plt.subplots(len(decays), 1, figsize=(9, 1.6 * len(decays) + 0.5), squeeze=False)
-    for ax, (mode, t, y, zeta, omega) in zip(axes[:, 0], decays, strict=True):
-        ax.plot(t, y, lw=0.6)
-        a0 = np.max(np.abs(y[: max(2, len(y) // 20)]))
-        env = a0 * np.exp(-zeta * omega * (t - t[0]))
-        ax.plot(t, env, "C3--", lw=1)
-        ax.plot(t, -env, "C3--", lw=1)
-        ax.set_ylabel(f"mode {mode}\nmodal coord.", fontsize=7)
-        ax.text(0.99, 0.85, f"ζ = {100 * zeta:.3f} %", transform=ax.transAxes, ha="right", fontsize=7)
+def decay_fit_figure(decays: list[tuple], path: Path) -> Path:
+    """Each free decay and its decaying-cosine fit's envelope, on a log-amplitude axis."""
+    return _save(draw_decay_fits(decays), path)
+
+
+def draw_decay_fits(decays: list[tuple]):
+    """The figure of :func:`decay_fit_figure`, from ``(mode, t, y, zeta, omega, source)`` traces: |y| normalised
+    to its first cycle's peak, on a log axis, where an exponential decay e^(−ζωt) is a straight line and a
+    beat or a second mode shows as a bend; the fitted envelope dashed; the trace's source (the modal filter's
+    channels, or the one channel fitted) named."""
+    fig, axes = plt.subplots(len(decays), 1, figsize=(9, 1.9 * len(decays) + 0.6), squeeze=False)
+    for ax, (mode, t, y, zeta, omega, *source) in zip(axes[:, 0], decays, strict=True):
+        period = 2 * np.pi / omega
+        first = np.abs(y[t <= t[0] + period])
+        a0 = float(np.max(first)) if first.size and np.max(first) > 0 else float(np.max(np.abs(y)) or 1.0)
+        ax.semilogy(t, np.abs(y) / a0, lw=0.5, color="C0", label="|modal coordinate| (first peak = 1)")
+        ax.semilogy(t, np.exp(-zeta * omega * (t - t[0])), "C3--", lw=1.2,
+                    label="decaying-cosine fit's envelope e^(−ζωt)")
+        ax.set_ylim(max(1e-3, 0.3 * float(np.exp(-zeta * omega * (t[-1] - t[0])))), 1.5)
+        ax.set_ylabel(f"mode {mode}\n|η| / η₀", fontsize=7)
+        note = f"ζ = {100 * zeta:.3f} %" + (f"; {source[0]}" if source else "")
+        ax.text(0.99, 0.9, note, transform=ax.transAxes, ha="right", va="top", fontsize=7)
+    axes[0, 0].legend(fontsize=7, loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=2)
     axes[-1, 0].set_xlabel("time after the stop (s)")
-    return _save(fig, path)
+    fig.tight_layout()
+    return fig

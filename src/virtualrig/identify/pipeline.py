@@ -158,7 +158,8 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
         if np.isfinite(fit.zeta):
             mu[mode] = decay_mu(fit)
         checks = _consistency(data, dwell, ctx, dctx, fit, by_method, omega_n, f_survey)
-        decay_traces.append((mode, dctx["times"], dctx["eta"], fit.zeta, omega_n))
+        decay_traces.append((mode, dctx["times"], dctx["eta"], fit.zeta, omega_n,
+                             f"modal filter on the {dctx['source']}"))
         if "bm" in ctx["amplitudes"] and data.modal_model.get("exciters_m"):
             bending.append(bending_moment_method(data, dwell, ctx, basis))
         out_modes.append({
@@ -258,7 +259,8 @@ def _reduced_mode(data: RunData, mode: int, f_hz: float, has_dwell: bool, frf_me
         estimates += decay_list
         scored_on |= {e.method: "decay" for e in decay_list}
         fit = decay_list[1]
-        trace = (mode, dctx["times"], dctx["eta"], fit.zeta, omega_n)
+        trace = (mode, dctx["times"], dctx["eta"], fit.zeta, omega_n,
+                 source if source.startswith("one channel") else f"modal filter on the {source}")
     if frf_methods is not None:
         *pair, frf_warnings = frf_methods
         for e in pair:

@@ -10,91 +10,174 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from virtualrig.identify.frf import WELCH_SEGMENTS
 from virtualrig.io import write_figure_atomic
+from virtualrig.rig.instruments import station_name
 from virtualrig.rig.records import Experiment, phase_key
+from virtualrig.spectral import h1_estimate
 
 _save = write_figure_atomic
 
 
+#: Engineering prefixes a panel's values are shown in, so that no "1e-5" multiplier sits over the panel above.
+_PREFIXES = ((1e-9, "n"), (1e-6, "µ"), (1e-3, "m"), (1.0, ""), (1e3, "k"), (1e6, "M"))
+
+
+def scaled(values: np.ndarray, unit: str) -> tuple[float, str]:
+    """The factor and the prefixed unit that show ``values`` (in ``unit``) between 1 and 1000."""
+    peak = float(np.max(np.abs(values), initial=0.0))
+    factor, prefix = 1.0, ""
+    for size, name in _PREFIXES:
+        if peak >= size:
+            factor, prefix = size, name
+    if peak < _PREFIXES[0][0] and peak > 0:
+        factor, prefix = _PREFIXES[0]
+    return factor, prefix + unit
+
+
 def frf_figure(exp: Experiment, path: Path) -> Path:
-    """Mobility magnitude and phase at every accelerometer, with the identified peaks."""
-    survey = exp.survey
+    """Mobility magnitude, phase and coherence at every accelerometer, with the identified peaks."""
+    return _save(draw_frf(exp), path)
+
+
+def draw_frf(exp: Experiment):
+    """The figure of :func:`frf_figure`: stations by letter, the phase broken at its wraps, the Welch
+    coherence (:data:`virtualrig.identify.frf.WELCH_SEGMENTS` Hann segments of the unwindowed record), on the
+    band the sweep's force covers (within 20 dB of its median level: its ends carry too little force for an
+    H1)."""
+    survey, phase = exp.survey, exp.phase("survey")
     f, mob = survey["frf"].frequency, survey["mobility"]
-    band = (f >= exp.phase("survey").info.f_start_hz) & (f <= exp.phase("survey").info.f_stop_hz)
-    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True)
+    in_sweep = (f >= phase.info.f_start_hz) & (f <= phase.info.f_stop_hz)
+    force_psd = survey["frf"].force_psd
+    band = in_sweep & (force_psd >= 0.01 * np.median(force_psd[in_sweep]))
+    acc = [i for i, c in enumerate(exp.channels) if c.kind == "acc"]
+    force = phase.values[:, exp.channel_index(f"force_{phase.info.exciter}")]
+    welch = h1_estimate(force, phase.values[:, acc], exp.sample_rate, segments=WELCH_SEGMENTS, oversample=1)
+    w_band = (welch.frequency >= f[band][0]) & (welch.frequency <= f[band][-1])
+    fig, (ax1, ax2, ax3) = plt.subplots(3, 1, figsize=(9, 8), sharex=True, height_ratios=(3, 2, 1.2))
     for k, x in enumerate(survey["stations"]):
-        ax1.loglog(f[band], np.abs(mob[band, k]), lw=0.9, label=f"x = {x:.3g} m")
-        phase = np.degrees(np.angle(mob[band, k]))
-        phase[1:][np.abs(np.diff(phase)) > 180.0] = np.nan  # break the line at each ±180° wrap
-        ax2.semilogx(f[band], phase, lw=0.7)
+        ax1.loglog(f[band], np.abs(mob[band, k]), lw=0.9, color=f"C{k}", label=f"{station_name(k)}  x = {x:.4g} m")
+        angle = np.degrees(np.angle(mob[band, k]))
+        angle[1:][np.abs(np.diff(angle)) > 180.0] = np.nan  # break the line at each ±180° wrap
+        ax2.semilogx(f[band], angle, lw=0.7, color=f"C{k}")
+        ax3.semilogx(welch.frequency[w_band], welch.coherence[w_band, k], lw=0.7, color=f"C{k}")
     for m in survey["modes"]:
-        ax1.axvline(m["frequency_hz"], color="k", lw=0.6, ls=":")
+        for ax in (ax1, ax2, ax3):
+            ax.axvline(m["frequency_hz"], color="k", lw=0.6, ls=":")
         ax1.text(m["frequency_hz"], ax1.get_ylim()[1], "/".join(m["kinds"]), rotation=90, va="top", ha="right",
                  fontsize=7)
     ax1.set_ylabel("mobility |v/F| (m/s/N)")
     ax2.set_ylabel("phase (deg)")
-    ax2.set_xlabel("frequency (Hz)")
+    ax2.set_yticks([-180, -90, 0, 90, 180])
+    ax3.set_ylabel("coherence")
+    ax3.set_ylim(0, 1.05)
+    ax3.set_xlabel("frequency (Hz)")
     # Beside the axes, not over the data: and with a fixed place, since matplotlib's "best" search over 10⁵
     # points costs seconds (and warns).
-    ax1.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    ax1.set_title(f"{exp.scenario.title}: survey H1 (exponential window σ = "
-                  f"{exp.phase('survey').info.exponential_window_per_s:.3g} 1/s)", fontsize=9)
-    return _save(fig, path)
+    ax1.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), title="station", title_fontsize=7)
+    ax1.set_title(f"{exp.scenario.title}: survey H1 from exciter {phase.info.exciter} (exponential window σ = "
+                  f"{phase.info.exponential_window_per_s:.3g} 1/s; coherence of {WELCH_SEGMENTS} Welch segments)",
+                  fontsize=9)
+    return fig
 
 
 def shapes_figure(exp: Experiment, path: Path) -> Path:
     """Operating deflection shapes from the survey against the model's mode shapes."""
+    return _save(draw_shapes(exp), path)
+
+
+def draw_shapes(exp: Experiment):
+    """The figure of :func:`shapes_figure`: each panel scaled so that the model's shape peaks at 1 (the same
+    scale in every panel), the survey's ODS fitted to it by least squares."""
     survey, modal = exp.survey, exp.modal_driven
     x = np.linspace(0, exp.hull.length, 200)
     n = len(survey["modes"])
-    fig, axes = plt.subplots(n, 1, figsize=(7, 1.3 * n + 0.6), sharex=True, squeeze=False)
+    fig, axes = plt.subplots(n, 1, figsize=(7, 1.3 * n + 0.9), sharex=True, sharey=True, squeeze=False)
     for ax, m, ods in zip(axes[:, 0], survey["modes"], survey["shapes"], strict=False):
         idx = [i - 1 for i in m["mode_indices"]]
         basis = modal.deflection_at(survey["stations"])[:, idx]
         coeff = np.linalg.lstsq(basis, ods, rcond=None)[0]
         curve = modal.deflection_at(x)[:, idx] @ coeff
-        ax.plot(x, curve, "C0-", lw=1.2, label="model")
-        ax.plot(survey["stations"], ods, "C3o", ms=4, label="survey ODS")
+        peak = float(np.max(np.abs(curve))) or 1.0
+        sign = 1.0 if curve[np.argmax(np.abs(curve))] > 0 else -1.0
+        ax.plot(x, sign * curve / peak, "C0-", lw=1.2, label="model shape")
+        ax.plot(survey["stations"], sign * np.real(ods) / peak, "C3o", ms=4, label="survey ODS")
+        for k, xs in enumerate(survey["stations"]):
+            ax.annotate(station_name(k), (xs, -1.15), fontsize=6, ha="center", color="0.4")
         ax.axhline(0, color="0.7", lw=0.5)
-        ax.set_ylabel(f"{'/'.join(m['kinds'])}\n{m['frequency_hz']:.3g} Hz", fontsize=7)
+        ax.set_ylim(-1.3, 1.3)
+        ax.set_ylabel(f"{'/'.join(m['kinds'])}\n{m['frequency_hz']:.4g} Hz", fontsize=7)
         ax.text(0.99, 0.9, f"MAC {m['mac']:.4f}", transform=ax.transAxes, ha="right", va="top", fontsize=7)
-    axes[0, 0].legend(fontsize=7, loc="lower left")
+    axes[0, 0].legend(fontsize=7, loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=2)
     axes[-1, 0].set_xlabel("x from aft (m)")
-    return _save(fig, path)
+    fig.supylabel("deflection, model shape's peak = 1", fontsize=8)
+    return fig
 
 
-def _strongest(exp: Experiment, phase, kind: str) -> int:
+def _observing_channel(exp: Experiment, phase, kind: str) -> int:
+    """The channel of ``kind`` at the station where the phase's mode deflects most (by the model's shape), so that
+    a panel never shows a mode on a gauge near its node; for a rigid-body decay, the strongest channel."""
     cols = [i for i, c in enumerate(exp.channels) if c.kind == kind]
-    return cols[int(np.argmax(np.max(np.abs(phase.values[:, cols]), axis=0)))]
+    if phase.mode is None:
+        return cols[int(np.argmax(np.max(np.abs(phase.values[:, cols]), axis=0)))]
+    modal = exp.model_for(phase.mode).modal_driven
+    shape = modal.deflection_at(np.array([exp.channels[i].x for i in cols]))[:, modal.flexible_index(phase.mode)]
+    return cols[int(np.argmax(np.abs(shape)))]
+
+
+def _panel_name(exp: Experiment, phase) -> str:
+    if phase.mode is None:
+        return f"{phase_key(phase)}, {phase.info.frequency_hz:.4g} Hz"
+    modal = exp.model_for(phase.mode).modal_driven
+    return f"{modal.label(modal.flexible_index(phase.mode))}, {phase.info.frequency_hz:.4g} Hz"
+
+
+def _channel_name(exp: Experiment, c: int) -> str:
+    channel = exp.channels[c]
+    acc = [i for i, ch in enumerate(exp.channels) if ch.kind == channel.kind]
+    return f"station {station_name(acc.index(c))} (x = {channel.x:.4g} m)"
 
 
 def dwell_figure(exp: Experiment, path: Path) -> Path:
-    """Build-up of the strongest accelerometer in each dwell, with the steady-state and record marks."""
+    """Build-up of each dwell at the station that sees its mode most, with the steady-state and record marks."""
+    return _save(draw_dwell(exp), path)
+
+
+def draw_dwell(exp: Experiment):
     dwells = [p for p in exp.phases if p.kind == "dwell"]
-    fig, axes = plt.subplots(len(dwells), 1, figsize=(9, 1.6 * len(dwells) + 0.5), squeeze=False)
+    fig, axes = plt.subplots(len(dwells), 1, figsize=(9, 1.8 * len(dwells) + 0.6), squeeze=False)
     for ax, p in zip(axes[:, 0], dwells, strict=True):
-        c = _strongest(exp, p, "acc")
-        ax.plot(p.times, p.values[:, c], lw=0.5)
+        c = _observing_channel(exp, p, "acc")
+        factor, unit = scaled(p.values[:, c], "m/s²")
+        ax.plot(p.times, p.values[:, c] / factor, lw=0.5)
         if p.info.steady_state_reached_s is not None:
             ax.axvline(p.info.steady_state_reached_s, color="C2", lw=1, label="steady state detected")
         ax.axvspan(p.info.record_start_s, p.info.stop_s, color="C1", alpha=0.15, label="recorded")
-        ax.set_ylabel(f"mode {p.mode}\n{exp.channels[c].name} (m/s²)", fontsize=7)
-    axes[0, 0].legend(fontsize=7, loc="lower right")
-    axes[-1, 0].set_xlabel("time (s)")
-    return _save(fig, path)
+        ax.set_ylabel(f"{_panel_name(exp, p)}\nacceleration ({unit})", fontsize=7)
+        ax.text(0.01, 0.92, _channel_name(exp, c), transform=ax.transAxes, fontsize=7, va="top")
+    axes[0, 0].legend(fontsize=7, loc="lower right", bbox_to_anchor=(1.0, 1.02), ncol=2)
+    axes[-1, 0].set_xlabel("time from the start of the dwell (s)")
+    fig.tight_layout()
+    return fig
 
 
 def decay_figure(exp: Experiment, path: Path) -> Path:
-    """Free decay of the strongest displacement after each stop (or each rigid-body release)."""
+    """Free decay after each stop (or each rigid-body release) at the station that sees its mode most."""
+    return _save(draw_decay(exp), path)
+
+
+def draw_decay(exp: Experiment):
     decays = [p for p in exp.phases if p.kind in ("decay", "rigid_decay")]
-    fig, axes = plt.subplots(len(decays), 1, figsize=(9, 1.6 * len(decays) + 0.5), squeeze=False)
+    fig, axes = plt.subplots(len(decays), 1, figsize=(9, 1.8 * len(decays) + 0.6), squeeze=False)
     for ax, p in zip(axes[:, 0], decays, strict=True):
-        c = _strongest(exp, p, "disp")
-        ax.plot(p.times, p.values[:, c], lw=0.6)
-        name = phase_key(p) if p.mode is None else f"mode {p.mode}"
-        ax.set_ylabel(f"{name}\n{exp.channels[c].name} (m)", fontsize=7)
+        c = _observing_channel(exp, p, "disp")
+        factor, unit = scaled(p.values[:, c], "m")
+        ax.plot(p.times, p.values[:, c] / factor, lw=0.6)
+        ax.set_ylabel(f"{_panel_name(exp, p)}\ndisplacement ({unit})", fontsize=7)
+        ax.text(0.99, 0.92, _channel_name(exp, c), transform=ax.transAxes, fontsize=7, va="top", ha="right")
     axes[-1, 0].set_xlabel("time after the stop (s)")
-    return _save(fig, path)
+    fig.tight_layout()
+    return fig
 
 
 def write_figures(exp: Experiment, out_dir: str | Path) -> list[Path]:

@@ -44,6 +44,12 @@ class Channel:
     description: str
 
 
+def station_name(index: int) -> str:
+    """The letter of instrument station ``index``, in the order the scenario lists them (A, B, C, …; S27, S28, …
+    past Z), as test reports name them."""
+    return chr(ord("A") + index) if 0 <= index < 26 else f"S{index + 1}"
+
+
 def channel_list(hull_model: HullModel) -> list[Channel]:
     """Every measured channel of a model, in a fixed order."""
     channels = []

@@ -239,7 +239,8 @@ def program_document(program: Program, runs: dict, spring: dict | None) -> dict:
             "cargo": scen.get("cargo", []), "folder": f"conditions/{c.name}",
             "limits": run["results"]["limits"], "warnings": run["results"]["warnings"],
             "modes": [{"mode": m, "label": r["label"], "frequency_hz": r["frequency_hz"], "zeta_by_method": r["methods"],
-                       "truth_zeta": r["truth_zeta"], "truth_by_mechanism": r["truth_by_mechanism"]}
+                       "zeta_sd": r.get("zeta_sd"), "truth_zeta": r["truth_zeta"],
+                       "truth_by_mechanism": r["truth_by_mechanism"]}
                       for m, r in sorted(table.items(), key=lambda item: mode_order(item[0]))]})
     components = separate(program, runs, spring)
     distributions = [{"condition": c.name, **runs[c.name]["identification"]["distribution"]}

@@ -29,6 +29,19 @@ TRUTH_MECHANISMS = {"structural": ("kelvin_voigt", "structural_viscous"),
 SEPARATION_METHOD = "decaying_cosine"
 
 
+def _sd(estimate: dict) -> float | None:
+    """The standard deviation of an estimate's ζ from its 95 % interval (half-width / 1.96), None without one."""
+    interval = estimate.get("interval")
+    if not interval or interval[0] is None or interval[1] is None:
+        return None
+    return (interval[1] - interval[0]) / (2 * 1.96)
+
+
+def _combined_sd(*sds: float | None) -> float | None:
+    """Of a sum or difference of independent estimates (separate runs, separate noise); None if one has none."""
+    return None if any(sd is None for sd in sds) else float(np.sqrt(sum(sd**2 for sd in sds)))
+
+
 def mode_table(run: dict) -> dict[int | str, dict]:
     """Per mode (flexible number, or "heave"/"pitch" for a rigid hull's decays): frequency, ζ per method,
     truth by mechanism, amplitude dependence, shape."""
@@ -44,7 +57,8 @@ def mode_table(run: dict) -> dict[int | str, dict]:
         out[m["mode"]] = {"label": m["label"], "frequency_hz": m["frequency_hz"], "methods": methods,
                           "error": cosine.get("error"), "consistency_pass": (m.get("consistency") or {}).get("pass"),
                           "poorly_observed": (m.get("observability") or {}).get("poorly_observed"),
-                          "zeta": methods.get(SEPARATION_METHOD), "truth_zeta": m["truth_zeta"],
+                          "zeta": methods.get(SEPARATION_METHOD), "zeta_sd": _sd(cosine),
+                          "truth_zeta": m["truth_zeta"],
                           "truth_by_mechanism": truth.get(m["mode"], {}).get("zeta_by_mechanism", {}),
                           "truth_total_uncoupled": truth.get(m["mode"], {}).get("zeta_uncoupled"),
                           "amplitude_dependence": ld.get("amplitude_dependence"),
@@ -55,8 +69,9 @@ def mode_table(run: dict) -> dict[int | str, dict]:
         methods = {e["method"]: e["zeta"] for e in r["methods"]}
         ld = next((e for e in r["methods"] if e["method"] == "log_decrement"), {})
         t = next((t for t in results.get("ground_truth", {}).get("modes", []) if t["label"] == r["label"]), {})
+        cosine = next((e for e in r["methods"] if e["method"] == SEPARATION_METHOD), {})
         out[r["label"]] = {"label": r["label"], "frequency_hz": r["frequency_hz"], "methods": methods,
-                           "zeta": methods.get(SEPARATION_METHOD), "truth_zeta": r["truth_zeta"],
+                           "zeta": methods.get(SEPARATION_METHOD), "zeta_sd": _sd(cosine), "truth_zeta": r["truth_zeta"],
                            "truth_by_mechanism": r["truth_by_mechanism"],
                            "truth_total_uncoupled": t.get("zeta_uncoupled"),
                            "amplitude_dependence": ld.get("amplitude_dependence"),
@@ -99,10 +114,11 @@ def separate(program: Program, runs: dict, spring: dict | None) -> list[dict]:
                      "uncoupled_zeta": row["truth_total_uncoupled"]}
             if comp.kind == "structural":
                 measured, share = structural_part(comp.with_condition, mode, row)
-                entry.update(measured=measured, support_share=share)
+                entry.update(measured=measured, support_share=share, measured_sd=row.get("zeta_sd"))
             elif comp.without_condition is None:
                 # A rigid model in water: its rigid-body ζ is the water's alone (no structural damping acts).
                 entry["measured"] = row["zeta"]
+                entry["measured_sd"] = row.get("zeta_sd")
             else:
                 other_key, similarity = tracked_mode(row, without_t)
                 if other_key is None:  # no shape alike: the mode itself changed (the verdict says how)
@@ -118,6 +134,7 @@ def separate(program: Program, runs: dict, spring: dict | None) -> list[dict]:
                 else:
                     reference = other["zeta"]
                 entry["measured"] = row["zeta"] - reference
+                entry["measured_sd"] = _combined_sd(row.get("zeta_sd"), other.get("zeta_sd"))
                 entry["frequency_ratio"] = row["frequency_hz"] / other["frequency_hz"]
                 # The exact change of the uncoupled ζ between the two conditions, all mechanisms: what a
                 # perfect measurement of the difference would give.
