@@ -51,3 +51,15 @@ def test_readme_real_data_example_runs(tmp_path):
     assert "m/s^2" in printed
     assert (tmp_path / "out" / "my-test" / "measured.nc").exists()
     assert (tmp_path / "out" / "my-test" / "model.json").exists()
+
+
+def test_every_image_and_local_link_in_the_readme_exists():
+    text = README.read_text(encoding="utf-8")
+    targets = re.findall(r"\]\(([^)#:\s]+)(?:#[^)]*)?\)", text)
+    assert any(t.endswith(".png") for t in targets)
+    missing = [t for t in targets if not (README.parent / t).exists()]
+    assert not missing, missing
+    anchors = set(re.findall(r"\]\(#([^)]+)\)", text))
+    headings = {re.sub(r"[^\w\- ]", "", h.strip().lower()).replace(" ", "-")
+                for h in re.findall(r"^#+ (.*)$", text, re.M)}
+    assert anchors <= headings, anchors - headings
