@@ -202,7 +202,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, default=None, metavar="DIR", help="output folder (default out/NAME)")
     group = p.add_mutually_exclusive_group()
     group.add_argument("--rrd", type=Path, metavar="FILE", help="also write a rerun recording")
-    group.add_argument("--spawn", action="store_true", help="also open the rerun viewer")
+    group.add_argument("--spawn", action="store_true",
+                       help="also open the rerun viewer, streamed while DIR/NAME.rrd is written with the same data")
+    p.add_argument("--recording-id", default=None, metavar="ID",
+                   help="the rerun recording's id (default: scenario, seed and a random part, one per run)")
     p.add_argument("--no-identify", action="store_true",
                    help="skip damping identification (run it later with 'virtualrig identify DIR')")
     p.add_argument("--json", action="store_true",
@@ -564,7 +567,8 @@ def _cmd_run(args) -> int:
     shown = PhaseProgress(not args.quiet and not args.json)
     try:
         doc, ident = run_and_write(scenario, out, shown, rrd=args.rrd, spawn=args.spawn,
-                                   identify=not args.no_identify, save_mjcf=args.save_mjcf)
+                                   identify=not args.no_identify, save_mjcf=args.save_mjcf,
+                                   recording=args.recording_id)
     finally:
         shown.close()
     for line in doc["warnings"]:

@@ -16,6 +16,7 @@ Bulk data go through ``send_columns``; static geometry is logged once.
 
 from __future__ import annotations
 
+import uuid
 from pathlib import Path
 
 import mujoco
@@ -24,6 +25,7 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from virtualrig.constants import STEEL_DENSITY
+from virtualrig.errors import InputError
 from virtualrig.model import names
 from virtualrig.rig.records import Experiment
 
@@ -54,8 +56,20 @@ def _segment_poses(exp: Experiment, qpos: np.ndarray, factor: float) -> tuple[np
     return factor * qpos @ jz.T, factor * qpos @ jr.T
 
 
-def record(exp: Experiment, path: str | Path, *, spawn: bool = False) -> Path:
-    """Write the .rrd of a run (and optionally open the viewer).
+LIVE_SINKS = ("spawn", "serve")
+"""Where a recording also goes while it is written: ``spawn`` starts rerun's viewer and streams to it, ``serve``
+hosts a gRPC server in this process that a viewer connects to (``rerun --connect``)."""
+
+
+def recording_id(exp: Experiment) -> str:
+    """A recording id of its own for every run (scenario, seed and a random part): two runs opened together in
+    one viewer stay two recordings instead of merging."""
+    return f"{exp.scenario.name}-seed{exp.scenario.seed}-{uuid.uuid4().hex[:12]}"
+
+
+def record(exp: Experiment, path: str | Path, *, spawn: bool = False, live: str | None = None,
+           recording: str | None = None) -> Path:
+    """Write the .rrd of a run (and optionally stream it live as well).
 
     Parameters
     ----------
@@ -64,14 +78,28 @@ def record(exp: Experiment, path: str | Path, *, spawn: bool = False) -> Path:
     path
         The .rrd file; written whole (to a temporary name, then renamed).
     spawn
-        Also open the rerun viewer.
+        Also open the rerun viewer (``live="spawn"``).
+    live
+        One of :data:`LIVE_SINKS`: the data goes to the file and the viewer at once (rerun's sinks, set before the
+        first log: a stream to the viewer that was switched to a file only at the end wrote a file without data).
+    recording
+        The recording id (default :func:`recording_id`).
     """
+    live = "spawn" if spawn and live is None else live
+    if live is not None and live not in LIVE_SINKS:
+        raise InputError(f"recording: live must be one of {list(LIVE_SINKS)} or None, got {live!r}")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp")
-    rec = rr.RecordingStream("virtualrig", recording_id=f"{exp.scenario.name}-{exp.scenario.seed}")
-    if spawn:
-        rec.spawn()
+    rec = rr.RecordingStream("virtualrig", recording_id=recording or recording_id(exp))
+    blueprint = _blueprint()
+    if live == "spawn":
+        rec.spawn(connect=False)
+    if live is None:
+        rec.save(str(tmp), default_blueprint=blueprint)
+    else:
+        rec.set_sinks(rr.GrpcServerSink() if live == "serve" else rr.GrpcSink(), rr.FileSink(str(tmp)),
+                      default_blueprint=blueprint)
     hull, hm = exp.hull, exp.hull_model
     seg = hm.segmented
     beam, depth, _ = hull.working_dimensions
@@ -107,16 +135,19 @@ def record(exp: Experiment, path: str | Path, *, spawn: bool = False) -> Path:
         _log_motion(rec, exp, p, t0, factor)
     _log_modes(rec, exp)
     _log_frf(rec, exp)
-    blueprint = rrb.Blueprint(rrb.Horizontal(
+    rec.flush()
+    rec.disconnect()  # ends the file's stream (its footer written) before it is renamed
+    tmp.replace(path)
+    return path
+
+
+def _blueprint() -> rrb.Blueprint:
+    return rrb.Blueprint(rrb.Horizontal(
         rrb.Spatial3DView(origin="hull", name="hull (exaggerated)"),
         rrb.Vertical(rrb.TimeSeriesView(origin="channels", name="measured channels"),
                      rrb.TimeSeriesView(origin="truth", name="ground truth: modal coordinates"),
                      rrb.Horizontal(rrb.Spatial2DView(origin="modes", name="mode shapes"),
                                     rrb.Spatial2DView(origin="survey", name="survey FRFs")))))
-    rec.save(str(tmp), default_blueprint=blueprint)
-    rec.flush()
-    tmp.replace(path)
-    return path
 
 
 def _log_motion(rec, exp: Experiment, phase, t0: float, factor: float) -> None:

@@ -63,17 +63,20 @@ LOG = logging.getLogger(__name__)
 
 
 def run_and_write(scenario, out: Path, progress=None, rrd: Path | None = None, spawn: bool = False,
-                  identify: bool = True, save_mjcf: bool = False) -> tuple[dict, dict | None]:
+                  identify: bool = True, save_mjcf: bool = False, recording: str | None = None
+                  ) -> tuple[dict, dict | None]:
     """Run one scenario, write its folder (results, time series, truth, figures, optional recording and MJCF)
     and identify it.  Returns the results document and the identification (None when skipped)."""
     return write_and_identify(run_experiment(scenario, progress), out, rrd=rrd, spawn=spawn, identify=identify,
-                              save_mjcf=save_mjcf)
+                              save_mjcf=save_mjcf, recording=recording)
 
 
 def write_and_identify(exp: Experiment, out: Path, *, rrd: Path | None = None, spawn: bool = False,
-                       identify: bool = True, save_mjcf: bool = False) -> tuple[dict, dict | None]:
+                       identify: bool = True, save_mjcf: bool = False, recording: str | None = None
+                       ) -> tuple[dict, dict | None]:
     """Write a finished run's folder (results, time series, truth, figures, optional recording and MJCF) and
-    identify it from the files.  Returns the results document and the identification (None when skipped)."""
+    identify it from the files.  Returns the results document and the identification (None when skipped);
+    ``recording`` is the recording's id (default: one of its own, :func:`virtualrig.output.recording.recording_id`)."""
     scenario = exp.scenario
     begin_run_folder(out)  # the folder is visibly incomplete (no manifest) until the end
     doc = write_run(exp, out)
@@ -83,7 +86,7 @@ def write_and_identify(exp: Experiment, out: Path, *, rrd: Path | None = None, s
     if rrd is not None or spawn:
         from virtualrig.output.recording import record
 
-        record(exp, rrd or out / f"{scenario.name}.rrd", spawn=spawn)
+        record(exp, rrd or out / f"{scenario.name}.rrd", spawn=spawn, recording=recording)
     ident = None
     if identify:
         ident = identify_folder(out)
