@@ -219,7 +219,8 @@ def _parser() -> argparse.ArgumentParser:
                                    "(results.json, timeseries.npz) or a measured-test folder (measured.nc, written by "
                                    "'virtualrig import' or 'export --format netcdf', with model.json where the test "
                                    "article's model is known): log decrement, decaying-cosine fit, magnification, "
-                                   "half power, energy balance, pole fit, eq. 2-28 and the distribution; scored against "
+                                   "half power, energy balance, pole fit, the bending-moment (dynamometer) "
+                                   "magnification, eq. 2-28 and the distribution; scored against "
                                    "the truth only where a run folder has it.")
     p.add_argument("folder", type=Path, help="a run folder or a measured-test folder")
     p.add_argument("--model", type=Path, default=None, metavar="FILE",
