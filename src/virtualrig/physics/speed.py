@@ -19,6 +19,20 @@ taken to vanish at a pointed stem, whatever the hull file's table says there; at
 with the hull file's m_a(0) (a transom).  For rigid segments w is linear in x on each, so these integrals
 are exact per segment with the segment's first two moments of m_a and N.
 
+The reading of eq. 2-2
+---------------------
+As printed, eq. 2-2's damping term is −(N/ωₙ²)·D/Dt(ẇ − ξ̇).  At zero speed and for harmonic motion
+w = W e^{iωt} that is −(N/ωₙ²) ẅ = (N ω²/ωₙ²) w: in phase with the deflection, a (negative) stiffness that does
+no work over a cycle and so damps nothing, whatever N is.  Since the report calls it "the damping force" and
+defines N as "the hydrodynamic damping coefficient", this module reads it as the strip-theory damping force
+−N·D/Dt(w − ξ) of Salvesen, Tuck & Faltinsen (1970), whose stationary part is the −N ẇ the rest of the rig
+uses (sections' wave damping and the viscous part alike).  Its speed part U N w' is the circulatory term
+above.  Convecting the *viscous* part of N as well (``hydrodynamic_viscous`` is added to the radiation
+damping before the speed terms are formed, :func:`virtualrig.model.speed_forces.speed_matrices`) is a second
+reading: eq. 2-2 has one N, and a sectional viscous force that follows the relative velocity of the section and
+the flow, as the radiation force does, transforms the same way under D/Dt.  Taken as printed the term would add
+a frequency-dependent stiffness N ω²/ωₙ² (about +N per unit length at resonance) and no damping at all.
+
 The forces are linear in the state: Q = C_U q̇ + K_U (q − q₀).  This module computes C_U and K_U from the
 segments' Jacobians (pure numpy); :mod:`virtualrig.model.speed_forces` adds them to a MuJoCo model.
 """
