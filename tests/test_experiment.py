@@ -93,7 +93,7 @@ def test_results_validate_and_files_are_written(clean_run, tmp_path):
 def test_rerun_recording_reads_back(clean_run, tmp_path):
     from rerun.chunk import RrdReader
 
-    from virtualrig.output.recording import MAX_SAMPLES_PER_PHASE, record
+    from virtualrig.output.recording import MAX_SAMPLES_PER_PHASE, channel_entity, record
 
     path = record(clean_run, tmp_path / "run.rrd")
     rows: dict[str, int] = {}
@@ -103,8 +103,8 @@ def test_rerun_recording_reads_back(clean_run, tmp_path):
     for p in clean_run.phases:
         stride = int(np.ceil(len(p.times) / MAX_SAMPLES_PER_PHASE))
         expected += len(p.times[::stride])
-    for c in channel_list(clean_run.hull_model):
-        assert rows[f"/channels/{c.name}"] == expected
+    for k, _ in enumerate(channel_list(clean_run.hull_model)):
+        assert rows[f"/{channel_entity(clean_run, k)}"] == expected + 1  # + its static series style
     assert all(f"/hull/segment_{i}" in rows for i in range(clean_run.hull_model.n_segments))
     assert "/modes/2-node" in rows and "/survey/frf/station_0" in rows and "/hull/exciter_0" in rows
 

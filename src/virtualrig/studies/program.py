@@ -83,13 +83,13 @@ def write_and_identify(exp: Experiment, out: Path, *, rrd: Path | None = None, s
     write_figures(exp, out)
     if save_mjcf:
         write_run_models(exp, out / MJCF_FOLDER)
-    if rrd is not None or spawn:
-        from virtualrig.output.recording import record
-
-        record(exp, rrd or out / f"{scenario.name}.rrd", spawn=spawn, recording=recording)
     ident = None
     if identify:
         ident = identify_folder(out)
+    if rrd is not None or spawn:
+        from virtualrig.output.recording import record
+
+        record(exp, rrd or out / f"{scenario.name}.rrd", spawn=spawn, recording=recording, identification=ident)
     write_manifest(out, scenario)
     return doc, ident
 
