@@ -19,7 +19,7 @@ from virtualrig.description.hull_file import load_hull
 from virtualrig.manifest import MANIFEST, read_manifest
 from virtualrig.model import names
 from virtualrig.model.assembly import build
-from virtualrig.model.mjcf_export import REST_ACCELERATION, REST_KEY, rest_qpos, write_model_files
+from virtualrig.model.mjcf_export import REST_ACCELERATION, REST_KEY, rest_qpos, static_qacc, write_model_files
 from virtualrig.model.modal import modal_analysis
 from virtualrig.paths import hull_file
 
@@ -37,13 +37,7 @@ def _bulker(cargo_kind: str = "liquid", speed: float = 0.0):
                  exciters=[seed_exciter(0.3 * hull.length)], stations=[0.1 * hull.length, 0.7 * hull.length])
 
 
-def _qacc(model, data, q):
-    data.qpos[:] = q
-    data.qvel[:] = 0.0
-    data.ctrl[:] = 0.0
-    data.act[:] = 0.0
-    mujoco.mj_forward(model, data)
-    return data.qacc.copy()
+_qacc = static_qacc
 
 
 @pytest.fixture(scope="module")

@@ -95,12 +95,7 @@ def rest_qpos(model: mujoco.MjModel) -> np.ndarray:
     data = mujoco.MjData(model)
 
     def qacc(q: np.ndarray) -> np.ndarray:
-        data.qpos[:] = q
-        data.qvel[:] = 0.0
-        data.ctrl[:] = 0.0
-        data.act[:] = 0.0
-        mujoco.mj_forward(model, data)
-        return data.qacc.copy()
+        return static_qacc(model, data, q)
 
     q = model.qpos0.copy()
     step = 1e-7
@@ -123,6 +118,17 @@ def rest_qpos(model: mujoco.MjModel) -> np.ndarray:
         raise ModelError(f"rest_qpos: no static equilibrium within {REST_ACCELERATION:g} after {NEWTON_STEPS} "
                          f"Newton steps (max |qacc| = {worst:.3g})")
     return q
+
+
+def static_qacc(model: mujoco.MjModel, data: mujoco.MjData, qpos: np.ndarray) -> np.ndarray:
+    """q̈ (m/s² and rad/s² per DOF) of a compiled model at ``qpos`` with zero velocity, control and
+    activation: zero where the model rests."""
+    data.qpos[:] = qpos
+    data.qvel[:] = 0.0
+    data.ctrl[:] = 0.0
+    data.act[:] = 0.0
+    mujoco.mj_forward(model, data)
+    return data.qacc.copy()
 
 
 def scene_xml(hull_model: HullModel, model_file: str) -> str:
