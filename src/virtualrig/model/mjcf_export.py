@@ -207,10 +207,8 @@ def _with_note(text: str, hull_model: HullModel) -> str:
              f"significant digits; load key '{REST_KEY}' for the rest state of this file."]
     if missing:
         lines.append("Not in this file: " + "; ".join(missing) + ".")
-    note = "\n       ".join(_wrap(" ".join(lines), 110))
+    note = "\n       ".join(textwrap.wrap(" ".join(lines).replace("--", "-"), 110))  # no "--" in an XML comment
     opening_end = text.index(">", text.index("<mujoco")) + 1
     return text[:opening_end] + f"\n  <!-- {note} -->" + text[opening_end:]
 
 
-def _wrap(text: str, width: int) -> list[str]:
-    return textwrap.wrap(text.replace("--", "-"), width)

@@ -134,8 +134,7 @@ def _panel_name(exp: Experiment, phase) -> str:
 
 def _channel_name(exp: Experiment, c: int) -> str:
     channel = exp.channels[c]
-    acc = [i for i, ch in enumerate(exp.channels) if ch.kind == channel.kind]
-    return f"station {station_name(acc.index(c))} (x = {channel.x:.4g} m)"
+    return f"station {station_name(channel.number)} (x = {channel.x:.4g} m)"
 
 
 def dwell_figure(exp: Experiment, path: Path) -> Path:

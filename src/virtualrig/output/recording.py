@@ -92,7 +92,7 @@ def channel_entity(exp: Experiment, index: int) -> str:
     displacements, ``joint_NN`` for a bending moment, ``exciter_K`` for a force or stroke."""
     channel = exp.channels[index]
     folder = CHANNEL_VIEWS[channel.kind][0]
-    number = int(channel.name.rsplit("_", 1)[1])
+    number = channel.number
     leaf = {"acc": station_name, "disp": station_name}.get(channel.kind)
     name = leaf(number) if leaf else (f"joint_{number:02d}" if channel.kind == "bm" else f"exciter_{number}")
     return f"channels/{folder}/{name}"

@@ -43,6 +43,12 @@ class Channel:
     x: float | None
     description: str
 
+    @property
+    def number(self) -> int:
+        """The index of its station (accelerations, displacements), joint (bending moments) or exciter (forces,
+        strokes), as its name carries it (``acc_3``: station 3)."""
+        return int(self.name.rsplit("_", 1)[1])
+
 
 def station_name(index: int) -> str:
     """The letter of instrument station ``index``, in the order the scenario lists them (A, B, C, …; S27, S28, …
