@@ -147,8 +147,17 @@ def test_a_failed_run_is_recorded_and_does_not_stop_the_campaign(tmp_path):
     sample rate below the anti-alias limit are refused up front, so a dwell mode the model lacks it is)."""
     path = campaign_file(tmp_path, "kind = \"factorial\"", "[[factors]]\nkey = \"sequence.dwell.modes\"\n"
                                                            "levels = [[1], [40]]")
+    from rerun_server import LocalServer
+
     campaign = load_campaign(path)
-    done = run_campaign(campaign, tmp_path / "out", workers=1, progress=False)
+    server = LocalServer(tmp_path / "progress.rrd")  # a viewer that saves what it receives
+    try:
+        done = run_campaign(campaign, tmp_path / "out", workers=1, progress=False, connect=server.url)
+        # the progress: a line per finished run, and the counts at the start and after each run
+        progress = {"/campaign/log": 2, "/campaign/runs/done": 4, "/campaign/runs/failed": 4}
+        assert {k: v for k, v in server.rows_when(progress).items() if k in progress} == progress
+    finally:
+        server.close()
     assert done["computed"] == 2 and len(done["failed"]) == 1
     failed = next(iter(done["failed"].values()))
     assert "dwell mode 40 is not in the model" in failed

@@ -11,7 +11,7 @@ from virtualrig.description.scenario import load_scenario
 from virtualrig.errors import InputError
 from virtualrig.output.results import results_dict, validate_results, write_run
 from virtualrig.rig.experiment import run_experiment
-from virtualrig.rig.instruments import NoiseModel, channel_list
+from virtualrig.rig.instruments import NoiseModel
 
 BASE = shipped("cort-model-air")
 
@@ -88,25 +88,6 @@ def test_results_validate_and_files_are_written(clean_run, tmp_path):
     del broken["dwell"][0]["modal_purity"]
     with pytest.raises(InputError, match=r"dwell\[0\]: missing key 'modal_purity'"):
         validate_results(broken)
-
-
-def test_rerun_recording_reads_back(clean_run, tmp_path):
-    from rerun.chunk import RrdReader
-
-    from virtualrig.output.recording import MAX_SAMPLES_PER_PHASE, channel_entity, record
-
-    path = record(clean_run, tmp_path / "run.rrd")
-    rows: dict[str, int] = {}
-    for chunk in RrdReader(str(path)).stream().to_chunks():
-        rows[chunk.entity_path] = rows.get(chunk.entity_path, 0) + chunk.num_rows
-    expected = 0
-    for p in clean_run.phases:
-        stride = int(np.ceil(len(p.times) / MAX_SAMPLES_PER_PHASE))
-        expected += len(p.times[::stride])
-    for k, _ in enumerate(channel_list(clean_run.hull_model)):
-        assert rows[f"/{channel_entity(clean_run, k)}"] == expected + 1  # + its static series style
-    assert all(f"/hull/segment_{i}" in rows for i in range(clean_run.hull_model.n_segments))
-    assert "/modes/2-node" in rows and "/survey/frf/station_0" in rows and "/hull/exciter_0" in rows
 
 
 def test_noise_is_reproducible_bit_for_bit_at_a_seed():

@@ -273,7 +273,10 @@ def test_in_water_modal_model_and_simulation_agree(reduced):
 
 @pytest.mark.slow
 def test_programme_writes_one_recording_per_condition(tmp_path):
-    """--rrd DIR: each condition's rerun recording, written by its own worker process (a rigid model: fast)."""
+    """--rrd DIR: each condition's rerun recording, written by its own worker process (a rigid model: fast);
+    with --connect, streamed as well to a viewer (here a local server that saves what it receives)."""
+    from rerun_server import LocalServer, rrd_rows
+
     program = """schema_version = 1
 name = "rrd"
 base = "base.toml"
@@ -288,9 +291,16 @@ kind = "hydrodynamic"
 with = "rigid"
 """
     path = _folder(tmp_path, MODEL_BASE, program)
-    assert main(["program", str(path), "--out", str(tmp_path / "out"), "--rrd", str(tmp_path / "rrd")]) == 0
-    recording = tmp_path / "rrd" / "rigid.rrd"
-    assert recording.exists() and recording.stat().st_size > 10_000
+    server = LocalServer(tmp_path / "received.rrd")
+    try:
+        assert main(["program", str(path), "--out", str(tmp_path / "out"), "--rrd", str(tmp_path / "rrd"),
+                     "--connect", server.url]) == 0
+        recording = tmp_path / "rrd" / "rigid.rrd"
+        assert recording.exists() and recording.stat().st_size > 10_000
+        rows = rrd_rows(recording)
+        assert "/channels/acceleration/A" in rows and server.rows_when(rows) == rows
+    finally:
+        server.close()
     doc = json.loads((tmp_path / "out" / "program.json").read_text())
     assert doc["summary"] == {"rigid-body hydrodynamic": "separated"}
 

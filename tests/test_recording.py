@@ -1,53 +1,133 @@
-"""The rerun recording (issue 17): a live stream and the file get the same data (the file held only the
-blueprint when the viewer's stream was switched to a file at the end), and every run has a recording id of its
-own."""
+"""The rerun recording, written as the run runs (issues 17 and 18): the data of each phase reach every sink
+before the next phase is simulated, a live viewer and the file get the same stream, a failed run keeps its
+recording up to the failure, and every run has a recording id of its own."""
 
 from __future__ import annotations
 
+import shutil
+
+import numpy as np
 import pytest
 
+from rerun_server import LocalServer, rrd_rows
 from scenario_files import DELETE, edited, scenario_file, shipped
+
+TINY = {"hull": {"segments": 10}, "instruments": {"snr_db": DELETE},
+        "sequence": {"survey": {"duration": "4 s"}, "dwell": {"modes": [1], "record_cycles": 3},
+                     "decay": {"cycles": 3}}}
 
 
 @pytest.fixture(scope="module")
-def tiny_run(tmp_path_factory):
+def live_run(tmp_path_factory):
+    """``virtualrig run --spawn --rrd FILE`` on a short scenario, the viewer replaced by a local server that
+    saves what it receives; at the first dwell's start, before it is simulated, the file as written so far is
+    copied aside."""
+    from virtualrig.cli import main
+    from virtualrig.output import recording
+
+    tmp = tmp_path_factory.mktemp("live")
+    server = LocalServer(tmp / "received.rrd")
+    seen = {}
+    original_begins, original_spawn = recording.Recording.phase_begins, recording.spawn_viewer
+
+    def phase_begins(self, exp, start):
+        seen["exp"] = exp
+        seen.setdefault("starts", []).append(start)
+        if start.name == "dwell_1":
+            self.stream.flush()
+            shutil.copy(self.partial, tmp / "before_dwell.rrd")
+        original_begins(self, exp, start)
+
+    recording.Recording.phase_begins, recording.spawn_viewer = phase_begins, lambda port=9876: server.url
+    try:
+        path = scenario_file(tmp, edited(shipped("cort-model-air"), TINY))
+        assert main(["run", str(path), "--out", str(tmp / "out"), "--rrd", str(tmp / "run.rrd"), "--spawn",
+                     "--quiet"]) == 0
+        file_rows = rrd_rows(tmp / "run.rrd")
+        yield {"exp": seen["exp"], "starts": seen["starts"], "file": file_rows, "received": server.rows_when(file_rows),
+               "before_dwell": rrd_rows(tmp / "before_dwell.rrd"), "tmp": tmp}
+    finally:
+        recording.Recording.phase_begins, recording.spawn_viewer = original_begins, original_spawn
+        server.close()
+
+
+@pytest.mark.slow
+def test_the_survey_reaches_the_sinks_before_the_dwell_is_simulated(live_run):
+    exp, before = live_run["exp"], live_run["before_dwell"]
+    survey = exp.phase("survey")
+    assert before["/channels/acceleration/A"] == len(survey.times) + 1  # every survey sample, and its style
+    assert before["/truth/modal/2-node"] > 1 and before["/hull/segment_0"] > 1  # streamed chunk by chunk
+    assert before["/phases"] == 1 and before["/channels"] == 1  # the survey's line and its closing clear
+    assert live_run["file"]["/channels/acceleration/A"] > before["/channels/acceleration/A"]
+
+
+@pytest.mark.slow
+def test_spawn_and_rrd_give_the_viewer_and_the_file_the_same_data(live_run):
+    """--spawn with --rrd: the file holds everything, and so does what the viewer (here a local server that
+    saves what it gets) received: the same entities with the same row counts."""
+    assert "/identification" in live_run["file"] and "/channels/acceleration/A" in live_run["file"]
+    assert live_run["received"] == live_run["file"]
+    assert not list(live_run["tmp"].glob("*.partial"))
+
+
+@pytest.mark.slow
+def test_each_phase_is_drawn_at_a_scale_chosen_before_it_ran(live_run):
+    """The deflection factor of a live view is fixed before the phase runs, from its expected largest deflection:
+    the largest deflection the displacement gauges then measure is within a factor of 3 of that prediction
+    (drawn between about 2 and 10 % of the length), the survey's swept sine included."""
+    exp = live_run["exp"]
+    gauges = [i for i, c in enumerate(exp.channels) if c.kind == "disp"]
+    assert [s.name for s in live_run["starts"]] == [p.name for p in exp.phases]
+    for start in live_run["starts"]:
+        measured = float(np.max(np.abs(exp.phase(start.name).values[:, gauges])))
+        assert 1 / 3 < measured / start.expected_peak_m < 3, (start.name, measured, start.expected_peak_m)
+
+
+@pytest.mark.slow
+def test_a_failed_run_keeps_its_recording_up_to_the_failure(tmp_path, monkeypatch):
+    """A run stopped in its first dwell (a Ctrl-C there) ends its recording with the error in the phase log:
+    the survey is in the file, the folder has no manifest."""
     from virtualrig.description.scenario import load_scenario
-    from virtualrig.rig.experiment import run_experiment
+    from virtualrig.manifest import MANIFEST
+    from virtualrig.output.recording import Recording
+    from virtualrig.studies.program import run_and_write
 
-    tiny = {"hull": {"segments": 10}, "instruments": {"snr_db": DELETE},
-            "sequence": {"survey": {"duration": "4 s"}, "dwell": {"modes": [1], "record_cycles": 3},
-                         "decay": {"cycles": 3}}}
-    return run_experiment(load_scenario(scenario_file(tmp_path_factory.mktemp("rec"), edited(
-        shipped("cort-model-air"), tiny))))
+    def stopped(self, exp, name, times, modal_coordinates):
+        if name == "dwell_1":
+            raise KeyboardInterrupt
+        original(self, exp, name, times, modal_coordinates)
 
-
-def _rows(path):
-    from rerun.chunk import RrdReader
-
-    rows: dict[str, int] = {}
-    for chunk in RrdReader(str(path)).stream().to_chunks():
-        rows[chunk.entity_path] = rows.get(chunk.entity_path, 0) + chunk.num_rows
-    return rows
-
-
-@pytest.mark.slow
-def test_a_live_stream_and_its_file_hold_the_same_data(tiny_run, tmp_path):
-    from virtualrig.output.recording import record
-
-    alone = _rows(record(tiny_run, tmp_path / "alone.rrd"))
-    served = _rows(record(tiny_run, tmp_path / "served.rrd", live="serve"))
-    assert "/channels/acceleration/A" in served and served == alone
+    original = Recording.phase_chunk
+    monkeypatch.setattr(Recording, "phase_chunk", stopped)
+    scenario = load_scenario(scenario_file(tmp_path, edited(shipped("cort-model-air"), TINY)))
+    with pytest.raises(KeyboardInterrupt):
+        run_and_write(scenario, tmp_path / "out", rrd=tmp_path / "failed.rrd")
+    rows = rrd_rows(tmp_path / "failed.rrd")
+    assert rows["/phases"] == 3  # survey, dwell, and the failure
+    assert rows["/channels/acceleration/A"] > 1 and not (tmp_path / "out" / MANIFEST).exists()
+    assert not list(tmp_path.glob("*.partial"))
 
 
-@pytest.mark.slow
-def test_every_run_has_a_recording_id_of_its_own_and_a_bad_sink_is_refused(tiny_run, tmp_path):
+def test_recording_ids_are_unique_and_viewer_addresses_are_checked(tmp_path, capsys):
+    from virtualrig.cli import main
+    from virtualrig.description.scenario import load_scenario
     from virtualrig.errors import InputError
-    from virtualrig.output.recording import record, recording_id
+    from virtualrig.output.recording import grpc_url, recording_id
 
-    first, second = recording_id(tiny_run), recording_id(tiny_run)
-    assert first != second and first.startswith(f"{tiny_run.scenario.name}-seed{tiny_run.scenario.seed}-")
-    with pytest.raises(InputError, match="live must be one of"):
-        record(tiny_run, tmp_path / "x.rrd", live="viewer")
+    scenario = load_scenario(scenario_file(tmp_path, edited(shipped("cort-model-air"), TINY)))
+    first, second = recording_id(scenario), recording_id(scenario)
+    assert first != second and first.startswith(f"{scenario.name}-seed{scenario.seed}-")
+    assert grpc_url("9877") == "rerun+http://127.0.0.1:9877/proxy"
+    assert grpc_url("viewer.lan:9000") == "rerun+http://viewer.lan:9000/proxy"
+    assert grpc_url("rerun+https://x.org/proxy") == "rerun+https://x.org/proxy"
+    for bad in ("viewer", "host:0", "host:99999", ""):
+        with pytest.raises(InputError, match="--connect must be"):
+            grpc_url(bad)
+    out = tmp_path / "out"
+    assert main(["run", str(tmp_path / "test.toml"), "--out", str(out), "--connect", "nowhere"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: ") and "--connect must be" in err and "\n" not in err
+    assert not out.exists()
 
 
 def test_decimation_filters_what_the_new_rate_cannot_show():
@@ -70,28 +150,23 @@ def test_decimation_filters_what_the_new_rate_cannot_show():
 
 
 @pytest.mark.slow
-def test_the_recording_is_laid_out_for_review(tiny_run, tmp_path):
-    import rerun.blueprint as rrb  # noqa: F401  (the blueprint types the recording is built with)
-    from rerun.chunk import RrdReader
+def test_the_recording_is_laid_out_for_review(live_run):
+    from virtualrig.output.recording import MAX_SAMPLES_PER_PHASE, _blueprint, channel_entity, series_label
 
-    from virtualrig.output.recording import _blueprint, channel_entity, record, series_label
-
-    ident = {"modes": [{"mode": 1, "label": "2-node", "frequency_hz": 3.54, "truth_zeta": 0.01,
-                        "methods": [{"method": "log_decrement", "zeta": 0.0101, "interval": [0.0099, 0.0103],
-                                     "error": 0.01}]}], "rigid_body": []}
-    path = record(tiny_run, tmp_path / "run.rrd", identification=ident)
-    rows: dict[str, int] = {}
-    for chunk in RrdReader(str(path)).stream().to_chunks():
-        rows[chunk.entity_path] = rows.get(chunk.entity_path, 0) + chunk.num_rows
-    phases = [p for p in tiny_run.phases if len(p.times)]
+    exp, rows = live_run["exp"], live_run["file"]
+    phases = [p for p in exp.phases if len(p.times)]
     assert rows["/phases"] == len(phases)  # one marker line per phase
     assert rows["/channels"] == len(phases) and rows["/truth"] == len(phases)  # the clears that break the series
     assert "/identification" in rows and "/hull/stations" in rows and "/hull/ends" in rows
-    entities = {channel_entity(tiny_run, k) for k in range(len(tiny_run.channels))}
+    assert "/hull/exciter_0" in rows
+    assert {f"/figures/{stem}" for stem in ("frf", "shapes", "damping", "decay_fits", "dwell", "decay")} <= set(rows)
+    entities = {channel_entity(exp, k) for k in range(len(exp.channels))}
     assert {"channels/acceleration/A", "channels/displacement/E", "channels/force/exciter_0",
             "channels/bending_moment/joint_00"} <= entities
-    assert all(f"/{e}" in rows for e in entities)
-    labels = [series_label(tiny_run, k) for k in range(len(tiny_run.channels))]
+    samples = sum(len(p.times[::int(np.ceil(len(p.times) / MAX_SAMPLES_PER_PHASE))]) for p in phases)
+    assert all(rows[f"/{e}"] == samples + 1 for e in entities)  # every sample kept, and the series style
+    assert all(f"/hull/segment_{i}" in rows for i in range(exp.hull_model.n_segments))
+    labels = [series_label(exp, k) for k in range(len(exp.channels))]
     assert labels[0].startswith("A  x = ") and labels[0].endswith("(m/s²)")
     assert any(label.endswith("(N·m)") for label in labels)
     views = {}
@@ -103,8 +178,9 @@ def test_the_recording_is_laid_out_for_review(tiny_run, tmp_path):
             if not isinstance(child, str):
                 walk(child)
 
-    walk(_blueprint(tiny_run).root_container)
+    walk(_blueprint(exp).root_container)
     assert views["accelerations (m/s²)"] == ("TimeSeries", "channels/acceleration")
     assert views["bending moments (sagging +) (N·m)"][1] == "channels/bending_moment"
     assert views["phases"][0] == "TextLog" and views["identification"][0] == "TextDocument"
+    assert views["survey FRF"] == ("2D", "figures/frf") and views["decay fits"][1] == "figures/decay_fits"
     assert any(name.startswith("hull: deflection exaggerated per phase") for name in views)

@@ -26,7 +26,7 @@ from virtualrig.io import read_toml
 from virtualrig.paths import hull_file, scenarios_dir, shipped_or_path
 from virtualrig.rig.experiment import run_experiment
 from virtualrig.rig.records import Experiment
-from virtualrig.studies.program import write_and_identify
+from virtualrig.studies.program import open_recording, recorded, write_and_identify
 from virtualrig.studies.program_file import merge
 from virtualrig.version import VERSION as __version__
 
@@ -58,7 +58,7 @@ def load_scenario(name_or_path: str | Path, overrides: dict | None = None) -> Sc
 
 
 def run(scenario: Scenario | str | Path, out: str | Path | None = None, *, identify: bool = True,
-        progress=None) -> Experiment:
+        progress=None, rrd: str | Path | None = None, spawn: bool = False, connect: str | None = None) -> Experiment:
     """Run a scenario's whole sequence (survey, dwells, decays) on the MuJoCo model.
 
     Parameters
@@ -73,6 +73,10 @@ def run(scenario: Scenario | str | Path, out: str | Path | None = None, *, ident
         ``results.json``).
     progress
         Optional ``progress(label, done_steps, total_steps)``.
+    rrd, spawn, connect
+        Record the run as it runs (rerun): to the file ``rrd``, to a viewer started here (``spawn``), to a viewer
+        or server already running (``connect``: its url, HOST:PORT or port); with a viewer and no ``rrd`` the
+        file is ``out/NAME.rrd``.  See the README's "Watching a run live".
 
     Returns
     -------
@@ -81,9 +85,14 @@ def run(scenario: Scenario | str | Path, out: str | Path | None = None, *, ident
     """
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
-    exp = run_experiment(scenario, progress)
-    if out is not None:
-        write_and_identify(exp, Path(out), identify=identify)
+    live = open_recording(scenario, None if out is None else Path(out), rrd=None if rrd is None else Path(rrd),
+                          spawn=spawn, connect=connect)
+    with recorded(live):
+        exp = run_experiment(scenario, progress, observer=live)
+        if out is not None:
+            write_and_identify(exp, Path(out), identify=identify, recording=live)
+        elif live is not None:
+            live.finish(exp)
     return exp
 
 

@@ -112,6 +112,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("program", help="programme file, or a shipped programme's name (virtualrig scenarios)")
     p.add_argument("--out", type=Path, default=None, metavar="DIR", help="programme folder (default out/NAME)")
     p.add_argument("--rrd", type=Path, default=None, metavar="DIR", help="also write one .rrd recording per condition")
+    _connect_argument(p, "every condition, each its own recording,")
     p.add_argument("--workers", type=int, default=None, metavar="N", help="processes (default: the file's, 2)")
     p.add_argument("--reuse", action="store_true",
                    help="keep conditions already run in DIR (same scenario name, identified); re-separate only")
@@ -200,10 +201,11 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("scenario", nargs="?", default=None,
                    help=f"scenario file (TOML) or a shipped scenario's name; default: '{DEFAULT_SCENARIO}'")
     p.add_argument("--out", type=Path, default=None, metavar="DIR", help="output folder (default out/NAME)")
-    group = p.add_mutually_exclusive_group()
-    group.add_argument("--rrd", type=Path, metavar="FILE", help="also write a rerun recording")
-    group.add_argument("--spawn", action="store_true",
-                       help="also open the rerun viewer, streamed while DIR/NAME.rrd is written with the same data")
+    p.add_argument("--rrd", type=Path, metavar="FILE", help="also write a rerun recording, as the run runs")
+    p.add_argument("--spawn", action="store_true",
+                   help="also open the rerun viewer and watch the run live (the file, DIR/NAME.rrd unless --rrd "
+                        "names one, gets the same data)")
+    _connect_argument(p, "the run")
     p.add_argument("--recording-id", default=None, metavar="ID",
                    help="the rerun recording's id (default: scenario, seed and a random part, one per run)")
     p.add_argument("--no-identify", action="store_true",
@@ -269,6 +271,7 @@ def _parser() -> argparse.ArgumentParser:
     group.add_argument("--scheduler", default=None, metavar="ADDRESS",
                        help="an existing Dask scheduler to run on (tcp://host:8786)")
     p.add_argument("--resume", action="store_true", help="reuse the stored runs whose keys match")
+    _connect_argument(p, "the campaign's progress (runs done, failed, running)")
 
     p = command("coverage", help="how often each method's interval covers the truth (Monte Carlo)",
                        description="Run a scenario many times (one noise seed each), give identification the model's "
@@ -331,6 +334,25 @@ def _quantity(text: str, dimension: str, option: str) -> float:
     return to_si(text, dimension, source="command line", key=option)
 
 
+VIEWER_URL = "rerun+http://127.0.0.1:9876/proxy"
+"""Where a rerun viewer started with ``rerun`` on this machine listens."""
+
+
+def _connect_argument(p: argparse.ArgumentParser, what: str) -> None:
+    p.add_argument("--connect", nargs="?", const=VIEWER_URL, default=None, metavar="ADDRESS",
+                   help=f"also stream {what} to a rerun viewer or server already running: its url "
+                        f"(rerun+http://HOST:PORT/proxy), HOST:PORT or PORT (default {VIEWER_URL})")
+
+
+def _viewer_url(address: str | None) -> str | None:
+    """The --connect option's gRPC url, checked before anything runs."""
+    if address is None:
+        return None
+    from virtualrig.output.recording import grpc_url
+
+    return grpc_url(address)
+
+
 def _cmd_program(args) -> int:
     from virtualrig.paths import scenarios_dir, shipped_or_path
     from virtualrig.studies.program import run_program
@@ -339,7 +361,7 @@ def _cmd_program(args) -> int:
     program = load_program(shipped_or_path(args.program, scenarios_dir() / "programs", "programme"))
     out = args.out or Path("out") / program.name
     doc = run_program(program, out, rrd_dir=args.rrd, workers=args.workers, reuse=args.reuse,
-                      progress=not args.quiet and not args.json)
+                      progress=not args.quiet and not args.json, connect=_viewer_url(args.connect))
     if args.json:
         print(json.dumps(doc, indent=2, default=json_default))
         return 0
@@ -569,7 +591,7 @@ def _cmd_run(args) -> int:
     try:
         doc, ident = run_and_write(scenario, out, shown, rrd=args.rrd, spawn=args.spawn,
                                    identify=not args.no_identify, save_mjcf=args.save_mjcf,
-                                   recording=args.recording_id)
+                                   recording=args.recording_id, connect=_viewer_url(args.connect))
     finally:
         shown.close()
     for line in doc["warnings"]:
@@ -668,7 +690,7 @@ def _cmd_campaign(args) -> int:
     print(f"campaign {args.campaign}: {len(campaign.runs)} runs ({campaign.design}; factors "
           f"{', '.join(campaign.factors) or 'none'})")
     done = run_campaign(campaign, out, workers=args.workers, scheduler=args.scheduler, resume=args.resume,
-                        progress=not args.quiet)
+                        progress=not args.quiet, connect=_viewer_url(args.connect))
     document = write_campaign_results(campaign, load_records(campaign, out), out)
     print(f"computed {done['computed']}, reused {done['reused']}, failed {len(done['failed'])}; wrote "
           f"{out}/campaign.nc, summary.json and figures/")

@@ -1,28 +1,47 @@
-"""Rerun recordings (.rrd) of a run, written headless.  The only module that imports rerun.
+"""Rerun recordings (.rrd) of a run, written while it runs and streamed live to viewers at the same time.
+The only module that imports rerun.
+
+:class:`Recording` is the run's observer (:mod:`virtualrig.rig.observer`): it logs each event as the rig
+produces it, to every sink at once (the file, a spawned viewer, a viewer or server given by its url, a server in
+this process), so that the live view and the saved file are one stream.  What arrives when:
+
+* at the start: the hull, the stations, the series' names and colours, the mode shapes' sketch, the blueprint;
+* at each phase's start: a line in ``phases`` (what it is, its frequency, its deflection factor);
+* after every simulated chunk (a few hundred milliseconds of computing): ``truth/modal/LABEL``, the true modal
+  coordinates (mass-normalised), and the hull's pose;
+* at each phase's end: its measured channels (the noise model scales each channel's noise and quantisation by
+  the whole phase's rms and peak, so they exist only then), and a clear that breaks every series in the gap;
+* at the end: the identification table and the run's figures.
 
 Entities:
 
 * ``hull/segment_i``: each segment as a box moving with the simulation (deflection exaggerated by each phase's
-  own factor, stated in the phase log), with its buoyancy springs as lines below it; ``hull/exciter_k``: the
-  exciters' masses; ``hull/stations`` (A, B, …) and ``hull/ends`` (aft, forward), labelled;
+  own factor, stated in the phase log, chosen before the phase from its expected largest deflection), with its
+  buoyancy springs as lines below it; ``hull/exciter_k``: the exciters' masses; ``hull/stations`` (A, B, …) and
+  ``hull/ends`` (aft, forward), labelled;
 * ``channels/KIND/NAME``: every measured channel as a time series on the ``run_time`` timeline, one view per
   kind (acceleration, displacement, bending_moment, force, stroke) named with its unit, each series named by
   its station (A–E) or element with its position, in an explicit colour, min–max aggregated so that a zoomed-out
   view keeps the oscillation's envelope; the phases follow one another with a :data:`PHASE_GAP_S` gap, at
   which a clear breaks every series; each phase is decimated to at most :data:`MAX_SAMPLES_PER_PHASE` samples
   through an anti-alias filter (:func:`decimated`; the full data are in ``timeseries.npz``);
-* ``phases``: a log line at each phase's start (what it is, its frequency, its deflection factor);
-* ``truth/modal/LABEL``: the true modal coordinates (mass-normalised);
+* ``phases``: a log line at each phase's start, and the error where a run failed;
+* ``truth/modal/LABEL``: the true modal coordinates of the first :data:`TRUTH_MODES` hull modes, about
+  :data:`MAX_SAMPLES_PER_PHASE` per phase, and the hull's poses, about :data:`MAX_FRAMES_PER_PHASE` (strides over
+  each phase's expected duration, chosen before it runs: a dwell that takes longer to become steady gets more);
 * ``identification``: the identified damping per mode and method, as a table (when given);
-* ``modes/LABEL`` and ``survey/frf/STATION``: sketches of the mode shapes and of the survey mobilities
-  (log10 |v/F| against log10 f) as 2-D lines; the figures under ``figures/`` are the readable versions.
+* ``figures/STEM``: the run's figures (:data:`FIGURES`: the survey FRF with its phase and coherence, the
+  operating shapes against the model's, the damping by method with its intervals and errors, the decay fits on
+  a log amplitude, the dwells and decays), as images with their labelled axes, one tab each.
 
 Bulk data go through ``send_columns``; static geometry is logged once.  ``run_time`` is the only timeline.
 """
 
 from __future__ import annotations
 
+import time
 import uuid
+from dataclasses import dataclass
 from pathlib import Path
 
 import mujoco
@@ -32,41 +51,32 @@ import rerun.blueprint as rrb
 import scipy.signal
 
 from virtualrig.constants import STEEL_DENSITY
-from virtualrig.errors import InputError
+from virtualrig.errors import InputError, SimulationError
 from virtualrig.model import names
 from virtualrig.rig.instruments import station_name
+from virtualrig.rig.observer import PhaseStart, RunObserver
 from virtualrig.rig.records import Experiment
 
 MAX_SAMPLES_PER_PHASE = 5000
+"""Samples per channel and phase in a recording (the measured channels' after an anti-alias filter; the truth's,
+a stride over the phase's expected duration)."""
 MAX_FRAMES_PER_PHASE = 1500
+"""Hull poses per phase (a stride over the phase's expected duration)."""
 
 
-def _phase_offsets(exp: Experiment) -> dict[str, float]:
-    offsets, t = {}, 0.0
-    for p in exp.phases:
-        offsets[p.name] = t
-        t += (p.times[-1] if len(p.times) else 0.0) + PHASE_GAP_S
-    return offsets
-
-
-def _segment_poses(exp: Experiment, qpos: np.ndarray, factor: float) -> tuple[np.ndarray, np.ndarray]:
-    """Centre z (m) and pitch angle (rad) of every segment for each qpos row, exaggerated by ``factor``."""
+def _segment_jacobians(exp: Experiment) -> tuple[np.ndarray, np.ndarray]:
+    """Rows mapping generalised velocities to each segment centre's heave (m) and pitch (rad), at rest."""
     hm = exp.hull_model
     model, data = hm.model, mujoco.MjData(hm.model)
     mujoco.mj_forward(model, data)
     n = hm.n_segments
-    jz = np.zeros((n, model.nv))
-    jr = np.zeros((n, model.nv))
+    jz, jr = np.zeros((n, model.nv)), np.zeros((n, model.nv))
     jacp, jacr = np.zeros((3, model.nv)), np.zeros((3, model.nv))
     for i in range(n):
         mujoco.mj_jacSite(model, data, jacp, jacr, hm.site(names.centre_site(i)))
         jz[i], jr[i] = jacp[2], jacr[1]
-    return factor * qpos @ jz.T, factor * qpos @ jr.T
+    return jz, jr
 
-
-LIVE_SINKS = ("spawn", "serve")
-"""Where a recording also goes while it is written: ``spawn`` starts rerun's viewer and streams to it, ``serve``
-hosts a gRPC server in this process that a viewer connects to (``rerun --connect``)."""
 
 #: The time-series view of each channel kind: entity folder, view title, unit.
 CHANNEL_VIEWS = {"acc": ("acceleration", "accelerations", "m/s²"), "disp": ("displacement", "displacements", "m"),
@@ -81,10 +91,10 @@ PHASE_GAP_S = 1.0
 series there (rerun draws a cleared series as a discontinuity, not as a line across the gap)."""
 
 
-def recording_id(exp: Experiment) -> str:
+def recording_id(scenario) -> str:
     """A recording id of its own for every run (scenario, seed and a random part): two runs opened together in
     one viewer stay two recordings instead of merging."""
-    return f"{exp.scenario.name}-seed{exp.scenario.seed}-{uuid.uuid4().hex[:12]}"
+    return f"{scenario.name}-seed{scenario.seed}-{uuid.uuid4().hex[:12]}"
 
 
 def channel_entity(exp: Experiment, index: int) -> str:
@@ -114,108 +124,198 @@ def decimated(values: np.ndarray, factor: int) -> np.ndarray:
     return scipy.signal.resample_poly(values, 1, factor, axis=0)
 
 
-def record(exp: Experiment, path: str | Path, *, spawn: bool = False, live: str | None = None,
-           recording: str | None = None, identification: dict | None = None) -> Path:
-    """Write the .rrd of a run (and optionally stream it live as well).
+class Recording(RunObserver):
+    """A rerun recording written while the run runs: every event of the run (:mod:`virtualrig.rig.observer`)
+    is logged as it happens, to every sink at once, so that a viewer watching live and the file hold the same
+    data.
+
+    The file is written as ``PATH.partial`` and renamed to ``PATH`` when the run ends (:meth:`finish`), or when it
+    fails (:meth:`fail`: the error is the phase log's last line, and the recording holds the run up to it).
 
     Parameters
     ----------
-    exp
-        The run.
     path
-        The .rrd file; written whole (to a temporary name, then renamed).
+        The .rrd file.
+    scenario
+        The scenario to run (names the recording).
     spawn
-        Also open the rerun viewer (``live="spawn"``).
-    live
-        One of :data:`LIVE_SINKS`: the data goes to the file and the viewer at once (rerun's sinks, set before the
-        first log: a stream to the viewer that was switched to a file only at the end wrote a file without data).
+        Also start rerun's viewer on this machine and stream to it.
+    connect
+        Also stream to a viewer or server already running: a gRPC url
+        (``rerun+http://HOST:PORT/proxy``) or a port on this machine.
+    serve
+        Also host a gRPC server in this process that viewers connect to (``rerun --connect``).
     recording
         The recording id (default :func:`recording_id`).
-    identification
-        The run's identification (:func:`virtualrig.identify.pipeline.identify_folder`): shown beside the data
-        as a table per mode.
     """
-    live = "spawn" if spawn and live is None else live
-    if live is not None and live not in LIVE_SINKS:
-        raise InputError(f"recording: live must be one of {list(LIVE_SINKS)} or None, got {live!r}")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    rec = rr.RecordingStream("virtualrig", recording_id=recording or recording_id(exp))
-    # run_time is the one timeline: with rerun's own log_time and log_tick as well, a viewer opened on one of
-    # them showed every segment at the origin (the poses are on run_time only).
-    rec.set_log_time_enabled(False)
-    rec.set_log_tick_enabled(False)
-    blueprint = _blueprint(exp)
-    if live == "spawn":
-        rec.spawn(connect=False)
-    if live is None:
-        rec.save(str(tmp), default_blueprint=blueprint)
-    else:
-        rec.set_sinks(rr.GrpcServerSink() if live == "serve" else rr.GrpcSink(), rr.FileSink(str(tmp)),
-                      default_blueprint=blueprint)
-    _log_geometry(rec, exp)
-    for c in range(len(exp.channels)):
-        rec.log(channel_entity(exp, c), rr.SeriesLines(names=[series_label(exp, c)], colors=[_colour(exp, c)],
-                                                       aggregation_policy="MinMax"), static=True)
-    for k, n in enumerate(exp.modal.hull_modes[:10]):
-        rec.log(f"truth/modal/{exp.modal.label(n)}", rr.SeriesLines(names=[exp.modal.label(n)],
-                                                                    colors=[PALETTE[k % len(PALETTE)]],
-                                                                    aggregation_policy="MinMax"), static=True)
-    offsets = _phase_offsets(exp)
-    for p in exp.phases:
-        if not len(p.times):
-            continue
-        t0 = offsets[p.name]
-        factor = _exaggeration(exp, p)
-        rec.set_time("run_time", duration=t0)
-        rec.log("phases", rr.TextLog(f"{_phase_title(exp, p)}; deflection shown x{factor:.3g}", level="INFO"))
-        stride = max(1, int(np.ceil(len(p.times) / MAX_SAMPLES_PER_PHASE)))
-        times = rr.TimeColumn("run_time", duration=t0 + p.times[::stride])
-        values = decimated(p.values, stride)
+
+    def __init__(self, path: str | Path, scenario, *, spawn: bool = False, connect: str | None = None,
+                 serve: bool = False, recording: str | None = None):
+        self.path = Path(path)
+        self.partial = self.path.with_name(self.path.name + PARTIAL_SUFFIX)
+        self.url = None if connect is None else grpc_url(connect)
+        self.spawn, self.serve = spawn, serve
+        self.stream = rr.RecordingStream("virtualrig", recording_id=recording or recording_id(scenario))
+        # run_time is the one timeline: with rerun's own log_time and log_tick as well, a viewer opened on one of
+        # them showed every segment at the origin (the poses are on run_time only).
+        self.stream.set_log_time_enabled(False)
+        self.stream.set_log_tick_enabled(False)
+        self.clock = 0.0
+        self._phase: _LivePhase | None = None
+        self._closed = False
+
+    # -- the run's events --------------------------------------------------------------------------------------
+
+    def run_begins(self, exp: Experiment) -> None:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        sinks = [rr.FileSink(str(self.partial))]
+        if self.spawn:
+            sinks.append(rr.GrpcSink(spawn_viewer()))
+        if self.url is not None:
+            sinks.append(rr.GrpcSink(self.url))
+        if self.serve:
+            sinks.append(rr.GrpcServerSink())
+        # Sinks are set before the first log: a stream switched to a file only at the end wrote a file without data.
+        self.stream.set_sinks(*sinks, default_blueprint=_blueprint(exp))
+        rec = self.stream
+        _log_geometry(rec, exp)
         for c in range(len(exp.channels)):
-            rec.send_columns(channel_entity(exp, c), indexes=[times],
-                             columns=rr.Scalars.columns(scalars=values[:, c]))
-        tstride = max(1, int(np.ceil(len(p.truth_times) / MAX_SAMPLES_PER_PHASE)))
-        ttimes = rr.TimeColumn("run_time", duration=t0 + p.truth_times[::tstride])
-        for k, n in enumerate(exp.modal.hull_modes[:10]):
-            rec.send_columns(f"truth/modal/{exp.modal.label(n)}", indexes=[ttimes],
-                             columns=rr.Scalars.columns(scalars=p.modal_coordinates[::tstride, k]))
-        _log_motion(rec, exp, p, t0, factor)
-        rec.set_time("run_time", duration=t0 + p.times[-1] + 0.5 * PHASE_GAP_S)
+            rec.log(channel_entity(exp, c), rr.SeriesLines(names=[series_label(exp, c)], colors=[_colour(exp, c)],
+                                                           aggregation_policy="MinMax"), static=True)
+        for k, n in enumerate(exp.modal.hull_modes[:TRUTH_MODES]):
+            rec.log(f"truth/modal/{exp.modal.label(n)}", rr.SeriesLines(names=[exp.modal.label(n)],
+                                                                        colors=[PALETTE[k % len(PALETTE)]],
+                                                                        aggregation_policy="MinMax"), static=True)
+        self._jacobians = _segment_jacobians(exp)
+        rec.flush()
+
+    def phase_begins(self, exp: Experiment, start: PhaseStart) -> None:
+        factor = 0.05 * exp.hull.length / start.expected_peak_m if start.expected_peak_m > 0 else 1.0
+        shapes = start.modal.shapes[:, start.modal.hull_modes]
+        jz, jr = self._jacobians
+        records = start.expected_duration_s * exp.sample_rate  # the truth is kept at the sample rate
+        self._phase = _LivePhase(start.name, self.clock, factor, max(1, int(np.ceil(records / MAX_SAMPLES_PER_PHASE))),
+                                 max(1, int(np.ceil(records / MAX_FRAMES_PER_PHASE))), factor * shapes.T @ jz.T,
+                                 factor * shapes.T @ jr.T)
+        self.stream.set_time("run_time", duration=self.clock)
+        self.stream.log("phases", rr.TextLog(f"{start.title}; deflection shown x{factor:.3g} (drawn so that the "
+                                             "expected largest deflection is 5 % of the length)", level="INFO"))
+        self.stream.flush()
+
+    def phase_chunk(self, exp: Experiment, name: str, times: np.ndarray, modal_coordinates: np.ndarray) -> None:
+        live = self._phase
+        if live is None or live.name != name:
+            raise SimulationError(f"recording: a chunk of phase {name!r} arrived outside it")
+        index = live.count + np.arange(len(times))
+        live.count += len(times)
+        keep = index % live.truth_stride == 0
+        if keep.any():
+            column = rr.TimeColumn("run_time", duration=live.t0 + times[keep])
+            for k, n in enumerate(exp.modal.hull_modes[:min(TRUTH_MODES, modal_coordinates.shape[1])]):
+                self.stream.send_columns(f"truth/modal/{exp.modal.label(n)}", indexes=[column],
+                                         columns=rr.Scalars.columns(scalars=modal_coordinates[keep, k]))
+        keep = index % live.frame_stride == 0
+        if keep.any():
+            eta = modal_coordinates[keep]
+            _log_poses(self.stream, exp, rr.TimeColumn("run_time", duration=live.t0 + times[keep]),
+                       eta @ live.z_of_modes, eta @ live.pitch_of_modes)
+
+    def phase_ends(self, exp: Experiment, phase) -> None:
+        live = self._phase
+        if live is None or live.name != phase.name:
+            raise SimulationError(f"recording: phase {phase.name!r} ended without beginning")
+        if len(phase.times):
+            stride = max(1, int(np.ceil(len(phase.times) / MAX_SAMPLES_PER_PHASE)))
+            times = rr.TimeColumn("run_time", duration=live.t0 + phase.times[::stride])
+            values = decimated(phase.values, stride)
+            for c in range(len(exp.channels)):
+                self.stream.send_columns(channel_entity(exp, c), indexes=[times],
+                                         columns=rr.Scalars.columns(scalars=values[:, c]))
+        end = live.t0 + (float(phase.times[-1]) if len(phase.times) else 0.0)
+        self.stream.set_time("run_time", duration=end + 0.5 * PHASE_GAP_S)
         for root in ("channels", "truth"):
-            rec.log(root, rr.Clear(recursive=True))  # the series break here instead of crossing the gap
-    _log_modes(rec, exp)
-    _log_frf(rec, exp)
-    if identification is not None:
-        rec.log("identification", rr.TextDocument(_identification_markdown(identification),
-                                                  media_type=rr.MediaType.MARKDOWN), static=True)
-    rec.flush()
-    rec.disconnect()  # ends the file's stream (its footer written) before it is renamed
-    tmp.replace(path)
-    return path
+            self.stream.log(root, rr.Clear(recursive=True))  # the series break here instead of crossing the gap
+        self.clock = end + PHASE_GAP_S
+        self._phase = None
+        self.stream.flush()
+
+    # -- the end ----------------------------------------------------------------------------------------------
+
+    def finish(self, exp: Experiment, identification: dict | None = None, figures: str | Path | None = None
+               ) -> Path:
+        """Log what the run's analysis found, end the stream and put the file in place: the identification as a
+        table (when given: :func:`virtualrig.identify.pipeline.identify_folder`) and the run's figures (the PNG
+        files of :data:`FIGURES` in the folder ``figures``, where given), each in a view of its own."""
+        for stem, _ in FIGURES:
+            if figures is not None and (Path(figures) / f"{stem}.png").exists():
+                self.stream.log(f"figures/{stem}", rr.EncodedImage(path=Path(figures) / f"{stem}.png"), static=True)
+        if identification is not None:
+            self.stream.log("identification", rr.TextDocument(_identification_markdown(identification),
+                                                              media_type=rr.MediaType.MARKDOWN), static=True)
+        return self._close()
+
+    def fail(self, message: str) -> Path:
+        """The run failed: say so in the phase log, end the stream and put the file, up to the failure, in place."""
+        self.stream.set_time("run_time", duration=self.clock)
+        self.stream.log("phases", rr.TextLog(f"the run failed: {message}", level="ERROR"))
+        return self._close()
+
+    def _close(self) -> Path:
+        if not self._closed:
+            self.stream.flush()
+            self.stream.disconnect()  # ends the file's stream (its footer written) before it is renamed
+            self._closed = True
+            if self.partial.exists():
+                self.partial.replace(self.path)
+        return self.path
+
+
+@dataclass
+class _LivePhase:
+    """The phase being recorded: its name, run_time origin (s), deflection factor, the strides of its truth and
+    of the hull's poses, the maps from modal coordinates to the segments' exaggerated heave (m) and pitch (rad),
+    and the records seen."""
+
+    name: str
+    t0: float
+    factor: float
+    truth_stride: int
+    frame_stride: int
+    z_of_modes: np.ndarray
+    pitch_of_modes: np.ndarray
+    count: int = 0
+
+
+FIGURES = (("frf", "survey FRF"), ("shapes", "operating vs model shapes"), ("damping", "damping by method"),
+           ("decay_fits", "decay fits"), ("dwell", "dwells"), ("decay", "decays"))
+"""The run's figures (``figures/STEM.png``) shown in the recording, each in a tab of its own with its title."""
+PARTIAL_SUFFIX = ".partial"
+"""A recording being written is ``NAME.rrd.partial`` until its run ends."""
+TRUTH_MODES = 10
+"""The hull modes whose true coordinates are recorded."""
+
+
+def grpc_url(address: str) -> str:
+    """A viewer's gRPC url from what a user gives: a url as it is, a port, or HOST:PORT."""
+    address = str(address).strip()
+    if address.startswith(("rerun://", "rerun+http://", "rerun+https://")):
+        return address
+    host, _, port = address.rpartition(":") if ":" in address else ("127.0.0.1", "", address)
+    if not port.isdigit() or not 0 < int(port) < 65536:
+        raise InputError(f"recording: --connect must be a rerun url (rerun+http://HOST:PORT/proxy), HOST:PORT or a "
+                         f"port, got {address!r}")
+    return f"rerun+http://{host or '127.0.0.1'}:{port}/proxy"
+
+
+def spawn_viewer(port: int = 9876) -> str:
+    """Start rerun's viewer on this machine (unless one listens on ``port`` already); its gRPC url."""
+    rr.spawn(port=port, connect=False)
+    return f"rerun+http://127.0.0.1:{port}/proxy"
 
 
 def _colour(exp: Experiment, index: int) -> tuple[int, int, int]:
     same_kind = [i for i, c in enumerate(exp.channels) if c.kind == exp.channels[index].kind]
     return PALETTE[same_kind.index(index) % len(PALETTE)]
-
-
-def _exaggeration(exp: Experiment, phase) -> float:
-    """The phase's own deflection factor: its largest measured displacement drawn as 5 % of the length."""
-    disp = [i for i, c in enumerate(exp.channels) if c.kind == "disp"]
-    peak = float(np.max(np.abs(phase.values[:, disp]), initial=0.0)) if disp else 0.0
-    return 0.05 * exp.hull.length / peak if peak > 0 else 1.0
-
-
-def _phase_title(exp: Experiment, phase) -> str:
-    if phase.kind == "survey":
-        return f"survey: swept sine {phase.info.f_start_hz:.4g} to {phase.info.f_stop_hz:.4g} Hz"
-    if phase.mode is None:
-        return f"{phase.kind.replace('_', ' ')} {phase.info.label}, {phase.info.frequency_hz:.4g} Hz"
-    modal = exp.model_for(phase.mode).modal_driven
-    return f"{phase.kind} mode {phase.mode} ({modal.label(modal.flexible_index(phase.mode))}), " \
-           f"{phase.info.frequency_hz:.4g} Hz"
 
 
 def _identification_markdown(identification: dict) -> str:
@@ -271,56 +371,79 @@ def _blueprint(exp: Experiment) -> rrb.Blueprint:
     return rrb.Blueprint(rrb.Horizontal(
         rrb.Vertical(hull_view, rrb.TextLogView(origin="phases", name="phases"),
                      rrb.Tabs(rrb.TextDocumentView(origin="identification", name="identification"),
-                              rrb.Spatial2DView(origin="modes", name="mode shapes (sketch)"),
-                              rrb.Spatial2DView(origin="survey", name="survey FRFs (sketch, log-log)")),
+                              *(rrb.Spatial2DView(origin=f"figures/{stem}", name=title) for stem, title in FIGURES)),
                      row_shares=[3, 1, 2]),
         rrb.Vertical(*series), column_shares=[2, 3]))
 
 
-def _log_motion(rec, exp: Experiment, phase, t0: float, factor: float) -> None:
-    from virtualrig.rig.records import phase_key
-
+def _log_poses(rec, exp: Experiment, times, z: np.ndarray, pitch: np.ndarray) -> None:
+    """The segments' and exciters' poses at ``times`` (a run_time column): heave ``z`` (m) and pitch (rad) of
+    every segment centre, exaggerated already."""
     hm = exp.hull_model
-    modal = exp.model_for(phase_key(phase)).modal  # the phase's own model, where it had one
-    stride = max(1, int(np.ceil(len(phase.truth_times) / MAX_FRAMES_PER_PHASE)))
-    # Rebuild generalised positions from the modal coordinates of the hull modes (exact for the recorded modes).
-    q = phase.modal_coordinates[::stride] @ modal.shapes[:, modal.hull_modes].T
-    z, pitch = _segment_poses(exp, q, factor)
-    times = rr.TimeColumn("run_time", duration=t0 + phase.truth_times[::stride])
     centres = hm.segmented.centres
+    rows = len(z)
     for i in range(hm.n_segments):
-        translation = np.column_stack([np.full(len(z), centres[i]), np.zeros(len(z)), z[:, i]])
+        translation = np.column_stack([np.full(rows, centres[i]), np.zeros(rows), z[:, i]])
         half = 0.5 * pitch[:, i]
-        quaternion = np.column_stack([np.zeros(len(z)), np.sin(half), np.zeros(len(z)), np.cos(half)])  # xyzw
+        quaternion = np.column_stack([np.zeros(rows), np.sin(half), np.zeros(rows), np.cos(half)])  # xyzw
         rec.send_columns(f"hull/segment_{i}", indexes=[times],
                          columns=rr.Transform3D.columns(translation=translation, quaternion=quaternion))
     for e in hm.exciters:
-        i = e.segment
-        x = e.spec.x
-        zz = z[:, i] + (x - centres[i]) * -pitch[:, i]
-        translation = np.column_stack([np.full(len(z), x), np.zeros(len(z)), zz + (exp.hull.depth or 0.0)])
+        i, x = e.segment, e.spec.x
+        heave = z[:, i] + (x - centres[i]) * -pitch[:, i]
+        translation = np.column_stack([np.full(rows, x), np.zeros(rows), heave + (exp.hull.depth or 0.0)])
         rec.send_columns(f"hull/exciter_{e.index}", indexes=[times], columns=rr.Transform3D.columns(translation=translation))
 
 
-def _log_modes(rec, exp: Experiment) -> None:
-    modal = exp.modal
-    x = np.linspace(0, exp.hull.length, 200)
-    shapes = modal.deflection_at(x)
-    for k, n in enumerate(modal.hull_modes[:10]):
-        w = shapes[:, n] / np.max(np.abs(shapes[:, n]))
-        points = np.column_stack([x / exp.hull.length, -w * 0.1 - 0.25 * k])
-        rec.log(f"modes/{modal.label(n)}", rr.LineStrips2D([points]), static=True)
 
+class CampaignMonitor:
+    """A campaign's progress as a recording of its own, streamed live: runs done, failed and running against the
+    campaign's wall time (``campaign_time``, s from its start), and a log line per finished run.
 
-def _log_frf(rec, exp: Experiment) -> None:
-    survey = exp.survey
-    if not survey:
-        return
-    f, mob = survey["frf"].frequency, survey["mobility"]
-    info = exp.phase("survey").info
-    band = (f >= info.f_start_hz) & (f <= info.f_stop_hz) & (f > 0)
-    stride = max(1, int(np.ceil(band.sum() / 4000)))
-    for k in range(len(survey["stations"])):
-        mag = np.abs(mob[band, k])[::stride]
-        points = np.column_stack([np.log10(f[band][::stride]), -np.log10(np.maximum(mag, 1e-30))])
-        rec.log(f"survey/frf/station_{k}", rr.LineStrips2D([points]), static=True)
+    Parameters
+    ----------
+    name
+        The campaign's name (the recording's id starts with it).
+    total
+        Runs to compute.
+    connect
+        The viewer's or server's url or port (:func:`grpc_url`).
+    path
+        Also write the progress to this .rrd file.
+    """
+
+    def __init__(self, name: str, total: int, *, connect: str | None = None, path: str | Path | None = None):
+        self.total, self.done, self.failed = int(total), 0, 0
+        self.started = time.perf_counter()
+        self.stream = rr.RecordingStream("virtualrig", recording_id=f"campaign-{name}-{uuid.uuid4().hex[:12]}")
+        self.stream.set_log_time_enabled(False)
+        self.stream.set_log_tick_enabled(False)
+        sinks = ([rr.GrpcSink(grpc_url(connect))] if connect is not None else []) + (
+            [rr.FileSink(str(path))] if path is not None else [])
+        series = [rrb.TimeSeriesView(origin="campaign/runs", name=f"campaign {name}: runs of {self.total}"),
+                  rrb.TextLogView(origin="campaign/log", name="finished runs")]
+        self.stream.set_sinks(*sinks, default_blueprint=rrb.Blueprint(rrb.Vertical(*series)))
+        for key, colour in (("done", PALETTE[2]), ("failed", PALETTE[3]), ("running", PALETTE[0])):
+            self.stream.log(f"campaign/runs/{key}", rr.SeriesLines(names=[key], colors=[colour]), static=True)
+        self._log_counts(0)
+
+    def run_ended(self, index: int, key: str, status: str, wall_s: float | None, running: int,
+                  error: str | None = None) -> None:
+        """Run ``index`` (its key, ``ok`` or ``failed``, its wall time in s) ended; ``running`` are still going."""
+        self.done += 1
+        self.failed += status != "ok"
+        took = "" if wall_s is None else f" in {wall_s:.1f} s"
+        line = f"run {index} ({key[:12]}) {status}{took}" + ("" if error is None else f": {error}")
+        self.stream.set_time("campaign_time", duration=time.perf_counter() - self.started)
+        self.stream.log("campaign/log", rr.TextLog(line, level="INFO" if status == "ok" else "ERROR"))
+        self._log_counts(running)
+
+    def _log_counts(self, running: int) -> None:
+        self.stream.set_time("campaign_time", duration=time.perf_counter() - self.started)
+        for key, value in (("done", self.done - self.failed), ("failed", self.failed), ("running", running)):
+            self.stream.log(f"campaign/runs/{key}", rr.Scalars(float(value)))
+        self.stream.flush()
+
+    def close(self) -> None:
+        self.stream.flush()
+        self.stream.disconnect()

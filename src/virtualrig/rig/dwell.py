@@ -13,6 +13,7 @@ from virtualrig.excitation.plan import make_plan
 from virtualrig.model.condition_model import ModeModel, evaluated_condition
 from virtualrig.model.modal import linearise, mode_index
 from virtualrig.rig.instruments import SensorChain
+from virtualrig.rig.observer import PhaseStart
 from virtualrig.rig.recorder import PhaseRecorder, make_phase
 from virtualrig.rig.records import DecayFacts, DwellFacts, Experiment, Phase, RigidDecayFacts
 from virtualrig.rig.simulate import (
@@ -114,14 +115,18 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
     dt = hm.model.opt.timestep
     command = SineCommand(omega, np.asarray(plan.forces), 10 * period,
                           coefficients=tracking_coefficients(hm, lin, plan.forces, omega))
-    recorder = PhaseRecorder(bench)
+    recorder = PhaseRecorder(exp, bench)
+    label = f"mode {mode} ({bench.modal_driven.label(plan.mode_index)}), {f_survey:.4g} Hz"
+    expected = _dwell_timing(exp, bench, plan, command)[1] + sc.sequence.dwell_record_cycles * period
+    recorder.begin(PhaseStart(f"dwell_{mode}", "dwell", f"dwell {label}", expected,
+                              plan.response_amplitude, bench.modal))
     chain = SensorChain(hm, exp.sample_rate)
     shown = SequenceProgress(progress)
     decay_steps = int(round(decay_duration(exp, f_survey) / dt))
     trajs, state, done, steady_at = _build_up_and_record(exp, bench, recorder, chain, command, plan, mode, shown,
                                                          decay_steps)
     state, done, first_hold, hold_positions = _stop_at_turning_points(exp, bench, recorder, chain, command, trajs,
-                                                                      state, done)
+                                                                      state, done, f"dwell_{mode}")
     shown.advance(done - shown.done)
     t_stop = done * dt
     t_first_hold = first_hold * dt
@@ -135,6 +140,8 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
                       stations_m=plan.stations.tolist(), survey_frequency_hz=f_survey)
     dwell = make_phase(exp, bench, f"dwell_{mode}", "dwell", mode, chain, dwell_traj, 0.0,
                        chain.limit_events(), info, 2 * index + 1)
+    recorder.begin(PhaseStart(f"decay_{mode}", "decay", f"decay {label}", decay_duration(exp, f_survey),
+                              plan.response_amplitude, bench.modal))
     decay = _decay_after_stop(exp, bench, recorder, mode, index, state, t_stop, f_survey, hold_positions, done,
                               shown.part(0))
     exp.phases += [dwell, decay]
@@ -156,6 +163,16 @@ def _dwell_plan(exp: Experiment, bench: ModeModel, mode: int):
                      level=sc.sequence.dwell_drive_level), lin
 
 
+def _dwell_timing(exp: Experiment, bench: ModeModel, plan, command: SineCommand) -> tuple[float, float]:
+    """A dwell's longest duration (the scenario's, or the ramp, 12 time constants and 40 cycles) and its
+    expected build-up (:func:`build_up_estimate`, no longer than the longest), in s."""
+    sc, omega = exp.scenario, command.omega
+    period = 2 * np.pi / omega
+    zeta = max(float(bench.modal_driven.zeta[plan.mode_index]), 1e-4)
+    max_duration = sc.sequence.dwell_max_duration or command.rise + 12.0 / (zeta * omega) + 40 * period
+    return max_duration, min(max_duration, build_up_estimate(zeta, omega, command.rise, sc.sequence.dwell_tolerance))
+
+
 def _build_up_and_record(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder, chain: SensorChain,
                          command: SineCommand, plan, mode: int, shown: SequenceProgress, decay_steps: int):
     """Drive the dwell from rest in chunks of four cycles until less than the scenario's tolerance of the
@@ -167,22 +184,20 @@ def _build_up_and_record(exp: Experiment, bench: ModeModel, recorder: PhaseRecor
     omega = command.omega
     period = 2 * np.pi / omega
     dt = hm.model.opt.timestep
-    zeta = max(float(bench.modal_driven.zeta[plan.mode_index]), 1e-4)
-    max_duration = sc.sequence.dwell_max_duration or command.rise + 12.0 / (zeta * omega) + 40 * period
+    max_duration, build_up = _dwell_timing(exp, bench, plan, command)
     chunk = max(1, int(round(4 * period / dt)))
     state = initial_state(hm)
     trajs = []
     done, steady_at, amplitudes = 0, None, []
     acc = [i for i, c in enumerate(exp.channels) if c.kind == "acc"]
     record_steps = int(np.ceil(sc.sequence.dwell_record_cycles * period / dt))
-    build_steps = int(min(max_duration, build_up_estimate(zeta, omega, command.rise, sc.sequence.dwell_tolerance))
-                      / dt)
+    build_steps = int(build_up / dt)
     while done * dt < max_duration:
         steps = chunk if steady_at is None else record_steps
         start_step = done
         after = (max(0, build_steps - done - steps) + record_steps if steady_at is None else 0) + decay_steps
         traj, state = recorder.run(lambda s, k0=start_step: command.controls(hm, (s + k0 + 0.5) * dt),
-                                   steps, state, chain, shown.part(after))
+                                   steps, state, chain, shown.part(after), phase=f"dwell_{mode}")
         shown.advance(steps)
         trajs.append(traj)
         done += steps
@@ -203,13 +218,13 @@ def _build_up_and_record(exp: Experiment, bench: ModeModel, recorder: PhaseRecor
 
 
 def _stop_at_turning_points(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder, chain: SensorChain,
-                            command: SineCommand, trajs: list, state, done: int):
+                            command: SineCommand, trajs: list, state, done: int, phase: str):
     """Stop each moving mass at its own next stroke turning point, where it is at rest on its frame, so that
     its servo holds it without a shock: its command ends and its hold engages there, one exciter after
     another within half a cycle (rotating exciters stop with the first).  The turning points come from the
     servo's own stroke signal (the unfiltered state over the last two cycles), not from the recorded channel,
-    whose anti-alias filter lags.  Appends to ``trajs``; returns the state, the steps done, the step of the
-    first hold and each moving mass's hold position (m)."""
+    whose anti-alias filter lags.  The runs belong to phase ``phase`` (the dwell's).  Appends to ``trajs``;
+    returns the state, the steps done, the step of the first hold and each moving mass's hold position (m)."""
     hm = bench.hull_model
     omega = command.omega
     period = 2 * np.pi / omega
@@ -245,7 +260,7 @@ def _stop_at_turning_points(exp: Experiment, bench: ModeModel, recorder: PhaseRe
                 u[:, mute] = 0.0
                 return u
 
-            traj, state = recorder.run(control, extra, state, chain)
+            traj, state = recorder.run(control, extra, state, chain, phase=phase)
             trajs.append(traj)
             done += extra
         hold_positions[e.index] = float(state[1 + e.stroke_qpos])
@@ -266,7 +281,7 @@ def _decay_after_stop(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder
     chain = SensorChain(hm, exp.sample_rate)
     nstep = int(round(duration / dt))
     traj, state = recorder.run(lambda s: np.zeros((len(s), hm.model.nu)), nstep, state, chain, progress,
-                               cadence_offset=dwell_steps)
+                               cadence_offset=dwell_steps, phase=f"decay_{mode}", t0=t_stop)
     decay = make_phase(exp, bench, f"decay_{mode}", "decay", mode, chain, traj, t_stop, chain.limit_events(),
                        DecayFacts(frequency_hz=f_dwell, duration_s=duration, stop_s=t_stop), 2 * index + 2)
     hm.set_exciter_state("driven")
@@ -305,10 +320,14 @@ def _rigid_decay(exp: Experiment, bench: ModeModel, n: int, index: int, progress
     duration = min(sc.sequence.decay_cycles * period, sc.sequence.decay_max_duration or np.inf)
     dt = model.opt.timestep
     chain = SensorChain(hm, exp.sample_rate)
-    traj, _ = PhaseRecorder(bench).run(lambda s: np.zeros((len(s), model.nu)), int(round(duration / dt)), state, chain,
-                                 progress)
+    recorder = PhaseRecorder(exp, bench)
+    f_mode = float(modal.frequency_hz[n])
+    recorder.begin(PhaseStart(f"decay_{label}", "rigid_decay", f"rigid decay {label}, {f_mode:.4g} Hz", duration,
+                              RIGID_DECAY_DISPLACEMENT * draught, modal))
+    traj, _ = recorder.run(lambda s: np.zeros((len(s), model.nu)), int(round(duration / dt)), state, chain, progress,
+                           phase=f"decay_{label}")
     phase = make_phase(exp, bench, f"decay_{label}", "rigid_decay", None, chain, traj, 0.0, chain.limit_events(),
-                       RigidDecayFacts(label=label, frequency_hz=float(modal.frequency_hz[n]), duration_s=duration,
+                       RigidDecayFacts(label=label, frequency_hz=f_mode, duration_s=duration,
                                        initial_deflection_m=RIGID_DECAY_DISPLACEMENT * draught), 100 + index)
     hm.set_exciter_state("driven")
     exp.phases.append(phase)

@@ -32,6 +32,7 @@ from virtualrig.model.condition_model import bem_added_mass, evaluated_condition
 from virtualrig.physics.speed import speed_validity_warning
 from virtualrig.rig.dwell import run_dwell_and_decay, run_rigid_decay
 from virtualrig.rig.instruments import ANTI_ALIAS_FRACTION, SensorChain, channel_list
+from virtualrig.rig.observer import RunObserver
 from virtualrig.rig.records import Experiment
 from virtualrig.rig.survey import distinct_frequencies, run_survey
 from virtualrig.units import froude_number
@@ -71,7 +72,7 @@ def setup_experiment(scenario: Scenario) -> Experiment:
     return exp
 
 
-def run_experiment(scenario: Scenario, progress=None) -> Experiment:
+def run_experiment(scenario: Scenario, progress=None, observer: RunObserver | None = None) -> Experiment:
     """Run the whole sequence of a scenario: survey, then dwell and decay on each mode.
 
     Parameters
@@ -80,10 +81,22 @@ def run_experiment(scenario: Scenario, progress=None) -> Experiment:
         The test condition.
     progress
         Optional callable ``progress(label, done_steps, total_steps)`` for a progress display.
+    observer
+        Receives the run as it is produced (:mod:`virtualrig.rig.observer`; a live recording).
     """
     started = time.perf_counter()
     exp = setup_experiment(scenario)
     LOG.debug(f"model and modal analysis: {time.perf_counter() - started:.1f} s")
+    return run_sequence(exp, progress, observer)
+
+
+def run_sequence(exp: Experiment, progress=None, observer: RunObserver | None = None) -> Experiment:
+    """Run the sequence on an experiment set up by :func:`setup_experiment` (whose checks come first, so that a
+    caller can refuse bad input before it writes anything); the arguments as for :func:`run_experiment`."""
+    scenario = exp.scenario
+    if observer is not None:
+        exp.observer = observer
+    exp.observer.run_begins(exp)
 
     def reporter(label):
         if progress is None:

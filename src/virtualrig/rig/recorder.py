@@ -9,6 +9,7 @@ from virtualrig.description.scenario import Scenario
 from virtualrig.model.condition_model import ModeModel
 from virtualrig.model.modal import mechanism_damping_matrices
 from virtualrig.rig.instruments import NoiseModel, SensorChain
+from virtualrig.rig.observer import NO_OBSERVER, PhaseStart
 from virtualrig.rig.records import Experiment, Phase
 from virtualrig.rig.simulate import (
     Trajectory,
@@ -33,18 +34,32 @@ def modal_projector(bench: ModeModel) -> np.ndarray:
 
 
 class PhaseRecorder:
-    """Runs one phase on a bench (the model it is measured on): stepping, sensor chain, truth, limits."""
+    """Runs one phase on a bench (the model it is measured on): stepping, sensor chain, truth, limits; each
+    simulated chunk's true modal coordinates go to the experiment's observer at once."""
 
-    def __init__(self, bench: ModeModel):
+    def __init__(self, exp: Experiment, bench: ModeModel):
+        self.exp = exp
         self.bench = bench
         self.projector = modal_projector(bench)
 
-    def run(self, control, nstep: int, start, chain: SensorChain, progress=None, cadence_offset: int = 0):
-        """Step the bench's model; the truth is recorded every ``chain.q`` steps on one cadence through the
-        phase (and, with ``cadence_offset``, continuing a previous phase's: a decay goes on from its dwell)."""
+    def begin(self, start: PhaseStart) -> None:
+        """Tell the observer that phase ``start.name`` begins; the runs that follow belong to it."""
+        self.exp.observer.phase_begins(self.exp, start)
+
+    def run(self, control, nstep: int, start, chain: SensorChain, progress=None, cadence_offset: int = 0, *,
+            phase: str, t0: float = 0.0):
+        """Step the bench's model for phase ``phase`` (whose time origin is ``t0``, s); the truth is recorded
+        every ``chain.q`` steps on one cadence through the phase (and, with ``cadence_offset``, continuing a
+        previous phase's: a decay goes on from its dwell)."""
         hm = self.bench.hull_model
+        observer = self.exp.observer
+
+        def streamed(times, qpos):
+            observer.phase_chunk(self.exp, phase, times - t0, qpos @ self.projector.T)
+
         traj, final = run(hm, control, nstep, start=start, record_every=chain.q,
-                          record_offset=cadence_offset + chain.count, sensor_sink=chain, progress=progress)
+                          record_offset=cadence_offset + chain.count, sensor_sink=chain, progress=progress,
+                          state_sink=None if observer is NO_OBSERVER else streamed)
         return traj, final
 
     def truth(self, traj: Trajectory, t0: float) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
@@ -63,5 +78,7 @@ def make_phase(exp: Experiment, bench: ModeModel, name, kind, mode, chain: Senso
                events, info, index) -> Phase:
     times, values = chain.result()
     noisy, sigma = noise_model(exp.scenario).apply(values, exp.channels, chain.sample_rate, index)
-    truth_t, eta, power = PhaseRecorder(bench).truth(traj, t0)
-    return Phase(name, kind, mode, times - t0, noisy, sigma, truth_t, eta, power, events, info)
+    truth_t, eta, power = PhaseRecorder(exp, bench).truth(traj, t0)
+    phase = Phase(name, kind, mode, times - t0, noisy, sigma, truth_t, eta, power, events, info)
+    exp.observer.phase_ends(exp, phase)
+    return phase

@@ -14,6 +14,7 @@ from virtualrig.excitation.plan import ForcePlan
 from virtualrig.model.condition_model import ModeModel
 from virtualrig.model.mjcf import HullModel
 from virtualrig.model.modal import ModalModel
+from virtualrig.rig.observer import NO_OBSERVER, RunObserver
 from virtualrig.rig.simulate import (
     LimitEvent,
 )
@@ -193,6 +194,8 @@ class Experiment:
     """Where the survey's model has its water evaluated (with radiation or BEM J-factors)."""
     bem: object = None
     """The capytaine segment added-mass matrices (:class:`virtualrig.physics.bem.SegmentAddedMass`), where used."""
+    observer: RunObserver = field(default=NO_OBSERVER, repr=False, compare=False)
+    """Who receives the run as it is produced (:mod:`virtualrig.rig.observer`; a live recording)."""
 
     @property
     def hull(self) -> Hull:

@@ -109,7 +109,7 @@ def initial_state(hull_model: HullModel, qpos: np.ndarray | None = None, qvel: n
 
 
 def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None = None, record_every: int = 1,
-        record_offset: int = 0, progress=None, sensor_sink=None) -> tuple[Trajectory, np.ndarray]:
+        record_offset: int = 0, progress=None, sensor_sink=None, state_sink=None) -> tuple[Trajectory, np.ndarray]:
     """Step the model open-loop.
 
     Parameters
@@ -133,6 +133,9 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
         Optional callable ``sensor_sink(times, sensordata, ctrl)`` that receives every step's sensor readings
         and controls, chunk by chunk; the readings of step k describe the state at the start of that step
         (time t₀ + k·dt), with that step's control.
+    state_sink
+        Optional callable ``state_sink(times, qpos)`` that receives each chunk's kept records as soon as the chunk
+        is simulated (a live view of the run).
 
     Returns
     -------
@@ -170,6 +173,8 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
         qpos.append(out[keep, qs])
         qvel.append(out[keep, vs])
         ctrls.append(ctrl_at_state[keep])
+        if state_sink is not None and len(times[-1]):
+            state_sink(times[-1], qpos[-1])
         state = out[-1].copy()
         done += n
         if progress is not None:

@@ -11,6 +11,7 @@ from virtualrig.constants import SURVEY_MODES
 from virtualrig.model.mjcf import HullModel
 from virtualrig.model.modal import ModalModel
 from virtualrig.rig.instruments import SensorChain
+from virtualrig.rig.observer import PhaseStart
 from virtualrig.rig.recorder import PhaseRecorder, make_phase
 from virtualrig.rig.records import Experiment, Phase, SurveyFacts
 from virtualrig.rig.simulate import (
@@ -60,19 +61,56 @@ class SweepCommand:
         t = np.clip(times, 0.0, self.duration)
         phase = 2 * np.pi * self.f_start * np.expm1(k * t) / k
         omega = 2 * np.pi * self.f_start * np.exp(k * t)
-        # A long start (ten cycles of the lowest frequency) so that the moving mass starts without a net drift,
-        # which the slow centring loop would take long to remove.
-        rise = max(0.02 * self.duration, 10.0 / self.f_start)
-        taper = ramp(t, rise) * ramp(self.duration - t, 0.02 * self.duration)
-        taper = np.where(times <= self.duration, taper, 0.0)
         e = hull_model.exciters[self.exciter]
-        if e.is_moving_mass:
-            amplitude = np.minimum(self.force_cap, e.spec.moving_mass * omega**2 * self.stroke_use * 0.5 * e.spec.stroke)
-        else:
-            amplitude = np.minimum(self.force_cap, np.array([e.spec.available_force(w / (2 * np.pi)) for w in omega]))
         a, b = np.vectorize(lambda w: sine_coefficients(e, 1.0, w))(omega)
-        ctrl[:, e.actuator] = taper * amplitude * (a * np.sin(phase) + b * np.cos(phase))
+        ctrl[:, e.actuator] = (self.taper(times) * self.force_amplitude(hull_model, omega)
+                               * (a * np.sin(phase) + b * np.cos(phase)))
         return ctrl
+
+    def taper(self, times: np.ndarray) -> np.ndarray:
+        """The sweep's envelope at ``times`` (s), 0 to 1: a long start (ten cycles of the lowest frequency, so
+        that a moving mass starts without a net drift, which the slow centring loop would take long to remove),
+        a short end, nothing after :attr:`duration`."""
+        times = np.asarray(times, dtype=float)
+        t = np.clip(times, 0.0, self.duration)
+        rise = max(0.02 * self.duration, 10.0 / self.f_start)
+        envelope = ramp(t, rise) * ramp(self.duration - t, 0.02 * self.duration)
+        return np.where(times <= self.duration, envelope, 0.0)
+
+    def force_amplitude(self, hull_model: HullModel, omega: np.ndarray) -> np.ndarray:
+        """The hull force amplitude (N) the sweep asks for at ``omega`` (rad/s): the stroke share's inertia
+        force of a moving mass, or what a rotating exciter can give, capped by :attr:`force_cap`."""
+        e = hull_model.exciters[self.exciter]
+        omega = np.asarray(omega, dtype=float)
+        if e.is_moving_mass:
+            return np.minimum(self.force_cap, e.spec.moving_mass * omega**2 * self.stroke_use * 0.5 * e.spec.stroke)
+        return np.minimum(self.force_cap, np.array([e.spec.available_force(w / (2 * np.pi)) for w in np.ravel(omega)]
+                                                   ).reshape(omega.shape))
+
+    def expected_peak(self, hull_model: HullModel, modal: ModalModel) -> float:
+        """The largest hull deflection (m) the sweep is expected to reach, for a live view's scale.
+
+        Each hull mode in the band at its steady resonant amplitude F·|φ(x_e)|/(2ζω²)·max|φ| (mass-normalised
+        φ), times the envelope where the sweep crosses it, times the share a sweep lets a mode build up:
+        1 − exp(−√(2π ζ²ω/k)) for a log sweep of rate k = ln(f_stop/f_start)/T (1/s), whose fast-sweep limit
+        √(2πζ²ω/k) is the classical peak of a linear sweep, 2ζω·√(π/2α), at its local rate α = kω (rad/s²).
+        On the CORT model in air (60 s sweep) it gives 0.32, 0.36, 0.56 and 0.79 of the steady amplitude of the
+        2- to 5-node modes where their simulated peaks are 0.36, 0.39, 0.58 and 0.79.
+        """
+        x = np.linspace(0.0, hull_model.hull.length, 101)
+        at_exciter = modal.deflection_at(np.array([hull_model.exciters[self.exciter].spec.x]))[0]
+        largest = np.max(np.abs(modal.deflection_at(x)), axis=0)
+        rate = np.log(self.f_stop / self.f_start) / self.duration
+        peak = 0.0
+        for n in modal.hull_modes:
+            omega, zeta = float(modal.omega[n]), max(float(modal.zeta[n]), 1e-4)
+            if not self.f_start <= omega / (2 * np.pi) <= self.f_stop:
+                continue
+            steady = float(self.force_amplitude(hull_model, omega)) * abs(at_exciter[n]) / (2 * zeta * omega**2)
+            crossing = np.log(omega / (2 * np.pi * self.f_start)) / rate
+            built_up = -np.expm1(-np.sqrt(2 * np.pi * zeta**2 * omega / rate))
+            peak = max(peak, steady * largest[n] * float(self.taper(crossing)) * built_up)
+        return peak
 
 
 def distinct_frequencies(modal: ModalModel, n: int, tol: float = 0.005) -> list[tuple[float, list[int]]]:
@@ -106,8 +144,11 @@ def run_survey(exp: Experiment, progress=None) -> Phase:
     nstep = int(round((duration + tail) / exp.hull_model.model.opt.timestep))
     chain = SensorChain(hm, exp.sample_rate)
     dt = hm.model.opt.timestep
-    traj, _ = PhaseRecorder(exp.main).run(lambda s: command.controls(hm, (s + 0.5) * dt), nstep, initial_state(hm), chain,
-                                 progress)
+    recorder = PhaseRecorder(exp, exp.main)
+    recorder.begin(PhaseStart("survey", "survey", f"survey: swept sine {f_start:.4g} to {f_stop:.4g} Hz",
+                              duration + tail, command.expected_peak(hm, modal), modal))
+    traj, _ = recorder.run(lambda s: command.controls(hm, (s + 0.5) * dt), nstep, initial_state(hm), chain, progress,
+                           phase="survey")
     events = chain.limit_events()
     # Exponential window, exact for a linear system: it moves every pole left by σ (adds ζ = σ/ω), so that
     # lightly damped modes stop ringing before the record ends.  Identification subtracts it again.

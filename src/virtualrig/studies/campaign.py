@@ -330,7 +330,7 @@ def run_point(payload: tuple) -> dict:
 
 
 def run_campaign(campaign: Campaign, out: str | Path, *, workers: int = 2, scheduler: str | None = None,
-                 resume: bool = False, progress: bool = True) -> dict:
+                 resume: bool = False, progress: bool = True, connect: str | None = None) -> dict:
     """Run every run of a campaign not already stored (``--resume``) on Dask distributed and store each as it ends.
 
     Parameters
@@ -347,6 +347,10 @@ def run_campaign(campaign: Campaign, out: str | Path, *, workers: int = 2, sched
     resume
         Reuse the runs already stored under ``out`` whose keys match (a failed run is tried again); without it
         a folder that holds runs is refused.
+    connect
+        A rerun viewer's or server's url or port: the campaign's progress (runs done, failed, running, and a
+        line per finished run) streams to it as a recording of its own
+        (:class:`virtualrig.output.recording.CampaignMonitor`); the runs themselves are not recorded.
 
     Returns
     -------
@@ -373,6 +377,11 @@ def run_campaign(campaign: Campaign, out: str | Path, *, workers: int = 2, sched
                                                       dashboard_address=":0")
         client = Client(scheduler or cluster)
         bar = _progress(len(todo), progress)
+        monitor = None
+        if connect is not None:
+            from virtualrig.output.recording import CampaignMonitor
+
+            monitor = CampaignMonitor(Path(campaign.source).stem, len(todo), connect=connect)
         try:
             futures = {client.submit(run_point, (r.key, r.document, f"{campaign.source} (run {r.index})",
                                                  str(campaign.base_dir)), key=f"virtualrig-run-{r.key}", pure=False): r
@@ -394,8 +403,14 @@ def run_campaign(campaign: Campaign, out: str | Path, *, workers: int = 2, sched
                     failed[result["key"]] = result["error"]
                     print(f"warning: campaign run {by_key.index} failed: {result['error']}", file=sys.stderr)
                 bar.update(1)
+                if monitor is not None:
+                    running = min(len(todo) - computed, sum(client.nthreads().values()))
+                    monitor.run_ended(by_key.index, result["key"], result["status"], result.get("wall_s"), running,
+                                      result.get("error"))
         finally:
             bar.close()
+            if monitor is not None:
+                monitor.close()
             client.close()
             if cluster is not None:
                 cluster.close()

@@ -21,6 +21,7 @@ folder per condition in ``conditions/``.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import time
@@ -39,7 +40,7 @@ from virtualrig.output.figures import write_figures
 from virtualrig.output.program_figures import components_figure, damping_frequency_figure
 from virtualrig.output.results import write_run
 from virtualrig.progress import PhaseProgress
-from virtualrig.rig.experiment import run_experiment
+from virtualrig.rig.experiment import run_sequence, setup_experiment
 from virtualrig.rig.records import Experiment
 from virtualrig.studies.pool import worker_pool
 from virtualrig.studies.program_file import SCHEMA_VERSION, Program, condition_document
@@ -63,20 +64,54 @@ LOG = logging.getLogger(__name__)
 
 
 def run_and_write(scenario, out: Path, progress=None, rrd: Path | None = None, spawn: bool = False,
-                  identify: bool = True, save_mjcf: bool = False, recording: str | None = None
-                  ) -> tuple[dict, dict | None]:
+                  identify: bool = True, save_mjcf: bool = False, recording: str | None = None,
+                  connect: str | None = None) -> tuple[dict, dict | None]:
     """Run one scenario, write its folder (results, time series, truth, figures, optional recording and MJCF)
-    and identify it.  Returns the results document and the identification (None when skipped)."""
-    return write_and_identify(run_experiment(scenario, progress), out, rrd=rrd, spawn=spawn, identify=identify,
-                              save_mjcf=save_mjcf, recording=recording)
+    and identify it.  Returns the results document and the identification (None when skipped).
+
+    With ``rrd`` (a file), ``spawn`` (rerun's viewer) or ``connect`` (a viewer's or server's url or port), the run
+    is recorded as it runs (:func:`open_recording`).  ``recording`` is the recording's id (default: one of its
+    own)."""
+    exp = setup_experiment(scenario)  # its checks first: bad input writes nothing
+    begin_run_folder(out)  # the folder is visibly incomplete (no manifest) from here until the end
+    live = open_recording(scenario, out, rrd=rrd, spawn=spawn, connect=connect, recording=recording)
+    with recorded(live):
+        run_sequence(exp, progress, observer=live)
+        return write_and_identify(exp, out, identify=identify, save_mjcf=save_mjcf, recording=live)
 
 
-def write_and_identify(exp: Experiment, out: Path, *, rrd: Path | None = None, spawn: bool = False,
-                       identify: bool = True, save_mjcf: bool = False, recording: str | None = None
-                       ) -> tuple[dict, dict | None]:
-    """Write a finished run's folder (results, time series, truth, figures, optional recording and MJCF) and
-    identify it from the files.  Returns the results document and the identification (None when skipped);
-    ``recording`` is the recording's id (default: one of its own, :func:`virtualrig.output.recording.recording_id`)."""
+def open_recording(scenario, out: Path | None, *, rrd: Path | None = None, spawn: bool = False,
+                   connect: str | None = None, recording: str | None = None):
+    """The live recording of a run (:class:`virtualrig.output.recording.Recording`) to the file ``rrd`` and,
+    with ``spawn`` or ``connect``, to a viewer as well (the file then defaults to ``out/NAME.rrd``); None where
+    nothing is asked for."""
+    if rrd is None and not spawn and connect is None:
+        return None
+    if rrd is None and out is None:
+        raise InputError("recording: a viewer's stream is also written to a file: give rrd (a .rrd file) or out "
+                         "(the run folder)")
+    from virtualrig.output.recording import Recording
+
+    return Recording(rrd or Path(out) / f"{scenario.name}.rrd", scenario, spawn=spawn, connect=connect,
+                     recording=recording)
+
+
+@contextlib.contextmanager
+def recorded(live):
+    """Where the run inside fails, its recording ``live`` (if any) ends with the error, up to the failure."""
+    try:
+        yield
+    except BaseException as exc:
+        if live is not None:
+            live.fail(f"{type(exc).__name__}: {exc}")
+        raise
+
+
+def write_and_identify(exp: Experiment, out: Path, *, identify: bool = True, save_mjcf: bool = False,
+                       recording=None) -> tuple[dict, dict | None]:
+    """Write a finished run's folder (results, time series, truth, figures, optional MJCF) and identify it from
+    the files.  Returns the results document and the identification (None when skipped); ``recording`` (the
+    run's live :class:`virtualrig.output.recording.Recording`, if any) gets the identification and is closed."""
     scenario = exp.scenario
     begin_run_folder(out)  # the folder is visibly incomplete (no manifest) until the end
     doc = write_run(exp, out)
@@ -86,10 +121,8 @@ def write_and_identify(exp: Experiment, out: Path, *, rrd: Path | None = None, s
     ident = None
     if identify:
         ident = identify_folder(out)
-    if rrd is not None or spawn:
-        from virtualrig.output.recording import record
-
-        record(exp, rrd or out / f"{scenario.name}.rrd", spawn=spawn, recording=recording, identification=ident)
+    if recording is not None:
+        recording.finish(exp, ident, out / "figures")
     write_manifest(out, scenario)
     return doc, ident
 
@@ -112,16 +145,17 @@ def write_run_models(exp: Experiment, folder: Path) -> list[Path]:
 def _run_condition(payload: tuple) -> dict:
     """Worker process: one condition, start to finish; its phases' progress as lines on stderr, each named by
     the condition (several workers write at once)."""
-    doc, source, base_dir, out, rrd, name, show = payload
+    doc, source, base_dir, out, rrd, name, show, connect = payload
     started = time.perf_counter()
     scenario = scenario_from_dict(doc, source=source, base_dir=base_dir)
     progress = PhaseProgress(show, prefix=f"  condition {name}: ", bars=False)
-    results, ident = run_and_write(scenario, Path(out), progress, rrd=None if rrd is None else Path(rrd))
+    results, ident = run_and_write(scenario, Path(out), progress, rrd=None if rrd is None else Path(rrd),
+                                   connect=connect)
     return {"results": results, "identification": ident, "wall_s": time.perf_counter() - started}
 
 
 def run_program(program: Program, out: str | Path, *, rrd_dir: str | Path | None = None, workers: int | None = None,
-                log=None, reuse: bool = False, progress: bool = True) -> dict:
+                log=None, reuse: bool = False, progress: bool = True, connect: str | None = None) -> dict:
     """Run every condition (in parallel processes), separate the components and write the report.
 
     Parameters
@@ -131,7 +165,8 @@ def run_program(program: Program, out: str | Path, *, rrd_dir: str | Path | None
     out
         The programme folder.
     rrd_dir
-        Where to write one rerun recording per condition (None: none).
+        Where to write one rerun recording per condition (None: none; with ``connect``, each condition's own
+        folder).
     workers
         Processes (default: the programme's ``workers``).
     log
@@ -141,6 +176,9 @@ def run_program(program: Program, out: str | Path, *, rrd_dir: str | Path | None
     reuse
         Keep a condition's existing run folder (results.json with its identification, from the same
         scenario) instead of running it again: re-separate and re-report only.
+    connect
+        A rerun viewer's or server's url or port: every condition streams to it as it runs, each its own
+        recording (scenario, seed, random part) in the one application ``virtualrig``, side by side.
     """
     log = log or LOG.info
     out = Path(out)
@@ -149,7 +187,7 @@ def run_program(program: Program, out: str | Path, *, rrd_dir: str | Path | None
     for c in program.conditions:
         rrd = None if rrd_dir is None else str(Path(rrd_dir) / f"{c.name}.rrd")
         payloads[c.name] = (condition_document(program.base, c), f"{program.source} [condition {c.name}]",
-                            program.base_dir, str(out / "conditions" / c.name), rrd, c.name, progress)
+                            program.base_dir, str(out / "conditions" / c.name), rrd, c.name, progress, connect)
     runs: dict[str, dict] = {}
     if reuse:
         for name in list(payloads):
