@@ -5,6 +5,7 @@ recording up to the failure, and every run has a recording id of its own."""
 from __future__ import annotations
 
 import shutil
+import socket
 
 import numpy as np
 import pytest
@@ -38,7 +39,7 @@ def live_run(tmp_path_factory):
             shutil.copy(self.partial, tmp / "before_dwell.rrd")
         original_begins(self, exp, start)
 
-    recording.Recording.phase_begins, recording.spawn_viewer = phase_begins, lambda port=9876: server.url
+    recording.Recording.phase_begins, recording.spawn_viewer = phase_begins, lambda stream, port=9876: server.url
     try:
         path = scenario_file(tmp, edited(shipped("cort-model-air"), TINY))
         assert main(["run", str(path), "--out", str(tmp / "out"), "--rrd", str(tmp / "run.rrd"), "--spawn",
@@ -81,6 +82,28 @@ def test_each_phase_is_drawn_at_a_scale_chosen_before_it_ran(live_run):
     for start in live_run["starts"]:
         measured = float(np.max(np.abs(exp.phase(start.name).values[:, gauges])))
         assert 1 / 3 < measured / start.expected_peak_m < 3, (start.name, measured, start.expected_peak_m)
+
+
+@pytest.mark.slow
+def test_a_viewer_that_goes_away_does_not_stop_the_run(live_run, tmp_path, monkeypatch):
+    """The viewer closed during the first dwell: the run goes on, and the file holds the whole run (the same
+    entities and rows as a run whose viewer stayed).  (rerun's client drops what it cannot send without a word.)"""
+    from virtualrig.description.scenario import load_scenario
+    from virtualrig.output.recording import Recording
+    from virtualrig.studies.program import run_and_write
+
+    server = LocalServer(tmp_path / "received.rrd")
+
+    def phase_begins(self, exp, start):
+        if start.name == "dwell_1":
+            server.close()
+        original(self, exp, start)
+
+    original = Recording.phase_begins
+    monkeypatch.setattr(Recording, "phase_begins", phase_begins)
+    scenario = load_scenario(scenario_file(tmp_path, edited(shipped("cort-model-air"), TINY)))
+    run_and_write(scenario, tmp_path / "out", rrd=tmp_path / "run.rrd", connect=server.url)
+    assert rrd_rows(tmp_path / "run.rrd") == live_run["file"]
 
 
 @pytest.mark.slow
@@ -127,6 +150,12 @@ def test_recording_ids_are_unique_and_viewer_addresses_are_checked(tmp_path, cap
     assert main(["run", str(tmp_path / "test.toml"), "--out", str(out), "--connect", "nowhere"]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("error: ") and "--connect must be" in err and "\n" not in err
+    with socket.socket() as s:  # a port nobody listens on
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    assert main(["run", str(tmp_path / "test.toml"), "--out", str(out), "--connect", str(port)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: ") and "nothing listens at" in err and "\n" not in err
     assert not out.exists()
 
 

@@ -39,7 +39,10 @@ Bulk data go through ``send_columns``; static geometry is logged once.  ``run_ti
 
 from __future__ import annotations
 
+import logging
+import socket
 import time
+import urllib.parse
 import uuid
 from dataclasses import dataclass
 from pathlib import Path
@@ -56,6 +59,8 @@ from virtualrig.model import names
 from virtualrig.rig.instruments import station_name
 from virtualrig.rig.observer import PhaseStart, RunObserver
 from virtualrig.rig.records import Experiment
+
+LOG = logging.getLogger(__name__)
 
 MAX_SAMPLES_PER_PHASE = 5000
 """Samples per channel and phase in a recording (the measured channels' after an anti-alias filter; the truth's,
@@ -154,6 +159,9 @@ class Recording(RunObserver):
         self.path = Path(path)
         self.partial = self.path.with_name(self.path.name + PARTIAL_SUFFIX)
         self.url = None if connect is None else grpc_url(connect)
+        if self.url is not None and not listening(self.url):
+            raise InputError(f"recording: --connect: nothing listens at {self.url}: start a viewer there (`rerun`) "
+                             "or a relay (`rerun --serve-grpc`), or check the address")
         self.spawn, self.serve = spawn, serve
         self.stream = rr.RecordingStream("virtualrig", recording_id=recording or recording_id(scenario))
         # run_time is the one timeline: with rerun's own log_time and log_tick as well, a viewer opened on one of
@@ -170,7 +178,12 @@ class Recording(RunObserver):
         self.path.parent.mkdir(parents=True, exist_ok=True)
         sinks = [rr.FileSink(str(self.partial))]
         if self.spawn:
-            sinks.append(rr.GrpcSink(spawn_viewer()))
+            url = spawn_viewer(self.stream)
+            if listening(url):
+                sinks.append(rr.GrpcSink(url))
+            else:
+                LOG.warning(f"the rerun viewer did not start (nothing listens at {url}; no display?): the run is "
+                            f"recorded to {self.path} only")
         if self.url is not None:
             sinks.append(rr.GrpcSink(self.url))
         if self.serve:
@@ -187,7 +200,6 @@ class Recording(RunObserver):
                                                                         colors=[PALETTE[k % len(PALETTE)]],
                                                                         aggregation_policy="MinMax"), static=True)
         self._jacobians = _segment_jacobians(exp)
-        rec.flush()
 
     def phase_begins(self, exp: Experiment, start: PhaseStart) -> None:
         factor = 0.05 * exp.hull.length / start.expected_peak_m if start.expected_peak_m > 0 else 1.0
@@ -200,7 +212,6 @@ class Recording(RunObserver):
         self.stream.set_time("run_time", duration=self.clock)
         self.stream.log("phases", rr.TextLog(f"{start.title}; deflection shown x{factor:.3g} (drawn so that the "
                                              "expected largest deflection is 5 % of the length)", level="INFO"))
-        self.stream.flush()
 
     def phase_chunk(self, exp: Experiment, name: str, times: np.ndarray, modal_coordinates: np.ndarray) -> None:
         live = self._phase
@@ -237,7 +248,6 @@ class Recording(RunObserver):
             self.stream.log(root, rr.Clear(recursive=True))  # the series break here instead of crossing the gap
         self.clock = end + PHASE_GAP_S
         self._phase = None
-        self.stream.flush()
 
     # -- the end ----------------------------------------------------------------------------------------------
 
@@ -262,7 +272,10 @@ class Recording(RunObserver):
 
     def _close(self) -> Path:
         if not self._closed:
-            self.stream.flush()
+            try:
+                self.stream.flush()
+            except RuntimeError as exc:  # a viewer that never answered: the file has everything all the same
+                LOG.warning(f"the rerun viewer did not receive the run ({exc}); {self.path} has all of it")
             self.stream.disconnect()  # ends the file's stream (its footer written) before it is renamed
             self._closed = True
             if self.partial.exists():
@@ -307,10 +320,26 @@ def grpc_url(address: str) -> str:
     return f"rerun+http://{host or '127.0.0.1'}:{port}/proxy"
 
 
-def spawn_viewer(port: int = 9876) -> str:
-    """Start rerun's viewer on this machine (unless one listens on ``port`` already); its gRPC url."""
-    rr.spawn(port=port, connect=False)
+def spawn_viewer(stream: rr.RecordingStream, port: int = 9876) -> str:
+    """Start rerun's viewer on this machine for ``stream`` (unless one listens on ``port`` already); its gRPC
+    url."""
+    stream.spawn(port=port, connect=False)
     return f"rerun+http://127.0.0.1:{port}/proxy"
+
+
+def listening(url: str, timeout: float = 5.0) -> bool:
+    """Whether something accepts connections at a gRPC url's host and port (within ``timeout`` s)."""
+    parts = urllib.parse.urlsplit(url)
+    port = parts.port or (443 if parts.scheme.endswith("https") else 80)
+    deadline = time.monotonic() + timeout
+    while True:
+        try:
+            with socket.create_connection((parts.hostname, port), timeout=1.0):
+                return True
+        except OSError:
+            if time.monotonic() > deadline:
+                return False
+            time.sleep(0.2)
 
 
 def _colour(exp: Experiment, index: int) -> tuple[int, int, int]:
@@ -414,11 +443,15 @@ class CampaignMonitor:
 
     def __init__(self, name: str, total: int, *, connect: str | None = None, path: str | Path | None = None):
         self.total, self.done, self.failed = int(total), 0, 0
+        url = None if connect is None else grpc_url(connect)
+        if url is not None and not listening(url):
+            raise InputError(f"campaign: --connect: nothing listens at {url}: start a viewer there (`rerun`) or a "
+                             "relay (`rerun --serve-grpc`), or check the address")
         self.started = time.perf_counter()
         self.stream = rr.RecordingStream("virtualrig", recording_id=f"campaign-{name}-{uuid.uuid4().hex[:12]}")
         self.stream.set_log_time_enabled(False)
         self.stream.set_log_tick_enabled(False)
-        sinks = ([rr.GrpcSink(grpc_url(connect))] if connect is not None else []) + (
+        sinks = ([rr.GrpcSink(url)] if url is not None else []) + (
             [rr.FileSink(str(path))] if path is not None else [])
         series = [rrb.TimeSeriesView(origin="campaign/runs", name=f"campaign {name}: runs of {self.total}"),
                   rrb.TextLogView(origin="campaign/log", name="finished runs")]
@@ -442,8 +475,10 @@ class CampaignMonitor:
         self.stream.set_time("campaign_time", duration=time.perf_counter() - self.started)
         for key, value in (("done", self.done - self.failed), ("failed", self.failed), ("running", running)):
             self.stream.log(f"campaign/runs/{key}", rr.Scalars(float(value)))
-        self.stream.flush()
 
     def close(self) -> None:
-        self.stream.flush()
+        try:
+            self.stream.flush()
+        except RuntimeError as exc:  # a viewer that never answered: the campaign's own files are complete
+            LOG.warning(f"the rerun viewer did not receive the campaign's progress ({exc})")
         self.stream.disconnect()

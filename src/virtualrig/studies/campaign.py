@@ -371,17 +371,18 @@ def run_campaign(campaign: Campaign, out: str | Path, *, workers: int = 2, sched
     if todo:
         from distributed import Client, LocalCluster, as_completed
 
+        monitor = None
+        if connect is not None:  # before the cluster: an address nobody listens at is refused first
+            from virtualrig.output.recording import CampaignMonitor
+
+            monitor = CampaignMonitor(Path(campaign.source).stem, len(todo), connect=connect)
+
         # One thread per worker process (MuJoCo's rollout and numba hold the interpreter), the dashboard on any
         # free port (its default, 8787, may be another cluster's).
         cluster = None if scheduler else LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                                       dashboard_address=":0")
         client = Client(scheduler or cluster)
         bar = _progress(len(todo), progress)
-        monitor = None
-        if connect is not None:
-            from virtualrig.output.recording import CampaignMonitor
-
-            monitor = CampaignMonitor(Path(campaign.source).stem, len(todo), connect=connect)
         try:
             futures = {client.submit(run_point, (r.key, r.document, f"{campaign.source} (run {r.index})",
                                                  str(campaign.base_dir)), key=f"virtualrig-run-{r.key}", pure=False): r

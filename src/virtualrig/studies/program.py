@@ -72,9 +72,9 @@ def run_and_write(scenario, out: Path, progress=None, rrd: Path | None = None, s
     With ``rrd`` (a file), ``spawn`` (rerun's viewer) or ``connect`` (a viewer's or server's url or port), the run
     is recorded as it runs (:func:`open_recording`).  ``recording`` is the recording's id (default: one of its
     own)."""
-    exp = setup_experiment(scenario)  # its checks first: bad input writes nothing
-    begin_run_folder(out)  # the folder is visibly incomplete (no manifest) from here until the end
     live = open_recording(scenario, out, rrd=rrd, spawn=spawn, connect=connect, recording=recording)
+    exp = setup_experiment(scenario)  # the checks first: bad input writes nothing
+    begin_run_folder(out)  # the folder is visibly incomplete (no manifest) from here until the end
     with recorded(live):
         run_sequence(exp, progress, observer=live)
         return write_and_identify(exp, out, identify=identify, save_mjcf=save_mjcf, recording=live)
