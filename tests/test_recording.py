@@ -37,6 +37,8 @@ def live_run(tmp_path_factory):
         if start.name == "dwell_1":
             self.stream.flush()
             shutil.copy(self.partial, tmp / "before_dwell.rrd")
+            survey = {"/channels/acceleration/A": len(exp.phase("survey").times) + 1}
+            seen["received_before_dwell"] = server.rows_when(survey, timeout=30)
         original_begins(self, exp, start)
 
     recording.Recording.phase_begins, recording.spawn_viewer = phase_begins, lambda stream, port=9876: server.url
@@ -46,7 +48,8 @@ def live_run(tmp_path_factory):
                      "--quiet"]) == 0
         file_rows = rrd_rows(tmp / "run.rrd")
         yield {"exp": seen["exp"], "starts": seen["starts"], "file": file_rows, "received": server.rows_when(file_rows),
-               "before_dwell": rrd_rows(tmp / "before_dwell.rrd"), "tmp": tmp}
+               "before_dwell": rrd_rows(tmp / "before_dwell.rrd"), "received_before_dwell":
+               seen["received_before_dwell"], "tmp": tmp}
     finally:
         recording.Recording.phase_begins, recording.spawn_viewer = original_begins, original_spawn
         server.close()
@@ -54,12 +57,16 @@ def live_run(tmp_path_factory):
 
 @pytest.mark.slow
 def test_the_survey_reaches_the_sinks_before_the_dwell_is_simulated(live_run):
+    """At the first dwell's start, before it is simulated, the file and the viewer hold the whole survey."""
     exp, before = live_run["exp"], live_run["before_dwell"]
     survey = exp.phase("survey")
     assert before["/channels/acceleration/A"] == len(survey.times) + 1  # every survey sample, and its style
     assert before["/truth/modal/2-node"] > 1 and before["/hull/segment_0"] > 1  # streamed chunk by chunk
     assert before["/phases"] == 1 and before["/channels"] == 1  # the survey's line and its closing clear
     assert live_run["file"]["/channels/acceleration/A"] > before["/channels/acceleration/A"]
+    received = live_run["received_before_dwell"]  # what the viewer (a local server) had by then
+    assert received["/channels/acceleration/A"] == before["/channels/acceleration/A"]
+    assert received.get("/truth/modal/2-node", 0) > 1
 
 
 @pytest.mark.slow
