@@ -345,12 +345,12 @@ def _connect_argument(p: argparse.ArgumentParser, what: str) -> None:
 
 
 def _viewer_url(address: str | None) -> str | None:
-    """The --connect option's gRPC url, checked before anything runs."""
+    """The --connect option's gRPC url, checked (and something listening there) before anything runs."""
     if address is None:
         return None
-    from virtualrig.output.recording import grpc_url
+    from virtualrig.output.recording import checked_viewer
 
-    return grpc_url(address)
+    return checked_viewer(address)
 
 
 def _cmd_program(args) -> int:

@@ -2,8 +2,8 @@
 The only module that imports rerun.
 
 :class:`Recording` is the run's observer (:mod:`virtualrig.rig.observer`): it logs each event as the rig
-produces it, to every sink at once (the file, a spawned viewer, a viewer or server given by its url, a server in
-this process), so that the live view and the saved file are one stream.  What arrives when:
+produces it, to every sink at once (the file, a spawned viewer, a viewer or server given by its url), so that
+the live view and the saved file are one stream.  What arrives when:
 
 * at the start: the hull, the stations, the series' names and colours, the mode shapes' sketch, the blueprint;
 * at each phase's start: a line in ``phases`` (what it is, its frequency, its deflection factor);
@@ -147,27 +147,18 @@ class Recording(RunObserver):
         Also start rerun's viewer on this machine and stream to it.
     connect
         Also stream to a viewer or server already running: a gRPC url
-        (``rerun+http://HOST:PORT/proxy``) or a port on this machine.
-    serve
-        Also host a gRPC server in this process that viewers connect to (``rerun --connect``).
+        (``rerun+http://HOST:PORT/proxy``), HOST:PORT or a port on this machine (:func:`checked_viewer`).
     recording
         The recording id (default :func:`recording_id`).
     """
 
     def __init__(self, path: str | Path, scenario, *, spawn: bool = False, connect: str | None = None,
-                 serve: bool = False, recording: str | None = None):
+                 recording: str | None = None):
         self.path = Path(path)
         self.partial = self.path.with_name(self.path.name + PARTIAL_SUFFIX)
-        self.url = None if connect is None else grpc_url(connect)
-        if self.url is not None and not listening(self.url):
-            raise InputError(f"recording: --connect: nothing listens at {self.url}: start a viewer there (`rerun`) "
-                             "or a relay (`rerun --serve-grpc`), or check the address")
-        self.spawn, self.serve = spawn, serve
-        self.stream = rr.RecordingStream("virtualrig", recording_id=recording or recording_id(scenario))
-        # run_time is the one timeline: with rerun's own log_time and log_tick as well, a viewer opened on one of
-        # them showed every segment at the origin (the poses are on run_time only).
-        self.stream.set_log_time_enabled(False)
-        self.stream.set_log_tick_enabled(False)
+        self.url = None if connect is None else checked_viewer(connect)
+        self.spawn = spawn
+        self.stream = _new_stream(recording or recording_id(scenario))
         self.clock = 0.0
         self._phase: _LivePhase | None = None
         self._closed = False
@@ -186,8 +177,6 @@ class Recording(RunObserver):
                             f"recorded to {self.path} only")
         if self.url is not None:
             sinks.append(rr.GrpcSink(self.url))
-        if self.serve:
-            sinks.append(rr.GrpcServerSink())
         # Sinks are set before the first log: a stream switched to a file only at the end wrote a file without data.
         self.stream.set_sinks(*sinks, default_blueprint=_blueprint(exp))
         rec = self.stream
@@ -206,7 +195,7 @@ class Recording(RunObserver):
         shapes = start.modal.shapes[:, start.modal.hull_modes]
         jz, jr = self._jacobians
         records = start.expected_duration_s * exp.sample_rate  # the truth is kept at the sample rate
-        self._phase = _LivePhase(start.name, self.clock, factor, max(1, int(np.ceil(records / MAX_SAMPLES_PER_PHASE))),
+        self._phase = _LivePhase(start.name, self.clock, max(1, int(np.ceil(records / MAX_SAMPLES_PER_PHASE))),
                                  max(1, int(np.ceil(records / MAX_FRAMES_PER_PHASE))), factor * shapes.T @ jz.T,
                                  factor * shapes.T @ jr.T)
         self.stream.set_time("run_time", duration=self.clock)
@@ -272,11 +261,7 @@ class Recording(RunObserver):
 
     def _close(self) -> Path:
         if not self._closed:
-            try:
-                self.stream.flush()
-            except RuntimeError as exc:  # a viewer that never answered: the file has everything all the same
-                LOG.warning(f"the rerun viewer did not receive the run ({exc}); {self.path} has all of it")
-            self.stream.disconnect()  # ends the file's stream (its footer written) before it is renamed
+            _end_stream(self.stream, f"the run ({self.path} has all of it)")  # the file's footer, before the rename
             self._closed = True
             if self.partial.exists():
                 self.partial.replace(self.path)
@@ -285,13 +270,12 @@ class Recording(RunObserver):
 
 @dataclass
 class _LivePhase:
-    """The phase being recorded: its name, run_time origin (s), deflection factor, the strides of its truth and
-    of the hull's poses, the maps from modal coordinates to the segments' exaggerated heave (m) and pitch (rad),
-    and the records seen."""
+    """The phase being recorded: its name, run_time origin (s), the strides of its truth and of the hull's poses,
+    the maps from modal coordinates to the segments' exaggerated heave (m) and pitch (rad), and the records
+    seen."""
 
     name: str
     t0: float
-    factor: float
     truth_stride: int
     frame_stride: int
     z_of_modes: np.ndarray
@@ -318,6 +302,34 @@ def grpc_url(address: str) -> str:
         raise InputError(f"recording: --connect must be a rerun url (rerun+http://HOST:PORT/proxy), HOST:PORT or a "
                          f"port, got {address!r}")
     return f"rerun+http://{host or '127.0.0.1'}:{port}/proxy"
+
+
+def checked_viewer(address: str) -> str:
+    """The gRPC url of a viewer or relay given by its url, HOST:PORT or port (:func:`grpc_url`), once something
+    listens there; an :class:`InputError` before anything runs where nothing does."""
+    url = grpc_url(address)
+    if not listening(url):
+        raise InputError(f"--connect: nothing listens at {url}: start a viewer there (`rerun`) or a relay "
+                         "(`rerun --serve-grpc`), or check the address")
+    return url
+
+
+def _new_stream(recording: str) -> rr.RecordingStream:
+    """A stream of application ``virtualrig`` with rerun's own timelines off: with log_time and log_tick as well
+    as the stream's own timeline, a viewer opened on one of them showed every segment at the origin."""
+    stream = rr.RecordingStream("virtualrig", recording_id=recording)
+    stream.set_log_time_enabled(False)
+    stream.set_log_tick_enabled(False)
+    return stream
+
+
+def _end_stream(stream: rr.RecordingStream, what: str) -> None:
+    """Flush and disconnect every sink; a viewer that never answered costs a warning, not the run."""
+    try:
+        stream.flush()
+    except RuntimeError as exc:
+        LOG.warning(f"the rerun viewer did not receive {what}: {exc}")
+    stream.disconnect()
 
 
 def spawn_viewer(stream: rr.RecordingStream, port: int = 9876) -> str:
@@ -436,21 +448,16 @@ class CampaignMonitor:
     total
         Runs to compute.
     connect
-        The viewer's or server's url or port (:func:`grpc_url`).
+        The viewer's or server's url, HOST:PORT or port (:func:`checked_viewer`).
     path
         Also write the progress to this .rrd file.
     """
 
     def __init__(self, name: str, total: int, *, connect: str | None = None, path: str | Path | None = None):
         self.total, self.done, self.failed = int(total), 0, 0
-        url = None if connect is None else grpc_url(connect)
-        if url is not None and not listening(url):
-            raise InputError(f"campaign: --connect: nothing listens at {url}: start a viewer there (`rerun`) or a "
-                             "relay (`rerun --serve-grpc`), or check the address")
+        url = None if connect is None else checked_viewer(connect)
         self.started = time.perf_counter()
-        self.stream = rr.RecordingStream("virtualrig", recording_id=f"campaign-{name}-{uuid.uuid4().hex[:12]}")
-        self.stream.set_log_time_enabled(False)
-        self.stream.set_log_tick_enabled(False)
+        self.stream = _new_stream(f"campaign-{name}-{uuid.uuid4().hex[:12]}")
         sinks = ([rr.GrpcSink(url)] if url is not None else []) + (
             [rr.FileSink(str(path))] if path is not None else [])
         series = [rrb.TimeSeriesView(origin="campaign/runs", name=f"campaign {name}: runs of {self.total}"),
@@ -477,8 +484,4 @@ class CampaignMonitor:
             self.stream.log(f"campaign/runs/{key}", rr.Scalars(float(value)))
 
     def close(self) -> None:
-        try:
-            self.stream.flush()
-        except RuntimeError as exc:  # a viewer that never answered: the campaign's own files are complete
-            LOG.warning(f"the rerun viewer did not receive the campaign's progress ({exc})")
-        self.stream.disconnect()
+        _end_stream(self.stream, "the campaign's progress")

@@ -57,7 +57,7 @@ class SweepCommand:
     def controls(self, hull_model: HullModel, times: np.ndarray) -> np.ndarray:
         """Controls of every actuator at ``times`` (s)."""
         ctrl = np.zeros((len(times), hull_model.model.nu))
-        k = np.log(self.f_stop / self.f_start) / self.duration
+        k = self.rate
         t = np.clip(times, 0.0, self.duration)
         phase = 2 * np.pi * self.f_start * np.expm1(k * t) / k
         omega = 2 * np.pi * self.f_start * np.exp(k * t)
@@ -66,6 +66,11 @@ class SweepCommand:
         ctrl[:, e.actuator] = (self.taper(times) * self.force_amplitude(hull_model, omega)
                                * (a * np.sin(phase) + b * np.cos(phase)))
         return ctrl
+
+    @property
+    def rate(self) -> float:
+        """The log sweep's rate k = ln(f_stop/f_start)/T, in 1/s: the frequency grows as f_start·e^(kt)."""
+        return np.log(self.f_stop / self.f_start) / self.duration
 
     def taper(self, times: np.ndarray) -> np.ndarray:
         """The sweep's envelope at ``times`` (s), 0 to 1: a long start (ten cycles of the lowest frequency, so
@@ -100,7 +105,7 @@ class SweepCommand:
         x = np.linspace(0.0, hull_model.hull.length, 101)
         at_exciter = modal.deflection_at(np.array([hull_model.exciters[self.exciter].spec.x]))[0]
         largest = np.max(np.abs(modal.deflection_at(x)), axis=0)
-        rate = np.log(self.f_stop / self.f_start) / self.duration
+        rate = self.rate
         peak = 0.0
         for n in modal.hull_modes:
             omega, zeta = float(modal.omega[n]), max(float(modal.zeta[n]), 1e-4)
