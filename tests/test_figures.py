@@ -10,7 +10,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
+from virtualrig.identify.decay import decaying_cosine_fit  # noqa: E402
 from virtualrig.identify.figures import draw_damping, draw_decay_fits  # noqa: E402
+from virtualrig.identify.methods import DecayTrace  # noqa: E402
 from virtualrig.output.figures import scaled  # noqa: E402
 from virtualrig.output.program_figures import draw_components, draw_damping_frequency  # noqa: E402
 
@@ -82,7 +84,8 @@ def test_decay_fits_are_straight_lines_on_a_log_amplitude_axis():
     omega, zeta = 2 * np.pi * 3.0, 0.02
     t = np.linspace(0.3, 8.0, 4000)
     y = 5e-3 * np.exp(-zeta * omega * t) * np.cos(omega * t)
-    fig = draw_decay_fits([(1, t, y, zeta, omega, "modal filter on the bending moments")])
+    fit = decaying_cosine_fit(t, y, omega, 0.01)
+    fig = draw_decay_fits([DecayTrace(1, t, y, fit, omega, "modal filter on the bending moments")])
     ax = fig.axes[0]
     assert ax.get_yscale() == "log" and "η" in ax.get_ylabel()
     envelope = ax.lines[1].get_ydata()

@@ -5,6 +5,8 @@ import pytest
 
 from virtualrig.identify.decay import decaying_cosine_fit, log_decrement
 from virtualrig.identify.methods import (
+    DecayTrace,
+    Estimate,
     amplitude_dependence,
     cycle_peaks,
     descriptors,
@@ -28,6 +30,17 @@ def test_log_decrement_and_cosine_fit_recover_zeta(zeta):
     t, y = sdof_decay(zeta)
     assert log_decrement(t, y, omega=OMEGA).zeta == pytest.approx(zeta, rel=0.005)
     assert decaying_cosine_fit(t, y, OMEGA, zeta * 1.3).zeta == pytest.approx(zeta, rel=0.005)
+
+
+def test_a_decay_trace_redraws_its_fit_as_the_exact_decay_it_fitted():
+    """The fitted curve a figure or recording draws beside the data is the SDOF's closed-form free decay, from a
+    window that starts late (the fit's clock starts at the window)."""
+    t, y = sdof_decay(0.01)
+    window = t >= 1.0
+    trace = DecayTrace(1, t[window], y[window], decaying_cosine_fit(t[window], y[window], OMEGA, 0.013), OMEGA, "x")
+    assert np.max(np.abs(trace.fitted() - y[window])) < 1e-6 * np.max(np.abs(y[window]))
+    failed = DecayTrace(1, t, y, Estimate("decaying_cosine", float("nan"), note="diverged"), OMEGA, "x")
+    assert failed.fitted() is None
 
 
 @pytest.mark.parametrize("zeta", [0.005, 0.01, 0.02])

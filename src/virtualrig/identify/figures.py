@@ -97,18 +97,19 @@ def draw_damping(identification: dict):
     return fig
 
 
-def decay_fit_figure(decays: list[tuple], path: Path) -> Path:
+def decay_fit_figure(decays: list, path: Path) -> Path:
     """Each free decay and its decaying-cosine fit's envelope, on a log-amplitude axis."""
     return _save(draw_decay_fits(decays), path)
 
 
-def draw_decay_fits(decays: list[tuple]):
-    """The figure of :func:`decay_fit_figure`, from ``(mode, t, y, zeta, omega, source)`` traces: |y| normalised
+def draw_decay_fits(decays: list):
+    """The figure of :func:`decay_fit_figure`, from :class:`virtualrig.identify.methods.DecayTrace` s: |y| normalised
     to its first cycle's peak, on a log axis, where an exponential decay e^(−ζωt) is a straight line and a
     beat or a second mode shows as a bend; the fitted envelope dashed; the trace's source (the modal filter's
     channels, or the one channel fitted) named."""
     fig, axes = plt.subplots(len(decays), 1, figsize=(9, 1.9 * len(decays) + 0.6), squeeze=False)
-    for ax, (mode, t, y, zeta, omega, *source) in zip(axes[:, 0], decays, strict=True):
+    for ax, trace in zip(axes[:, 0], decays, strict=True):
+        mode, t, y, zeta, omega = trace.mode, trace.times, trace.eta, trace.fit.zeta, trace.omega_rad_s
         period = 2 * np.pi / omega
         first = np.abs(y[t <= t[0] + period])
         a0 = float(np.max(first)) if first.size and np.max(first) > 0 else float(np.max(np.abs(y)) or 1.0)
@@ -117,7 +118,7 @@ def draw_decay_fits(decays: list[tuple]):
                     label="decaying-cosine fit's envelope e^(−ζωt)")
         ax.set_ylim(max(1e-3, 0.3 * float(np.exp(-zeta * omega * (t[-1] - t[0])))), 1.5)
         ax.set_ylabel(f"mode {mode}\n|η| / η₀", fontsize=7)
-        note = f"ζ = {100 * zeta:.3f} %" + (f"; {source[0]}" if source else "")
+        note = f"ζ = {100 * zeta:.3f} %; {trace.source}"
         ax.text(0.99, 0.9, note, transform=ax.transAxes, ha="right", va="top", fontsize=7)
     axes[0, 0].legend(fontsize=7, loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=2)
     axes[-1, 0].set_xlabel("time after the stop (s)")

@@ -26,6 +26,44 @@ def descriptors(zeta: float) -> dict[str, float]:
 
 
 @dataclass(frozen=True)
+class DecayTrace:
+    """One free decay as identification saw it, for figures and recordings.
+
+    Parameters
+    ----------
+    mode
+        The flexible mode (1 = 2-node) or the rigid-body label.
+    times
+        The fitted window's times, s (the decay phase's own clock).
+    eta
+        The signal fitted: the modal-filtered coordinate (or the one channel's reading, in its unit).
+    fit
+        The decaying-cosine fit (its ``extra["parameters"]``: amplitude, decay rate 1/s, damped frequency
+        rad/s, phase rad, offset; the model is A e^(−σ(t − t₀)) cos(ω_d (t − t₀) + φ) + c, t₀ = ``times[0]``).
+    omega_rad_s
+        The frequency the decay was started at, rad/s.
+    source
+        What the signal is (the modal filter's channels, or the one channel).
+    """
+
+    mode: int | str
+    times: np.ndarray
+    eta: np.ndarray
+    fit: Estimate
+    omega_rad_s: float
+    source: str
+
+    def fitted(self) -> np.ndarray | None:
+        """The fit's signal at :attr:`times`; None where the fit failed."""
+        parameters = self.fit.extra.get("parameters")
+        if parameters is None or not np.isfinite(self.fit.zeta):
+            return None
+        t = self.times - self.times[0]
+        return (parameters["amplitude"] * np.exp(-parameters["decay_rate_per_s"] * t)
+                * np.cos(parameters["damped_frequency_rad_s"] * t + parameters["phase_rad"]) + parameters["offset"])
+
+
+@dataclass(frozen=True)
 class Estimate:
     """One identified damping ratio.
 

@@ -25,6 +25,7 @@ from virtualrig.identify.frf import (
 from virtualrig.identify.measured import FILE_NAME as MEASURED_FILE
 from virtualrig.identify.measured import read_measured
 from virtualrig.identify.methods import (
+    DecayTrace,
     Estimate,
     modal_filter,
 )
@@ -158,8 +159,8 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
         if np.isfinite(fit.zeta):
             mu[mode] = decay_mu(fit)
         checks = _consistency(data, dwell, ctx, dctx, fit, by_method, omega_n, f_survey)
-        decay_traces.append((mode, dctx["times"], dctx["eta"], fit.zeta, omega_n,
-                             f"modal filter on the {dctx['source']}"))
+        decay_traces.append(DecayTrace(mode, dctx["times"], dctx["eta"], fit, omega_n,
+                                       f"modal filter on the {dctx['source']}"))
         if "bm" in ctx["amplitudes"] and data.modal_model.get("exciters_m"):
             bending.append(bending_moment_method(data, dwell, ctx, basis))
         out_modes.append({
@@ -259,8 +260,8 @@ def _reduced_mode(data: RunData, mode: int, f_hz: float, has_dwell: bool, frf_me
         estimates += decay_list
         scored_on |= {e.method: "decay" for e in decay_list}
         fit = decay_list[1]
-        trace = (mode, dctx["times"], dctx["eta"], fit.zeta, omega_n,
-                 source if source.startswith("one channel") else f"modal filter on the {source}")
+        trace = DecayTrace(mode, dctx["times"], dctx["eta"], fit, omega_n,
+                           source if source.startswith("one channel") else f"modal filter on the {source}")
     if frf_methods is not None:
         *pair, frf_warnings = frf_methods
         for e in pair:
@@ -316,6 +317,7 @@ def load_test(folder, model: dict | None = None) -> tuple[RunData, str]:
 
 def identify_folder(folder, shape_uncertainty: float | None = None, out=None, model: dict | None = None) -> dict:
     """Identify a saved run or measured test (no simulation) and write the identification and its figures.
+    Returns the identification (:func:`identify_and_write`, without its decay traces).
 
     Parameters
     ----------
@@ -332,6 +334,13 @@ def identify_folder(folder, shape_uncertainty: float | None = None, out=None, mo
         The test article's modal model (:func:`virtualrig.identify.model_file.read_model`), in place of the
         folder's.
     """
+    return identify_and_write(folder, shape_uncertainty, out, model)[0]
+
+
+def identify_and_write(folder, shape_uncertainty: float | None = None, out=None, model: dict | None = None
+                       ) -> tuple[dict, list[DecayTrace]]:
+    """:func:`identify_folder`, returning the free decays it fitted too (what a recording draws beside the
+    data)."""
     folder = Path(folder)
     started = time.perf_counter()
     manifest = read_manifest(folder) if (folder / "results.json").exists() else None  # mixed runs refused here
@@ -348,13 +357,13 @@ def identify_folder(folder, shape_uncertainty: float | None = None, out=None, mo
         decay_fit_figure(traces, target / "figures" / "decay_fits.png")
     if out is not None or kind == "measured":
         write_json_atomic(target / "identification.json", {"source": str(folder), "identification": ident})
-        return ident
+        return ident, traces
     doc = dict(data.results)
     doc["identification"] = ident
     write_json_atomic(folder / "results.json", doc)
     if manifest is not None:
         refresh_manifest(folder, "results.json")
-    return ident
+    return ident, traces
 
 
 def separate_frequency_dependence(omega: np.ndarray, mu: np.ndarray, restoring: float) -> tuple[float, float]:
