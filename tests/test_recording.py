@@ -192,9 +192,16 @@ def test_the_recording_is_laid_out_for_review(live_run):
     exp, rows = live_run["exp"], live_run["file"]
     phases = [p for p in exp.phases if len(p.times)]
     assert rows["/phases"] == len(phases)  # one marker line per phase
+    assert rows["/phase"] == 2 * len(phases)  # the phase lane: each phase's start, and the gap after it
+    assert rows["/hull/caption"] == len(phases)  # each phase's deflection factor, in the 3-D view
     assert rows["/channels"] == len(phases) and rows["/truth"] == len(phases)  # the clears that break the series
     assert "/identification" in rows and "/hull/stations" in rows and "/hull/ends" in rows
     assert "/hull/exciter_0" in rows
+    stations = len(exp.survey["stations"])
+    assert all(f"/frf/{quantity}/{chr(ord('A') + k)}" in rows for quantity in ("magnitude", "phase", "coherence")
+               for k in range(stations))
+    assert rows["/shapes/2-node/model"] == 201 + 1 and rows["/shapes/2-node/survey"] == stations + 1
+    assert rows["/decay_fits/1/fit"] == rows["/decay_fits/1/signal"] > 100
     assert {f"/figures/{stem}" for stem in ("frf", "shapes", "damping", "decay_fits", "dwell", "decay")} <= set(rows)
     entities = {channel_entity(exp, k) for k in range(len(exp.channels))}
     assert {"channels/acceleration/A", "channels/displacement/E", "channels/force/exciter_0",
@@ -217,6 +224,10 @@ def test_the_recording_is_laid_out_for_review(live_run):
     walk(_blueprint(exp).root_container)
     assert views["accelerations (m/s²)"] == ("TimeSeries", "channels/acceleration")
     assert views["bending moments (sagging +) (N·m)"][1] == "channels/bending_moment"
-    assert views["phases"][0] == "TextLog" and views["identification"][0] == "TextDocument"
-    assert views["survey FRF"] == ("2D", "figures/frf") and views["decay fits"][1] == "figures/decay_fits"
+    assert views["phase log"][0] == "TextLog" and views["identification"][0] == "TextDocument"
+    assert views["phase"] == ("StateTimeline", "phase")
+    assert views["survey FRF (figure)"] == ("2D", "figures/frf")
+    assert views["decay fits (figure)"][1] == "figures/decay_fits"
+    assert any(name.startswith("survey FRF: mobility (dB") for name in views)
+    assert views["decay fits: the fitted signal and its decaying cosine"] == ("TimeSeries", "decay_fits")
     assert any(name.startswith("hull: deflection exaggerated per phase") for name in views)

@@ -40,11 +40,12 @@ def frf_figure(exp: Experiment, path: Path) -> Path:
     return _save(draw_frf(exp), path)
 
 
-def draw_frf(exp: Experiment):
-    """The figure of :func:`frf_figure`: stations by letter, the phase broken at its wraps, the Welch
-    coherence (:data:`virtualrig.identify.frf.WELCH_SEGMENTS` Hann segments of the unwindowed record), on the
-    band the sweep's force covers (within 20 dB of its median level: its ends carry too little force for an
-    H1)."""
+def survey_frf_lines(exp: Experiment) -> dict:
+    """What a survey FRF view shows: the mobility (m/s/N) at every accelerometer on the band the sweep's force
+    covers (within 20 dB of its median level: its ends carry too little force for an H1), and the Welch
+    coherence (:data:`virtualrig.identify.frf.WELCH_SEGMENTS` Hann segments of the unwindowed record) on that
+    band.  Keys: ``frequency_hz``, ``mobility`` (frequency × station), ``coherence_frequency_hz``,
+    ``coherence``."""
     survey, phase = exp.survey, exp.phase("survey")
     f, mob = survey["frf"].frequency, survey["mobility"]
     in_sweep = (f >= phase.info.f_start_hz) & (f <= phase.info.f_stop_hz)
@@ -54,13 +55,23 @@ def draw_frf(exp: Experiment):
     force = phase.values[:, exp.channel_index(f"force_{phase.info.exciter}")]
     welch = h1_estimate(force, phase.values[:, acc], exp.sample_rate, segments=WELCH_SEGMENTS, oversample=1)
     w_band = (welch.frequency >= f[band][0]) & (welch.frequency <= f[band][-1])
+    return {"frequency_hz": f[band], "mobility": mob[band], "coherence_frequency_hz": welch.frequency[w_band],
+            "coherence": welch.coherence[w_band]}
+
+
+def draw_frf(exp: Experiment):
+    """The figure of :func:`frf_figure`: stations by letter, the phase broken at its wraps, the coherence, on the
+    band of :func:`survey_frf_lines`."""
+    survey, phase = exp.survey, exp.phase("survey")
+    lines = survey_frf_lines(exp)
+    f, mob = lines["frequency_hz"], lines["mobility"]
     fig, (ax1, ax2, ax3) = plt.subplots(3, 1, figsize=(9, 8), sharex=True, height_ratios=(3, 2, 1.2))
     for k, x in enumerate(survey["stations"]):
-        ax1.loglog(f[band], np.abs(mob[band, k]), lw=0.9, color=f"C{k}", label=f"{station_name(k)}  x = {x:.4g} m")
-        angle = np.degrees(np.angle(mob[band, k]))
+        ax1.loglog(f, np.abs(mob[:, k]), lw=0.9, color=f"C{k}", label=f"{station_name(k)}  x = {x:.4g} m")
+        angle = np.degrees(np.angle(mob[:, k]))
         angle[1:][np.abs(np.diff(angle)) > 180.0] = np.nan  # break the line at each ±180° wrap
-        ax2.semilogx(f[band], angle, lw=0.7, color=f"C{k}")
-        ax3.semilogx(welch.frequency[w_band], welch.coherence[w_band, k], lw=0.7, color=f"C{k}")
+        ax2.semilogx(f, angle, lw=0.7, color=f"C{k}")
+        ax3.semilogx(lines["coherence_frequency_hz"], lines["coherence"][:, k], lw=0.7, color=f"C{k}")
     for m in survey["modes"]:
         for ax in (ax1, ax2, ax3):
             ax.axvline(m["frequency_hz"], color="k", lw=0.6, ls=":")
@@ -86,22 +97,32 @@ def shapes_figure(exp: Experiment, path: Path) -> Path:
     return _save(draw_shapes(exp), path)
 
 
-def draw_shapes(exp: Experiment):
-    """The figure of :func:`shapes_figure`: each panel scaled so that the model's shape peaks at 1 (the same
-    scale in every panel), the survey's ODS fitted to it by least squares."""
+def fitted_shapes(exp: Experiment, x: np.ndarray) -> list[tuple[dict, np.ndarray, np.ndarray]]:
+    """Each survey mode's model shape at positions ``x`` (m from aft) and its operating deflection shape at the
+    stations, both scaled so that the model's shape peaks at +1 (the ODS fitted to the model's shapes of the
+    modes it was matched to by least squares): ``(survey mode, curve, ods)`` per mode."""
     survey, modal = exp.survey, exp.modal_driven
-    x = np.linspace(0, exp.hull.length, 200)
-    n = len(survey["modes"])
-    fig, axes = plt.subplots(n, 1, figsize=(7, 1.3 * n + 0.9), sharex=True, sharey=True, squeeze=False)
-    for ax, m, ods in zip(axes[:, 0], survey["modes"], survey["shapes"], strict=False):
+    shown = []
+    for m, ods in zip(survey["modes"], survey["shapes"], strict=False):
         idx = [i - 1 for i in m["mode_indices"]]
         basis = modal.deflection_at(survey["stations"])[:, idx]
         coeff = np.linalg.lstsq(basis, ods, rcond=None)[0]
         curve = modal.deflection_at(x)[:, idx] @ coeff
         peak = float(np.max(np.abs(curve))) or 1.0
         sign = 1.0 if curve[np.argmax(np.abs(curve))] > 0 else -1.0
-        ax.plot(x, sign * curve / peak, "C0-", lw=1.2, label="model shape")
-        ax.plot(survey["stations"], sign * np.real(ods) / peak, "C3o", ms=4, label="survey ODS")
+        shown.append((m, sign * np.real(curve) / peak, sign * np.real(ods) / peak))
+    return shown
+
+
+def draw_shapes(exp: Experiment):
+    """The figure of :func:`shapes_figure`: :func:`fitted_shapes`, the same scale in every panel."""
+    survey = exp.survey
+    x = np.linspace(0, exp.hull.length, 200)
+    n = len(survey["modes"])
+    fig, axes = plt.subplots(n, 1, figsize=(7, 1.3 * n + 0.9), sharex=True, sharey=True, squeeze=False)
+    for ax, (m, curve, ods) in zip(axes[:, 0], fitted_shapes(exp, x), strict=False):
+        ax.plot(x, curve, "C0-", lw=1.2, label="model shape")
+        ax.plot(survey["stations"], ods, "C3o", ms=4, label="survey ODS")
         for k, xs in enumerate(survey["stations"]):
             ax.annotate(station_name(k), (xs, -1.15), fontsize=6, ha="center", color="0.4")
         ax.axhline(0, color="0.7", lw=0.5)

@@ -1,40 +1,57 @@
 """Rerun recordings (.rrd) of a run, written while it runs and streamed live to viewers at the same time.
 The only module that imports rerun.
 
+This module is over 500 lines because rerun stays in one module: the live observer, the review layout, the
+survey's and the decays' plots and the campaign monitor all speak rerun's API, and splitting them would spread
+it over several.
+
 :class:`Recording` is the run's observer (:mod:`virtualrig.rig.observer`): it logs each event as the rig
 produces it, to every sink at once (the file, a spawned viewer, a viewer or server given by its url), so that
 the live view and the saved file are one stream.  What arrives when:
 
 * at the start: the hull, the stations, the series' names and colours, the mode shapes' sketch, the blueprint;
-* at each phase's start: a line in ``phases`` (what it is, its frequency, its deflection factor);
+* at each phase's start: its state in the phase lane, a line in ``phases`` (what it is, its frequency, its
+  deflection factor) and the caption above the hull;
 * after every simulated chunk (a few hundred milliseconds of computing): ``truth/modal/LABEL``, the true modal
   coordinates (mass-normalised), and the hull's pose;
 * at each phase's end: its measured channels (the noise model scales each channel's noise and quantisation by
   the whole phase's rms and peak, so they exist only then), and a clear that breaks every series in the gap;
-* at the end: the identification table and the run's figures.
+* at the end: the survey's FRFs and shapes as plots, the identification table, the decay fits and the run's
+  figures.
 
 Entities:
 
 * ``hull/segment_i``: each segment as a box moving with the simulation (deflection exaggerated by each phase's
-  own factor, stated in the phase log, chosen before the phase from its expected largest deflection), with its
-  buoyancy springs as lines below it; ``hull/exciter_k``: the exciters' masses; ``hull/stations`` (A, B, …) and
-  ``hull/ends`` (aft, forward), labelled;
+  own factor, stated above the hull (``hull/caption``) and in the phase log, chosen before the phase from its
+  expected largest deflection), with its buoyancy springs as lines below it; ``hull/exciter_k``: the exciters'
+  masses; ``hull/stations`` (A, B, …) and ``hull/ends`` (aft, forward), labelled;
 * ``channels/KIND/NAME``: every measured channel as a time series on the ``run_time`` timeline, one view per
   kind (acceleration, displacement, bending_moment, force, stroke) named with its unit, each series named by
   its station (A–E) or element with its position, in an explicit colour, min–max aggregated so that a zoomed-out
   view keeps the oscillation's envelope; the phases follow one another with a :data:`PHASE_GAP_S` gap, at
   which a clear breaks every series; each phase is decimated to at most :data:`MAX_SAMPLES_PER_PHASE` samples
   through an anti-alias filter (:func:`decimated`; the full data are in ``timeseries.npz``);
-* ``phases``: a log line at each phase's start, and the error where a run failed;
+* ``phase``: the phase lane (a state per phase, named as in the log, and :data:`BETWEEN_PHASES` in each gap),
+  shown as coloured bars over the run; ``phases``: a log line at each phase's start, and the error where a run
+  failed;
 * ``truth/modal/LABEL``: the true modal coordinates of the first :data:`TRUTH_MODES` hull modes, about
   :data:`MAX_SAMPLES_PER_PHASE` per phase, and the hull's poses, about :data:`MAX_FRAMES_PER_PHASE` (strides over
   each phase's expected duration, chosen before it runs: a dwell that takes longer to become steady gets more);
 * ``identification``: the identified damping per mode and method, as a table (when given);
+* ``frf/{magnitude,phase,coherence}/STATION``: the survey's mobility (dB re 1 m/s/N), phase (deg, unwrapped) and
+  coherence on the :data:`FREQUENCY_TIMELINE` timeline (mHz), at most :data:`FRF_LINES_PER_DECADE` lines a
+  decade; ``shapes/LABEL/{model,survey}``: the model's shapes and the survey's operating shapes on
+  :data:`POSITION_TIMELINE` (mm from aft).  A time-series view plots against the active timeline, so these views
+  fill when that timeline is chosen in the time panel (and the channels' views then empty);
+* ``decay_fits/MODE/{signal,fit}``: each free decay's fitted signal (the modal-filtered coordinate) and its
+  decaying-cosine fit, named with its ζ, on ``run_time`` under the decay's channels;
 * ``figures/STEM``: the run's figures (:data:`FIGURES`: the survey FRF with its phase and coherence, the
   operating shapes against the model's, the damping by method with its intervals and errors, the decay fits on
   a log amplitude, the dwells and decays), as images with their labelled axes, one tab each.
 
-Bulk data go through ``send_columns``; static geometry is logged once.  ``run_time`` is the only timeline.
+Bulk data go through ``send_columns``; static geometry is logged once.  ``run_time`` is the run's timeline (rerun's
+own log_time and log_tick are off); the FRFs and shapes have theirs.  The layout (:func:`_blueprint`) was checked
+in rerun's own viewer, headless (``tests/test_recording_viewer.py``).
 """
 
 from __future__ import annotations
@@ -160,6 +177,8 @@ class Recording(RunObserver):
         self.spawn = spawn
         self.stream = _new_stream(recording or recording_id(scenario))
         self.clock = 0.0
+        self.origins: dict[str, float] = {}
+        """Each recorded phase's origin on ``run_time``, s."""
         self._phase: _LivePhase | None = None
         self._closed = False
 
@@ -198,7 +217,13 @@ class Recording(RunObserver):
         self._phase = _LivePhase(start.name, self.clock, max(1, int(np.ceil(records / MAX_SAMPLES_PER_PHASE))),
                                  max(1, int(np.ceil(records / MAX_FRAMES_PER_PHASE))), factor * shapes.T @ jz.T,
                                  factor * shapes.T @ jr.T)
+        self.origins[start.name] = self.clock
         self.stream.set_time("run_time", duration=self.clock)
+        self.stream.log("phase", rr.StateChange(state=start.title))
+        depth = exp.hull.working_dimensions[1]
+        self.stream.log("hull/caption", rr.Points3D([[0.5 * exp.hull.length, 0.0, 2.5 * depth]], radii=0.0,
+                                                    labels=[f"{start.title}: deflection shown x{factor:.3g}"],
+                                                    colors=[[230, 230, 230]]))
         self.stream.log("phases", rr.TextLog(f"{start.title}; deflection shown x{factor:.3g} (drawn so that the "
                                              "expected largest deflection is 5 % of the length)", level="INFO"))
 
@@ -235,16 +260,26 @@ class Recording(RunObserver):
         self.stream.set_time("run_time", duration=end + 0.5 * PHASE_GAP_S)
         for root in ("channels", "truth"):
             self.stream.log(root, rr.Clear(recursive=True))  # the series break here instead of crossing the gap
+        self.stream.log("phase", rr.StateChange(state=BETWEEN_PHASES))
         self.clock = end + PHASE_GAP_S
         self._phase = None
 
     # -- the end ----------------------------------------------------------------------------------------------
 
-    def finish(self, exp: Experiment, identification: dict | None = None, figures: str | Path | None = None
-               ) -> Path:
-        """Log what the run's analysis found, end the stream and put the file in place: the identification as a
-        table (when given: :func:`virtualrig.identify.pipeline.identify_folder`) and the run's figures (the PNG
-        files of :data:`FIGURES` in the folder ``figures``, where given), each in a view of its own."""
+    def finish(self, exp: Experiment, identification: dict | None = None, figures: str | Path | None = None,
+               decays: list | None = None) -> Path:
+        """Log what the run's analysis found, end the stream and put the file in place: the survey's FRFs and
+        shapes as plots (:func:`log_survey_plots`), the identification as a table (when given:
+        :func:`virtualrig.identify.pipeline.identify_folder`), each free decay's fitted signal and its fit beside
+        it on ``run_time`` (``decays``: the identification's
+        :class:`virtualrig.identify.methods.DecayTrace` s), and the run's figures (the PNG files of
+        :data:`FIGURES` in the folder ``figures``, where given), each in a view of its own."""
+        if exp.survey is not None and exp.survey.get("modes") is not None:
+            log_survey_plots(self.stream, exp)
+        for trace in decays or []:
+            origin = self.origins.get(f"decay_{trace.mode}")
+            if origin is not None:
+                log_decay_fit(self.stream, trace, origin)
         for stem, _ in FIGURES:
             if figures is not None and (Path(figures) / f"{stem}.png").exists():
                 self.stream.log(f"figures/{stem}", rr.EncodedImage(path=Path(figures) / f"{stem}.png"), static=True)
@@ -283,13 +318,98 @@ class _LivePhase:
     count: int = 0
 
 
-FIGURES = (("frf", "survey FRF"), ("shapes", "operating vs model shapes"), ("damping", "damping by method"),
-           ("decay_fits", "decay fits"), ("dwell", "dwells"), ("decay", "decays"))
+FIGURES = (("frf", "survey FRF (figure)"), ("shapes", "operating vs model shapes (figure)"),
+           ("damping", "damping by method (figure)"), ("decay_fits", "decay fits (figure)"),
+           ("dwell", "dwells (figure)"), ("decay", "decays (figure)"))
 """The run's figures (``figures/STEM.png``) shown in the recording, each in a tab of its own with its title."""
 PARTIAL_SUFFIX = ".partial"
 """A recording being written is ``NAME.rrd.partial`` until its run ends."""
 TRUTH_MODES = 10
 """The hull modes whose true coordinates are recorded."""
+
+
+BETWEEN_PHASES = "(between phases)"
+"""The phase lane's state in the gap between two phases."""
+FREQUENCY_TIMELINE = "frequency_mHz"
+"""The timeline the survey's FRFs are plotted on (a sequence: frequency in mHz)."""
+POSITION_TIMELINE = "position_mm"
+"""The timeline the mode shapes are plotted on (a sequence: x from aft in mm)."""
+
+
+def log_survey_plots(rec, exp: Experiment) -> None:
+    """The survey's FRFs and mode shapes as plots: ``frf/{magnitude,phase,coherence}/STATION`` on
+    :data:`FREQUENCY_TIMELINE` (mobility in dB re 1 m/s/N, its phase unwrapped in degrees, the Welch coherence:
+    :func:`virtualrig.output.figures.survey_frf_lines`), and ``shapes/LABEL/{model,survey}`` on
+    :data:`POSITION_TIMELINE` (:func:`virtualrig.output.figures.fitted_shapes`: the model's shape peaking at 1, the
+    survey's operating shape at the stations as points)."""
+    from virtualrig.output.figures import fitted_shapes, survey_frf_lines
+
+    lines = survey_frf_lines(exp)
+    stations = exp.survey["stations"]
+    for quantity, frequency, values in (
+            ("magnitude", lines["frequency_hz"], 20 * np.log10(np.maximum(np.abs(lines["mobility"]), 1e-300))),
+            ("phase", lines["frequency_hz"], np.degrees(np.unwrap(np.angle(lines["mobility"]), axis=0))),
+            ("coherence", lines["coherence_frequency_hz"], lines["coherence"])):
+        lines_kept = log_spaced(np.asarray(frequency))
+        if not len(lines_kept):
+            continue
+        column = rr.TimeColumn(FREQUENCY_TIMELINE, sequence=np.round(1000 * frequency[lines_kept]).astype(np.int64))
+        for k, x in enumerate(stations):
+            path = f"frf/{quantity}/{station_name(k)}"
+            rec.log(path, rr.SeriesLines(names=[f"{station_name(k)}  x = {x:.4g} m"], colors=[PALETTE[k % len(PALETTE)]]),
+                    static=True)
+            rec.send_columns(path, indexes=[column], columns=rr.Scalars.columns(scalars=values[lines_kept, k]))
+    x = np.linspace(0.0, exp.hull.length, 201)
+    along = rr.TimeColumn(POSITION_TIMELINE, sequence=np.round(1000 * x).astype(np.int64))
+    at_stations = rr.TimeColumn(POSITION_TIMELINE, sequence=np.round(1000 * np.asarray(stations)).astype(np.int64))
+    for k, (m, curve, ods) in enumerate(fitted_shapes(exp, x)):
+        label, colour = "/".join(m["kinds"]), PALETTE[k % len(PALETTE)]
+        rec.log(f"shapes/{label}/model", rr.SeriesLines(names=[f"{label}, {m['frequency_hz']:.4g} Hz: model"],
+                                                         colors=[colour]), static=True)
+        rec.send_columns(f"shapes/{label}/model", indexes=[along], columns=rr.Scalars.columns(scalars=curve))
+        rec.log(f"shapes/{label}/survey", rr.SeriesPoints(names=[f"{label}: survey ODS (MAC {m['mac']:.4f})"],
+                                                           colors=[colour], marker_sizes=[4.0]), static=True)
+        rec.send_columns(f"shapes/{label}/survey", indexes=[at_stations], columns=rr.Scalars.columns(scalars=ods))
+
+
+FRF_LINES_PER_DECADE = 2500
+"""Frequency lines per decade an FRF keeps in a recording: a relative spacing of 0.09 %, so that a mode of ζ = 0.5 %
+still has 10 lines across its half-power band (2ζf)."""
+
+
+def log_spaced(frequency: np.ndarray, per_decade: int = FRF_LINES_PER_DECADE) -> np.ndarray:
+    """The indices of the lines of an ascending frequency axis (Hz) nearest to a logarithmic grid of
+    ``per_decade`` points per decade, each line once and at distinct mHz (the FRF timeline's tick): every
+    line where the axis is coarser than the grid."""
+    f = np.asarray(frequency, dtype=float)
+    positive = np.flatnonzero(f > 0)
+    if len(positive) < 2:
+        return positive
+    grid = np.logspace(np.log10(f[positive[0]]), np.log10(f[-1]), max(2, int(per_decade * np.log10(f[-1] / f[positive[0]]))))
+    nearest = np.clip(np.searchsorted(f, grid), positive[0], len(f) - 1)
+    below = np.maximum(nearest - 1, positive[0])
+    nearest = np.where(np.abs(f[below] - grid) < np.abs(f[nearest] - grid), below, nearest)
+    kept = np.unique(nearest)
+    return kept[np.unique(np.round(1000 * f[kept]).astype(np.int64), return_index=True)[1]]
+
+
+def log_decay_fit(rec, trace, origin: float) -> None:
+    """One free decay's fitted signal (``decay_fits/MODE/signal``) and its decaying-cosine fit
+    (``decay_fits/MODE/fit``, named with its ζ) on ``run_time``, the decay phase's times shifted by its
+    ``origin`` (s), so that they sit under the decay's channels."""
+    fitted = trace.fitted()
+    stride = max(1, int(np.ceil(len(trace.times) / MAX_SAMPLES_PER_PHASE)))
+    times = rr.TimeColumn("run_time", duration=origin + trace.times[::stride])
+    rec.log(f"decay_fits/{trace.mode}/signal", rr.SeriesLines(names=[f"mode {trace.mode}: {trace.source}"],
+                                                              colors=[(120, 160, 220)]), static=True)
+    rec.send_columns(f"decay_fits/{trace.mode}/signal", indexes=[times],
+                     columns=rr.Scalars.columns(scalars=decimated(trace.eta, stride)))
+    if fitted is not None:
+        rec.log(f"decay_fits/{trace.mode}/fit", rr.SeriesLines(
+            names=[f"mode {trace.mode}: decaying-cosine fit, ζ = {100 * trace.fit.zeta:.3f} %"],
+            colors=[(214, 39, 40)]), static=True)
+        rec.send_columns(f"decay_fits/{trace.mode}/fit", indexes=[times],
+                         columns=rr.Scalars.columns(scalars=decimated(fitted, stride)))
 
 
 def grpc_url(address: str) -> str:
@@ -396,25 +516,66 @@ def _log_geometry(rec, exp: Experiment) -> None:
     rec.log("hull/stations", rr.Points3D([[x, -0.6 * beam, 0.5 * depth] for x in stations],
                                          labels=[station_name(k) for k in range(len(stations))],
                                          colors=[[255, 200, 0]], radii=hull.length / 250), static=True)
-    rec.log("hull/ends", rr.Points3D([[0.0, 0.0, depth], [hull.length, 0.0, depth]], labels=["aft", "forward"],
+    rec.log("hull/ends", rr.Points3D([[-0.03 * hull.length, 0.0, -depth], [1.03 * hull.length, 0.0, -depth]],
+                                     labels=["aft", "forward"],
                                      colors=[[220, 220, 220]], radii=hull.length / 300), static=True)
 
 
 def _blueprint(exp: Experiment) -> rrb.Blueprint:
+    """The review layout: the hull in 3-D and a tab of analyses on the left (the identification table, the survey's
+    FRFs and shapes on their own timelines, the decay fits, the figures), the phase lane above the channels by
+    kind on the right; ``run_time`` active, the blueprint and selection panels folded away."""
     kinds = list(dict.fromkeys(c.kind for c in exp.channels))
-    series = [rrb.TimeSeriesView(origin=f"channels/{CHANNEL_VIEWS[k][0]}", name=f"{CHANNEL_VIEWS[k][1]} "
-                                 f"({CHANNEL_VIEWS[k][2]})") for k in kinds]
-    series.append(rrb.TimeSeriesView(origin="truth", name="ground truth: modal coordinates (mass-normalised)"))
+    views = {k: rrb.TimeSeriesView(origin=f"channels/{CHANNEL_VIEWS[k][0]}", name=f"{CHANNEL_VIEWS[k][1]} "
+                                   f"({CHANNEL_VIEWS[k][2]})", plot_legend=rrb.PlotLegend(corner="LeftTop"))
+             for k in kinds}
+    series = [views[k] for k in kinds if k not in EXCITER_KINDS]
+    exciters = [views[k] for k in kinds if k in EXCITER_KINDS]
+    if exciters:
+        series.append(rrb.Tabs(*exciters, name="exciters"))
+    series.append(rrb.TimeSeriesView(origin="truth", name="ground truth: modal coordinates (mass-normalised)",
+                                     plot_legend=rrb.PlotLegend(corner="LeftTop")))
     length = exp.hull.length
     hull_view = rrb.Spatial3DView(origin="hull", name="hull: deflection exaggerated per phase (see the phase log)",
-                                  eye_controls=rrb.EyeControls3D(position=[0.5 * length, -1.1 * length, 0.25 * length],
+                                  eye_controls=rrb.EyeControls3D(position=[0.5 * length, -0.75 * length, 0.2 * length],
                                                                  look_target=[0.5 * length, 0.0, 0.0]))
-    return rrb.Blueprint(rrb.Horizontal(
-        rrb.Vertical(hull_view, rrb.TextLogView(origin="phases", name="phases"),
-                     rrb.Tabs(rrb.TextDocumentView(origin="identification", name="identification"),
-                              *(rrb.Spatial2DView(origin=f"figures/{stem}", name=title) for stem, title in FIGURES)),
-                     row_shares=[3, 1, 2]),
-        rrb.Vertical(*series), column_shares=[2, 3]))
+    # The FRFs open on the band of the modes the test dwells on (a linear frequency axis: rerun has no log axis;
+    # the figure beside them has one), the shapes on the hull's length; both can be zoomed out.
+    modal = exp.modal_driven
+    computed = {nodes - 1: n for n, nodes in enumerate(modal.nodes) if nodes is not None}  # a rigid hull has none
+    dwelt = [modal.frequency_hz[computed[m]] for m in exp.scenario.sequence.dwell_modes if m in computed]
+    band = _opening_range(0, int(1000 * 1.25 * max(dwelt, default=10.0)))
+    frf = rrb.Vertical(*(rrb.TimeSeriesView(origin=f"frf/{quantity}", name=f"survey FRF: {title} "
+                                            f"(on timeline {FREQUENCY_TIMELINE})", axis_x=band,
+                                            plot_legend=rrb.PlotLegend(corner="RightTop"))
+                         for quantity, title in (("magnitude", "mobility (dB re 1 m/s/N)"),
+                                                 ("phase", "phase (deg, unwrapped)"), ("coherence", "coherence"))),
+                       row_shares=[3, 2, 1], name="survey FRF")
+    hull_length = _opening_range(0, int(round(1000 * length)))
+    analyses = rrb.Tabs(
+        rrb.TextDocumentView(origin="identification", name="identification"), frf,
+        rrb.TimeSeriesView(origin="shapes", name=f"mode shapes, model's peak = 1 (on timeline {POSITION_TIMELINE})",
+                           axis_x=hull_length, plot_legend=rrb.PlotLegend(corner="RightBottom")),
+        rrb.TimeSeriesView(origin="decay_fits", name="decay fits: the fitted signal and its decaying cosine"),
+        *(rrb.Spatial2DView(origin=f"figures/{stem}", name=title) for stem, title in FIGURES))
+    lane = rrb.StateTimelineView(origin="phase", name="phase")
+    return rrb.Blueprint(
+        rrb.Horizontal(rrb.Vertical(hull_view, rrb.TextLogView(origin="phases", name="phase log"), analyses,
+                                    row_shares=[3, 1, 4]),
+                       rrb.Vertical(lane, *series, row_shares=[2] + [3] * len(series)), column_shares=[2, 3]),
+        rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"),
+        rrb.TimePanel(timeline="run_time"))
+
+
+def _opening_range(start: int, end: int) -> rrb.TimeAxis:
+    """A time-series view's x axis opening on ``start``..``end`` (sequence ticks) whatever the other views show
+    (left linked, a view on another timeline took the shared range of ``run_time``)."""
+    return rrb.TimeAxis(link="Independent", view_range=rr.encodings.TimeRange(
+        start=rrb.TimeRangeBoundary.absolute(seq=start), end=rrb.TimeRangeBoundary.absolute(seq=end)))
+
+
+EXCITER_KINDS = ("force", "stroke")
+"""Channel kinds shown in one tab container ("exciters"), to leave the hull's responses room."""
 
 
 def _log_poses(rec, exp: Experiment, times, z: np.ndarray, pitch: np.ndarray) -> None:

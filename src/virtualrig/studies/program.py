@@ -32,7 +32,7 @@ import numpy as np
 
 from virtualrig.description.scenario import scenario_from_dict
 from virtualrig.errors import InputError, VirtualrigError
-from virtualrig.identify.pipeline import identify_folder
+from virtualrig.identify.pipeline import identify_and_write
 from virtualrig.io import write_json_atomic, write_text_atomic
 from virtualrig.manifest import MJCF_FOLDER, begin_run_folder, read_manifest, run_key, write_manifest
 from virtualrig.model.mjcf_export import write_model_files
@@ -118,11 +118,11 @@ def write_and_identify(exp: Experiment, out: Path, *, identify: bool = True, sav
     write_figures(exp, out)
     if save_mjcf:
         write_run_models(exp, out / MJCF_FOLDER)
-    ident = None
+    ident, traces = None, []
     if identify:
-        ident = identify_folder(out)
+        ident, traces = identify_and_write(out)
     if recording is not None:
-        recording.finish(exp, ident, out / "figures")
+        recording.finish(exp, ident, out / "figures", decays=traces)
     write_manifest(out, scenario)
     return doc, ident
 
