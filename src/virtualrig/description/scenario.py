@@ -65,6 +65,7 @@ Schema version 1::
     tolerance = 0.002                         # steady when less than this share of the build-up remains
     max_duration = "600 s"
     record_cycles = 10
+    start = "auto"                            # "steady_state", "rest", or auto: steady where the model is linear
     [sequence.decay]
     cycles = 30
 
@@ -118,7 +119,7 @@ _TABLES = {
                     "displacement_noise_density", "moment_noise_density", "quantisation_bits", "segment_centres"},
     "sequence": {"survey", "dwell", "decay"},
     "sequence.survey": {"f_start", "f_stop", "duration", "force", "kind"},
-    "sequence.dwell": {"modes", "tolerance", "max_duration", "record_cycles", "amplitude", "drive_level"},
+    "sequence.dwell": {"modes", "tolerance", "max_duration", "record_cycles", "amplitude", "drive_level", "start"},
     "sequence.decay": {"cycles", "max_duration"},
     "identification": {"shape_uncertainty"},
 }
@@ -168,6 +169,10 @@ class InstrumentSetup:
     segment_centres: bool = False
 
 
+DWELL_STARTS = ("auto", "steady_state", "rest")
+"""The values of ``sequence.dwell.start`` (:attr:`Sequence.dwell_start`)."""
+
+
 @dataclass(frozen=True)
 class Sequence:
     """The test sequence (SI units; None means chosen from the modal model)."""
@@ -182,6 +187,10 @@ class Sequence:
     dwell_record_cycles: int = 10
     dwell_amplitude: float | None = None
     dwell_drive_level: float = 1.0
+    dwell_start: str = "auto"
+    """Where a dwell starts: ``rest`` (driven up from rest, as in a tank), ``steady_state`` (from the linear
+    model's steady forced response, recording at once; the tank time from rest is still reported) or ``auto``
+    (steady state where the model is linear, rest where it is not)."""
     decay_cycles: float = 30.0
     decay_max_duration: float | None = None
 
@@ -447,6 +456,9 @@ def _sequence(r: _Reader) -> Sequence:
     cycles = r.table("sequence.decay").get("cycles", 30)
     if isinstance(cycles, bool) or not isinstance(cycles, int | float) or cycles <= 0:
         raise r.err(f"must be a positive number of cycles, got {cycles!r}", "sequence.decay.cycles")
+    start = r.table("sequence.dwell").get("start", "auto")
+    if start not in DWELL_STARTS:
+        raise r.err(f"must be one of {', '.join(repr(k) for k in DWELL_STARTS)}, got {start!r}", "sequence.dwell.start")
     survey_kind = r.table("sequence.survey").get("kind", "sweep")
     if survey_kind != "sweep":
         raise r.err(f"must be 'sweep', got {survey_kind!r}", "sequence.survey.kind")
@@ -459,7 +471,7 @@ def _sequence(r: _Reader) -> Sequence:
         dwell_max_duration=r.quantity("sequence.dwell.max_duration", "time"),
         dwell_record_cycles=r.integer("sequence.dwell.record_cycles", 10, minimum=2),
         dwell_amplitude=r.quantity("sequence.dwell.amplitude", "length"),
-        dwell_drive_level=_drive_level(r),
+        dwell_drive_level=_drive_level(r), dwell_start=start,
         decay_cycles=float(cycles), decay_max_duration=r.quantity("sequence.decay.max_duration", "time"))
     if sequence.survey_f_start and sequence.survey_f_stop and sequence.survey_f_start >= sequence.survey_f_stop:
         raise r.err(f"must be above f_start ({sequence.survey_f_start:g} Hz), got {sequence.survey_f_stop:g} Hz",

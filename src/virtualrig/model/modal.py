@@ -48,6 +48,11 @@ class Linearisation:
         """K + H, in N/m per DOF pair."""
         return self.stiffness if self.circulatory is None else self.stiffness + self.circulatory
 
+    def dynamic_stiffness(self, omega: float) -> np.ndarray:
+        """K + H − ω²M + iω(C + G) at ``omega`` rad/s: the complex amplitude of the generalised force that holds
+        the motion q = Re(X e^(iωt)) is this times X."""
+        return self.full_stiffness - omega**2 * self.mass + 1j * omega * self.full_damping
+
 
 @dataclass(frozen=True, eq=False)
 class ModalModel:
@@ -174,6 +179,25 @@ def generalised_force(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
     """qfrc_passive + qfrc_actuator − qfrc_bias at the current state, in N or N·m per DOF."""
     mujoco.mj_forward(model, data)
     return data.qfrc_passive + data.qfrc_actuator - data.qfrc_bias
+
+
+def control_influence(hull_model: HullModel) -> np.ndarray:
+    """The generalised force of a unit control of each actuator at the rest state, nv × nu (N or N·m per DOF and
+    unit of control): ∂Q/∂u, by differences (the actuators are linear in their control; a control range is
+    respected by the step)."""
+    model = hull_model.model
+    data = rest_data(hull_model)
+    base = generalised_force(model, data).copy()
+    influence = np.zeros((model.nv, model.nu))
+    for j in range(model.nu):
+        step = 1e-3
+        if model.actuator_ctrllimited[j]:
+            step = min(step, 0.5 * float(np.max(np.abs(model.actuator_ctrlrange[j]))))
+        data.ctrl[:] = 0.0
+        data.ctrl[j] = step
+        influence[:, j] = (generalised_force(model, data) - base) / step
+    data.ctrl[:] = 0.0
+    return influence
 
 
 def linearise(hull_model: HullModel) -> Linearisation:

@@ -44,7 +44,7 @@ RESULTS_SCHEMA = {
                "exponential_window_per_s": float, "exciter": int, "note": str},
     "dwell": [{"mode": int, "frequency_hz": float, "modal_purity": float,
                "steady_state_reached_s": (float, type(None)), "record_start_s": float, "stop_s": float,
-               "hold_complete_s": float,
+               "hold_complete_s": float, "start": str, "tank_time_s": float,
                "forces_N": [float], "stations_m": [float], "force_tracking_error": [float],
                "amplitudes": [{"channel": str, "amplitude": float, "phase_rad": float, "unit": str}]}],
     "decay": [{"mode": int, "frequency_hz": float, "duration_s": float}],
@@ -125,8 +125,8 @@ def results_dict(exp: Experiment) -> dict:
             dwell.append({"mode": p.mode, **{k: getattr(p.info, k) for k in ("frequency_hz", "model_frequency_hz",
                                                                     "modal_purity", "steady_state_reached_s",
                                                                     "record_start_s", "stop_s", "hold_complete_s",
-                                                                    "forces_N",
-                                                                    "stations_m", "survey_frequency_hz")},
+                                                                    "forces_N", "stations_m",
+                                                                    "survey_frequency_hz", "start", "tank_time_s")},
                           "force_tracking_error": force_tracking(amplitudes, p.info.forces_N),
                           "amplitudes": amplitudes})
             truth_dwell.append({"mode": p.mode, "purity": truth_purity(exp, p)})

@@ -20,6 +20,7 @@ from virtualrig.rig.simulate import (
     SineCommand,
     Trajectory,
     initial_state,
+    steady_state,
     tracking_coefficients,
 )
 from virtualrig.rig.survey import survey_frequency
@@ -113,18 +114,20 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
     omega = plan.omega
     period = 2 * np.pi / omega
     dt = hm.model.opt.timestep
-    command = SineCommand(omega, np.asarray(plan.forces), 10 * period,
+    steady = starts_steady(exp, bench, mode)
+    command = SineCommand(omega, np.asarray(plan.forces), 0.0 if steady else DWELL_RAMP_CYCLES * period,
                           coefficients=tracking_coefficients(hm, lin, plan.forces, omega))
+    start_state = steady_state(hm, lin, command) if steady else initial_state(hm)
     recorder = PhaseRecorder(exp, bench)
     label = f"mode {mode} ({bench.modal_driven.label(plan.mode_index)}), {f_survey:.4g} Hz"
-    expected = _dwell_timing(exp, bench, plan, command)[1] + sc.sequence.dwell_record_cycles * period
+    expected = _dwell_timing(exp, bench, plan, command, steady)[1] + sc.sequence.dwell_record_cycles * period
     recorder.begin(PhaseStart(f"dwell_{mode}", "dwell", f"dwell {label}", expected,
                               plan.response_amplitude, bench.modal))
     chain = SensorChain(hm, exp.sample_rate)
     shown = SequenceProgress(progress)
     decay_steps = int(round(decay_duration(exp, f_survey) / dt))
     trajs, state, done, steady_at = _build_up_and_record(exp, bench, recorder, chain, command, plan, mode, shown,
-                                                         decay_steps)
+                                                         decay_steps, start_state, steady)
     state, done, first_hold, hold_positions = _stop_at_turning_points(exp, bench, recorder, chain, command, trajs,
                                                                       state, done, f"dwell_{mode}")
     shown.advance(done - shown.done)
@@ -137,7 +140,9 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
                       modal_purity=plan.modal_purity, steady_state_reached_s=steady_at,
                       record_start_s=steady_at if steady_at is not None else max(0.0, t_first_hold - record_steps * dt),
                       stop_s=t_first_hold, hold_complete_s=t_stop, forces_N=plan.forces.tolist(),
-                      stations_m=plan.stations.tolist(), survey_frequency_hz=f_survey)
+                      stations_m=plan.stations.tolist(), survey_frequency_hz=f_survey,
+                      start="steady_state" if steady else "rest",
+                      tank_time_s=_tank_time(exp, bench, plan, omega, t_stop - t_first_hold, f_survey))
     dwell = make_phase(exp, bench, f"dwell_{mode}", "dwell", mode, chain, dwell_traj, 0.0,
                        chain.limit_events(), info, 2 * index + 1)
     recorder.begin(PhaseStart(f"decay_{mode}", "decay", f"decay {label}", decay_duration(exp, f_survey),
@@ -163,20 +168,55 @@ def _dwell_plan(exp: Experiment, bench: ModeModel, mode: int):
                      level=sc.sequence.dwell_drive_level), lin
 
 
-def _dwell_timing(exp: Experiment, bench: ModeModel, plan, command: SineCommand) -> tuple[float, float]:
+DWELL_RAMP_CYCLES = 10
+"""Periods of the raised-cosine ramp of a dwell driven up from rest."""
+
+
+def starts_steady(exp: Experiment, bench: ModeModel, mode: int) -> bool:
+    """Whether mode ``mode``'s dwell starts in the linear model's steady forced response (``sequence.dwell.start``:
+    ``steady_state``, or ``auto`` on a linear model) rather than from rest.  A model with cargo friction (its
+    elements' anchors are actuator states: ``model.na`` > 0) is not linear; asked to start steady, it starts from
+    rest with a warning."""
+    asked = exp.scenario.sequence.dwell_start
+    linear = bench.hull_model.model.na == 0 and bench.hull_model.cargo_friction is None
+    if asked == "steady_state" and not linear:
+        exp.warnings.append(f"mode {mode}: the dwell starts from rest although sequence.dwell.start asks for the "
+                            "steady state: the model is not linear (cargo friction), so no linear steady state "
+                            "is its own")
+    return asked != "rest" and linear
+
+
+def _tank_time(exp: Experiment, bench: ModeModel, plan, omega: float, stop_s: float, f_dwell: float) -> float:
+    """The tank time of a dwell and its decay driven up from rest, in s: the ramp and the build-up estimate
+    (:func:`build_up_estimate`), the record, the stop (``stop_s``) and the decay."""
+    sc = exp.scenario
+    period = 2 * np.pi / omega
+    zeta = max(float(bench.modal_driven.zeta[plan.mode_index]), 1e-4)
+    build_up = min(sc.sequence.dwell_max_duration or np.inf,
+                   build_up_estimate(zeta, omega, DWELL_RAMP_CYCLES * period, sc.sequence.dwell_tolerance))
+    return float(build_up + sc.sequence.dwell_record_cycles * period + stop_s + decay_duration(exp, f_dwell))
+
+
+def _dwell_timing(exp: Experiment, bench: ModeModel, plan, command: SineCommand, steady: bool = False
+                  ) -> tuple[float, float]:
     """A dwell's longest duration (the scenario's, or the ramp, 12 time constants and 40 cycles) and its
-    expected build-up (:func:`build_up_estimate`, no longer than the longest), in s."""
+    expected build-up (:func:`build_up_estimate`, no longer than the longest; from a steady start, the
+    :data:`STEADY_CYCLES` + 2 cycles the steady-state test needs, in chunks of four), in s."""
     sc, omega = exp.scenario, command.omega
     period = 2 * np.pi / omega
     zeta = max(float(bench.modal_driven.zeta[plan.mode_index]), 1e-4)
     max_duration = sc.sequence.dwell_max_duration or command.rise + 12.0 / (zeta * omega) + 40 * period
+    if steady:
+        return max_duration, min(max_duration, 4 * np.ceil((STEADY_CYCLES + 2) / 4) * period)
     return max_duration, min(max_duration, build_up_estimate(zeta, omega, command.rise, sc.sequence.dwell_tolerance))
 
 
 def _build_up_and_record(exp: Experiment, bench: ModeModel, recorder: PhaseRecorder, chain: SensorChain,
-                         command: SineCommand, plan, mode: int, shown: SequenceProgress, decay_steps: int):
-    """Drive the dwell from rest in chunks of four cycles until less than the scenario's tolerance of the
-    build-up remains (:func:`steady_remaining` on the strongest accelerometer's cycle amplitudes), then record
+                         command: SineCommand, plan, mode: int, shown: SequenceProgress, decay_steps: int,
+                         state: np.ndarray, steady: bool):
+    """Drive the dwell from ``state`` (rest, or the steady state: ``steady``) in chunks of four cycles until less
+    than the scenario's tolerance of the build-up remains (:func:`steady_remaining` on the strongest
+    accelerometer's cycle amplitudes), then record
     ``dwell_record_cycles`` more.  Returns the trajectories, the final state, the steps done and the time the
     steady state was reached (None, with a warning, if it never was).  ``shown`` gets each chunk with the
     steps expected after it (the build-up's estimate, the record and ``decay_steps``)."""
@@ -184,9 +224,8 @@ def _build_up_and_record(exp: Experiment, bench: ModeModel, recorder: PhaseRecor
     omega = command.omega
     period = 2 * np.pi / omega
     dt = hm.model.opt.timestep
-    max_duration, build_up = _dwell_timing(exp, bench, plan, command)
+    max_duration, build_up = _dwell_timing(exp, bench, plan, command, steady)
     chunk = max(1, int(round(4 * period / dt)))
-    state = initial_state(hm)
     trajs = []
     done, steady_at, amplitudes = 0, None, []
     acc = [i for i, c in enumerate(exp.channels) if c.kind == "acc"]

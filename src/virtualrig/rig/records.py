@@ -72,6 +72,12 @@ class DwellFacts:
         The exciters' stations, in m from aft.
     survey_frequency_hz
         The frequency the dwell was tuned to, in Hz (ω_n of eq. 2-21).
+    start
+        ``rest`` (driven up from rest) or ``steady_state`` (started in the linear model's steady forced response).
+    tank_time_s
+        The time the dwell and its decay take in a tank, driven up from rest, in s: the ramp and the build-up
+        estimate ln(1/tolerance)/(ζω) (:func:`virtualrig.rig.dwell.build_up_estimate`), the record, the stop and
+        the decay; a steady-state start simulates less and reports this all the same.
     """
 
     frequency_hz: float
@@ -84,6 +90,8 @@ class DwellFacts:
     forces_N: list[float]
     stations_m: list[float]
     survey_frequency_hz: float
+    start: str = "rest"
+    tank_time_s: float | None = None
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ from mujoco import rollout
 from virtualrig.errors import SimulationError
 from virtualrig.excitation.plan import ForcePlan
 from virtualrig.model.mjcf import HullModel, InstalledExciter
-from virtualrig.model.modal import Linearisation
+from virtualrig.model.modal import Linearisation, control_influence
 
 CHUNK_STEPS = 20000
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -235,6 +235,23 @@ class SineCommand:
         return ctrl
 
 
+def steady_state(hull_model: HullModel, lin: Linearisation, command: SineCommand) -> np.ndarray:
+    """The full-physics state at the command's start on the linear model's steady forced response to it (the
+    command's sinusoid without its ramp): q = Re(X e^(iωτ)) with X = D(ω)⁻¹ B U, where D is the dynamic stiffness
+    (:meth:`virtualrig.model.modal.Linearisation.dynamic_stiffness`), B the controls' generalised forces
+    (:func:`virtualrig.model.modal.control_influence`) and U each control's complex amplitude (u = a sin ωτ +
+    b cos ωτ = Re((b − ia) e^(iωτ))).  Exact for a linear model; a dwell started here is steady from its first
+    cycle, where one driven up from rest needs ln(1/tolerance)/(ζω) to get there."""
+    omega = command.omega
+    at = command.start + np.array([0.0, 0.5 * np.pi / omega])  # u = b at τ = 0 and a at a quarter period
+    u = SineCommand(omega, command.forces, 0.0, command.start, command.coefficients).controls(hull_model, at)
+    amplitude = np.linalg.solve(lin.dynamic_stiffness(omega), control_influence(hull_model) @ (u[0] - 1j * u[1]))
+    model = hull_model.model
+    qpos = model.qpos0.copy()
+    mujoco.mj_integratePos(model, qpos, np.ascontiguousarray(amplitude.real), 1.0)
+    return initial_state(hull_model, qpos=qpos, qvel=-omega * amplitude.imag)
+
+
 def sine_coefficients(exciter: InstalledExciter, force: float, omega: float) -> tuple[float, float]:
     """Sine and cosine coefficients of the actuator command for a hull force ``force`` sin ωt (N)."""
     if not exciter.is_moving_mass:
@@ -257,7 +274,7 @@ def tracking_coefficients(hull_model: HullModel, lin: Linearisation, forces: np.
     Rotating exciters are force generators: their U is their F.
     """
     nv = lin.mass.shape[0]
-    dynamic = lin.full_stiffness - omega**2 * lin.mass + 1j * omega * lin.full_damping
+    dynamic = lin.dynamic_stiffness(omega)
     exciters = hull_model.exciters
     inputs = np.zeros((nv, len(exciters)))
     for k, e in enumerate(exciters):
