@@ -26,13 +26,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("recording", type=Path, help="a .rrd file written by virtualrig run --rrd")
     parser.add_argument("folder", type=Path, help="where the PNG files go")
     parser.add_argument("--at", type=float, default=None,
-                        help="run_time (s) of the full view (default: 5 s into the first dwell)")
+                        help="run_time (s) of the full view (default: 2 s into the first dwell)")
     args = parser.parse_args(argv)
     args.folder.mkdir(parents=True, exist_ok=True)
     viewer = HeadlessViewer()
     try:
         state = viewer.open(args.recording)
-        at = args.at if args.at is not None else _first_dwell(args.recording) + 5.0
+        at = args.at if args.at is not None else _first_dwell(args.recording) + 2.0
         viewer.client.set_time("run_time", duration=at, play_state="paused")
         (args.folder / "review_dwell.png").write_bytes(viewer.screenshot(settle_s=4.0))
         views = {v.name: v.view_id for v in state.views}

@@ -166,28 +166,42 @@ def test_recording_ids_are_unique_and_viewer_addresses_are_checked(tmp_path, cap
     assert not out.exists()
 
 
-def test_decimation_filters_what_the_new_rate_cannot_show():
-    """A tone under the decimated Nyquist frequency passes within 1 %; one above it (which a stride would fold
-    down as an alias) is attenuated by more than 40 dB."""
+def test_decimation_keeps_the_envelope_of_what_the_new_rate_cannot_show():
+    """Peak detection: a 90 Hz tone, far above what 1 in 8 samples of 1 kHz can show, keeps its full amplitude
+    in every block (a stride folds it to a 35 Hz alias of varying sampled height; an anti-alias filter removed it
+    and showed the hull still); a swept tone's growing envelope is kept sample for sample; the extremes keep
+    their order; a short record is left as it is."""
     import numpy as np
 
     from virtualrig.output.recording import decimated
 
-    rate, factor = 1000.0, 8
+    rate = 1000.0
     t = np.arange(20000) / rate
-    low, high = np.sin(2 * np.pi * 20.0 * t), np.sin(2 * np.pi * 90.0 * t)  # new Nyquist: 62.5 Hz
-    kept = decimated(np.column_stack([low, high]), factor)
-    assert kept.shape == (len(t[::factor]), 2)
-    middle = slice(200, -200)
-    assert np.max(np.abs(kept[middle, 0] - low[::factor][middle])) < 0.01
-    assert np.max(np.abs(kept[middle, 1])) < 0.01
-    assert np.max(np.abs(high[::factor][middle])) > 0.5  # what the stride alone shows: an alias at 35 Hz
-    assert decimated(low[:, None], 1) is not None
+    high = np.sin(2 * np.pi * 90.0 * t)
+    shown_t, shown = decimated(t, np.column_stack([high, -high]), most=2500)
+    assert len(shown_t) == len(shown) == 2500 and np.all(np.diff(shown_t) > 0)
+    assert np.min(np.abs(shown)) > np.cos(np.pi * 90.0 / rate)  # both crests in every block (as sampled at 1 kHz)
+    assert np.max(np.abs(high[::8])) > 0.9 and np.min(np.abs(high[::8])) < 0.1  # the stride: a wandering alias
+    growing = (t / t[-1]) * np.sin(2 * np.pi * 90.0 * t)
+    _, env = decimated(t, growing, most=2500)
+    blocks = growing.reshape(-1, 16)
+    np.testing.assert_array_equal(np.maximum(env[0::2], env[1::2]), blocks.max(axis=1))
+    np.testing.assert_array_equal(np.minimum(env[0::2], env[1::2]), blocks.min(axis=1))
+    ramp = np.linspace(0.0, 1.0, 100)
+    assert np.all(np.diff(decimated(np.arange(100.0), ramp, most=10)[1]) > 0)  # rising: min first, then max
+    short_t, short = decimated(t[:100], high[:100], most=2500)
+    assert short is not None and np.array_equal(short, high[:100]) and np.array_equal(short_t, t[:100])
 
 
 @pytest.mark.slow
 def test_the_recording_is_laid_out_for_review(live_run):
-    from virtualrig.output.recording import MAX_SAMPLES_PER_PHASE, _blueprint, channel_entity, series_label
+    from virtualrig.output.recording import (
+        MAX_SAMPLES_PER_PHASE,
+        _blueprint,
+        channel_entity,
+        decimated,
+        series_label,
+    )
 
     exp, rows = live_run["exp"], live_run["file"]
     phases = [p for p in exp.phases if len(p.times)]
@@ -206,7 +220,7 @@ def test_the_recording_is_laid_out_for_review(live_run):
     entities = {channel_entity(exp, k) for k in range(len(exp.channels))}
     assert {"channels/acceleration/A", "channels/displacement/E", "channels/force/exciter_0",
             "channels/bending_moment/joint_00"} <= entities
-    samples = sum(len(p.times[::int(np.ceil(len(p.times) / MAX_SAMPLES_PER_PHASE))]) for p in phases)
+    samples = sum(len(decimated(p.times, p.values[:, 0], MAX_SAMPLES_PER_PHASE)[0]) for p in phases)
     assert all(rows[f"/{e}"] == samples + 1 for e in entities)  # every sample kept, and the series style
     assert all(f"/hull/segment_{i}" in rows for i in range(exp.hull_model.n_segments))
     labels = [series_label(exp, k) for k in range(len(exp.channels))]

@@ -40,13 +40,13 @@ def viewed(tmp_path_factory):
         viewer.close()
 
 
-def _inked(png: bytes) -> float:
-    """The share of a screenshot's pixels that differ from its commonest colour (the background)."""
+def _coloured(png: bytes) -> float:
+    """The share of a screenshot's pixels in colour (RGB spread over 60 of 255): the series and the phase bars
+    are drawn in colours, the viewer's background, grid and text in greys."""
     import matplotlib.image
 
-    pixels = matplotlib.image.imread(io.BytesIO(png), format="png")[..., :3].reshape(-1, 3)
-    colours, counts = np.unique(np.round(255 * pixels).astype(np.uint8), axis=0, return_counts=True)
-    return 1.0 - counts.max() / counts.sum()
+    rgb = np.round(255 * matplotlib.image.imread(io.BytesIO(png), format="png")[..., :3]).astype(int)
+    return float(np.mean(rgb.max(axis=-1) - rgb.min(axis=-1) > 60))
 
 
 def test_every_view_is_there_and_draws_without_error(viewed):
@@ -93,13 +93,13 @@ def test_the_views_draw_the_data_where_the_run_had_some(viewed):
     lane = views["phase"]
     dwell_time = next(t for t in _phase_starts(viewed) if t[0].startswith("dwell"))[1] + 2.0
     viewer.client.set_time("run_time", duration=dwell_time, play_state="paused")
-    drawn = _inked(viewer.screenshot(acc))
-    assert drawn > 0.02, drawn
-    assert _inked(viewer.screenshot(lane)) > 0.05  # the phase lane's coloured bars
+    drawn = _coloured(viewer.screenshot(acc))
+    assert drawn > 0.05, drawn
+    assert _coloured(viewer.screenshot(lane)) > 0.03  # the phase lane's coloured bars
     viewer.show_tab("survey FRF")
     viewer.client.set_time("frequency_mHz", sequence=2000, play_state="paused")
-    frf_drawn, acc_empty = _inked(viewer.screenshot(frf)), _inked(viewer.screenshot(acc))
-    assert frf_drawn > 0.02 and acc_empty < 0.5 * drawn
+    frf_drawn, acc_empty = _coloured(viewer.screenshot(frf)), _coloured(viewer.screenshot(acc))
+    assert frf_drawn > 0.02 and acc_empty < 0.1 * drawn, (frf_drawn, acc_empty, drawn)
     viewer.show_tab("identification")
     viewer.client.set_time("run_time", duration=dwell_time, play_state="paused")
 

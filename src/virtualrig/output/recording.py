@@ -29,8 +29,8 @@ Entities:
   kind (acceleration, displacement, bending_moment, force, stroke) named with its unit, each series named by
   its station (A–E) or element with its position, in an explicit colour, min–max aggregated so that a zoomed-out
   view keeps the oscillation's envelope; the phases follow one another with a :data:`PHASE_GAP_S` gap, at
-  which a clear breaks every series; each phase is decimated to at most :data:`MAX_SAMPLES_PER_PHASE` samples
-  through an anti-alias filter (:func:`decimated`; the full data are in ``timeseries.npz``);
+  which a clear breaks every series; each phase is decimated to about :data:`MAX_SAMPLES_PER_PHASE` samples
+  by peak detection, which keeps the envelope (:func:`decimated`; the full data are in ``timeseries.npz``);
 * ``phase``: the phase lane (a state per phase, named as in the log, and :data:`BETWEEN_PHASES` in each gap),
   shown as coloured bars over the run; ``phases``: a log line at each phase's start, and the error where a run
   failed;
@@ -68,7 +68,6 @@ import mujoco
 import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
-import scipy.signal
 
 from virtualrig.constants import STEEL_DENSITY
 from virtualrig.errors import InputError, SimulationError
@@ -80,7 +79,7 @@ from virtualrig.rig.records import Experiment
 LOG = logging.getLogger(__name__)
 
 MAX_SAMPLES_PER_PHASE = 5000
-"""Samples per channel and phase in a recording (the measured channels' after an anti-alias filter; the truth's,
+"""Samples per channel and phase in a recording (the measured channels' by peak detection; the truth's,
 a stride over the phase's expected duration)."""
 MAX_FRAMES_PER_PHASE = 1500
 """Hull poses per phase (a stride over the phase's expected duration)."""
@@ -138,12 +137,30 @@ def series_label(exp: Experiment, index: int) -> str:
     return f"{leaf.replace('_', ' ')}  x = {channel.x:.4g} m ({unit})"
 
 
-def decimated(values: np.ndarray, factor: int) -> np.ndarray:
-    """Every ``factor``-th sample after an anti-alias filter (scipy's polyphase FIR, zero phase): what a
-    stride alone would show above the new Nyquist frequency is folded, not removed."""
-    if factor <= 1:
-        return values
-    return scipy.signal.resample_poly(values, 1, factor, axis=0)
+def decimated(times: np.ndarray, values: np.ndarray, most: int = MAX_SAMPLES_PER_PHASE
+              ) -> tuple[np.ndarray, np.ndarray]:
+    """At most about ``most`` samples of a record (``times`` in s, ``values`` samples × channels or samples) by
+    peak detection, as an oscilloscope's peak-detect mode: each block of 2k consecutive samples becomes its
+    smallest and its largest value, in the order they occur, at the block's first and middle times.  The
+    envelope is exact at any zoom (an anti-alias filter showed the default survey above 39 Hz as a flat line
+    though the hull moved; a stride folded it into an alias); the waveform within a block is not (the full data
+    are in ``timeseries.npz``).  A record of at most ``most`` samples is returned as it is."""
+    times, values = np.asarray(times), np.asarray(values)
+    n = len(times)
+    k = int(np.ceil(n / most))
+    if k <= 1:
+        return times, values
+    block = 2 * k
+    blocks = int(np.ceil(n / block))
+    padded = np.concatenate([values, np.repeat(values[-1:], blocks * block - n, axis=0)]) if blocks * block > n else values
+    shaped = padded.reshape((blocks, block) + values.shape[1:])
+    low, high = shaped.argmin(axis=1), shaped.argmax(axis=1)
+    first = np.take_along_axis(shaped, np.minimum(low, high)[:, None], axis=1)[:, 0]
+    second = np.take_along_axis(shaped, np.maximum(low, high)[:, None], axis=1)[:, 0]
+    starts = np.arange(blocks) * block
+    out_times = np.column_stack([times[starts], times[np.minimum(starts + k, n - 1)]]).ravel()
+    out = np.stack([first, second], axis=1).reshape((2 * blocks,) + values.shape[1:])
+    return out_times, out
 
 
 class Recording(RunObserver):
@@ -250,9 +267,8 @@ class Recording(RunObserver):
         if live is None or live.name != phase.name:
             raise SimulationError(f"recording: phase {phase.name!r} ended without beginning")
         if len(phase.times):
-            stride = max(1, int(np.ceil(len(phase.times) / MAX_SAMPLES_PER_PHASE)))
-            times = rr.TimeColumn("run_time", duration=live.t0 + phase.times[::stride])
-            values = decimated(phase.values, stride)
+            shown_times, values = decimated(phase.times, phase.values)
+            times = rr.TimeColumn("run_time", duration=live.t0 + shown_times)
             for c in range(len(exp.channels)):
                 self.stream.send_columns(channel_entity(exp, c), indexes=[times],
                                          columns=rr.Scalars.columns(scalars=values[:, c]))
@@ -398,18 +414,17 @@ def log_decay_fit(rec, trace, origin: float) -> None:
     (``decay_fits/MODE/fit``, named with its ζ) on ``run_time``, the decay phase's times shifted by its
     ``origin`` (s), so that they sit under the decay's channels."""
     fitted = trace.fitted()
-    stride = max(1, int(np.ceil(len(trace.times) / MAX_SAMPLES_PER_PHASE)))
-    times = rr.TimeColumn("run_time", duration=origin + trace.times[::stride])
+    shown_times, signal = decimated(trace.times, trace.eta)
+    times = rr.TimeColumn("run_time", duration=origin + shown_times)
     rec.log(f"decay_fits/{trace.mode}/signal", rr.SeriesLines(names=[f"mode {trace.mode}: {trace.source}"],
                                                               colors=[(120, 160, 220)]), static=True)
-    rec.send_columns(f"decay_fits/{trace.mode}/signal", indexes=[times],
-                     columns=rr.Scalars.columns(scalars=decimated(trace.eta, stride)))
+    rec.send_columns(f"decay_fits/{trace.mode}/signal", indexes=[times], columns=rr.Scalars.columns(scalars=signal))
     if fitted is not None:
         rec.log(f"decay_fits/{trace.mode}/fit", rr.SeriesLines(
             names=[f"mode {trace.mode}: decaying-cosine fit, ζ = {100 * trace.fit.zeta:.3f} %"],
             colors=[(214, 39, 40)]), static=True)
         rec.send_columns(f"decay_fits/{trace.mode}/fit", indexes=[times],
-                         columns=rr.Scalars.columns(scalars=decimated(fitted, stride)))
+                         columns=rr.Scalars.columns(scalars=decimated(trace.times, fitted)[1]))
 
 
 def grpc_url(address: str) -> str:
