@@ -41,6 +41,9 @@ def test_a_decay_trace_redraws_its_fit_as_the_exact_decay_it_fitted():
     assert np.max(np.abs(trace.fitted() - y[window])) < 1e-6 * np.max(np.abs(y[window]))
     failed = DecayTrace(1, t, y, Estimate("decaying_cosine", float("nan"), note="diverged"), OMEGA, "x")
     assert failed.fitted() is None
+    for flat in (0 * y, 0 * y + 3.0):  # a dead or stuck channel: no damping, not a number that looks like one
+        estimate = decaying_cosine_fit(t, flat, OMEGA, 0.01)
+        assert np.isnan(estimate.zeta) and "constant" in estimate.note
 
 
 @pytest.mark.parametrize("zeta", [0.005, 0.01, 0.02])

@@ -251,6 +251,8 @@ def decaying_cosine_fit(times: np.ndarray, signal: np.ndarray, omega: float, zet
     """
     t = times - times[0]
     a0 = float(np.max(np.abs(signal[: max(8, len(signal) // 20)])))
+    if not np.any(signal - np.mean(signal)):
+        return Estimate("decaying_cosine", float("nan"), note="the signal is constant: nothing decays")
 
     def model(p):
         amp, sigma, wd, phase, offset = p
