@@ -155,8 +155,9 @@ class HeadlessViewer:
             path = todo.pop()
             shown.add(path)
             todo += blueprint.get(path, {}).get("ContainerBlueprint", {}).get("contents", [])
+        kept = {path.split("/")[2] for path in shown}
         for path in list(blueprint):
-            if path.startswith(("/container/", "/view/")) and path.split("/")[2] not in {s.split("/")[2] for s in shown}:
+            if path.startswith(("/container/", "/view/")) and path.split("/")[2] not in kept:
                 blueprint[path] = {"Clear": {"is_recursive": True}}
         self.client.set_blueprint(blueprint, of="recording")
 

@@ -186,12 +186,17 @@ def starts_steady(exp: Experiment, bench: ModeModel, mode: int) -> bool:
     return asked != "rest" and linear
 
 
+def _planned_zeta(bench: ModeModel, plan) -> float:
+    """The driven model's ζ of the dwelt mode, at least 10⁻⁴ (what the build-up estimates divide by)."""
+    return max(float(bench.modal_driven.zeta[plan.mode_index]), 1e-4)
+
+
 def _tank_time(exp: Experiment, bench: ModeModel, plan, omega: float, stop_s: float, f_dwell: float) -> float:
     """The tank time of a dwell and its decay driven up from rest, in s: the ramp and the build-up estimate
     (:func:`build_up_estimate`), the record, the stop (``stop_s``) and the decay."""
     sc = exp.scenario
     period = 2 * np.pi / omega
-    zeta = max(float(bench.modal_driven.zeta[plan.mode_index]), 1e-4)
+    zeta = _planned_zeta(bench, plan)
     build_up = min(sc.sequence.dwell_max_duration or np.inf,
                    build_up_estimate(zeta, omega, DWELL_RAMP_CYCLES * period, sc.sequence.dwell_tolerance))
     return float(build_up + sc.sequence.dwell_record_cycles * period + stop_s + decay_duration(exp, f_dwell))
@@ -204,7 +209,7 @@ def _dwell_timing(exp: Experiment, bench: ModeModel, plan, command: SineCommand,
     :data:`STEADY_CYCLES` + 2 cycles the steady-state test needs, in chunks of four), in s."""
     sc, omega = exp.scenario, command.omega
     period = 2 * np.pi / omega
-    zeta = max(float(bench.modal_driven.zeta[plan.mode_index]), 1e-4)
+    zeta = _planned_zeta(bench, plan)
     max_duration = sc.sequence.dwell_max_duration or command.rise + 12.0 / (zeta * omega) + 40 * period
     if steady:
         return max_duration, min(max_duration, 4 * np.ceil((STEADY_CYCLES + 2) / 4) * period)
