@@ -1,11 +1,12 @@
 """Where the default run's wall time goes, stage by stage, in units of a fixed bare-MuJoCo workload timed in the
 same run, so that the figures mean the same on any machine.
 
-    python benchmarks/bench_stages.py [SCENARIO] [--repeats N]
+    python benchmarks/bench_stages.py [SCENARIO] [--repeats N] [--step S] [--no-recording]
 
 The scenario (default: the default run's, ``cort-model-air``) runs with its dwells driven up from rest
 (``sequence.dwell.start = "rest"``, the rig before issue 13) and started in the linear steady state (the
-default), each ``--repeats`` times interleaved, the best of each stage kept.  Stages: model set-up, the survey,
+default), each ``--repeats`` times interleaved (with ``--step S`` both also at the time step S, s: the step
+before issue 13's rule was 0.32 ms on the default run), the best of each stage kept.  Stages: model set-up, the survey,
 the dwells (with their stops), the decays (phase times from the run's observer), writing the folder
 (``write_run``), the figures, the identification, a recording's own cost (the same run recorded to a file, its
 wall time less the unrecorded run's: noisy, the machine's spread is ±10 %).  The reference workload is 100 000
@@ -120,15 +121,20 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("scenario", nargs="?", default="cort-model-air")
     parser.add_argument("--repeats", type=int, default=1)
+    parser.add_argument("--step", type=float, default=None,
+                        help="also run the steady start at this time step (s), e.g. the step before issue 13's rule")
+    parser.add_argument("--no-recording", action="store_true", help="leave out the recorded runs")
     args = parser.parse_args()
     base = load_scenario(args.scenario)
     kinds = {"from rest": replace(base, sequence=replace(base.sequence, dwell_start="rest")),
              "steady start": base}
+    if args.step:
+        kinds = {f"{k}, dt {args.step * 1e3:g} ms": replace(s, timestep=args.step) for k, s in kinds.items()} | kinds
     unit = reference_seconds()
     best: dict[str, dict[str, float]] = {}
     for _ in range(args.repeats):
         for label, scenario in kinds.items():
-            for recorded in (False, True):
+            for recorded in (False,) if args.no_recording else (False, True):
                 key = label + (", recorded" if recorded else "")
                 times = staged_run(scenario, recorded)
                 best[key] = {k: min(v, best.get(key, {}).get(k, v)) for k, v in times.items()}
@@ -140,7 +146,7 @@ def main() -> None:
         print(f"{stage:<26}" + "".join(
             f"{best[key].get(stage, float('nan')):>20.2f} s {best[key].get(stage, float('nan')) / unit:>5.2f} u"
             for key in best))
-    for label in kinds:
+    for label in kinds if not args.no_recording else ():
         cost = best[f"{label}, recorded"]["total"] - best[label]["total"]
         print(f"{label}: the recording adds {cost:+.1f} s ({cost / unit:+.2f} units)")
 

@@ -116,8 +116,8 @@ def test_exciter_limit_hit_is_reported_in_results_and_on_stderr(tmp_path, capsys
 
 def test_too_coarse_a_time_step_fails_clearly(tmp_path):
     doc = edited(BASE, {"hull": {"timestep": "5 ms"}})
-    with pytest.raises(InputError, match=r"key 'hull.timestep': time step 0.005 s is too coarse.*allows 2.5\): "
-                                         r"must be at most [0-9.e-]+ s, got 0.005 s"):
+    with pytest.raises(InputError, match=r"key 'hull.timestep': time step 0.005 s is too coarse.*RK4 is stable on "
+                                         r"all of them up to [0-9.e-]+ s\): must be at most [0-9.e-]+ s, got 0.005 s"):
         run_experiment(load_scenario(scenario_file(tmp_path, doc)))
 
 

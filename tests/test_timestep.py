@@ -1,5 +1,6 @@
-"""The time-step rule's accuracy check (:mod:`virtualrig.model.timestep`): RK4's error on a measured mode,
-against MuJoCo's own RK4 on a one-DOF oscillator, and a user-set step that biases a dwelt mode refused."""
+"""The time-step rule (:mod:`virtualrig.model.timestep`): RK4's error on a measured mode and its stability limit,
+against MuJoCo's own RK4 on a one-DOF oscillator; the rule's step on whole hulls against RK4 at an eighth of it;
+a user-set step that biases a dwelt mode refused."""
 
 from __future__ import annotations
 
@@ -8,11 +9,22 @@ import re
 import mujoco
 import numpy as np
 import pytest
+from mujoco import rollout
 
 from scenario_files import shipped_scenario_document
 from virtualrig.description.scenario import scenario_from_dict
 from virtualrig.errors import InputError
-from virtualrig.model.timestep import FREQUENCY_TOLERANCE, ZETA_TOLERANCE, largest_accurate_timestep, rk4_mode_error
+from virtualrig.model.condition_model import run_model, scenario_measured
+from virtualrig.model.modal import Linearisation, linearise, modal_analysis, mode_index
+from virtualrig.model.timestep import (
+    FREQUENCY_TOLERANCE,
+    ZETA_FLOOR,
+    ZETA_TOLERANCE,
+    first_order_eigenvalues,
+    largest_accurate_timestep,
+    rk4_mode_error,
+    stable_timestep,
+)
 from virtualrig.paths import scenarios_dir
 from virtualrig.rig.experiment import setup_experiment
 
@@ -42,7 +54,7 @@ def test_rk4_mode_error_is_what_mujocos_rk4_does_to_a_damped_oscillator(omega_h,
     zeta_num = -lam.real / abs(lam)
     damped = true_omega * np.sqrt(1 - true_zeta**2)
     zeta_error, frequency_error = rk4_mode_error(true_omega, true_zeta, dt)
-    expected_zeta_error = (zeta_num - true_zeta) / true_zeta if true_zeta > 0 else zeta_num
+    expected_zeta_error = (zeta_num - true_zeta) / max(true_zeta, ZETA_FLOOR)
     assert zeta_error == pytest.approx(expected_zeta_error, abs=1e-9 + 1e-6 * abs(expected_zeta_error))
     assert frequency_error == pytest.approx(lam.imag / damped - 1, abs=1e-9)
 
@@ -74,3 +86,107 @@ def test_a_user_step_that_biases_a_dwelt_mode_is_refused_before_anything_runs():
     assert "must be at most" in message and "got 0.002 s" in message
     limit = float(message.split("must be at most ")[1].split(" s")[0])
     setup_experiment(_scenario(f"{0.99 * limit} s"))  # just inside: accepted
+
+
+def _oscillator(zeta: float, dt: float):
+    omega = 2 * np.pi
+    xml = (f'<mujoco><option integrator="RK4" timestep="{dt!r}" gravity="0 0 0"/><worldbody><body>'
+           f'<joint name="x" type="slide" stiffness="{omega**2!r}" damping="{2 * zeta * omega!r}"/>'
+           '<geom size=".1" mass="1"/></body></worldbody></mujoco>')
+    return mujoco.MjModel.from_xml_string(xml), Linearisation(mass=np.eye(1), stiffness=np.eye(1) * omega**2,
+                                                              damping=np.eye(1) * 2 * zeta * omega)
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.05, 0.7, 3.0])
+def test_the_stable_step_is_where_mujocos_rk4_stops_decaying(zeta):
+    """Undamped, light, 135° and overdamped (real eigenvalues, the Kelvin–Voigt chain's top modes): 2 % inside
+    the limit :func:`stable_timestep` gives, MuJoCo's RK4 keeps the oscillator bounded; 2 % outside it grows.
+    The undamped limit is also 2√2/ω in closed form, the overdamped one 2.785/|λ|max."""
+    _, lin = _oscillator(zeta, 1.0)
+    limit = stable_timestep(lin)
+    if zeta == 0.0:
+        assert limit == pytest.approx(2 * np.sqrt(2) / (2 * np.pi), rel=1e-9)
+    if zeta == 3.0:
+        # R(x) = 1 on the negative real axis: x(1 + x/2 + x²/6 + x³/24) = 0
+        root = max(abs(r.real) for r in np.roots([1 / 24, 1 / 6, 1 / 2, 1]) if abs(r.imag) < 1e-12)
+        assert limit == pytest.approx(root / np.max(np.abs(first_order_eigenvalues(lin))), rel=1e-9)
+    for share, bounded in ((0.98, True), (1.02, False)):
+        model, _ = _oscillator(zeta, share * limit)
+        data = mujoco.MjData(model)
+        data.qpos[0] = 1.0
+        peak = 0.0
+        for _ in range(20000):
+            mujoco.mj_step(model, data)
+            peak = max(peak, abs(float(data.qpos[0])), abs(float(data.qvel[0])) / (2 * np.pi))
+        assert (peak < 10.0) is bounded, (share, peak)
+
+
+def _mode_eigenvalue(hull_model, lin, index: int, dt: float, cycles: float = 4.0) -> complex:
+    """The eigenvalue MuJoCo's RK4 at step ``dt`` gives the first-order mode ``index`` of ``lin``: the hull set in
+    that mode (1 µm), rolled out, each state projected on the mode's left eigenvector (which the RK4 map shares
+    with the continuous system), λ̃ from a least-squares line through the projection's log and phase."""
+    import scipy.linalg
+
+    nv = lin.mass.shape[0]
+    minv = np.linalg.inv(lin.mass)
+    a = np.block([[np.zeros((nv, nv)), np.eye(nv)], [-minv @ lin.full_stiffness, -minv @ lin.full_damping]])
+    lam, left, right = scipy.linalg.eig(a, left=True)
+    vector = right[:, index] / np.max(np.abs(right[:nv, index])) * 1e-6
+    model = hull_model.model
+    model.opt.timestep = dt
+    data = mujoco.MjData(model)
+    mujoco.mj_resetData(model, data)
+    mujoco.mj_forward(model, data)
+    rest = data.qpos.copy()
+    mujoco.mj_integratePos(model, data.qpos, vector[:nv].real.copy(), 1.0)
+    data.qvel[:] = vector[nv:].real
+    nstep = int(np.ceil(cycles * 2 * np.pi / abs(lam[index].imag) / dt))
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    state = np.empty(mujoco.mj_stateSize(model, spec))
+    mujoco.mj_getState(model, data, state, spec)
+    states, _ = rollout.rollout(model, data, state[None, :], np.zeros((1, nstep, model.nu)), nstep=nstep)
+    qpos = states[0, :, 1:1 + model.nq]
+    qvel = states[0, :, 1 + model.nq:1 + model.nq + model.nv]
+    dq = np.empty((nstep, nv))
+    for k in range(nstep):
+        mujoco.mj_differentiatePos(model, dq[k], 1.0, rest, qpos[k])
+    eta = np.column_stack((dq, qvel)) @ left[:, index].conj()
+    t = dt * np.arange(1, nstep + 1)
+    decay = np.polyfit(t, np.log(np.abs(eta)), 1)[0]
+    turn = np.polyfit(t, np.unwrap(np.angle(eta)), 1)[0]
+    return complex(decay, abs(turn))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("name", "segments"), [("cort-model-air", 20), ("cort-model-air", 40),
+                                                ("illustrative-bulker", 20)])
+def test_the_rules_step_integrates_every_measured_mode_as_rk4_at_an_eighth_of_it(name, segments):
+    """Issue 13: the rule sizes the step by stability and by the measured modes alone.  On each measured mode,
+    ζ and the damped frequency that MuJoCo integrates at the rule's step against those at an eighth of it
+    (RK4's error there is 8⁴ to 8⁵ times smaller): within 10⁻⁴ and 10⁻⁵ relative.  The 20- and 40-segment
+    default hull (the 40's top chain modes overdamped, its step set by stability) and a non-uniform, fore-aft
+    asymmetric hull."""
+    if name == "illustrative-bulker":
+        doc = shipped_scenario_document("cort-model-air", {"hull": {"file": "hulls/illustrative-bulker.toml",
+                                                                    "segments": segments}})
+    else:
+        doc = shipped_scenario_document(name, {"hull": {"segments": segments}})
+    scenario = scenario_from_dict(doc, source="dt.toml", base_dir=scenarios_dir())
+    hull_model = run_model(scenario)
+    dt = float(hull_model.model.opt.timestep)
+    lin = linearise(hull_model)
+    lam = np.linalg.eigvals(np.block([[np.zeros_like(lin.mass), np.eye(lin.mass.shape[0])],
+                                      [-np.linalg.solve(lin.mass, lin.full_stiffness),
+                                       -np.linalg.solve(lin.mass, lin.full_damping)]]))
+    modal = modal_analysis(hull_model, lin.mass.shape[0], exciter_state="driven")
+    checked = []
+    for key in scenario_measured(scenario):
+        n = mode_index(modal, key)
+        # the first-order eigenvalue of this mode: the one with positive imaginary part nearest its |λ|
+        index = int(np.argmin(np.abs(lam - complex(-modal.zeta[n] * modal.omega[n], modal.damped_omega[n]))))
+        coarse = _mode_eigenvalue(hull_model, lin, index, dt)
+        fine = _mode_eigenvalue(hull_model, lin, index, dt / 8)
+        zeta = [-x.real / abs(x) for x in (coarse, fine)]
+        checked.append((key, zeta[0] / zeta[1] - 1, coarse.imag / fine.imag - 1))
+    for key, zeta_error, frequency_error in checked:
+        assert abs(zeta_error) < ZETA_TOLERANCE and abs(frequency_error) < FREQUENCY_TOLERANCE, (key, checked)

@@ -4,7 +4,7 @@
   <!-- Radians everywhere: MuJoCo 4 reads angles as degrees unless told otherwise. -->
   <compiler angle="radian"/>
 
-  <option timestep="0.00032" gravity="0 0 -9.80665" integrator="RK4">
+  <option timestep="0.00064" gravity="0 0 -9.80665" integrator="RK4">
     <flag contact="disable"/>
   </option>
 

@@ -4,7 +4,7 @@
   <!-- Radians everywhere: MuJoCo 4 reads angles as degrees unless told otherwise. -->
   <compiler angle="radian"/>
 
-  <option gravity="0 0 -9.80665" integrator="RK4">
+  <option timestep="0.004" gravity="0 0 -9.80665" integrator="RK4">
     <flag contact="disable"/>
   </option>
 

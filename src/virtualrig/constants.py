@@ -31,6 +31,13 @@ the continuous beam (README, "measured against theory")."""
 SURVEY_MODES = 10
 """How many natural frequencies the survey identifies (SSC-306 section 3.5.5.1: "the first ten")."""
 
+SURVEY_STOP_FACTOR = 1.25
+"""The survey's sweep ends this far above the highest of its :data:`SURVEY_MODES` frequencies, unless the
+scenario sets ``sequence.survey.f_stop``."""
+
+SAMPLES_PER_TOP_MODE = 5.0
+"""The default sample rate as a multiple of the highest of the survey's :data:`SURVEY_MODES` frequencies."""
+
 DEFAULT_LENGTH_TO_BEAM = 8.0
 """L/B where a hull file gives no beam (only the looks and the inertia of roll use it)."""
 

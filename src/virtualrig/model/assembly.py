@@ -26,7 +26,7 @@ from virtualrig.model.mjcf import (
 )
 from virtualrig.model.modal import lowest_hull_omega
 from virtualrig.model.speed_forces import SpeedForces, speed_matrices
-from virtualrig.model.timestep import recommended_timestep
+from virtualrig.model.timestep import DEFAULT_MEASURED, recommended_timestep
 
 CENTRING_FRACTION = 0.1
 """The slow centring loop's natural frequency as a share of the hull's lowest mode.  Its damper works on the
@@ -37,8 +37,9 @@ force error of about 2ζ_c ω_c/ω times the hull's motion over the stroke (1 to
 
 
 HOLD_STIFFNESS_FACTOR = 1.0
-"""A held moving mass is locked by a stiff servo of natural frequency HOLD_STIFFNESS_FACTOR / dt (at least
-three times the tenth hull mode, see :func:`virtualrig.model.timestep.recommended_timestep`).  Each mass is
+"""A held moving mass is locked by a stiff servo of natural frequency HOLD_STIFFNESS_FACTOR / dt (at least five
+times the highest measured mode, whose accuracy keeps ω·dt below about 0.19, see
+:func:`virtualrig.model.timestep.recommended_timestep`).  Each mass is
 held at its own stroke turning point (:mod:`virtualrig.rig.dwell`), at rest on its frame, so the hold
 catches no motion; the servo's force is clamped at the rating in any case."""
 
@@ -46,7 +47,9 @@ catches no motion; the servo's force is clamped at the rating in any case."""
 def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False,
           added_mass_as: AddedMassAs = "inertia", timestep: float | None = None,
           exciters: tuple[MovingMassExciter | RotatingExciter, ...] | list = (),
-          stations: tuple[float, ...] | list = (), cargo: tuple | list = (), speed: float = 0.0) -> HullModel:
+          stations: tuple[float, ...] | list = (), cargo: tuple | list = (), speed: float = 0.0,
+          measured: tuple[int | str, ...] | list | None = None, sample_rate: float | None = None,
+          survey_f_stop: float | None = None) -> HullModel:
     """Build a runnable MuJoCo model of a hull: :func:`~virtualrig.model.mjcf.build_mjcf`, then the
     centring loops tuned to the hull's lowest mode, the forward-speed forces installed and the time step
     chosen from the model's own frequencies (which is why this sits above the builder and the modal
@@ -57,12 +60,19 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
     hull, n_segments, rigid, added_mass_as, exciters, stations, cargo
         As for :func:`~virtualrig.model.mjcf.build_mjcf`.
     timestep
-        Integration step, in s.  Default: chosen from the model's highest natural frequency and its tenth
-        mode (:func:`virtualrig.model.timestep.recommended_timestep`).
+        Integration step, in s.  Default: chosen from the model's stability and the accuracy of RK4 on the
+        ``measured`` modes (:func:`virtualrig.model.timestep.recommended_timestep`).
     speed
         Forward speed U, in m/s (in water only): adds the strip-theory speed forces of
         :mod:`virtualrig.physics.speed` through a compiled passive-force callback
         (:mod:`virtualrig.model.speed_forces`).
+    measured
+        The modes the test measures, which the default time step must integrate accurately: flexible mode
+        numbers (1 = 2-node) or ``"heave"``/``"pitch"``.  Default: heave and pitch for a rigid hull, else
+        the 2- to 6-node modes (:data:`virtualrig.model.timestep.DEFAULT_MEASURED`).
+    sample_rate, survey_f_stop
+        The instruments' sample rate and the survey's top frequency, in Hz, which the default time step
+        resolves (default: the rule's own, from the model's frequencies).
     """
     hull_model = build_mjcf(hull, n_segments, rigid=rigid, added_mass_as=added_mass_as, exciters=exciters,
                             stations=stations, cargo=cargo)
@@ -70,7 +80,9 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
     _tune_centring(hull_model)
     _add_speed(hull_model, speed)  # the recompile below changes only the time step and the stops
     if timestep is None:
-        timestep = recommended_timestep(hull_model)
+        if measured is None:
+            measured = ("heave", "pitch") if rigid else DEFAULT_MEASURED
+        timestep = recommended_timestep(hull_model, tuple(measured), sample_rate, survey_f_stop)
     if not timestep > 0:
         raise InputError(f"timestep must be positive, got {timestep!r}")
     spec.option.timestep = timestep

@@ -19,7 +19,7 @@ from virtualrig.errors import ModelError, SimulationError
 from virtualrig.model.assembly import build
 from virtualrig.model.mjcf import AddedMassAs, HullModel
 from virtualrig.model.modal import ModalModel, modal_analysis, mode_index
-from virtualrig.model.timestep import check_accuracy, check_timestep
+from virtualrig.model.timestep import DEFAULT_MEASURED, check_accuracy, check_timestep
 from virtualrig.physics.bem import segment_added_mass
 from virtualrig.physics.water import townsin_j_for, with_water
 
@@ -125,6 +125,8 @@ def build_condition(scenario: Scenario, hull: Hull, added_mass_as: AddedMassAs) 
     stations = list(scenario.instruments.stations)
     return build(hull, scenario.segments, rigid=scenario.rigid, added_mass_as=added_mass_as,
                  exciters=exciters, timestep=scenario.timestep, cargo=scenario.cargo, speed=scenario.speed,
+                 measured=scenario_measured(scenario), sample_rate=scenario.instruments.sample_rate or None,
+                 survey_f_stop=scenario.sequence.survey_f_stop or None,
                  stations=stations + (list(segment_centres(hull, scenario)) if scenario.instruments.segment_centres else []))
 
 
@@ -209,15 +211,21 @@ def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = 
     return ModeModel(key, hull, hull_model, modal, modal_driven, omega, float(j), source, iterations, accuracy)
 
 
-def measured_modes(scenario: Scenario, modal: ModalModel) -> list[int]:
-    """Indices in ``modal`` of the modes the scenario measures: its dwell modes present in the model (a
-    missing one is reported when its dwell starts), or heave and pitch for a rigid hull."""
+def scenario_measured(scenario: Scenario) -> tuple[int | str, ...]:
+    """The modes a scenario measures, as keys: heave and pitch for a rigid hull, else its dwell modes (the
+    2- to 6-node modes, :data:`~virtualrig.model.timestep.DEFAULT_MEASURED`, for a survey alone)."""
     if scenario.rigid:
-        return [int(n) for n in modal.hull_modes if modal.kinds[n] in ("heave", "pitch")]
+        return ("heave", "pitch")
+    return tuple(scenario.sequence.dwell_modes) or DEFAULT_MEASURED
+
+
+def measured_modes(scenario: Scenario, modal: ModalModel) -> list[int]:
+    """Indices in ``modal`` of the modes the scenario measures (:func:`scenario_measured`) present in the model
+    (a missing one is reported when its dwell starts)."""
     found = []
-    for mode in scenario.sequence.dwell_modes:
+    for key in scenario_measured(scenario):
         with contextlib.suppress(ModelError):
-            found.append(modal.flexible_index(mode))
+            found.append(mode_index(modal, key))
     return found
 
 

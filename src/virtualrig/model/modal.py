@@ -471,6 +471,23 @@ def mechanism_damping_matrices(hull_model: HullModel) -> dict[str, np.ndarray]:
     return out
 
 
+def distinct_frequencies(modal: ModalModel, n: int, tol: float = 0.005) -> list[tuple[float, list[int]]]:
+    """The first n distinct hull frequencies (Hz), merging modes within ``tol`` (a uniform hull's heave and
+    pitch), each with the mode indices it stands for.
+
+    The complex modes' |λ|/2π (:attr:`~virtualrig.model.modal.ModalModel.peak_frequency_hz`): where the survey's
+    mobility peaks, also when the speed terms or heavy damping couple modes."""
+    out: list[tuple[float, list[int]]] = []
+    order = sorted(modal.hull_modes, key=lambda m: modal.peak_frequency_hz[m])
+    for m in order:
+        f = float(modal.peak_frequency_hz[m])
+        if out and abs(f / out[-1][0] - 1) < tol:
+            out[-1][1].append(int(m))
+        else:
+            out.append((f, [int(m)]))
+    return out[:n]
+
+
 def mode_index(modal: ModalModel, key: int | str) -> int:
     """Index in ``modal`` of flexible mode ``key`` (1 = 2-node), or of the rigid-body mode of that kind."""
     if isinstance(key, str):

@@ -24,17 +24,18 @@ from __future__ import annotations
 import logging
 import time
 
-from virtualrig.constants import SURVEY_MODES
+from virtualrig.constants import SAMPLES_PER_TOP_MODE, SURVEY_MODES, SURVEY_STOP_FACTOR
 from virtualrig.description.exciters import local_resonance_warnings
 from virtualrig.description.scenario import Scenario
 from virtualrig.errors import InputError, ModelError, SimulationError
 from virtualrig.model.condition_model import bem_added_mass, evaluated_condition, per_mode_j_check, survey_key
+from virtualrig.model.modal import distinct_frequencies
 from virtualrig.physics.speed import speed_validity_warning
 from virtualrig.rig.dwell import run_dwell_and_decay, run_rigid_decay
 from virtualrig.rig.instruments import ANTI_ALIAS_FRACTION, SensorChain, channel_list
 from virtualrig.rig.observer import RunObserver
 from virtualrig.rig.records import Experiment
-from virtualrig.rig.survey import distinct_frequencies, run_survey
+from virtualrig.rig.survey import run_survey
 from virtualrig.units import froude_number
 
 LOG = logging.getLogger(__name__)
@@ -46,9 +47,9 @@ def setup_experiment(scenario: Scenario) -> Experiment:
     main = evaluated_condition(scenario, survey_key(scenario), bem=bem)
     hull_model, modal = main.hull_model, main.modal
     exciters = [e.spec for e in hull_model.exciters]
-    rate = scenario.instruments.sample_rate or 5.0 * distinct_frequencies(modal, SURVEY_MODES)[-1][0]
+    rate = scenario.instruments.sample_rate or SAMPLES_PER_TOP_MODE * distinct_frequencies(modal, SURVEY_MODES)[-1][0]
     chain = SensorChain(hull_model, rate)
-    f_top = scenario.sequence.survey_f_stop or 1.25 * distinct_frequencies(main.modal_driven, SURVEY_MODES)[-1][0]
+    f_top = scenario.sequence.survey_f_stop or SURVEY_STOP_FACTOR * distinct_frequencies(main.modal_driven, SURVEY_MODES)[-1][0]
     if chain.sample_rate < f_top / ANTI_ALIAS_FRACTION:
         raise InputError(f"must be at least {f_top / ANTI_ALIAS_FRACTION:.4g} Hz, so that the survey's top frequency "
                          f"({f_top:.4g} Hz) lies below the anti-alias filter at {ANTI_ALIAS_FRACTION:g} of the sample "

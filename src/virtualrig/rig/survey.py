@@ -7,9 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from virtualrig.constants import SURVEY_MODES
+from virtualrig.constants import SURVEY_MODES, SURVEY_STOP_FACTOR
 from virtualrig.model.mjcf import HullModel
-from virtualrig.model.modal import ModalModel
+from virtualrig.model.modal import ModalModel, distinct_frequencies
 from virtualrig.rig.instruments import SensorChain
 from virtualrig.rig.observer import PhaseStart
 from virtualrig.rig.recorder import PhaseRecorder, make_phase
@@ -118,29 +118,12 @@ class SweepCommand:
         return peak
 
 
-def distinct_frequencies(modal: ModalModel, n: int, tol: float = 0.005) -> list[tuple[float, list[int]]]:
-    """The first n distinct hull frequencies (Hz), merging modes within ``tol`` (a uniform hull's heave and
-    pitch), each with the mode indices it stands for.
-
-    The complex modes' |λ|/2π (:attr:`~virtualrig.model.modal.ModalModel.peak_frequency_hz`): where the survey's
-    mobility peaks, also when the speed terms or heavy damping couple modes."""
-    out: list[tuple[float, list[int]]] = []
-    order = sorted(modal.hull_modes, key=lambda m: modal.peak_frequency_hz[m])
-    for m in order:
-        f = float(modal.peak_frequency_hz[m])
-        if out and abs(f / out[-1][0] - 1) < tol:
-            out[-1][1].append(int(m))
-        else:
-            out.append((f, [int(m)]))
-    return out[:n]
-
-
 def run_survey(exp: Experiment, progress=None) -> Phase:
     """The frequency survey (phase 1)."""
     sc, hm, modal = exp.scenario, exp.hull_model, exp.modal
     hull_f = modal.frequency_hz[modal.hull_modes]
     f_start = sc.sequence.survey_f_start or 0.7 * hull_f[0]
-    f_stop = sc.sequence.survey_f_stop or 1.25 * distinct_frequencies(exp.modal_driven, SURVEY_MODES)[-1][0]
+    f_stop = sc.sequence.survey_f_stop or SURVEY_STOP_FACTOR * distinct_frequencies(exp.modal_driven, SURVEY_MODES)[-1][0]
     duration = sc.sequence.survey_duration or 60.0 / hull_f[0]
     e = hm.exciters[sc.exciters.survey_exciter]
     cap = sc.sequence.survey_force or 0.5 * (e.spec.force_rating if e.is_moving_mass else e.spec.max_force)
