@@ -18,6 +18,7 @@ from virtualrig.model.condition_model import run_model, scenario_measured
 from virtualrig.model.modal import Linearisation, linearise, modal_analysis, mode_index
 from virtualrig.model.timestep import (
     FREQUENCY_TOLERANCE,
+    SAMPLES_PER_MEASURED_CYCLE,
     ZETA_FLOOR,
     ZETA_TOLERANCE,
     first_order_eigenvalues,
@@ -190,3 +191,19 @@ def test_the_rules_step_integrates_every_measured_mode_as_rk4_at_an_eighth_of_it
         checked.append((key, zeta[0] / zeta[1] - 1, coarse.imag / fine.imag - 1))
     for key, zeta_error, frequency_error in checked:
         assert abs(zeta_error) < ZETA_TOLERANCE and abs(frequency_error) < FREQUENCY_TOLERANCE, (key, checked)
+
+
+def test_a_heavily_damped_measured_mode_is_sampled_finely_enough():
+    """The rigid 1/100 CORT in water (the cort-model programme's first condition): heave and pitch at 1.2 Hz
+    with ζ = 22 %, over in three cycles.  The default sample rate gives the fastest of them at least
+    :data:`SAMPLES_PER_MEASURED_CYCLE` samples a cycle (at 6.7 Hz its decay read ζ 2 % low), and the rule's
+    step resolves that rate."""
+    doc = shipped_scenario_document("cort-model-air", {
+        "hull": {"rigid": True},
+        "condition": {"medium": "water", "water": {"area_coefficient": 0.926, "radiation": True}}})
+    exp = setup_experiment(scenario_from_dict(doc, source="rigid.toml", base_dir=scenarios_dir()))
+    rigid = [n for n in exp.modal.hull_modes if exp.modal.kinds[n] in ("heave", "pitch")]
+    fastest = max(exp.modal.peak_frequency_hz[n] for n in rigid)
+    assert 1.0 < fastest < 1.5  # the modes the docstring names
+    assert exp.sample_rate >= SAMPLES_PER_MEASURED_CYCLE * fastest
+    assert exp.hull_model.model.opt.timestep <= 1.0 / exp.sample_rate + 1e-15

@@ -11,7 +11,7 @@ Schema version 1::
     file = "hulls/cort-model.toml"            # relative to the scenario file
     segments = 20
     rigid = false                             # true: heave and pitch decays instead of dwells
-    timestep = "0.2 ms"                       # optional: default from the model's own frequencies
+    timestep = "0.2 ms"                       # optional: default from the model's stability and the dwell modes
     # kelvin_voigt = "2e-5 s"                 # optional: uniform replacements of the hull file's structural
     # structural_viscous = "25 N*s/m**2"      #   damping (a campaign's uncertain inputs)
 

@@ -3,7 +3,7 @@
 The builder (:mod:`virtualrig.model.mjcf`) builds exactly what it is told and the modal analysis
 (:mod:`virtualrig.model.modal`) analyses a built model; this module assembles the two into a model that can
 run: it tunes the exciters' centring loops to the hull's lowest mode, installs the forward-speed forces
-(:mod:`virtualrig.model.speed_forces`), chooses the time step from the model's fastest and tenth modes
+(:mod:`virtualrig.model.speed_forces`), chooses the time step from the model's stability and the modes it measures
 (:mod:`virtualrig.model.timestep`), sizes the stops and the holding servo from that step and recompiles.
 """
 

@@ -14,6 +14,7 @@ then integrated stably but inaccurately, which changes nothing that is measured.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 from collections.abc import Sequence
 
@@ -76,8 +77,7 @@ def recommended_timestep(hull_model: HullModel, measured: Sequence[int | str] = 
         The modes the test measures: flexible mode numbers (1 = 2-node) or ``"heave"``/``"pitch"``; those not
         in the model are left out.
     sample_rate
-        The instruments' sample rate, in Hz; default :data:`~virtualrig.constants.SAMPLES_PER_TOP_MODE` times
-        the highest of the survey's :data:`~virtualrig.constants.SURVEY_MODES` frequencies.
+        The instruments' sample rate, in Hz; default :func:`default_sample_rate`.
     survey_f_stop
         The survey's top frequency, in Hz; default :data:`~virtualrig.constants.SURVEY_STOP_FACTOR` times that
         frequency.
@@ -92,19 +92,18 @@ def recommended_timestep(hull_model: HullModel, measured: Sequence[int | str] = 
     if hull_model.friction_elements:
         limits.append(MAX_OMEGA_STEP / fastest_rate(lin))
     modal = modal_analysis(hull_model, lin.mass.shape[0], exciter_state=hull_model.exciter_state)
-    top = distinct_frequencies(modal, SURVEY_MODES)[-1][0]
-    limits.append(1.0 / (sample_rate or SAMPLES_PER_TOP_MODE * top))
-    band = survey_f_stop or SURVEY_STOP_FACTOR * top
+    indices = []
+    for key in measured:
+        with contextlib.suppress(ModelError):
+            indices.append(mode_index(modal, key))
+    limits.append(1.0 / (sample_rate or default_sample_rate(modal, indices)))
+    band = survey_f_stop or SURVEY_STOP_FACTOR * distinct_frequencies(modal, SURVEY_MODES)[-1][0]
     for n in modal.hull_modes:
         if modal.peak_frequency_hz[n] <= band and modal.zeta[n] < 1.0:  # an overdamped mode has no frequency
             zeta = float(max(modal.zeta[n], 0.0))
             limits.append(largest_accurate_timestep(float(modal.omega[n]), zeta, SURVEY_BAND_ZETA_TOLERANCE,
                                                     SURVEY_BAND_WIDTH_SHARE * 2 * max(zeta, ZETA_FLOOR)))
-    for key in measured:
-        try:
-            n = mode_index(modal, key)
-        except ModelError:
-            continue
+    for n in indices:
         limits.append(largest_accurate_timestep(float(modal.omega[n]), float(max(modal.zeta[n], 0.0))))
     dt = min(limits)
     if not (np.isfinite(dt) and dt > 0):
@@ -115,6 +114,23 @@ def recommended_timestep(hull_model: HullModel, measured: Sequence[int | str] = 
         if mantissa * 10**exponent <= dt * (1 + 1e-12):
             return float(mantissa * 10**exponent)
     return float(10**exponent)
+
+
+SAMPLES_PER_MEASURED_CYCLE = 16.0
+"""The default sample rate is at least this many samples per cycle of the fastest measured mode, so that the
+anti-alias filter (its corner at 0.4 of the sample rate, 6.4 times that mode) has rung out within a small part
+of a heavily damped decay: the 1/100 CORT's rigid heave (1.2 Hz, ζ = 22 %, over in three cycles) sampled at
+6.7 Hz read ζ 2 % low, outside its interval."""
+
+
+def default_sample_rate(modal, measured: Sequence[int]) -> float:
+    """The instruments' sample rate where the scenario sets none, in Hz: the larger of
+    :data:`~virtualrig.constants.SAMPLES_PER_TOP_MODE` times the highest of the survey's
+    :data:`~virtualrig.constants.SURVEY_MODES` frequencies and :data:`SAMPLES_PER_MEASURED_CYCLE` times the
+    fastest of the ``measured`` modes (indices in ``modal``, a :class:`~virtualrig.model.modal.ModalModel`)."""
+    top = distinct_frequencies(modal, SURVEY_MODES)[-1][0]
+    fastest = max((float(modal.peak_frequency_hz[n]) for n in measured), default=0.0)
+    return max(SAMPLES_PER_TOP_MODE * top, SAMPLES_PER_MEASURED_CYCLE * fastest)
 
 
 def stuck(hull_model: HullModel, lin: Linearisation) -> Linearisation:

@@ -24,12 +24,19 @@ from __future__ import annotations
 import logging
 import time
 
-from virtualrig.constants import SAMPLES_PER_TOP_MODE, SURVEY_MODES, SURVEY_STOP_FACTOR
+from virtualrig.constants import SURVEY_MODES, SURVEY_STOP_FACTOR
 from virtualrig.description.exciters import local_resonance_warnings
 from virtualrig.description.scenario import Scenario
 from virtualrig.errors import InputError, ModelError, SimulationError
-from virtualrig.model.condition_model import bem_added_mass, evaluated_condition, per_mode_j_check, survey_key
+from virtualrig.model.condition_model import (
+    bem_added_mass,
+    evaluated_condition,
+    measured_modes,
+    per_mode_j_check,
+    survey_key,
+)
 from virtualrig.model.modal import distinct_frequencies
+from virtualrig.model.timestep import default_sample_rate
 from virtualrig.physics.speed import speed_validity_warning
 from virtualrig.rig.dwell import run_dwell_and_decay, run_rigid_decay
 from virtualrig.rig.instruments import ANTI_ALIAS_FRACTION, SensorChain, channel_list
@@ -47,7 +54,7 @@ def setup_experiment(scenario: Scenario) -> Experiment:
     main = evaluated_condition(scenario, survey_key(scenario), bem=bem)
     hull_model, modal = main.hull_model, main.modal
     exciters = [e.spec for e in hull_model.exciters]
-    rate = scenario.instruments.sample_rate or SAMPLES_PER_TOP_MODE * distinct_frequencies(modal, SURVEY_MODES)[-1][0]
+    rate = scenario.instruments.sample_rate or default_sample_rate(modal, measured_modes(scenario, modal))
     chain = SensorChain(hull_model, rate)
     f_top = scenario.sequence.survey_f_stop or SURVEY_STOP_FACTOR * distinct_frequencies(main.modal_driven, SURVEY_MODES)[-1][0]
     if chain.sample_rate < f_top / ANTI_ALIAS_FRACTION:
