@@ -79,8 +79,8 @@ def recommended_timestep(hull_model: HullModel, measured: Sequence[int | str] = 
     sample_rate
         The instruments' sample rate, in Hz; default :func:`default_sample_rate`.
     survey_f_stop
-        The survey's top frequency, in Hz; default :data:`~virtualrig.constants.SURVEY_STOP_FACTOR` times that
-        frequency.
+        The survey's top frequency, in Hz; default :data:`~virtualrig.constants.SURVEY_STOP_FACTOR` times the
+        highest of the survey's :data:`~virtualrig.constants.SURVEY_MODES` frequencies.
 
     Returns
     -------
