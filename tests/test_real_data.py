@@ -38,8 +38,13 @@ TINY = {"hull": {"segments": 10}, "instruments": {"snr_db": 40},
 
 
 def zetas(ident: dict) -> list[tuple]:
-    """(mode, method, ζ, interval) of every estimate."""
-    return [(m["mode"], e["method"], e["zeta"], tuple(e["interval"] or ())) for m in ident["modes"] for e in m["methods"]]
+    """(mode, method, ζ, interval) of every estimate; a failed estimate's ζ as None (NaN in memory, null in
+    results.json)."""
+    def value(z):
+        return None if z is None or z != z else z
+
+    return [(m["mode"], e["method"], value(e["zeta"]), tuple(e["interval"] or ())) for m in ident["modes"]
+            for e in m["methods"]]
 
 
 def folder_hashes(folder: Path) -> dict[str, str]:

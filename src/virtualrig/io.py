@@ -13,12 +13,6 @@ import numpy as np
 
 from virtualrig.errors import InputError, unknown_key_message
 
-NETCDF_ENGINE = "netcdf4"
-"""xarray's netCDF engine for every netCDF file the rig writes and reads: the netCDF-C library through netCDF4,
-4 to 6 times faster than h5netcdf on a run's measured.nc (419 variables in 14 groups: written in 0.9 s against
-3.6 to 4.7 s, read in 0.3 to 0.6 s against 2.1 s); the tests read the files back with h5netcdf too, as
-another netCDF tool would."""
-
 
 def write_bytes_atomic(path: str | Path, payload: bytes) -> Path:
     """Write ``payload`` to ``path`` atomically; the folder must exist or be creatable."""

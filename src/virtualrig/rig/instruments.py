@@ -89,8 +89,8 @@ class SensorMap:
             return int(model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)])
 
         # Each step holds its control, sampled at the step's midpoint; a reading at the step's start pairs the
-        # state there with that control.  The load cells replace it by the mean of the two steps around the
-        # reading (the control at the reading's own time), so force and motion are sampled together.
+        # state there with that control.  The load cells replace it by the force of the steps' staircase at the
+        # reading's own time (four steps around it), so force and motion are sampled together.
         self.ctrl_gain = np.zeros((len(self.channels), model.nu))
         row = 0
         for s in range(len(hull_model.stations)):
@@ -119,12 +119,13 @@ class SensorMap:
             row += 1
 
     def __call__(self, sensordata: np.ndarray, ctrl: np.ndarray | None = None,
-                 previous_ctrl: np.ndarray | None = None) -> np.ndarray:
-        """Channels (samples × channels) from sensordata (samples × nsensordata) and each step's control."""
+                 ctrl_read: np.ndarray | None = None) -> np.ndarray:
+        """Channels (samples × channels) from sensordata (samples × nsensordata), each step's control (the one
+        in the sensordata) and the control the load cells read there instead
+        (:func:`virtualrig.rig.simulate.staircase_reading`)."""
         out = sensordata @ self.gain.T + self.offset
-        if ctrl is not None:
-            before = np.concatenate(([ctrl[0] if previous_ctrl is None else previous_ctrl], ctrl[:-1]))
-            out += (0.5 * (before - ctrl)) @ self.ctrl_gain.T
+        if ctrl is not None and ctrl_read is not None:
+            out += (ctrl_read - ctrl) @ self.ctrl_gain.T
         return out
 
 
@@ -154,7 +155,6 @@ class SensorChain:
             self.sos = scipy.signal.butter(ANTI_ALIAS_ORDER, ANTI_ALIAS_FRACTION * self.sample_rate,
                                            fs=1.0 / dt, output="sos")
         self.zi = None
-        self.previous_ctrl = None
         self.count = 0
         self.times: list[np.ndarray] = []
         self.values: list[np.ndarray] = []
@@ -164,11 +164,10 @@ class SensorChain:
         self._stroke_columns = [names_.index(f"stroke_{e.index}") if e.is_moving_mass else None for e in self.exciters]
         self._events: dict[tuple[int, str], LimitEvent] = {}
 
-    def __call__(self, times: np.ndarray, sensordata: np.ndarray, ctrl: np.ndarray | None = None) -> None:
-        """Take one chunk of per-step sensor readings (and the steps' controls)."""
-        x = self.map(sensordata, ctrl, self.previous_ctrl)
-        if ctrl is not None:
-            self.previous_ctrl = ctrl[-1].copy()
+    def __call__(self, times: np.ndarray, sensordata: np.ndarray, ctrl: np.ndarray | None = None,
+                 ctrl_read: np.ndarray | None = None) -> None:
+        """Take one chunk of per-step sensor readings (and the steps' controls, and those the load cells read)."""
+        x = self.map(sensordata, ctrl, ctrl_read)
         self._watch_limits(times, x)
         if self.sos is not None:
             if self.zi is None:

@@ -23,6 +23,24 @@ CHUNK_STEPS = 20000
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
+STAIRCASE_TAPS = (-1.0 / 24.0, 13.0 / 24.0, 13.0 / 24.0, -1.0 / 24.0)
+"""Weights of the four step controls around a step boundary that give the force a load cell reads there.
+
+Each step holds its control (sampled at the step's midpoint): the hull feels that staircase, whose content at
+a frequency ω is the sampled signal's times sinc(ωh/2) = 1 − (ωh)²/24 + O((ωh)⁴).  The two steps' mean, the
+reading before issue 13, carries cos(ωh/2) = 1 − (ωh)²/8 instead, so the load cells read a force (ωh)²/12
+below the one the hull felt: magnification read ζ 0.27 % low on the default run's 6-node mode at 0.64 ms.
+These taps give 2·(13/24)·cos(ωh/2) − 2·(1/24)·cos(3ωh/2) = 1 − (ωh)²/24 + O((ωh)⁴), the staircase's own
+response to fourth order."""
+
+
+def staircase_reading(controls: np.ndarray) -> np.ndarray:
+    """The control read at each boundary between rows j + 1 and j + 2 of ``controls`` (steps × actuators):
+    :data:`STAIRCASE_TAPS` over rows j … j + 3; len(controls) − 3 rows."""
+    a, b, c, d = STAIRCASE_TAPS
+    return a * controls[:-3] + b * controls[1:-2] + c * controls[2:-1] + d * controls[3:]
+
+
 @dataclass(frozen=True, eq=False)
 class Trajectory:
     """Recorded states of a run, every ``record_every`` steps.
@@ -34,8 +52,8 @@ class Trajectory:
     qpos, qvel
         Generalised positions (m, rad) and velocities (m/s, rad/s) at those times.
     ctrl
-        The control at each record's time (N for exciters): the mean of the steps either side, since each
-        step holds its control (sampled at the step's midpoint) constant.
+        The control at each record's time (N for exciters), as a load cell reads the steps' staircase there
+        (:func:`staircase_reading`): each step holds its control (sampled at the step's midpoint) constant.
     """
 
     times: np.ndarray
@@ -151,15 +169,17 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
     t0 = state[0]
     while done < nstep:
         n = min(CHUNK_STEPS, nstep - done)
-        steps = np.arange(done, done + n)
-        ctrl = np.asarray(control(steps), dtype=float).reshape(n, model.nu)
-        following = np.asarray(control(np.array([done + n])), dtype=float).reshape(1, model.nu)
-        ctrl_at_state = 0.5 * (ctrl + np.concatenate((ctrl[1:], following)))
+        # Two steps either side: a command is a function of time, so before a run's first step it gives what came
+        # before (the same dwell's previous chunk; zero before a command's start).
+        around = np.asarray(control(np.arange(done - 2, done + n + 2)), dtype=float).reshape(n + 4, model.nu)
+        ctrl = around[2:-2]
+        ctrl_at_reading = staircase_reading(around[:-1])  # at each step's start, where the sensors read
+        ctrl_at_state = staircase_reading(around[1:])  # at each step's end, the recorded states
         with hull_model.callbacks_installed():
             out, sensors = rollout.rollout(model, data, state[None, :], ctrl[None, :, :], nstep=n)
         out = out[0]
         if sensor_sink is not None:
-            sensor_sink(np.concatenate(([state[0]], out[:-1, 0])), sensors[0], ctrl)
+            sensor_sink(np.concatenate(([state[0]], out[:-1, 0])), sensors[0], ctrl, ctrl_at_reading)
         if not np.all(np.isfinite(out[-1])) or not np.all(np.isfinite(out[:, qs])):
             bad = int(np.argmax(~np.all(np.isfinite(out), axis=1)))
             when = t0 + (done + bad + 1) * model.opt.timestep
