@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from virtualrig.description.exciters import (
@@ -103,3 +104,30 @@ def test_the_load_cells_measure_the_hull_with_the_moving_masses_free():
     _, z_driven = _flexible(main.modal_driven)
     assert np.all(f_held < f_free)  # 0.6 kg of moving mass on a 2 kg/m model lowers every frequency
     assert np.all(z_driven > z_free)  # the centring dampers act on the hull, but inside the load cells
+
+
+@pytest.mark.parametrize("omega_h", [0.05, 0.18, 0.4])
+def test_the_load_cells_read_the_force_the_hull_feels_from_the_steps_staircase(omega_h):
+    """Each step holds its control (the command at the step's midpoint); the hull feels that staircase.  Its
+    content at the command's frequency, computed here independently (the staircase sampled 64 times a step and
+    projected on the sinusoid over whole cycles), against what
+    :func:`virtualrig.rig.simulate.staircase_reading` gives at the step boundaries: equal to about (ωh)⁴ (4 × 10⁻⁵
+    at the default run's 6-node ωh = 0.18), where the two steps' mean was (ωh)²/12 off (2.7 × 10⁻³)."""
+    from virtualrig.rig.simulate import staircase_reading
+
+    h, cycles = 1.0, 40
+    omega = omega_h / h
+    steps = int(round(cycles * 2 * np.pi / omega_h))
+    midpoints = np.sin(omega * (np.arange(-2, steps + 2) + 0.5) * h)
+    fine = 64
+    t_fine = (np.arange(steps * fine) + 0.5) * h / fine
+    staircase = np.repeat(midpoints[2:-2], fine)
+    felt = 2 * np.mean(staircase * np.exp(-1j * omega * t_fine))  # complex amplitude of sin: −i·A
+    read = staircase_reading(midpoints[:, None])[:, 0]  # at boundaries t = 0, h, ..., (steps) h
+    t_read = np.arange(len(read)) * h
+    keep = t_read < steps * h
+    reading = 2 * np.mean(read[keep] * np.exp(-1j * omega * t_read[keep]))
+    assert abs(reading / felt - 1) < 2.0 * omega_h**4 + 1e-6
+    mean = 0.5 * (midpoints[1:-2] + midpoints[2:-1])
+    old = 2 * np.mean(mean[: steps] * np.exp(-1j * omega * t_read[keep]))
+    assert abs(abs(old / felt) - (1 - omega_h**2 / 12)) < omega_h**4
