@@ -176,9 +176,7 @@ def test_the_rules_step_integrates_every_measured_mode_as_rk4_at_an_eighth_of_it
     hull_model = run_model(scenario)
     dt = float(hull_model.model.opt.timestep)
     lin = linearise(hull_model)
-    lam = np.linalg.eigvals(np.block([[np.zeros_like(lin.mass), np.eye(lin.mass.shape[0])],
-                                      [-np.linalg.solve(lin.mass, lin.full_stiffness),
-                                       -np.linalg.solve(lin.mass, lin.full_damping)]]))
+    lam = first_order_eigenvalues(lin)
     modal = modal_analysis(hull_model, lin.mass.shape[0], exciter_state="driven")
     checked = []
     for key in scenario_measured(scenario):

@@ -26,7 +26,7 @@ from virtualrig.model.mjcf import (
 )
 from virtualrig.model.modal import lowest_hull_omega
 from virtualrig.model.speed_forces import SpeedForces, speed_matrices
-from virtualrig.model.timestep import DEFAULT_MEASURED, recommended_timestep
+from virtualrig.model.timestep import default_measured, recommended_timestep
 
 CENTRING_FRACTION = 0.1
 """The slow centring loop's natural frequency as a share of the hull's lowest mode.  Its damper works on the
@@ -80,9 +80,8 @@ def build(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False
     _tune_centring(hull_model)
     _add_speed(hull_model, speed)  # the recompile below changes only the time step and the stops
     if timestep is None:
-        if measured is None:
-            measured = ("heave", "pitch") if rigid else DEFAULT_MEASURED
-        timestep = recommended_timestep(hull_model, tuple(measured), sample_rate, survey_f_stop)
+        measured = default_measured(rigid) if measured is None else tuple(measured)
+        timestep = recommended_timestep(hull_model, measured, sample_rate, survey_f_stop)
     if not timestep > 0:
         raise InputError(f"timestep must be positive, got {timestep!r}")
     spec.option.timestep = timestep

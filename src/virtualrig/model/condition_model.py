@@ -19,7 +19,7 @@ from virtualrig.errors import ModelError, SimulationError
 from virtualrig.model.assembly import build
 from virtualrig.model.mjcf import AddedMassAs, HullModel
 from virtualrig.model.modal import ModalModel, modal_analysis, mode_index
-from virtualrig.model.timestep import DEFAULT_MEASURED, check_accuracy, check_timestep
+from virtualrig.model.timestep import check_accuracy, check_timestep, default_measured
 from virtualrig.physics.bem import segment_added_mass
 from virtualrig.physics.water import townsin_j_for, with_water
 
@@ -214,9 +214,9 @@ def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = 
 def scenario_measured(scenario: Scenario) -> tuple[int | str, ...]:
     """The modes a scenario measures, as keys: heave and pitch for a rigid hull, else its dwell modes (the
     2- to 6-node modes, :data:`~virtualrig.model.timestep.DEFAULT_MEASURED`, for a survey alone)."""
-    if scenario.rigid:
-        return ("heave", "pitch")
-    return tuple(scenario.sequence.dwell_modes) or DEFAULT_MEASURED
+    if scenario.rigid or not scenario.sequence.dwell_modes:
+        return default_measured(scenario.rigid)
+    return tuple(scenario.sequence.dwell_modes)
 
 
 def measured_modes(scenario: Scenario, modal: ModalModel) -> list[int]:

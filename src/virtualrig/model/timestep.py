@@ -41,6 +41,16 @@ DEFAULT_MEASURED: tuple[int | str, ...] = (1, 2, 3, 4, 5)
 """The modes a step must be accurate on where the caller names none: SSC-306's five dwells, the 2- to 6-node
 modes."""
 
+RIGID_MEASURED: tuple[str, ...] = ("heave", "pitch")
+"""The modes measured on a rigid hull: its free decays."""
+
+
+def default_measured(rigid: bool) -> tuple[int | str, ...]:
+    """The modes a step must be accurate on where nothing names them: :data:`RIGID_MEASURED` for a rigid hull,
+    else :data:`DEFAULT_MEASURED`."""
+    return RIGID_MEASURED if rigid else DEFAULT_MEASURED
+
+
 STEP_SERIES = (8.0, 6.4, 5.0, 4.0, 3.2, 2.5, 2.0, 1.6, 1.25, 1.0)
 """Mantissas the rule's step is rounded down to (a decade's 1-1.25-1.6-2-2.5-3.2-4-5-6.4-8 series)."""
 

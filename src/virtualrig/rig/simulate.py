@@ -29,7 +29,7 @@ STAIRCASE_TAPS = (-1.0 / 24.0, 13.0 / 24.0, 13.0 / 24.0, -1.0 / 24.0)
 Each step holds its control (sampled at the step's midpoint): the hull feels that staircase, whose content at
 a frequency ω is the sampled signal's times sinc(ωh/2) = 1 − (ωh)²/24 + O((ωh)⁴).  The two steps' mean, the
 reading before issue 13, carries cos(ωh/2) = 1 − (ωh)²/8 instead, so the load cells read a force (ωh)²/12
-below the one the hull felt: magnification read ζ 0.27 % low on the default run's 6-node mode at 0.64 ms.
+below the one the hull felt: magnification by displacement read ζ 0.23 % low on the default run's 6-node mode at 0.64 ms.
 These taps give 2·(13/24)·cos(ωh/2) − 2·(1/24)·cos(3ωh/2) = 1 − (ωh)²/24 + O((ωh)⁴), the staircase's own
 response to fourth order."""
 
