@@ -185,10 +185,10 @@ def test_a_decay_only_test_identifies_with_and_without_a_model(tiny, tmp_path, c
 
 
 def test_the_surveys_operating_shapes_stand_in_for_a_model(tiny, tmp_path):
-    """No model: the survey's operating shapes filter the decays (decay and FRF methods only, said), close to
-    the model's decay (the 40 dB noise and the shapes' neighbours, within 6 %: 4.9 % on the 3-node mode at the
-    0.64 ms step, where its interval misses the truth by 1.4 % of ζ; the survey's shapes carry no stated
-    uncertainty)."""
+    """No model: the survey's operating shapes filter the decays (decay and FRF methods only, said), within 2 %
+    of the model's decay and of the truth (the 40 dB noise; on the displacement gauges alone, where the model's
+    decay is filtered on the dynamometers; 0.34 % on the 3-node mode, which read 4.9 % before the filter held
+    the rigid motion, :func:`test_a_displacement_decay_filter_holds_the_rigid_motion`)."""
     _, run = tiny
     ident = identify_folder(run, out=tmp_path, model="survey")
     reference = json.loads((run / "results.json").read_text())["identification"]
@@ -196,8 +196,10 @@ def test_the_surveys_operating_shapes_stand_in_for_a_model(tiny, tmp_path):
         methods = {e["method"]: e for e in mode["methods"]}
         assert set(methods) == {"log_decrement", "decaying_cosine", "half_power", "pole_fit"}
         assert any("not mass-normalised" in w for w in mode["warnings"])
+        assert any("rigid heave (w = const), rigid pitch (w linear in x)" in w for w in mode["warnings"])
         ref_fit = next(e for e in ref["methods"] if e["method"] == "decaying_cosine")
-        assert methods["decaying_cosine"]["zeta"] == pytest.approx(ref_fit["zeta"], rel=0.06)
+        assert methods["decaying_cosine"]["zeta"] == pytest.approx(ref_fit["zeta"], rel=0.02)
+        assert methods["decaying_cosine"]["zeta"] == pytest.approx(ref["truth_zeta"], rel=0.02)
     empty = tmp_path / "decays-only"
     data = load_run(run)
     data.phases = {k: v for k, v in data.phases.items() if k.startswith("decay_")}
@@ -205,6 +207,26 @@ def test_the_surveys_operating_shapes_stand_in_for_a_model(tiny, tmp_path):
     write_measured(data, empty / "measured.nc")
     with pytest.raises(InputError, match="decays-only: shapes from the survey: the test has no survey phase"):
         identify_folder(empty, model="survey")
+
+
+def test_a_displacement_decay_filter_holds_the_rigid_motion(tiny):
+    """A test with displacement gauges and no dynamometers filters its decays on five gauges: the hull's heave
+    and pitch ring through every decay at their own 1.08 Hz, far from the 3-node mode's 9.37 Hz, so a basis of
+    the nearest modes left them out and they leaked into the coordinate as a slow drift: both decay methods
+    read +4.9 % and the decaying cosine's interval missed the truth.  With the rigid motion in the basis the
+    decay agrees with the dynamometers' filter and the truth within 1 %, and its interval holds the truth."""
+    _, run = tiny
+    data = load_run(run)
+    data.channels = [c for c in data.channels if not c.startswith("bm_")]
+    reference = json.loads((run / "results.json").read_text())["identification"]
+    ident = identify_run(data)
+    for mode, ref in zip(ident["modes"], reference["modes"], strict=True):
+        assert any("basis" in w and "heave" in w and "pitch" in w for w in mode["warnings"])
+        for e in mode["methods"]:
+            if e["scored_on"] == "decay":
+                assert e["zeta"] == pytest.approx(ref["truth_zeta"], rel=0.01), (mode["mode"], e["method"])
+                low, high = e["interval"]
+                assert low <= ref["truth_zeta"] <= high, (mode["mode"], e["method"])
 
 
 def _toml(doc: dict) -> str:

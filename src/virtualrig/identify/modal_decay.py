@@ -23,21 +23,49 @@ FILTER_CONDITION = 30.0
 DECAY_FLOOR = 0.02
 """The decay is analysed until the modal amplitude falls below this share of its first peak."""
 def filter_basis(data: RunData, target: dict, n_stations: int, key: str = "deflection_at_stations",
-                 most: int = FILTER_MODES, rows: list[int] | None = None) -> list[dict]:
+                 most: int = FILTER_MODES, rows: list[int] | None = None, rigid_first: bool = False) -> list[dict]:
     """The target and, nearest in frequency first, each further mode that keeps the filter well conditioned
     (condition number below FILTER_CONDITION), no more modes than stations; all from the model the target
-    was measured on.  ``rows``: only these stations (or joints) are used."""
-    others = sorted((m for m in data.records(target.get("flexible_mode")) if m is not target and m[key]),
+    was measured on.  ``rows``: only these stations (or joints) are used.
+
+    ``rigid_first`` puts the rigid-body motion right after the target (:func:`rigid_body_records`): a free
+    decay's displacements hold the hull's heave and pitch, ringing at their own frequencies, far from the
+    target's and so never among the nearest.  Left out of a five-gauge filter of the 1/100 CORT's 3-node decay
+    they leaked 3 % of the coordinate's rms as a slow drift over its six cycles, and both decay methods read
+    +4.9 % (the dynamometers' filter: +0.2 %); with them in it, +0.3 %, condition number 1.4 instead of 8.8."""
+    candidates = [m for m in data.records(target.get("flexible_mode")) if m is not target and m[key]]
+    rigid = rigid_body_records(data, candidates) if rigid_first else []
+    others = sorted((m for m in candidates if not any(m is r for r in rigid)),
                     key=lambda m: abs(np.log(m["frequency_hz"] / target["frequency_hz"])))
     used = slice(None) if rows is None else rows
     basis = [target]
-    for m in others:
+    for m in [*rigid, *others]:
         if len(basis) >= min(most, n_stations):
             break
         trial = np.array([np.asarray(b[key])[used] for b in [*basis, m]]).T
         if np.linalg.cond(trial) < FILTER_CONDITION:
             basis.append(m)
     return basis
+
+
+RIGID_LABELS = ("heave", "pitch")
+"""The labels of a model's rigid-body modes in the vertical plane."""
+
+
+def rigid_body_records(data: RunData, candidates: list[dict]) -> list[dict]:
+    """The rigid-body motion at the displacement stations: the model's heave and pitch where it has them (a
+    mass-normalised model), else the span that any rigid motion of the hull lies in, w = a + b·x (a constant
+    and a line through the stations' mean, in units of the stations' extent): a survey's operating shapes do
+    not hold the rigid modes (the sweep passes them before the response builds up), yet a decay holds them.
+    Extra columns of the filter bias nothing where the hull does not move rigidly; they cost conditioning,
+    which :func:`filter_basis` checks."""
+    own = [m for m in candidates if m.get("flexible_mode") is None and m["label"] in RIGID_LABELS]
+    if own and data.modal_model.get("kind") is None:
+        return own
+    x = np.asarray(data.results["model"]["stations_m"], dtype=float)
+    line = (x - x.mean()) / max(float(np.ptp(x)), 1e-12)
+    return [{"label": name, "flexible_mode": None, "frequency_hz": np.nan, "deflection_at_stations": shape.tolist()}
+            for name, shape in (("rigid heave (w = const)", np.ones_like(x)), ("rigid pitch (w linear in x)", line))]
 
 
 def decay_mu(fit: Estimate) -> tuple[float, float, float | None]:
@@ -67,6 +95,7 @@ def decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float,
         eta, cond = modal_filter(shapes, data.block(f"decay_{mode}", "bm_"))
         source = "bending moments"
     else:
+        basis = filter_basis(data, rec, len(data.names("disp_")), rigid_first=True)
         shapes = np.array([m["deflection_at_stations"] for m in basis]).T
         eta, cond = modal_filter(shapes, data.block(f"decay_{mode}", "disp_"))
         source = "displacements"
@@ -110,7 +139,7 @@ def _station_jackknife(data: RunData, mode: int, rec: dict, omega_n: float, esti
     values = []
     for k in range(n):
         keep = [j for j in range(n) if j != k]
-        basis = filter_basis(data, rec, n - 1, rows=keep)
+        basis = filter_basis(data, rec, n - 1, rows=keep, rigid_first=True)
         shapes = np.array([np.asarray(m["deflection_at_stations"])[keep] for m in basis]).T
         window = decay_window(phase["time"], modal_filter(shapes, disp[:, keep])[0][:, 0], omega_n)
         values.append(fit_decay(*window, omega_n, near=near)[which].zeta)

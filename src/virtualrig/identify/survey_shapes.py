@@ -5,7 +5,10 @@ They are not mass-normalised and are known at the stations only (not at the exci
 joints), so they serve the modal filter of the free decays (whose ζ does not depend on the shapes' scale) and
 nothing that needs a modal mass or force: the steady-state methods, eq. 2-28 and the distribution do not run
 on them.  Each operating shape holds some of its neighbours (the mobility's real part at the peak); the stated
-shape uncertainty widens the decays' intervals for it.
+shape uncertainty widens the decays' intervals for it.  The flexible shapes of a 6 s survey of the 1/100 CORT at
+40 dB are within 0.3 to 1 % (rms) of the model's; its peaks below the 2-node mode are not the rigid modes (the
+sweep passes them before the response builds up), so the decay filter takes the rigid motion as the span
+w = a + b·x instead (:func:`virtualrig.identify.modal_decay.rigid_body_records`).
 """
 
 from __future__ import annotations
