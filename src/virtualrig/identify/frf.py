@@ -19,6 +19,14 @@ survey (20 % and 11 %) both are within 0.5 %.  The survey bootstrap corrects tha
 (:mod:`virtualrig.identify.survey_bootstrap`); above the limit the answer rests on its model of the survey."""
 
 
+CORRECTION_SHOWN = 0.10
+"""The largest survey-bootstrap correction (share of ζ) under which its intervals were shown to cover: on the
+12 s survey of ``tests/test_coverage.py`` (half power corrected by about +7 % on the 2-node mode) they did, 0.93
+to 0.96; on a 6 s survey (the window 100 to 250 % of ζ, corrections 15 to 68 %) half power's held the truth in
+0.75 to 0.83 of 24 runs: the correction is the chain's bias at the *fitted* ζ, and when it is that large its
+own run-to-run scatter, which the replicates do not see, is not small."""
+
+
 def window_check(estimate: Estimate, sigma: float, frequency_hz: float) -> tuple[Estimate, str | None]:
     """``estimate`` with ``extra["window_share"]`` (σ/(ωζ): the share of ζ the survey window added and the
     method took away again) and, above :data:`WINDOW_SHARE_LIMIT`, a warning naming the cure."""
@@ -28,9 +36,13 @@ def window_check(estimate: Estimate, sigma: float, frequency_hz: float) -> tuple
     estimate = dataclasses.replace(estimate, extra=estimate.extra | {"window_share": share})
     if share <= WINDOW_SHARE_LIMIT:
         return estimate, None
+    correction = estimate.extra.get("bootstrap_bias", 0.0) / estimate.zeta
     corrected = ("" if "bootstrap_bias" not in estimate.extra else
-                 f", {100 * estimate.extra['bootstrap_bias'] / estimate.zeta:+.2g} % here, taken off by the survey "
-                 "bootstrap, whose correction the estimate now rests on")
+                 f", {100 * correction:+.2g} % here, taken off by the survey bootstrap, whose correction the "
+                 "estimate now rests on")
+    if abs(correction) > CORRECTION_SHOWN:
+        corrected += (f" (a correction above {100 * CORRECTION_SHOWN:.0f} %, beyond what its interval was shown to "
+                      "cover: on a 6 s survey half power's 95 % intervals held the truth in 0.75 to 0.83 of 24 runs)")
     return estimate, (f"{estimate.method}: the survey's exponential window added {100 * share:.0f} % of this mode's "
                       f"zeta (above {100 * WINDOW_SHARE_LIMIT:.0f} %), so the FRF methods are biased by the short "
                       f"record{corrected}; lengthen the survey ([sequence.survey] duration)")
