@@ -7,7 +7,7 @@ import pytest
 from conftest import HULLS_DIR, SHIPPED_HULLS
 from scenario_files import DELETE, edited, toml_text
 from virtualrig.cli import main
-from virtualrig.description.hull import segment
+from virtualrig.description.hull import end_warnings, segment
 from virtualrig.description.hull_file import load_hull
 from virtualrig.errors import InputError
 
@@ -73,6 +73,9 @@ def _renamed(doc: dict, old: str, new: str) -> dict:
     (lambda d: edited(d, {"mass": {"structural_per_length": {"values": [1, 2], "unit": "t/m"}}}, must_exist=True),
      "mass.structural_per_length", "[stations].x is missing"),
     (lambda d: _renamed(d, "dimensions", "dimension"), "dimension", "did you mean 'dimensions'"),
+    (lambda d: edited(d, {"ends": {"bow": "transom"}}), "ends.bow", "must be one of ['blunt', 'pointed']"),
+    (lambda d: edited(d, {"ends": {"stern": "square"}}), "ends.stern", "must be one of ['transom', 'pointed']"),
+    (lambda d: edited(d, {"ends": {"keel": "pointed"}}), "ends.keel", "must be one of"),
 ])
 def test_bad_input_names_file_and_key(write_toml, edit, key, message):
     path = write_toml(toml_text(edit(tomllib.loads(GOOD))))
@@ -132,3 +135,20 @@ def test_nan_in_a_station_table_with_a_unit_is_refused(write_toml):
                                        "mass": {"structural_per_length": {"values": [50, float("nan")], "unit": "t/m"}}})
     with pytest.raises(InputError, match="finite"):
         load_hull(write_toml(toml_text(doc)))
+
+
+def test_the_ends_are_read_and_a_pointed_end_with_added_mass_is_said(write_toml):
+    """``[ends]`` defaults to a transom stern and a blunt bow (both end terms of the speed forces kept with the
+    table's own end values); a pointed end whose table keeps its added mass is named in a warning with the
+    file and key, since the speed forces then drop a term the table would have."""
+    default = load_hull(write_toml(GOOD))
+    assert (default.stern, default.bow) == ("transom", "blunt")
+    full = load_hull(write_toml(toml_text(edited(tomllib.loads(GOOD), {
+        "mass": {"added_per_length": "20 t/m"}, "ends": {"bow": "pointed"}}))))
+    assert full.bow == "pointed" and full.stern == "transom"
+    (warning,) = end_warnings(full)
+    assert "key 'ends.bow'" in warning and "20000 kg/m (100 % of the largest)" in warning
+    tapered = edited(tomllib.loads(GOOD), {"stations": {"x": {"values": [0, 80, 100], "unit": "m"}},
+                                           "mass": {"added_per_length": {"values": [20, 20, 0], "unit": "t/m"}},
+                                           "ends": {"bow": "pointed"}})
+    assert end_warnings(load_hull(write_toml(toml_text(tapered)))) == []

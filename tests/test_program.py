@@ -5,13 +5,17 @@ import json
 import tomllib
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from scenario_files import DELETE, edited, scenario_file, shipped, toml_text
 from virtualrig.cli import main
+from virtualrig.description.scenario import scenario_from_dict
 from virtualrig.errors import InputError
+from virtualrig.model.modal import control_influence
+from virtualrig.rig.experiment import setup_experiment
 from virtualrig.studies.program import run_program
-from virtualrig.studies.program_file import load_program, merge
+from virtualrig.studies.program_file import condition_document, load_program, merge
 
 MODEL_BASE = shipped("cort-model-air")
 FULL_BASE = shipped("cort-full-scale")
@@ -97,16 +101,21 @@ def reduced(tmp_path_factory):
 
 
 def test_every_component_is_separated_within_five_percent(reduced):
-    """Structural (air less springs), hydrodynamic (water less structural; and the rigid model's heave and pitch
-    decays) and forward speed on the flexible modes: all within 5 % of the configured truth."""
+    """Structural (air less springs) and hydrodynamic (water less structural; and the rigid model's heave and
+    pitch decays): all within 5 % of the configured truth.  Forward speed on the flexible modes of this uniform
+    hull is negligible: its square ends carry the same added mass, so the transom's and the bow's terms cancel
+    on the symmetric modes (truth 0.0034 points on the 2-node mode), and the verdict says so."""
     doc, _ = reduced
-    separable = [c for c in doc["components"] if c["name"] != "rigid-body speed"]
-    assert [c["verdict"] for c in separable] == ["separated"] * 4, doc["summary"]
+    separable = [c for c in doc["components"] if c["name"] not in ("rigid-body speed", "forward speed")]
+    assert [c["verdict"] for c in separable] == ["separated"] * 3, doc["summary"]
     assert [m["label"] for m in separable[1]["modes"]] == ["heave", "pitch"]
     for comp in separable:
         for mode in comp["modes"]:
             assert mode["truth"] > 0
             assert abs(mode["error"]) < 0.05, (comp["name"], mode)
+    speed = next(c for c in doc["components"] if c["name"] == "forward speed")
+    assert speed["verdict"] == "negligible" and "transom's and the bow's terms" in speed["reason"]
+    assert all(abs(m["truth"]) < 5e-5 for m in speed["modes"])
 
 
 def test_speed_coupled_rigid_body_pair_is_reported_as_coupled_not_separated(reduced):
@@ -264,11 +273,37 @@ def test_in_water_modal_model_and_simulation_agree(reduced):
                 assert mode["zeta_by_method"]["magnification_displacement"] == pytest.approx(mode["truth_zeta"],
                                                                                          rel=0.02), (name, mode)
         survey = json.loads((out / "conditions" / name / "results.json").read_text())["survey"]["modes"]
-        # Every peak, heave and pitch included: at speed that pair is coupled by the speed terms and its peaks
-        # sit at the complex modes' |λ|/2π, which is what the survey lists beside them.
         assert survey or name == "rigid"
         assert all(m["kinds"] != ["unmatched"] for m in survey), (name, survey)
-        assert all(abs(m["frequency_hz"] / m["model_frequency_hz"] - 1) < 0.005 for m in survey), (name, survey)
+        # Every peak within 0.5 % of the model's |λ|/2π, but the heave and pitch pair at speed: on this uniform
+        # hull the two share one frequency, and the ends' speed terms (the transom's and the bow's, indefinite
+        # between them) make the pair's modes complex and heavily damped, so their summed mobility peaks away
+        # from either |λ| (1.1755 Hz against 1.154 Hz): that peak is checked against the linear model's own
+        # frequency response instead.
+        coupled = [m for m in survey if name == "speed" and {"heave", "pitch"} & set(m["kinds"])]
+        assert all(abs(m["frequency_hz"] / m["model_frequency_hz"] - 1) < 0.005 for m in survey if m not in coupled), (
+            name, survey)
+        for m in coupled:
+            exact = _mobility_peak(out.parent / "program.toml", name, 0.8 * m["frequency_hz"], 1.2 * m["frequency_hz"])
+            assert m["frequency_hz"] == pytest.approx(exact, rel=0.005), (m, exact)
+
+
+def _mobility_peak(program_path: Path, condition: str, f_low: float, f_high: float) -> float:
+    """Where the linear model's summed mobility at the accelerometers, driven by the survey exciter, peaks between
+    two frequencies (Hz): X = D(ω)⁻¹ B on a fine grid, independent of the simulation and the survey's analysis."""
+    program = load_program(program_path)
+    scenario = scenario_from_dict(condition_document(program.base, next(c for c in program.conditions
+                                                                        if c.name == condition)),
+                                  source=str(program_path), base_dir=program.base_dir)
+    exp = setup_experiment(scenario)
+    modal = exp.modal_driven
+    hull_model = exp.main.hull_model
+    drive = control_influence(hull_model)[:, hull_model.exciters[scenario.exciters.survey_exciter].actuator]
+    at_stations = modal.point_force_matrix(np.array([c.x for c in exp.channels if c.kind == "acc"]))
+    grid = np.linspace(f_low, f_high, 2001)
+    summed = [np.sum(np.abs(2j * np.pi * f * (at_stations.T @ np.linalg.solve(
+        modal.linear.dynamic_stiffness(2 * np.pi * f), drive)))) for f in grid]
+    return float(grid[int(np.argmax(summed))])
 
 
 @pytest.mark.slow

@@ -120,7 +120,7 @@ def _parser() -> argparse.ArgumentParser:
 
     p = command("speed-sweep", help="frequency and damping against Froude number (eq. 2-2)",
                        description="The analytical forward-speed investigation of SSC-306 section 3.1: the hull in "
-                                   "water with the strip-theory speed terms (gyroscopic, transom, speed stiffness), "
+                                   "water with the strip-theory speed terms (gyroscopic, the ends' terms, speed stiffness), "
                                    "its exact complex modes at each Froude number.")
     p.add_argument("hull", nargs="?", default=None, help=f"hull file or shipped name (default: {DEFAULT_HULL})")
     p.add_argument("--segments", type=int, default=DEFAULT_SEGMENTS, metavar="N",

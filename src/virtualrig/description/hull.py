@@ -59,6 +59,33 @@ class HullDamping:
     support_viscous: LineProperty = field(default_factory=lambda: LineProperty.uniform(0.0))
 
 
+STERN_KINDS = ("transom", "pointed")
+"""What a hull's stern may be (hull files' ``[ends] stern``): a transom (a section of finite added mass at x = 0) or
+pointed (its sections vanish at x = 0)."""
+BOW_KINDS = ("blunt", "pointed")
+"""What a hull's bow may be (``[ends] bow``): blunt (a section of finite added mass at x = L) or pointed."""
+POINTED_END_SHARE = 0.01
+"""A pointed end's added mass per length should be below this share of the hull's largest (the sections vanish
+there); above it the table and the end disagree, and the forward-speed forces say so."""
+
+
+def end_warnings(hull: Hull, added_mass: LineProperty | None = None) -> list[str]:
+    """Where a pointed end of ``hull`` carries added mass (``added_mass``, kg/m: the hull's own by default, or
+    the condition's sections): the speed forces drop that end's term as for a pointed end, though its sections
+    say otherwise."""
+    added_mass = hull.added_mass if added_mass is None else added_mass
+    largest = float(np.max(np.abs(added_mass.values))) if len(added_mass.values) else 0.0
+    out = []
+    for end, kind, x in (("stern", hull.stern, 0.0), ("bow", hull.bow, hull.length)):
+        at_end = float(added_mass(np.array([x]))[0])
+        if kind == "pointed" and largest > 0 and at_end > POINTED_END_SHARE * largest:
+            out.append(f"{hull.source or hull.name}, key 'ends.{end}': the {end} is pointed, but the added mass "
+                       f"per length there is {at_end:.6g} kg/m ({100 * at_end / largest:.0f} % of the largest): the "
+                       f"forward-speed forces drop the {end}'s end term as for a pointed end; taper the sections "
+                       f"to the {end}, or say what the {end} is")
+    return out
+
+
 @dataclass(frozen=True, eq=False)
 class Hull:
     """A hull girder as a free-free beam on buoyancy springs, in SI units.
@@ -99,6 +126,10 @@ class Hull:
         For a scale model, the similitude it was derived with (a :class:`virtualrig.description.scaling.Similitude`).
     published_two_node_hz, published_source
         A published estimate of the 2-node frequency (Hz) and where it is from, to show beside the model.
+    stern, bow
+        What each end of the hull is (:data:`STERN_KINDS`, :data:`BOW_KINDS`): a ``"transom"`` stern or a
+        ``"blunt"`` bow ends in a section of finite added mass, whose end term the forward-speed forces keep
+        (:mod:`virtualrig.physics.speed`); a ``"pointed"`` end's sections vanish and its term is dropped.
     """
 
     name: str
@@ -122,6 +153,8 @@ class Hull:
     scaling: object | None = None
     published_two_node_hz: float | None = None
     published_source: str = ""
+    stern: str = "transom"
+    bow: str = "blunt"
 
     @property
     def total_mass(self) -> LineProperty:

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from virtualrig.constants import STANDARD_GRAVITY
-from virtualrig.description.hull import Hull, HullDamping
+from virtualrig.description.hull import BOW_KINDS, STERN_KINDS, Hull, HullDamping
 from virtualrig.description.lines import LineProperty
 from virtualrig.description.scaling import _KEYS, SIMILITUDES, Similitude, scale_hull
 from virtualrig.errors import InputError, unknown_key_message
@@ -21,7 +21,7 @@ SCHEMA_VERSION = 1
 
 
 _TOP_KEYS = {"schema_version", "name", "title", "notes", "illustrative", "dimensions", "mass", "stiffness",
-             "buoyancy", "damping", "stations", "scaled_from", "published"}
+             "buoyancy", "damping", "stations", "scaled_from", "published", "ends"}
 
 
 _SECTION_KEYS = {
@@ -32,6 +32,7 @@ _SECTION_KEYS = {
     "damping": {"kelvin_voigt", "structural_viscous", "hydrodynamic_viscous"},
     "stations": {"x"},
     "published": {"two_node_frequency", "source"},
+    "ends": {"stern", "bow"},
 }
 
 
@@ -160,6 +161,19 @@ def _read_published(r: _Reader) -> tuple[float | None, str]:
     return r.scalar("published.two_node_frequency"), source
 
 
+def _read_ends(r: _Reader, default: tuple[str, str] = ("transom", "blunt")) -> tuple[str, str]:
+    """``[ends]``: what the stern and the bow are (default: ``default``, both ending in a full section, so that
+    the forward-speed forces keep both end terms of the by-parts result with the table's own end values)."""
+    table = r.section("ends")
+    out = []
+    for key, kinds, fallback in (("stern", STERN_KINDS, default[0]), ("bow", BOW_KINDS, default[1])):
+        value = table.get(key, fallback)
+        if value not in kinds:
+            raise r.error(f"must be one of {list(kinds)}, got {value!r}", key=f"ends.{key}")
+        out.append(value)
+    return out[0], out[1]
+
+
 def _read_damping(r: _Reader) -> HullDamping:
     r.section("damping")
     return HullDamping(
@@ -204,14 +218,16 @@ def hull_from_dict(data: dict, *, source: str = "<dict>", base_dir: Path | None 
 
     if "scaled_from" in data:
         others = set(data) - {"schema_version", "name", "title", "notes", "illustrative", "scaled_from",
-                              "damping", "published"}
+                              "damping", "published", "ends"}
         if others:
-            raise r.error("a scale model takes its properties from [scaled_from]; only [damping] may be "
+            raise r.error("a scale model takes its properties from [scaled_from]; only [damping] and [ends] may be "
                           f"given beside it, got {sorted(others)}", key=sorted(others)[0])
         model = scaled_hull_from_table(data["scaled_from"], source=source, base_dir=base_dir)
         damping = _read_damping(r)
         published, published_source = _read_published(r)
+        stern, bow = _read_ends(r, (model.stern, model.bow))
         return replace(model, name=name, title=title, notes=notes or model.notes, damping=damping,
+                       stern=stern, bow=bow,
                        source=source, illustrative=illustrative or model.illustrative,
                        published_two_node_hz=published, published_source=published_source)
 
@@ -299,8 +315,9 @@ def hull_from_dict(data: dict, *, source: str = "<dict>", base_dir: Path | None 
         buoyancy = LineProperty(b.x, rho * STANDARD_GRAVITY * b.values)
 
     published, published_source = _read_published(r)
+    stern, bow = _read_ends(r)
     return Hull(
-        published_two_node_hz=published, published_source=published_source,
+        published_two_node_hz=published, published_source=published_source, stern=stern, bow=bow,
         name=name, title=title, length=length, structural_mass=structural, added_mass=added,
         rotary_inertia=rotary, bending_stiffness=bending, shear_stiffness=shear, buoyancy_spring=buoyancy,
         damping=_read_damping(r), beam=beam, depth=depth, draught=draught, displacement=displacement,

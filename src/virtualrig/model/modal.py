@@ -436,7 +436,7 @@ def mechanism_damping_matrices(hull_model: HullModel) -> dict[str, np.ndarray]:
     Keys: ``kelvin_voigt`` (joint dampers), ``structural_viscous``, ``hydrodynamic_viscous``,
     ``hydrodynamic_radiation``, ``support_viscous`` (ground dampers), ``exciters`` (the centring or holding loops of the moving
     masses), ``cargo`` (the cargo beds' dampers) and ``forward_speed`` (the symmetric part of the speed
-    damping: the transom term).  Their sum is the damping of :func:`linearise`; the power each dissipates
+    damping: the transom and bow end terms).  Their sum is the damping of :func:`linearise`; the power each dissipates
     is vᵀ C v.  (Coulomb friction of bulk cargo is not linear and is not among them.)
     """
     model = hull_model.model

@@ -39,7 +39,7 @@ def speed_matrices(hull_model, speed: float) -> tuple[np.ndarray, np.ndarray]:
     _, jac_w, jac_s, is_centre = station_jacobians(hull_model)
     hydro = hull.damping.hydrodynamic_viscous.plus(hull.damping.hydrodynamic_radiation)
     return strip_speed_matrices(speed, seg.edges, seg.centres, hull.added_mass, hydro, jac_w[is_centre],
-                                jac_s[is_centre])
+                                jac_s[is_centre], stern=hull.stern != "pointed", bow=hull.bow != "pointed")
 
 
 # ---------------------------------------------------------------------------------------------------------

@@ -6,18 +6,24 @@ F = −D/Dt[m_a Dw/Dt] − N Dw/Dt − ρgBw expands into the stationary terms t
 
     F_U = 2U m_a ẇ' + U m_a' ẇ − U² (m_a w')' + U N w'.
 
-Written in weak form (virtual work ∫F_U δw dx) and integrated by parts:
+Written in weak form (virtual work ∫F_U δw dx over the hull, 0 to L) and integrated by parts:
 
 * U ∫ m_a (ẇ' δw − ẇ δw') dx — a **gyroscopic** (skew) force: it does no work;
 * −U m_a(0) ẇ(0) δw(0) — the **transom term**: momentum the flow carries off the stern; it dissipates,
-  −U m_a(0) ẇ(0)² of power;
-* U² ∫ m_a w' δw' dx + U² m_a(0) w'(0) δw(0) — a (negative) **speed stiffness**, the Munk-type term;
+  U m_a(0) ẇ(0)² of power;
+* +U m_a(L) ẇ(L) δw(L) — the **bow term**, its mirror: momentum the flow brings onto a blunt bow; it puts
+  U m_a(L) ẇ(L)² of power in;
+* U² ∫ m_a w' δw' dx + U² m_a(0) w'(0) δw(0) − U² m_a(L) w'(L) δw(L) — a (negative) **speed stiffness**, the
+  Munk-type term, with its end parts;
 * U ∫ N w' δw dx — a **circulatory** stiffness from the hydrodynamic damping.
 
-The bow's end terms are left out, as in Salvesen, Tuck & Faltinsen (1970): the sections' added mass is
-taken to vanish at a pointed stem, whatever the hull file's table says there; at the stern they are kept
-with the hull file's m_a(0) (a transom).  For rigid segments w is linear in x on each, so these integrals
-are exact per segment with the segment's first two moments of m_a and N.
+Each end's terms are kept or dropped by what the hull says that end is (``Hull.stern``, ``Hull.bow``): a
+transom stern or a blunt bow keeps them with the sections' added mass there; a pointed end's sections vanish
+and its terms with them (Salvesen, Tuck & Faltinsen 1970 take the bow pointed and keep the transom's).  On a
+hull whose added mass is the same at both ends (the shipped uniform tables) the two terms all but cancel on
+the symmetric modes: the transom term alone, with the bow's dropped by convention, had doubled the uniform
+CORT's 2-node ζ at Fn = 0.15, which no real hull's ends would do.  For rigid segments w is linear in x on each,
+so these integrals are exact per segment with the segment's first two moments of m_a and N.
 
 The reading of eq. 2-2
 ---------------------
@@ -59,8 +65,8 @@ def speed_validity_warning(froude_number: float) -> str | None:
 
 
 def strip_speed_matrices(speed: float, edges: np.ndarray, centres: np.ndarray, added_mass: LineProperty,
-                         hydrodynamic_damping: LineProperty, jac_w: np.ndarray, jac_slope: np.ndarray
-                         ) -> tuple[np.ndarray, np.ndarray]:
+                         hydrodynamic_damping: LineProperty, jac_w: np.ndarray, jac_slope: np.ndarray,
+                         stern: bool = True, bow: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """C_U (N·s/m per DOF pair) and K_U (N/m per DOF pair) with Q_U = C_U q̇ + K_U (q − q₀).
 
     Parameters
@@ -75,11 +81,13 @@ def strip_speed_matrices(speed: float, edges: np.ndarray, centres: np.ndarray, a
         The sections' damping N(x) (viscous and radiation), in N·s/m².
     jac_w, jac_slope
         At each segment centre, ∂w/∂q (m per unit q) and ∂(dw/dx)/∂q (rad per unit q): N × nv.
+    stern, bow
+        Whether that end's terms are kept (a transom stern, a blunt bow) or dropped (a pointed end).
     """
     nv = jac_w.shape[1]
     damping = np.zeros((nv, nv))
     stiffness = np.zeros((nv, nv))
-    stern = None
+    at_stern = at_bow = None
     for i, (jw, js) in enumerate(zip(jac_w, jac_slope, strict=True)):
         a, b = edges[i], edges[i + 1]
         xc = centres[i]
@@ -93,9 +101,13 @@ def strip_speed_matrices(speed: float, edges: np.ndarray, centres: np.ndarray, a
         # Circulatory: U ∫ N J_w(x)ᵀ J_s dx with J_w(x) = J_w + (x − x_c) J_s.
         stiffness += speed * (n0 * np.outer(jw, js) + n1c * np.outer(js, js))
         if i == 0:
-            stern = jw + (a - xc) * js, js
-    jw0, js0 = stern
-    m_stern = float(added_mass(np.array([0.0]))[0])
-    damping -= speed * m_stern * np.outer(jw0, jw0)
-    stiffness += speed**2 * m_stern * np.outer(jw0, js0)
+            at_stern = jw + (a - xc) * js, js
+        if i == len(jac_w) - 1:
+            at_bow = jw + (b - xc) * js, js
+    # The by-parts end terms, U [m_a ẇ δw] and −U² [m_a w' δw] from x = 0 to L, each end's where it is kept.
+    for keep, (jw_end, js_end), x_end, sign in ((stern, at_stern, edges[0], -1.0), (bow, at_bow, edges[-1], 1.0)):
+        if keep:
+            m_end = float(added_mass(np.array([x_end]))[0])
+            damping += sign * speed * m_end * np.outer(jw_end, jw_end)
+            stiffness -= sign * speed**2 * m_end * np.outer(jw_end, js_end)
     return damping, stiffness

@@ -26,6 +26,7 @@ import time
 
 from virtualrig.constants import SURVEY_MODES, SURVEY_STOP_FACTOR
 from virtualrig.description.exciters import local_resonance_warnings
+from virtualrig.description.hull import end_warnings
 from virtualrig.description.scenario import Scenario
 from virtualrig.errors import InputError, ModelError, SimulationError
 from virtualrig.model.condition_model import (
@@ -63,8 +64,9 @@ def setup_experiment(scenario: Scenario) -> Experiment:
                          f"rate; got {chain.sample_rate:.4g} Hz", source=scenario.source, key="instruments.sample_rate")
     distinct = distinct_frequencies(modal, SURVEY_MODES)
     warnings = local_resonance_warnings(exciters, (distinct[0][0], distinct[-1][0])) + main.accuracy_warnings
-    if scenario.speed > 0 and (beyond := speed_validity_warning(froude_number(scenario.speed, main.hull.length))):
-        warnings.append(beyond)
+    if scenario.speed > 0:
+        beyond = speed_validity_warning(froude_number(scenario.speed, main.hull.length))
+        warnings += ([beyond] if beyond else []) + end_warnings(main.hull)
     exp = Experiment(scenario=scenario, main=main, channels=channel_list(hull_model), sample_rate=chain.sample_rate,
                      warnings=warnings)
     if scenario.water is not None and (scenario.water.radiation or bem is not None):

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from virtualrig.constants import DEFAULT_SEGMENTS
+from virtualrig.description.hull import end_warnings
 from virtualrig.errors import ModelError
 from virtualrig.model.assembly import build
 from virtualrig.model.modal import modal_analysis
@@ -33,12 +34,13 @@ def speed_sweep(hull, froude_numbers, n_segments: int = DEFAULT_SEGMENTS, modes:
     dict
         ``{"froude_number": [...], "speed_m_s": [...], "modes": [{"mode", "label", "frequency_hz": [...],
         "zeta": [...], "zeta_forward_speed": [...]}]}``: frequency is the damped one, |λ|√(1 − ζ²)/2π, and ζ
-        the exact complex-mode value; ``zeta_forward_speed`` is the uncoupled share of the transom term;
+        the exact complex-mode value; ``zeta_forward_speed`` is the uncoupled share of the ends' terms (transom
+        and bow);
         ``warnings`` names the Froude numbers beyond strip theory's range
         (:func:`virtualrig.physics.speed.speed_validity_warning`).
     """
     out = {"froude_number": [], "speed_m_s": [], "hull": hull.name, "segments": n_segments, "modes": [],
-           "warnings": [w for w in map(speed_validity_warning, froude_numbers) if w is not None]}
+           "warnings": [w for w in map(speed_validity_warning, froude_numbers) if w is not None] + end_warnings(hull)}
     rows: dict[int, dict] = {}
     for fn in froude_numbers:
         if not 0 <= fn < 1:
