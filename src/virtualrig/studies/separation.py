@@ -167,14 +167,18 @@ container mode), so a miss this large is a measurement gone wrong, not a bias of
 with no linear truth to miss, is "confounded" before this is asked."""
 
 
-NEGLIGIBLE_ZETA = 5e-5
-"""A component whose with-minus-without ζ is at most this (absolute: 0.005 points) on every mode damped nothing
-measurable.  A bulk cargo stuck on its friction elements rides with the hull and dissipates nothing, or slips
-under too weak a friction (the CORT programme's ore, 1500 kN on 50 000 t, gives 0.0001 % at full drive; with
-15 kN it gives 0.002 % at full drive and 0.021 % at a quarter, where it is confounded); the forward speed of a
-hull whose added mass is the same at both ends cancels between the transom's and the bow's terms on the
-symmetric modes (the uniform 1/100 CORT at Fn = 0.15: 0.0015 points measured, 0.0034 the uncoupled truth, where
-the second-order coupling of the gyroscopic terms is as large as the component itself)."""
+STUCK_ZETA = 5e-5
+"""A bulk cargo whose with-minus-without ζ is at most this (absolute) on every mode, with no amplitude dependence
+flagged, damped nothing measurable: stuck on its friction elements it rides with the hull and dissipates nothing,
+or slips under too weak a friction (the CORT programme's ore, 1500 kN on 50 000 t, gives 0.0001 % at full drive;
+with 15 kN it gives 0.002 % at full drive and 0.021 % at a quarter, where it is confounded)."""
+NEGLIGIBLE_ZETA = 1e-4
+"""A (linear) component whose truth and measured value are both at most this (absolute: 0.01 points of ζ) on every
+mode is negligible: a difference of two conditions' decays, each within about 0.1 % of a ζ of 1 to 3 %, resolves
+no less, and the component's uncoupled truth and the exact difference part by as much (the forward speed of a
+hull whose added mass is the same at both ends, where the transom's and the bow's terms cancel on the symmetric
+modes: the uniform 1/100 CORT at Fn = 0.15, 0.0034 points of truth and 0.0015 measured; the full-scale CORT at
+Fn = 0.12, 0.006 and 0.002)."""
 
 
 def tracked_mode(row: dict, table: dict) -> tuple[int | str | None, float]:
@@ -220,7 +224,7 @@ def _verdict(comp: Component, modes: list[dict], cargo_kinds: set, tables: dict)
         flagged = [m["mode"] for m in modes if (tables[comp.with_condition][m["mode"]]["amplitude_dependence"] or {})
                    .get("amplitude_dependent")]
         measured = [abs(m["measured"]) for m in modes if m.get("measured") is not None and np.isfinite(m["measured"])]
-        if not flagged and measured and max(measured) <= NEGLIGIBLE_ZETA:
+        if not flagged and measured and max(measured) <= STUCK_ZETA:
             return ("negligible", f"the bulk cargo's friction damped nothing measurable at this drive level: the ζ "
                     f"difference is at most {100 * max(measured):.4f} % on every mode and no decay's decrement changes "
                     "with amplitude (the cargo stuck, its inertia load below F_c, or its friction is too weak to "
