@@ -7,14 +7,17 @@ import mujoco
 import numpy as np
 import pytest
 
+from scenario_files import edited, scenario_file, shipped
 from virtualrig.cli import main
 from virtualrig.description.hull_file import load_hull
 from virtualrig.description.lines import LineProperty
+from virtualrig.description.scenario import load_scenario
 from virtualrig.identify.decay import decaying_cosine_fit
 from virtualrig.model.assembly import build
 from virtualrig.model.modal import modal_analysis, station_jacobians
 from virtualrig.model.speed_forces import SpeedForces, speed_matrices
 from virtualrig.paths import hull_file
+from virtualrig.rig.experiment import setup_experiment
 from virtualrig.units import speed_from_froude
 
 
@@ -207,3 +210,19 @@ def test_speed_sweep_command_writes_table_json_and_figure(tmp_path, capsys):
     assert main(["speed-sweep", "--froude", "0", "0.1", "--modes", "2", "--out", str(tmp_path)]) == 0
     assert "Fn=0.1" in capsys.readouterr().out
     assert (tmp_path / "speed_sweep.json").exists() and (tmp_path / "speed_sweep.png").exists()
+
+
+def test_a_run_at_speed_says_where_a_pointed_end_carries_added_mass(tmp_path):
+    """A hull file that calls its bow pointed while its sections keep the full midship added mass there: the
+    run's setup (before any simulation) warns with the hull file and the key, since the speed forces drop a
+    term that the sections would have; the same hull at rest says nothing."""
+    path = scenario_file(tmp_path, edited(shipped("cort-full-scale"), {"hull": {"segments": 10},
+                                                                       "condition": {"froude_number": 0.12}}))
+    hull = tmp_path / "hulls" / "cort.toml"
+    hull.write_text(hull.read_text(encoding="utf-8").replace('bow = "blunt"', 'bow = "pointed"'), encoding="utf-8")
+    at_speed = setup_experiment(load_scenario(path))
+    (warning,) = [w for w in at_speed.warnings if "ends.bow" in w]
+    assert str(hull) in warning and "the bow is pointed" in warning and "% of the largest" in warning
+    still = scenario_file(tmp_path, edited(shipped("cort-full-scale"), {"hull": {"segments": 10}}), "still.toml")
+    hull.write_text(hull.read_text(encoding="utf-8").replace('bow = "blunt"', 'bow = "pointed"'), encoding="utf-8")
+    assert not [w for w in setup_experiment(load_scenario(still)).warnings if "ends." in w]
