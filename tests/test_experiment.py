@@ -236,13 +236,12 @@ def test_decay_intervals_cover_the_truth_under_rig_noise(clean_run, tmp_path):
     """The rig's own noise model, 100 seeds at 40 dB on the dynamometers and displacement gauges of a
     simulated decay: the decaying-cosine 95 % interval covers the true ζ in at least 90 of them."""
     from virtualrig.identify import load_run
-    from virtualrig.identify.modal_decay import decay_estimates, filter_basis
+    from virtualrig.identify.modal_decay import decay_estimates
     from virtualrig.identify.uncertainty import ShapeDraws
 
     write_run(clean_run, tmp_path)
     data = load_run(tmp_path)
     rec = data.mode_record(1)
-    basis = filter_basis(data, rec, len(clean_run.hull_model.stations))
     omega_n = 2 * np.pi * rec["frequency_hz"]
     truth = clean_run.modal.zeta[clean_run.modal.flexible_index(1)]
     clean = {c: data.phases["decay_1"][c].copy() for c in data.channels}
@@ -253,7 +252,7 @@ def test_decay_intervals_cover_the_truth_under_rig_noise(clean_run, tmp_path):
         noisy, _ = NoiseModel(seed=seed, snr_db=40).apply(values, channels, clean_run.sample_rate, 2)
         for k, c in enumerate(channels):
             data.phases["decay_1"][c.name] = noisy[:, k]
-        fit = next(e for e in decay_estimates(data, 1, basis, omega_n, ShapeDraws(0.0))[0] if e.method == "decaying_cosine")
+        fit = next(e for e in decay_estimates(data, 1, rec, omega_n, ShapeDraws(0.0))[0] if e.method == "decaying_cosine")
         covered += fit.low <= truth <= fit.high
     assert covered >= 90
 

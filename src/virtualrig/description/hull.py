@@ -69,11 +69,10 @@ POINTED_END_SHARE = 0.01
 there); above it the table and the end disagree, and the forward-speed forces say so."""
 
 
-def end_warnings(hull: Hull, added_mass: LineProperty | None = None) -> list[str]:
-    """Where a pointed end of ``hull`` carries added mass (``added_mass``, kg/m: the hull's own by default, or
-    the condition's sections): the speed forces drop that end's term as for a pointed end, though its sections
-    say otherwise."""
-    added_mass = hull.added_mass if added_mass is None else added_mass
+def end_warnings(hull: Hull) -> list[str]:
+    """Where a pointed end of ``hull`` carries added mass (the hull's m_a(x): a condition's hull holds its water
+    sections'): the speed forces drop that end's term as for a pointed end, though its sections say otherwise."""
+    added_mass = hull.added_mass
     largest = float(np.max(np.abs(added_mass.values))) if len(added_mass.values) else 0.0
     out = []
     for end, kind, x in (("stern", hull.stern, 0.0), ("bow", hull.bow, hull.length)):

@@ -11,6 +11,7 @@ import numpy as np
 from virtualrig.identify.data import RunData
 from virtualrig.identify.decay import decay, decaying_cosine_fit
 from virtualrig.identify.methods import NORMAL_QUANTILE, Estimate, amplitude_dependence, cycle_peaks, modal_filter
+from virtualrig.identify.survey_shapes import mass_normalised
 from virtualrig.identify.uncertainty import ShapeDraws
 from virtualrig.spectral import harmonic_amplitudes
 
@@ -60,7 +61,7 @@ def rigid_body_records(data: RunData, candidates: list[dict]) -> list[dict]:
     Extra columns of the filter bias nothing where the hull does not move rigidly; they cost conditioning,
     which :func:`filter_basis` checks."""
     own = [m for m in candidates if m.get("flexible_mode") is None and m["label"] in RIGID_LABELS]
-    if own and data.modal_model.get("kind") is None:
+    if own and mass_normalised(data):
         return own
     x = np.asarray(data.results["model"]["stations_m"], dtype=float)
     line = (x - x.mean()) / max(float(np.ptp(x)), 1e-12)
@@ -79,14 +80,14 @@ def decay_mu(fit: Estimate) -> tuple[float, float, float | None]:
     return 2 * fit.zeta * omega_n, omega_n, sd
 
 
-def decay_estimates(data: RunData, mode: int, basis: list[dict], omega_n: float, shape_draws: ShapeDraws
+def decay_estimates(data: RunData, mode: int, rec: dict, omega_n: float, shape_draws: ShapeDraws
                     ) -> tuple[list[Estimate], dict]:
-    """Log decrement and decaying-cosine fit of flexible mode ``mode``'s free decay, through the modal filter
-    of ``basis`` (:func:`filter_basis`); ``omega_n`` is the dwell's tuned frequency in rad/s; ``shape_draws``
-    widens each interval by the stated shape uncertainty.  Returns the estimates and facts about the filter
-    used (channels, condition number)."""
+    """Log decrement and decaying-cosine fit of flexible mode ``mode``'s free decay (``rec``: its mode record),
+    through a modal filter of its own (:func:`filter_basis`: on the dynamometers where the test has them, else
+    on the displacement gauges with the rigid motion); ``omega_n`` is the dwell's tuned frequency in rad/s;
+    ``shape_draws`` widens each interval by the stated shape uncertainty.  Returns the estimates and facts about
+    the filter used (channels, condition number)."""
     phase = data.phase(f"decay_{mode}")
-    rec = basis[0]
     if data.names("bm_") and rec["bending_moment_at_joints"]:
         # The dynamometers at every joint make a better-conditioned modal filter than five accelerometers.
         joints = len(data.names("bm_"))

@@ -147,7 +147,7 @@ def identify_run(data: RunData, shape_uncertainty: float | None = None) -> dict:
         bm_basis = (filter_basis(data, rec, len(data.names("bm_")), "bending_moment_at_joints")
                     if data.names("bm_") and rec["bending_moment_at_joints"] else None)
         steady, ctx = steady_estimates(data, dwell, basis, omega_n, shape_draws, bm_basis)
-        decay, dctx = decay_estimates(data, mode, basis, omega_n, shape_draws)
+        decay, dctx = decay_estimates(data, mode, rec, omega_n, shape_draws)
         hp, pole, frf_warnings = frf_methods[mode]  # on the survey's FRF, round its own peak
         warnings = list(dctx["warnings"]) + frf_warnings
         warnings += [f"{e.method}: no valid decay ({e.note})" for e in decay if not e.zeta > 0]
@@ -247,8 +247,7 @@ def _reduced_mode(data: RunData, mode: int, f_hz: float, has_dwell: bool, frf_me
                         "methods (and the survey's FRF methods) alone")
     if f"decay_{mode}" in data.phases:
         if data.has_model:
-            basis = filter_basis(data, rec, len(data.results["model"]["stations_m"]))
-            decay_list, dctx = decay_estimates(data, mode, basis, omega_n, shape_draws)
+            decay_list, dctx = decay_estimates(data, mode, rec, omega_n, shape_draws)
             warnings += dctx["warnings"]
             source = dctx["source"]
         else:

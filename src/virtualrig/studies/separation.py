@@ -220,10 +220,10 @@ def _failed_measurement(condition: str, row: dict) -> str | None:
 def _verdict(comp: Component, modes: list[dict], cargo_kinds: set, tables: dict) -> tuple[str, str]:
     if not modes:
         return "not separable", "the compared conditions share no identified mode"
+    measured = [abs(m["measured"]) for m in modes if m.get("measured") is not None and np.isfinite(m["measured"])]
     if comp.kind == "cargo" and "bulk" in cargo_kinds:
         flagged = [m["mode"] for m in modes if (tables[comp.with_condition][m["mode"]]["amplitude_dependence"] or {})
                    .get("amplitude_dependent")]
-        measured = [abs(m["measured"]) for m in modes if m.get("measured") is not None and np.isfinite(m["measured"])]
         if not flagged and measured and max(measured) <= STUCK_ZETA:
             return ("negligible", f"the bulk cargo's friction damped nothing measurable at this drive level: the ζ "
                     f"difference is at most {100 * max(measured):.4f} % on every mode and no decay's decrement changes "
@@ -235,7 +235,6 @@ def _verdict(comp: Component, modes: list[dict], cargo_kinds: set, tables: dict)
                 + (f"; the decay's amplitude-dependence detector flags mode(s) {flagged}" if flagged else "")
                 + ". Fix: repeat the dwell and decay at two or more drive levels ([sequence.dwell] drive_level or "
                 "amplitude) and fit ζ against amplitude (see the amplitude comparison)")
-    measured = [abs(m["measured"]) for m in modes if m.get("measured") is not None and np.isfinite(m["measured"])]
     truths = [abs(m["truth"]) for m in modes if m.get("truth") is not None]
     if (comp.kind != "cargo" and measured and truths and not any(m.get("failed") for m in modes)
             and max(measured + truths) <= NEGLIGIBLE_ZETA):
