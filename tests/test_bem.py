@@ -47,14 +47,14 @@ def test_segment_freedoms_add_up_to_capytaines_rigid_heave():
     """The segment heaves together are the rigid-body heave: vᵀAv equals capytaine's own Heave added mass."""
     import capytaine as cpt
 
-    from virtualrig.physics.bem import lewis_hull_mesh, solve_segment_added_mass
+    from virtualrig.physics.bem import sections_hull_mesh, solve_segment_added_mass
 
     hull = _prism(10.0, 1.0, 0.4)
     setup = WaterSetup(density=RHO, area_coefficient=0.9)
     matrix, _ = solve_segment_added_mass(hull, setup, np.linspace(0.0, 10.0, 11), along=30, around=8)
     v = np.zeros(20)
     v[0::2] = 1.0
-    body = cpt.FloatingBody(mesh=lewis_hull_mesh(hull, setup, 30, 8), dofs=cpt.rigid_body_dofs(), name="prism")
+    body = cpt.FloatingBody(mesh=sections_hull_mesh(hull, setup, 30, 8), dofs=cpt.rigid_body_dofs(), name="prism")
     result = cpt.BEMSolver().solve(cpt.RadiationProblem(body=body, radiating_dof="Heave", omega=np.inf, rho=RHO, g=G))
     assert v @ matrix @ v == pytest.approx(result.added_masses["Heave"], rel=1e-6)
 
@@ -113,16 +113,16 @@ def test_an_imported_hull_mesh_gives_the_bem_matrix_of_that_mesh(tmp_path):
     """[condition.water] mesh: the file is read by capytaine and solved once; written from the rig's own
     Lewis mesh it gives that mesh's matrix to 10⁻⁶, and a mesh outside the hull's frame is refused."""
     from virtualrig.errors import InputError
-    from virtualrig.physics.bem import lewis_hull_mesh, solve_segment_added_mass
+    from virtualrig.physics.bem import sections_hull_mesh, solve_segment_added_mass
 
     hull = _prism(10.0, 1.0, 0.4)
     setup = WaterSetup(density=RHO, area_coefficient=0.9)
     edges = np.linspace(0.0, 10.0, 11)
-    _write_nemoh_mesh(lewis_hull_mesh(hull, setup, 30, 8), tmp_path / "hull.mar")
+    _write_nemoh_mesh(sections_hull_mesh(hull, setup, 30, 8), tmp_path / "hull.mar")
     imported = segment_added_mass(hull, replace(setup, mesh=str(tmp_path / "hull.mar")), edges)
     own, _ = solve_segment_added_mass(hull, setup, edges, 30, 8)
     np.testing.assert_allclose(imported.three_d, own, rtol=1e-6, atol=1e-9 * np.abs(own).max())
-    _write_nemoh_mesh(lewis_hull_mesh(hull, setup, 30, 8), tmp_path / "shifted.mar", shift=-5.0)
+    _write_nemoh_mesh(sections_hull_mesh(hull, setup, 30, 8), tmp_path / "shifted.mar", shift=-5.0)
     with pytest.raises(InputError, match="aft end"):
         segment_added_mass(hull, replace(setup, mesh=str(tmp_path / "shifted.mar")), edges)
 

@@ -6,7 +6,8 @@ into the lumped properties of an N-segment chain, which the MJCF builder and any
 File format (schema version 1)
 ------------------------------
 Top-level keys: ``schema_version``, ``name``, ``title``, ``notes``, ``illustrative`` and the tables
-``[dimensions]``, ``[mass]``, ``[stiffness]``, ``[buoyancy]``, ``[damping]``, ``[stations]``, or, for a scale
+``[dimensions]``, ``[mass]``, ``[stiffness]``, ``[buoyancy]``, ``[damping]``, ``[stations]``, ``[ends]``,
+``[sections]`` (the immersed sections' draught and area coefficient, or measured offsets), or, for a scale
 model, ``[scaled_from]`` (see :mod:`virtualrig.description.scaling`).  Every distributed value may be a scalar (uniform
 form) or a station table (``{ values = [...], unit = "t/m" }`` or a list, at the stations of
 ``[stations].x``).  Values carry units as pint strings; plain numbers are SI.
@@ -57,6 +58,67 @@ class HullDamping:
     hydrodynamic_viscous: LineProperty = field(default_factory=lambda: LineProperty.uniform(0.0))
     hydrodynamic_radiation: LineProperty = field(default_factory=lambda: LineProperty.uniform(0.0))
     support_viscous: LineProperty = field(default_factory=lambda: LineProperty.uniform(0.0))
+
+
+@dataclass(frozen=True, eq=False)
+class SectionOffsets:
+    """One section's offsets from a hull file: half-breadths at heights, from the waterline to the keel.
+
+    Parameters
+    ----------
+    x
+        Station, in m from the aft perpendicular.
+    half_breadth
+        y of each point, in m (≥ 0), the first on the waterline, the last on the centre plane.
+    height
+        z of each point, in m (0 at the waterline, negative below).
+    """
+
+    x: float
+    half_breadth: np.ndarray
+    height: np.ndarray
+
+    def __post_init__(self) -> None:
+        for name in ("half_breadth", "height"):
+            values = np.asarray(getattr(self, name), dtype=float).reshape(-1)
+            values.setflags(write=False)
+            object.__setattr__(self, name, values)
+
+    @property
+    def vanishes(self) -> bool:
+        """True for a section of no beam or no draught (a pointed end)."""
+        return bool(np.max(self.half_breadth) <= 0.0 or np.min(self.height) >= 0.0)
+
+
+@dataclass(frozen=True, eq=False)
+class HullSections:
+    """The shape of the hull's immersed sections along it, for the water model (hull files' ``[sections]``).
+
+    The waterline beam at each station is the buoyancy spring's (eq. 3-7); these give the rest of each section.
+    Either Lewis forms (draught and area coefficient per station, each optional: where absent the test
+    condition's or the hull's uniform value) or measured offsets (close-fit sections), not both.
+
+    Parameters
+    ----------
+    draught
+        Draught T(x), in m, or None.
+    area_coefficient
+        Section area coefficient σ(x) = A/(BT), or None.
+    offsets
+        Measured sections, in increasing x from the aft end (x = 0) to the bow (x = L); empty for Lewis forms.
+    """
+
+    draught: LineProperty | None = None
+    area_coefficient: LineProperty | None = None
+    offsets: tuple[SectionOffsets, ...] = ()
+
+    def scaled(self, length_factor: float) -> HullSections:
+        """The same sections on a geometrically similar hull ``length_factor`` times as large."""
+        lam = length_factor
+        return HullSections(
+            None if self.draught is None else self.draught.scaled(lam, lam),
+            None if self.area_coefficient is None else self.area_coefficient.scaled(lam, 1.0),
+            tuple(SectionOffsets(o.x * lam, o.half_breadth * lam, o.height * lam) for o in self.offsets))
 
 
 STERN_KINDS = ("transom", "pointed")
@@ -129,6 +191,9 @@ class Hull:
         What each end of the hull is (:data:`STERN_KINDS`, :data:`BOW_KINDS`): a ``"transom"`` stern or a
         ``"blunt"`` bow ends in a section of finite added mass, whose end term the forward-speed forces keep
         (:mod:`virtualrig.physics.speed`); a ``"pointed"`` end's sections vanish and its term is dropped.
+    sections
+        The shape of the immersed sections (draught, area coefficient or offsets per station) the water model
+        builds the added mass from; empty: uniform Lewis forms of the test condition's draught and σ.
     """
 
     name: str
@@ -154,6 +219,7 @@ class Hull:
     published_source: str = ""
     stern: str = "transom"
     bow: str = "blunt"
+    sections: HullSections = field(default_factory=HullSections)
 
     @property
     def total_mass(self) -> LineProperty:

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from virtualrig.constants import STANDARD_GRAVITY
-from virtualrig.description.hull import BOW_KINDS, STERN_KINDS, Hull, HullDamping
+from virtualrig.description.hull import BOW_KINDS, STERN_KINDS, Hull, HullDamping, HullSections, SectionOffsets
 from virtualrig.description.lines import LineProperty
 from virtualrig.description.scaling import _KEYS, SIMILITUDES, Similitude, scale_hull
 from virtualrig.errors import InputError, unknown_key_message
@@ -21,7 +21,7 @@ SCHEMA_VERSION = 1
 
 
 _TOP_KEYS = {"schema_version", "name", "title", "notes", "illustrative", "dimensions", "mass", "stiffness",
-             "buoyancy", "damping", "stations", "scaled_from", "published", "ends"}
+             "buoyancy", "damping", "stations", "scaled_from", "published", "ends", "sections"}
 
 
 _SECTION_KEYS = {
@@ -33,6 +33,7 @@ _SECTION_KEYS = {
     "stations": {"x"},
     "published": {"two_node_frequency", "source"},
     "ends": {"stern", "bow"},
+    "sections": {"draught", "area_coefficient", "offsets"},
 }
 
 
@@ -50,11 +51,15 @@ _DIMENSION_OF = {
     "damping.hydrodynamic_viscous": "damping_per_length",
     "stations.x": "length",
     "published.two_node_frequency": "frequency",
+    "sections.draught": "length", "sections.area_coefficient": "dimensionless",
 }
 
 
 _MAY_BE_ZERO = {"mass.added_per_length", "mass.rotary_inertia_per_length", "damping.kelvin_voigt",
-                "damping.structural_viscous", "damping.hydrodynamic_viscous"}
+                "damping.structural_viscous", "damping.hydrodynamic_viscous", "sections.draught",
+                "buoyancy.spring_per_length", "buoyancy.waterline_beam"}
+"""Values that may be zero at a station (a pointed end has no waterline beam); the buoyancy must still carry the
+hull, which :func:`hull_from_dict` checks on its integral."""
 
 
 class _Reader:
@@ -172,6 +177,60 @@ def _read_ends(r: _Reader, default: tuple[str, str] = ("transom", "blunt")) -> t
             raise r.error(f"must be one of {list(kinds)}, got {value!r}", key=f"ends.{key}")
         out.append(value)
     return out[0], out[1]
+
+
+_OFFSET_KEYS = {"x", "y", "z"}
+
+
+def _read_sections(r: _Reader, length: float) -> HullSections:
+    """``[sections]``: Lewis forms by draught and area coefficient per station, or measured offsets."""
+    table = r.section("sections")
+    draught = r.line("sections.draught")
+    sigma = r.line("sections.area_coefficient")
+    if sigma is not None and not np.all((sigma.values > 0) & (sigma.values <= 1)):
+        raise r.error(f"must be section area coefficients between 0 and 1, got {sigma.values.min():g} to "
+                      f"{sigma.values.max():g}", key="sections.area_coefficient")
+    raw = table.get("offsets")
+    if raw is None:
+        return HullSections(draught, sigma)
+    if draught is not None or sigma is not None:
+        raise r.error("measured offsets give each section's draught and shape; leave draught and area_coefficient "
+                      "out beside them", key="sections.offsets")
+    if not isinstance(raw, list) or len(raw) < 2:
+        raise r.error("must be an array of at least 2 tables ([[sections.offsets]] with x, y and z), got "
+                      f"{raw!r}", key="sections.offsets")
+    offsets = []
+    for i, entry in enumerate(raw):
+        key = f"sections.offsets[{i}]"
+        if not isinstance(entry, dict):
+            raise r.error(f"must be a table with x, y and z, got {entry!r}", key=key)
+        r.check_keys(entry, _OFFSET_KEYS, prefix=key + ".")
+        for k in sorted(_OFFSET_KEYS):
+            if k not in entry:
+                raise r.error("is required (x: the station; y, z: half-breadths and heights from the waterline "
+                              "to the keel)", key=f"{key}.{k}")
+        if isinstance(entry["x"], dict | list):
+            raise r.error(f"must be a single length, got {entry['x']!r}", key=f"{key}.x")
+        x = to_si(entry["x"], "length", source=r.source, key=f"{key}.x")
+        y = r._table(entry["y"], "length", f"{key}.y") if isinstance(entry["y"], dict | list) else None
+        z = r._table(entry["z"], "length", f"{key}.z") if isinstance(entry["z"], dict | list) else None
+        if y is None or z is None:
+            raise r.error("y and z must be lists of lengths (or tables with 'values' and 'unit')", key=key)
+        if y.size != z.size or y.size < 2:
+            raise r.error(f"y and z must have the same length, at least 2, got {y.size} and {z.size}", key=key)
+        if np.any(y < 0) or np.any(z > 0):
+            raise r.error("y are half-breadths (≥ 0) and z heights below the waterline (≤ 0), got y from "
+                          f"{y.min():g} m and z up to {z.max():g} m", key=key)
+        offsets.append(SectionOffsets(x, y, z))
+    xs = np.array([o.x for o in offsets])
+    if np.any(np.diff(xs) <= 0):
+        bad = int(np.argmax(np.diff(xs) <= 0))
+        raise r.error(f"stations must be strictly increasing in x, got x = {xs[bad]:g} m followed by "
+                      f"{xs[bad + 1]:g} m", key=f"sections.offsets[{bad + 1}].x")
+    if abs(xs[0]) > 1e-6 * length or abs(xs[-1] - length) > 1e-6 * length:
+        raise r.error(f"must run from the aft end (x = 0) to the bow (x = {length:g} m), so the ends' sections are "
+                      f"known, got {xs[0]:g} to {xs[-1]:g} m", key="sections.offsets")
+    return HullSections(offsets=tuple(offsets))
 
 
 def _read_damping(r: _Reader) -> HullDamping:
@@ -313,11 +372,15 @@ def hull_from_dict(data: dict, *, source: str = "<dict>", base_dir: Path | None 
                               key="buoyancy.waterline_beam")
             b = LineProperty.uniform(beam)
         buoyancy = LineProperty(b.x, rho * STANDARD_GRAVITY * b.values)
+    if not buoyancy.moments(0.0, length)[0] > 0:
+        raise r.error("must be positive somewhere: a floating hull rests on its waterplane",
+                      key="buoyancy.spring_per_length" if r.has("buoyancy.spring_per_length") else "buoyancy.waterline_beam")
 
     published, published_source = _read_published(r)
     stern, bow = _read_ends(r)
     return Hull(
         published_two_node_hz=published, published_source=published_source, stern=stern, bow=bow,
+        sections=_read_sections(r, length),
         name=name, title=title, length=length, structural_mass=structural, added_mass=added,
         rotary_inertia=rotary, bending_stiffness=bending, shear_stiffness=shear, buoyancy_spring=buoyancy,
         damping=_read_damping(r), beam=beam, depth=depth, draught=draught, displacement=displacement,

@@ -149,5 +149,6 @@ def scale_hull(prototype: Hull, similitude: Similitude, *, name: str | None = No
         beam=opt(prototype.beam, lam), depth=opt(prototype.depth, lam), draught=opt(prototype.draught, lam),
         displacement=opt(prototype.displacement, mu * lam),
         youngs_modulus=opt(prototype.youngs_modulus, similitude.modulus_scale),
+        sections=prototype.sections.scaled(lam),
         scaling=similitude,
     )

@@ -523,8 +523,8 @@ def _water(r: _Reader, medium: str, base_dir: Path) -> WaterSetup | None:
         return None
     if model != "lewis":
         raise r.err(f"must be 'lewis' or 'hull', got {model!r}", "condition.water.added_mass")
-    sigma = table.get("area_coefficient", WaterSetup.area_coefficient)
-    if isinstance(sigma, bool) or not isinstance(sigma, int | float) or not 0 < sigma <= 1:
+    sigma = table.get("area_coefficient")
+    if sigma is not None and (isinstance(sigma, bool) or not isinstance(sigma, int | float) or not 0 < sigma <= 1):
         raise r.err(f"must be a section area coefficient between 0 and 1, got {sigma!r}",
                     "condition.water.area_coefficient")
     switches = {}
@@ -550,7 +550,8 @@ def _water(r: _Reader, medium: str, base_dir: Path) -> WaterSetup | None:
         raise r.err("BEM J-factors are computed in deep water; leave depth out or use j_factor = 'townsin'",
                     "condition.water.j_factor")
     return WaterSetup(density=r.quantity("condition.water.density", "density", WaterSetup.density),
-                      area_coefficient=float(sigma), draught=r.quantity("condition.water.draught", "length"),
+                      area_coefficient=None if sigma is None else float(sigma),
+                      draught=r.quantity("condition.water.draught", "length"),
                       depth=r.quantity("condition.water.depth", "length"),
                       j_factor_nodes=r.integer("condition.water.j_factor_nodes", 2, minimum=2), j_factor=j_factor,
                       mesh=mesh, **switches)

@@ -22,9 +22,10 @@ class WaterSetup:
     density
         ρ, in kg/m³.
     area_coefficient
-        Section area coefficient σ, uniform along the hull.
+        Section area coefficient σ, uniform along the hull, or None for the hull's own sections (hull files'
+        ``[sections]``) or, where it gives none, :data:`virtualrig.physics.water.DEFAULT_AREA_COEFFICIENT`.
     draught
-        Draught, in m (default: the hull's).
+        Draught, in m, uniform (default: the hull's sections', or its draught).
     depth
         Water depth, in m, or None for deep water.
     j_factor_nodes
@@ -44,7 +45,7 @@ class WaterSetup:
     """
 
     density: float = SEA_WATER_DENSITY
-    area_coefficient: float = 0.95
+    area_coefficient: float | None = None
     draught: float | None = None
     depth: float | None = None
     j_factor_nodes: int = 2

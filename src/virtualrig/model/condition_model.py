@@ -24,19 +24,26 @@ from virtualrig.physics.bem import segment_added_mass
 from virtualrig.physics.water import townsin_j_for, with_water
 
 
-def per_mode_j_check(scenario: Scenario) -> list[dict]:
-    """Each dwelt mode's frequency with its own J-factor, against the run's single-J model (Lewis water only).
+def per_mode_j_check(scenario: Scenario, bem=None) -> list[dict]:
+    """What the J-factor choice does to each dwelt mode, for ``results.json`` (``water_j_check``).
 
-    The run's model carries one J (``j_factor_nodes``); a mode with n + 1 nodes would have J_{n+1}.  This
-    builds the bare hull (no exciters) once per dwelt mode with that mode's J and reports both frequencies,
-    so a reader sees how much the single-J simplification moves each mode.  Townsin's J and the
-    high-frequency coefficients (with radiation the comparison is of the J alone); none with BEM J-factors.
+    With Townsin's J: the run's model carries one J (``j_factor_nodes``); a mode with n + 1 nodes would have
+    J_{n+1}.  This builds the bare hull (no exciters) once per dwelt mode with that mode's J and reports both
+    frequencies, so a reader sees how much the single-J simplification moves each mode (none with per-mode
+    models: every dwell already has its own J).  With BEM J-factors (``bem``, :func:`bem_added_mass`): each
+    dwelt mode's BEM J beside Townsin's for its node count, how far Townsin's is above, and the mode's
+    frequency on the bare hull with either.  High-frequency coefficients throughout (with radiation the
+    comparison is of the J alone).
     """
     sc = scenario
-    if sc.water is None or sc.medium != "water" or sc.rigid or sc.water.per_mode or sc.water.j_factor == "bem":
-        return []  # (with per-mode models every dwell already has its own J)
+    if sc.water is None or sc.medium != "water" or sc.rigid:
+        return []
     water = replace(sc.water, radiation=False)
     base_hull = condition_hull(replace(sc, water=None))[0]
+    if bem is not None:
+        return _bem_against_townsin(sc, bem, base_hull, water)
+    if sc.water.per_mode:
+        return []
     own = modal_analysis(build(with_water(base_hull, water), sc.segments, rigid=sc.rigid), SURVEY_MODES + 4)
     out = []
     for mode in sc.sequence.dwell_modes:
@@ -47,6 +54,21 @@ def per_mode_j_check(scenario: Scenario) -> list[dict]:
                     "j_factor_used": townsin_j_for(base_hull, water),
                     "frequency_hz_single_j": float(own.frequency_hz[own.flexible_index(mode)]),
                     "frequency_hz_own_j": float(model.frequency_hz[model.flexible_index(mode)])})
+    return out
+
+
+def _bem_against_townsin(scenario: Scenario, bem, base_hull: Hull, water) -> list[dict]:
+    out = []
+    for mode in scenario.sequence.dwell_modes:
+        j_bem = _bem_j_factor(scenario, bem, mode)
+        j_townsin = townsin_j_for(base_hull, water, mode + 1)
+        frequencies = []
+        for j in (j_bem, j_townsin):
+            model = modal_analysis(build(with_water(base_hull, water, j=j), scenario.segments), SURVEY_MODES + 4)
+            frequencies.append(float(model.frequency_hz[model.flexible_index(mode)]))
+        out.append({"mode": mode, "j_factor_bem": j_bem, "j_factor_townsin": j_townsin,
+                    "townsin_above_bem_percent": 100.0 * (j_townsin / j_bem - 1.0),
+                    "frequency_hz_bem_j": frequencies[0], "frequency_hz_townsin_j": frequencies[1]})
     return out
 
 

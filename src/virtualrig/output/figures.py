@@ -248,7 +248,8 @@ def water_figure(study: dict, path: Path) -> Path:
         ax.text(at, 0.35, f" {row['label']}", rotation=90, fontsize=7, va="bottom", ha="right", color="0.4",
                 transform=ax.get_xaxis_transform())
     ax.set(xlabel="ω²B/2g (midship section)", ylabel="per unit of the high-frequency added mass",
-           title=f"{study['hull']}: Lewis section (σ = {study['area_coefficient']:.3g}), Ursell–Tasai")
+           title=f"{study['hull']}: {study.get('section_kind', 'Lewis')} section (σ = {study['area_coefficient']:.3g}), "
+                 "Ursell–Tasai")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8, loc="upper right")
     rows = study["modes"]

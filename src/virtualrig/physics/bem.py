@@ -5,8 +5,10 @@ along it and round its ends, which lowers the added mass of every mode, and the 
 mode has.  Townsin's empirical Jₙ (:func:`virtualrig.physics.water.townsin_j_factor`) is the usual estimate.  This
 module computes the reduction instead, for the hull as the rig models it:
 
-1. **Mesh** (:func:`lewis_hull_mesh`): the immersed hull made of the same Lewis sections the strip theory
-   uses (beam from the buoyancy springs, the scenario's draught and area coefficient), closed by flat ends;
+1. **Mesh** (:func:`sections_hull_mesh`): the immersed hull made of the same sections the strip theory
+   uses (:func:`virtualrig.physics.water.station_sections`: Lewis forms of the buoyancy springs' beam and the
+   hull's or the scenario's draught and area coefficient, or close-fit maps of measured offsets), closed by
+   flat ends;
    or the user's own hull mesh file (:func:`imported_mesh`), solved once at its own resolution.
 2. **Generalised modes**: for each rigid segment of the chain, a unit heave and a unit slope of that segment
    alone (vertical displacement w = 1 and w = x − x_c on its panels, zero elsewhere): the chain's own
@@ -40,8 +42,8 @@ from virtualrig.description.hull import Hull
 from virtualrig.description.lines import LineProperty
 from virtualrig.description.water_setup import WaterSetup
 from virtualrig.errors import InputError
-from virtualrig.physics.lewis import LewisMap
-from virtualrig.physics.water import water_lines
+from virtualrig.physics.section_map import SectionMap
+from virtualrig.physics.water import station_sections, water_lines
 
 PANELS_ALONG = 80
 """Panels along the hull (the 6-node J moves by under 1.5 % from 40 to 80)."""
@@ -61,16 +63,34 @@ def _capytaine():
     return capytaine
 
 
-def _section_contour(half_beam: float, draught: float, area_coefficient: float, points: int) -> np.ndarray:
-    """(y, z) of a Lewis section from the port to the starboard waterline through the keel, z up."""
-    z = LewisMap.of(half_beam, draught, area_coefficient).z(np.exp(1j * np.linspace(-np.pi, 0.0, 2 * points + 1)))
-    y, height = z.real.copy(), z.imag.copy()
-    height[[0, -1]] = 0.0
-    return np.column_stack([y, height])
+#: A vanishing section (a pointed end) is meshed as a semicircle of this share of the widest half-beam, so
+#: that no panel has zero area.
+VANISHING_RING = 1e-3
 
 
-def lewis_hull_mesh(hull: Hull, setup: WaterSetup, along: int = PANELS_ALONG, around: int = PANELS_AROUND):
-    """The immersed hull as a capytaine mesh of Lewis sections, normals into the water.
+def section_rings(hull: Hull, setup: WaterSetup, stations: np.ndarray, around: int) -> list[np.ndarray]:
+    """(y, z) contours of the hull's sections at ``stations`` (m), port waterline to starboard through the keel.
+
+    Lewis forms are made at each station from the interpolated beam, draught and area coefficient; measured
+    sections (close-fit maps) are lofted linearly between the stations they were measured at, point by point
+    at the same circle angle."""
+    sections = station_sections(hull, setup, at=None if hull.sections.offsets else stations)
+    widest = 0.5 * float(np.max(hull.buoyancy_spring.values)) / (setup.density * STANDARD_GRAVITY)
+    tiny = SectionMap(VANISHING_RING * widest, ())
+    contours = [(s.shape or tiny).contour(around) for s in sections]
+    if not hull.sections.offsets:
+        return contours
+    x = np.array([s.x for s in sections])
+    rings = []
+    for station in stations:
+        i = int(np.clip(np.searchsorted(x, station, side="right") - 1, 0, len(x) - 2))
+        t = float(np.clip((station - x[i]) / (x[i + 1] - x[i]), 0.0, 1.0))
+        rings.append((1.0 - t) * contours[i] + t * contours[i + 1])
+    return rings
+
+
+def sections_hull_mesh(hull: Hull, setup: WaterSetup, along: int = PANELS_ALONG, around: int = PANELS_AROUND):
+    """The immersed hull as a capytaine mesh of its sections (:func:`section_rings`), normals into the water.
 
     Parameters
     ----------
@@ -82,12 +102,8 @@ def lewis_hull_mesh(hull: Hull, setup: WaterSetup, along: int = PANELS_ALONG, ar
         Panels along the hull and around each half section.
     """
     cpt = _capytaine()
-    draught = setup.draught if setup.draught is not None else hull.draught
-    if draught is None:
-        raise InputError(f"BEM mesh: hull {hull.name!r} has no draught; give [condition.water].draught")
     stations = np.linspace(0.0, hull.length, along + 1)
-    beams = hull.buoyancy_spring(stations) / (setup.density * STANDARD_GRAVITY)
-    rings = [_section_contour(0.5 * b, draught, setup.area_coefficient, around) for b in beams]
+    rings = section_rings(hull, setup, stations, around)
     per_ring = len(rings[0])
     vertices = [[x, y, z] for x, ring in zip(stations, rings, strict=True) for y, z in ring]
     faces = []
@@ -101,7 +117,7 @@ def lewis_hull_mesh(hull: Hull, setup: WaterSetup, along: int = PANELS_ALONG, ar
         for j in range(per_ring - 1):
             a = i * per_ring + j
             faces.append([centre, a + 1, a, a] if aft else [centre, a, a + 1, a + 1])
-    return cpt.Mesh(np.array(vertices), np.array(faces), name=f"{hull.name} (Lewis sections)")
+    return cpt.Mesh(np.array(vertices), np.array(faces), name=f"{hull.name} (strip-theory sections)")
 
 
 def segment_dofs(mesh, edges: np.ndarray) -> dict[str, np.ndarray]:
@@ -218,7 +234,7 @@ def solve_segment_added_mass(hull: Hull, setup: WaterSetup, edges: np.ndarray, a
                              around: int) -> tuple[np.ndarray, int]:
     """One capytaine solution on one mesh: the segment freedoms' infinite-frequency added mass (interleaved
     w₀, s₀, …) and the number of panels."""
-    mesh = lewis_hull_mesh(hull, setup, along, around)
+    mesh = sections_hull_mesh(hull, setup, along, around)
     return _solve(mesh, hull, setup, edges), mesh.nb_faces
 
 

@@ -3,12 +3,11 @@ high-frequency heave added mass (pure; no mujoco)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from virtualrig.constants import SEA_WATER_DENSITY
 from virtualrig.errors import InputError
+from virtualrig.physics.section_map import SectionMap
 
 
 def lewis_coefficients(half_beam: float, draught: float, area_coefficient: float) -> tuple[float, float]:
@@ -47,36 +46,11 @@ def lewis_coefficients(half_beam: float, draught: float, area_coefficient: float
     return float(a1), float(a3)
 
 
-@dataclass(frozen=True)
-class LewisMap:
-    """The Lewis map z = M(ζ + a₁/ζ + a₃/ζ³) of a section (z = y + i·height, height up from the waterline):
-    the unit circle's lower half goes to the hull contour, ζ = 1 to the starboard waterline.
-
-    Parameters
-    ----------
-    a1, a3
-        Lewis coefficients (:func:`lewis_coefficients`).
-    scale
-        M = b/(1 + a₁ + a₃), in m.
-    """
-
-    a1: float
-    a3: float
-    scale: float
-
-    @classmethod
-    def of(cls, half_beam: float, draught: float, area_coefficient: float) -> LewisMap:
-        """The map of a section of half-beam b (m), draught T (m) and area coefficient σ."""
-        a1, a3 = lewis_coefficients(half_beam, draught, area_coefficient)
-        return cls(a1, a3, half_beam / (1.0 + a1 + a3))
-
-    def z(self, zeta: np.ndarray) -> np.ndarray:
-        """The section-plane point (m, complex) of ζ."""
-        return self.scale * (zeta + self.a1 / zeta + self.a3 / zeta**3)
-
-    def dz(self, zeta: np.ndarray) -> np.ndarray:
-        """dz/dζ (m)."""
-        return self.scale * (1.0 - self.a1 / zeta**2 - 3.0 * self.a3 / zeta**4)
+def lewis_map(half_beam: float, draught: float, area_coefficient: float) -> SectionMap:
+    """The Lewis map z = M(ζ + a₁/ζ + a₃/ζ³) of a section of half-beam b (m), draught T (m) and area
+    coefficient σ, with M = b/(1 + a₁ + a₃) (see :class:`virtualrig.physics.section_map.SectionMap`)."""
+    a1, a3 = lewis_coefficients(half_beam, draught, area_coefficient)
+    return SectionMap(half_beam / (1.0 + a1 + a3), (a1, a3))
 
 
 def lewis_added_mass(beam: float, draught: float, area_coefficient: float,

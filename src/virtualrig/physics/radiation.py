@@ -1,4 +1,5 @@
-"""Heave radiation of a Lewis section at any frequency: the Ursell–Tasai multipole solution.
+"""Heave radiation of a mapped section (Lewis form or close-fit map) at any frequency: the Ursell–Tasai
+multipole solution.
 
 Pure (no mujoco).  For a 2-D section heaving at ω on deep water this gives the added mass m₃₃(ω) and the
 radiation (wave) damping b₃₃(ω) per unit length, the two coefficients of strip theory.
@@ -6,8 +7,10 @@ radiation (wave) damping b₃₃(ω) per unit length, the two coefficients of st
 Method (Ursell 1949 for the circle; Tasai 1959 for Lewis forms; as set out by Journée & Massie,
 *Offshore Hydromechanics*, 2001, ch. 6)
 ------------------------------------------------------------------------------------------------------
-The fluid outside the section, below the free surface, is the image of |ζ| > 1, Im ζ < 0 under the Lewis
-map z = M(ζ + a₁/ζ + a₃/ζ³) (y up, free surface y = 0).  The potential, symmetric about the centre plane,
+The fluid outside the section, below the free surface, is the image of |ζ| > 1, Im ζ < 0 under the
+section's map z = M(ζ + Σ a₂ₖ₋₁ ζ^{−(2k−1)}) (y up, free surface y = 0): the Lewis map a₁, a₃, or a close-fit
+map of the offsets with more terms (:mod:`virtualrig.physics.section_map`; the multipole method with a
+close-fit map is the classical strip-theory route for real sections).  The potential, symmetric about the centre plane,
 is written as
 
     Φ = a (ψ_c − i ψ_s) + Σₘ cₘ Pₘ ,          (time factor e^{iωt}, ν = ω²/g)
@@ -15,7 +18,7 @@ is written as
 * ψ_c = π e^{νy} cos νx, a regular standing wave;
 * ψ_s = Re[−e^{−iνz} E₁(−iνz)] + π e^{νy} sin ν|x|, the wave source at the origin: log r near it,
   π e^{νy} sin ν|x| far away, so that ψ_c − iψ_s is an outgoing wave on both sides;
-* Pₘ = Re wₘ(ζ), wₘ = ζ^{−2m} + iνM [ζ^{−(2m−1)}/(2m−1) − a₁ζ^{−(2m+1)}/(2m+1) − 3a₃ζ^{−(2m+3)}/(2m+3)],
+* Pₘ = Re wₘ(ζ), wₘ = ζ^{−2m} + iνM [ζ^{−(2m−1)}/(2m−1) − Σₖ (2k−1) a₂ₖ₋₁ ζ^{−(2m+2k−1)}/(2m+2k−1)],
   the wave-free multipoles: each term is harmonic, decays, is symmetric, and the bracket is exactly what
   makes ∂P/∂y = νP on the free surface (dz/dζ is real there).
 
@@ -40,12 +43,17 @@ from scipy.special import exp1
 
 from virtualrig.constants import SEA_WATER_DENSITY, STANDARD_GRAVITY
 from virtualrig.errors import InputError
-from virtualrig.physics.lewis import LewisMap, lewis_added_mass
+from virtualrig.physics.lewis import lewis_map
+from virtualrig.physics.section_map import SectionMap
 
 MULTIPOLES = 16
 """Number of wave-free multipoles; the coefficients converge to better than 10⁻⁴ well before this."""
 COLLOCATION_POINTS = 64
 """Points on the half contour where the body condition is imposed (least squares)."""
+MAX_MULTIPOLES = 96
+"""Largest expansion a close-fit map's solution grows to."""
+CLOSE_FIT_RESIDUAL = 2e-3
+"""Rms body-condition error (relative) a close-fit map's expansion grows until it meets."""
 HIGH_FREQUENCY_NU_T = 600.0
 """Above this ν T (where e^{νT} nears overflow) m₃₃ is extrapolated in 1/ν and b₃₃ is 0 (it is below e^{−1200})."""
 
@@ -78,15 +86,21 @@ class SectionRadiation:
     residual: float
 
 
-def _multipole_gradients(zeta, nu: float, a1: float, a3: float, scale: float, count: int):
-    """dwₘ/dζ and wₘ of the wave-free multipoles at ζ (arrays: points × count)."""
+def _multipole_gradients(zeta, nu: float, section: SectionMap, count: int):
+    """wₘ and dwₘ/dζ of the wave-free multipoles of a section map at ζ (arrays: points × count).
+
+    For z = M(ζ + Σ a₂ₖ₋₁ ζ^{−(2k−1)}): wₘ = ζ^{−2m} + iνM [ζ^{−(2m−1)}/(2m−1) − Σ (2k−1) a₂ₖ₋₁ ζ^{−(2m+2k−1)}/(2m+2k−1)],
+    whose bracket is minus the integral of ζ^{−2m} dz/dζ / M (Lewis: k = 1, 2)."""
     m = np.arange(1, count + 1)[None, :]
     zc = zeta[:, None]
-    numer = 1j * nu * scale
-    w = (zc ** (-2 * m) + numer * (zc ** (-(2 * m - 1)) / (2 * m - 1) - a1 * zc ** (-(2 * m + 1)) / (2 * m + 1)
-                                   - 3 * a3 * zc ** (-(2 * m + 3)) / (2 * m + 3)))
-    dw = (-2 * m * zc ** (-2 * m - 1)
-          + numer * (-zc ** (-2 * m) + a1 * zc ** (-2 * m - 2) + 3 * a3 * zc ** (-2 * m - 4)))
+    numer = 1j * nu * section.scale
+    bracket = zc ** (-(2 * m - 1)) / (2 * m - 1)
+    d_bracket = -zc ** (-2 * m)
+    for a, n in zip(section.coefficients, section.orders, strict=True):
+        bracket = bracket - n * a * zc ** (-(2 * m + n)) / (2 * m + n)
+        d_bracket = d_bracket + n * a * zc ** (-(2 * m + n + 1))
+    w = zc ** (-2 * m) + numer * bracket
+    dw = -2 * m * zc ** (-2 * m - 1) + numer * d_bracket
     return w, dw
 
 
@@ -134,19 +148,54 @@ def section_radiation(beam: float, draught: float, area_coefficient: float, omeg
     multipoles, points
         Size of the expansion and of the collocation.
     """
+    return map_radiation(lewis_map(0.5 * beam, draught, area_coefficient), omega, density, gravity, multipoles, points)
+
+
+def map_radiation(section: SectionMap, omega: float, density: float = SEA_WATER_DENSITY,
+                  gravity: float = STANDARD_GRAVITY, multipoles: int | None = None,
+                  points: int | None = None) -> SectionRadiation:
+    """Heave added mass and radiation damping per length of any mapped section (Lewis or close-fit) at ω.
+
+    Parameters
+    ----------
+    section
+        The section's conformal map (:mod:`virtualrig.physics.section_map`).
+    omega
+        Circular frequency ω, in rad/s (> 0).
+    density
+        Water density ρ, in kg/m³.
+    gravity
+        g, in m/s².
+    multipoles, points
+        Size of the expansion and of the collocation.  Default: :data:`MULTIPOLES` and
+        :data:`COLLOCATION_POINTS` for a Lewis form; for a close-fit map, whose contour has finer features, the
+        expansion grows (from ``MULTIPOLES`` + 2K, by half each time, up to :data:`MAX_MULTIPOLES`, with twice
+        as many points) until the body condition is met within :data:`CLOSE_FIT_RESIDUAL`.
+    """
     if not omega > 0:
         raise InputError(f"section radiation: frequency must be positive, got ω = {omega!r} rad/s")
+    if multipoles is None and len(section.coefficients) > 2:
+        count = MULTIPOLES + 2 * len(section.coefficients)
+        best = None
+        while True:
+            result = map_radiation(section, omega, density, gravity, count, points or max(COLLOCATION_POINTS, 2 * count))
+            if best is None or result.residual < best.residual:
+                best = result
+            if best.residual <= CLOSE_FIT_RESIDUAL or count >= MAX_MULTIPOLES:
+                return best
+            count = min(MAX_MULTIPOLES, int(1.5 * count))
+    multipoles = MULTIPOLES if multipoles is None else multipoles
+    points = COLLOCATION_POINTS if points is None else points
     nu = omega**2 / gravity
+    draught = section.draught
     if nu * draught > HIGH_FREQUENCY_NU_T:
         nu_c = HIGH_FREQUENCY_NU_T / draught
-        at_threshold = section_radiation(beam, draught, area_coefficient, float(np.sqrt(nu_c * gravity)) * (1 - 1e-12), density,
-                                         gravity, multipoles, points)
-        m_inf = lewis_added_mass(beam, draught, area_coefficient, density)
+        at_threshold = map_radiation(section, float(np.sqrt(nu_c * gravity)) * (1 - 1e-12), density, gravity,
+                                     multipoles, points)
+        m_inf = section.added_mass(density)
         added = m_inf + (at_threshold.added_mass - m_inf) * nu_c / nu
         return SectionRadiation(float(omega), float(added), 0.0, 0.0, 0.0, at_threshold.residual)
-    lewis = LewisMap.of(0.5 * beam, draught, area_coefficient)
-    a1, a3, scale = lewis.a1, lewis.a3, lewis.scale
-    z_of, dz = lewis.z, lewis.dz
+    z_of, dz = section.z, section.dz
     # Collocation on the half contour ζ = e^{iθ}, θ ∈ (−π/2, 0): keel to waterline, ends excluded.
     theta = -0.5 * np.pi + (np.arange(points) + 0.5) * 0.5 * np.pi / points
     zeta = np.exp(1j * theta)
@@ -154,7 +203,7 @@ def section_radiation(beam: float, draught: float, area_coefficient: float, omeg
     jac = dz(zeta)
     normal = zeta * jac / np.abs(jac)  # out of the body, into the fluid
     (stand, src), (d_stand, d_src) = wave_source(z, nu)
-    w_m, dw_m = _multipole_gradients(zeta, nu, a1, a3, scale, multipoles)
+    w_m, dw_m = _multipole_gradients(zeta, nu, section, multipoles)
     columns = [_normal_derivative(normal, d_stand) - 1j * _normal_derivative(normal, d_src)]
     columns += list((_normal_derivative(normal[:, None], dw_m / jac[:, None])).T)
     matrix = np.column_stack(columns).astype(complex)
@@ -166,7 +215,7 @@ def section_radiation(beam: float, draught: float, area_coefficient: float, omeg
     th = -0.25 * np.pi + 0.25 * np.pi * nodes
     zq = np.exp(1j * th)
     (stand_q, src_q), _ = wave_source(z_of(zq), nu)
-    wq, _ = _multipole_gradients(zq, nu, a1, a3, scale, multipoles)
+    wq, _ = _multipole_gradients(zq, nu, section, multipoles)
     phi = coeff[0] * (stand_q.real - 1j * src_q.real) + np.real(wq) @ coeff[1:]
     ny_ds = np.imag(zq * dz(zq)) * 0.25 * np.pi * weights
     integral = 2.0 * np.sum(phi * ny_ds)

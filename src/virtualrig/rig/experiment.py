@@ -138,5 +138,5 @@ def run_sequence(exp: Experiment, progress=None, observer: RunObserver | None = 
                  "free decay")
         run_dwell_and_decay(exp, mode, index, reporter(f"mode {mode}"))
         timed(f"mode {mode} dwell and decay", phase_started)
-    exp.water_j_check = per_mode_j_check(scenario)
+    exp.water_j_check = per_mode_j_check(scenario, exp.bem)
     return exp

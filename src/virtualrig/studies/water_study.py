@@ -18,8 +18,7 @@ from virtualrig.description.scenario import Scenario
 from virtualrig.errors import InputError
 from virtualrig.model.condition_model import bem_added_mass, evaluated_condition, survey_key
 from virtualrig.model.modal import mode_index
-from virtualrig.physics.lewis import lewis_added_mass
-from virtualrig.physics.radiation import section_radiation
+from virtualrig.physics.water import station_sections
 
 #: Points of the section curves, over ω²B/2g.
 CURVE_POINTS = 120
@@ -66,19 +65,23 @@ def water_study(scenario: Scenario, bem: bool | None = None) -> dict:
             row |= {"j_bem": with_bem.j_factor, "frequency_hz_bem": float(with_bem.modal.frequency_hz[m])}
         rows.append(row)
     hull = survey.hull
-    draught = water.draught if water.draught is not None else hull.draught
-    beam = float(hull.buoyancy_spring(0.5 * hull.length)) / (water.density * STANDARD_GRAVITY)
+    midship = min(station_sections(hull, water, at=np.array([0.5 * hull.length])),
+                  key=lambda s: abs(s.x - 0.5 * hull.length))
+    if midship.vanishes:
+        raise InputError(f"{scenario.source}: the water study's midship section vanishes (no beam or draught)")
+    shape = midship.shape
+    beam, draught = 2.0 * shape.half_beam, shape.draught
     highest = max(r["frequency_hz"] for r in rows)
     lowest = min(r["frequency_hz"] for r in rows)
     omega = 2 * np.pi * np.geomspace(0.3 * lowest, 1.5 * highest, CURVE_POINTS)
-    sections = [section_radiation(beam, draught, water.area_coefficient, w, water.density) for w in omega]
+    curves = np.array([midship.radiation(w, water.density) for w in omega])
     return {"scenario": scenario.name, "hull": hull.name, "midship_beam_m": beam, "draught_m": draught,
-            "area_coefficient": water.area_coefficient,
+            "area_coefficient": midship.area() / (beam * draught),
+            "section_kind": "Lewis" if midship.lewis is not None else "close-fit",
             "survey_model": survey.describe(), "modes": rows,
             "section": {"omega_rad_s": omega.tolist(),
                         "nondimensional_frequency": (omega**2 * beam / (2 * STANDARD_GRAVITY)).tolist(),
-                        "added_mass_kg_m": [s.added_mass for s in sections],
-                        "damping_N_s_m2": [s.damping for s in sections],
-                        "high_frequency_added_mass_kg_m": lewis_added_mass(beam, draught, water.area_coefficient,
-                                                                          water.density)},
+                        "added_mass_kg_m": curves[:, 0].tolist(),
+                        "damping_N_s_m2": curves[:, 1].tolist(),
+                        "high_frequency_added_mass_kg_m": midship.high_frequency_added_mass(water.density)},
             "bem_panels": None if table is None else table.panels}
