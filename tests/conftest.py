@@ -6,12 +6,17 @@ import os
 import signal
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
 
 from virtualrig.description.hull_file import load_hull
 from virtualrig.paths import scenarios_dir
+
+# The BEM's solved tables go to a cache folder of this test session (child processes inherit it), not the user's:
+# a test then never depends on what an earlier session left there.  A caller's own VIRTUALRIG_CACHE_DIR wins.
+os.environ.setdefault("VIRTUALRIG_CACHE_DIR", tempfile.mkdtemp(prefix="virtualrig-cache-"))
 
 HULLS_DIR = scenarios_dir() / "hulls"
 SHIPPED_HULLS = sorted(p.stem for p in HULLS_DIR.glob("*.toml"))

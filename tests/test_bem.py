@@ -137,3 +137,74 @@ def test_mesh_key_is_checked_where_the_scenario_is_read(tmp_path):
     with pytest.raises(InputError) as info:
         load_scenario(path)
     assert str(path) in str(info.value) and "condition.water.mesh" in str(info.value)
+
+
+def test_water_defaults_to_bem_j_factors_in_deep_water_and_townsin_in_finite_depth(tmp_path):
+    from scenario_files import DELETE, edited, scenario_file, shipped
+    from virtualrig.description.scenario import load_scenario
+
+    deep = edited(shipped("cort-model-water"), {"condition": {"water": {"j_factor": DELETE}}})
+    assert load_scenario(scenario_file(tmp_path, deep)).water.j_factor == "bem"
+    shallow = edited(deep, {"condition": {"water": {"depth": "1 m", "radiation": False}}})
+    assert load_scenario(scenario_file(tmp_path, shallow)).water.j_factor == "townsin"
+
+
+@pytest.mark.slow
+def test_a_run_on_bem_j_factors_reports_townsins_difference_per_mode(tmp_path):
+    """results.json's water_j_check on the BEM default: each dwelt mode's BEM J is the one its own model ran on
+    (water_evaluation), Townsin's is the closed form 1.02 − 3(1.2 − 1/n)B/L of its node count, the difference is
+    theirs, and the frequency with Townsin's J (more added mass where J is larger) is the lower."""
+    import json
+
+    from scenario_files import DELETE, edited, shipped
+    from virtualrig.description.scenario import scenario_from_dict
+    from virtualrig.paths import scenarios_dir
+    from virtualrig.studies.program import run_and_write
+
+    doc = edited(shipped("cort-model-water"), {
+        "hull": {"segments": 10}, "condition": {"water": {"j_factor": DELETE}},
+        "sequence": {"survey": {"duration": "12 s"}, "dwell": {"modes": [1, 3], "record_cycles": 4},
+                     "decay": {"cycles": 8}}})
+    scenario = scenario_from_dict(doc, source="bem-default", base_dir=scenarios_dir())
+    run_and_write(scenario, tmp_path / "run")
+    results = json.loads((tmp_path / "run" / "results.json").read_text(encoding="utf-8"))
+    rows = {row["mode"]: row for row in results["water_j_check"]}
+    assert sorted(rows) == [1, 3]
+    ran_on = {m["mode"]: m for m in results["water_evaluation"]["mode_models"]}
+    hull = scenario.hull
+    beam = float(hull.buoyancy_spring.values.max()) / (scenario.water.density * G)
+    for mode, row in rows.items():
+        assert ran_on[mode]["j_factor_source"] == "bem"
+        assert row["j_factor_bem"] == pytest.approx(ran_on[mode]["j_factor"], rel=1e-9)
+        nodes = mode + 1
+        assert row["j_factor_townsin"] == pytest.approx(1.02 - 3 * (1.2 - 1 / nodes) * beam / hull.length, rel=1e-12)
+        assert row["townsin_above_bem_percent"] == pytest.approx(
+            100 * (row["j_factor_townsin"] / row["j_factor_bem"] - 1), rel=1e-12)
+        assert 0 < row["townsin_above_bem_percent"] < 25  # the issue's 2 to 18 %
+        assert row["frequency_hz_townsin_j"] < row["frequency_hz_bem_j"]
+
+
+def test_solved_tables_are_kept_and_a_damaged_one_is_solved_again(tmp_path, monkeypatch):
+    """The disk cache: a second solution of the same hull reads the table (bit for bit the first), a different
+    segmentation is another table, and a table cut short is recomputed rather than trusted."""
+    import virtualrig.physics.bem as bem
+
+    monkeypatch.setenv("VIRTUALRIG_CACHE_DIR", str(tmp_path))
+    hull = _prism(10.0, 1.0, 0.4)
+    setup = WaterSetup(density=RHO, area_coefficient=0.9)
+    edges = np.linspace(0.0, 10.0, 6)
+    first = segment_added_mass(hull, setup, edges, along=20, around=4)
+    tables = sorted((tmp_path / "bem").glob("*.npy"))
+    assert len(tables) == 2  # the coarse and the fine mesh
+    solved = []
+    monkeypatch.setattr(bem, "_solve", lambda *a: solved.append(1) or pytest.fail("solved again"))
+    again = segment_added_mass(hull, setup, edges, along=20, around=4)
+    assert np.array_equal(again.three_d, first.three_d) and not solved
+    monkeypatch.undo()
+    monkeypatch.setenv("VIRTUALRIG_CACHE_DIR", str(tmp_path))
+    segment_added_mass(hull, setup, np.linspace(0.0, 10.0, 5), along=20, around=4)
+    assert len(list((tmp_path / "bem").glob("*.npy"))) == 4
+    tables[0].write_bytes(tables[0].read_bytes()[:40])
+    repaired = segment_added_mass(hull, setup, edges, along=20, around=4)
+    assert np.array_equal(repaired.three_d, first.three_d)
+    assert not list((tmp_path / "bem").glob("*.tmp"))

@@ -3,6 +3,7 @@ repository root."""
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 from virtualrig.errors import InputError
@@ -26,6 +27,17 @@ def mjcf_dir() -> Path:
 def scenarios_dir() -> Path:
     """Scenario, hull and program files."""
     return data_root() / "scenarios"
+
+
+CACHE_ENV = "VIRTUALRIG_CACHE_DIR"
+"""Environment variable naming the folder for computed tables that are expensive to rebuild (default
+``~/.cache/virtualrig``); deleting it costs only time."""
+
+
+def cache_dir(kind: str) -> Path:
+    """The cache folder for one kind of computed table (created on demand by its writer)."""
+    root = os.environ.get(CACHE_ENV) or Path.home() / ".cache" / "virtualrig"
+    return Path(root) / kind
 
 
 def hull_file(name: str) -> Path:

@@ -21,14 +21,16 @@ Schema version 1::
     support_damping = "5 N*s/m**2"            # air only: the support springs' own damping per length
     speed = "13 knot"                         # water only, or froude_number = 0.15 (eq. 2-2)
     [condition.water]                         # optional: Lewis-form added mass instead of the hull file's
-    area_coefficient = 0.926                  # section area coefficient σ
+    area_coefficient = 0.926                  # section area coefficient σ (default: the hull's [sections],
+                                              # else 0.95)
     depth = "40 m"                            # finite water (first-order image correction)
-    draught = "8.5 m"                         # default: the hull's
+    draught = "8.5 m"                         # default: the hull's [sections] or its draught
     j_factor_nodes = 2                        # whose Townsin J reduces the 2-D added mass
     radiation = true                          # frequency-dependent added mass and wave damping (Ursell–Tasai)
     per_mode = true                           # each mode on its own model: its J, its frequency (default:
                                               # as radiation)
-    j_factor = "bem"                          # 3-D reduction: "townsin" (default) or "bem" (capytaine)
+    j_factor = "bem"                          # 3-D reduction: "bem" (capytaine; default in deep water) or
+                                              # "townsin" (default with a depth)
     mesh = "hull.gdf"                         # optional, for the BEM: the immersed hull, x from aft, z up
 
     [[cargo]]                                 # any number; mass taken out of the loaded hull (same draft)
@@ -370,6 +372,12 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
     if support_damping and medium != "air":
         raise r.err(f"is for the in-air test on springs; must be left out in {medium}", "condition.support_damping")
     water = _water(r, medium, Path(base_dir))
+    sections = hull.sections
+    if water is None and hull.added_mass.is_zero and (sections.offsets or sections.draught is not None
+                                                      or sections.area_coefficient is not None):
+        raise r.err(f"is needed: hull {hull.name!r} describes its sections and gives no added mass of its own, so "
+                    "the water model must make it from them (without it the hull would be tested as in a vacuum)",
+                    "condition.water")
     speed = _speed(r, medium, hull.length)
     cargo = _cargo(r, data.get("cargo", []), hull.length)
     if cargo:
@@ -540,7 +548,8 @@ def _water(r: _Reader, medium: str, base_dir: Path) -> WaterSetup | None:
             raise r.err(f"must be a hull mesh file for the BEM (Nemoh .mar/.dat, WAMIT .gdf, …), relative to the "
                         f"scenario; {mesh} does not exist", "condition.water.mesh")
         mesh = str(mesh)
-    j_factor = table.get("j_factor", "bem" if mesh else "townsin")
+    # The BEM's J by default; in finite depth (which the BEM is not solved for) Townsin's.
+    j_factor = table.get("j_factor", "townsin" if "depth" in table else "bem")
     if j_factor not in J_FACTOR_SOURCES:
         raise r.err(f"must be 'townsin' or 'bem', got {j_factor!r}", "condition.water.j_factor")
     if mesh and j_factor != "bem":

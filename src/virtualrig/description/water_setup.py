@@ -38,8 +38,9 @@ class WaterSetup:
         Each dwelt or decayed mode runs on its own model: its own J-factor, and (with ``radiation``) the
         coefficients at its own frequency.
     j_factor
-        Where the 3-D reduction comes from: ``"townsin"`` (the empirical Jₙ, flexible modes only) or
-        ``"bem"`` (computed for this hull by capytaine, every mode, :mod:`virtualrig.physics.bem`).
+        Where the 3-D reduction comes from: ``"bem"`` (computed for this hull by capytaine, every mode,
+        :mod:`virtualrig.physics.bem`; the default in deep water) or ``"townsin"`` (the empirical Jₙ, flexible
+        modes only; the default in finite depth, where the BEM is not solved).
     mesh
         A hull mesh file for the BEM (any format capytaine reads), or None to mesh the Lewis sections.
     """
@@ -51,5 +52,5 @@ class WaterSetup:
     j_factor_nodes: int = 2
     radiation: bool = False
     per_mode: bool = False
-    j_factor: JFactorSource = "townsin"
+    j_factor: JFactorSource = "bem"
     mesh: str | None = None

@@ -26,13 +26,17 @@ The rig then multiplies strip theory's m_a(x, ω) by the mode's own Jₙ (with `
 its own model).  The radiation damping stays strip theory's: at vibration frequencies it is
 exponentially small, and where it is not (rigid-body modes) strip theory is the standard.
 
-capytaine is an optional dependency (``pip install ".[bem]"`` from a checkout; the test extras include
-it); it is imported only here, and only when a BEM factor is asked for.
+capytaine is a dependency (the J-factors of every deep-water condition come from here unless a scenario asks
+for Townsin's); it is imported only here, and only when a BEM factor is asked for.  The solved matrices are
+kept on disk (:func:`_cached_solve`), so a programme's conditions on one hull solve it once.
 """
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
 import logging
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,6 +46,7 @@ from virtualrig.description.hull import Hull
 from virtualrig.description.lines import LineProperty
 from virtualrig.description.water_setup import WaterSetup
 from virtualrig.errors import InputError
+from virtualrig.paths import cache_dir
 from virtualrig.physics.section_map import SectionMap
 from virtualrig.physics.water import station_sections, water_lines
 
@@ -55,8 +60,8 @@ def _capytaine():
     try:
         import capytaine
     except ImportError:  # pragma: no cover - exercised only without the extra
-        raise InputError("J-factors from a BEM need capytaine: pip install \".[bem]\" (or choose "
-                         "[condition.water] j_factor = \"townsin\")") from None
+        raise InputError("J-factors from a BEM need capytaine, a dependency of virtualrig: pip install "
+                         "capytaine (or choose [condition.water] j_factor = \"townsin\")") from None
     # Its progress notes (tabulation, mesh-resolution hints that concern finite frequencies) are not ours
     # to print: the rig solves at infinite frequency only.
     logging.getLogger("capytaine").setLevel(logging.ERROR)
@@ -199,13 +204,45 @@ def segment_added_mass(hull: Hull, setup: WaterSetup, edges: np.ndarray, along: 
     strip_line, _ = water_lines(hull, WaterSetup(density=setup.density, area_coefficient=setup.area_coefficient,
                                                  draught=setup.draught), nodes=0)
     strip = strip_matrix(strip_line, edges)
+    edges = np.asarray(edges, dtype=float)
     if setup.mesh is not None:  # the user's own mesh, at its own resolution: one solve
         mesh = imported_mesh(setup.mesh, hull)
-        matrix = _solve(mesh, hull, setup, edges)
-        return SegmentAddedMass(np.asarray(edges, dtype=float), matrix, strip, mesh.nb_faces)
-    coarse, _ = solve_segment_added_mass(hull, setup, edges, along, around)
-    fine, panels = solve_segment_added_mass(hull, setup, edges, along, 2 * around)
-    return SegmentAddedMass(np.asarray(edges, dtype=float), 2.0 * fine - coarse, strip, panels)
+        matrix = _cached_solve(mesh, hull, setup, edges)
+        return SegmentAddedMass(edges, matrix, strip, mesh.nb_faces)
+    coarse = sections_hull_mesh(hull, setup, along, around)
+    fine = sections_hull_mesh(hull, setup, along, 2 * around)
+    matrix = 2.0 * _cached_solve(fine, hull, setup, edges) - _cached_solve(coarse, hull, setup, edges)
+    return SegmentAddedMass(edges, matrix, strip, fine.nb_faces)
+
+
+CACHE_VERSION = 1
+"""Bumped when the solution's definition changes (degrees of freedom, symmetrisation), so old tables are not read."""
+
+
+def _cached_solve(mesh, hull: Hull, setup: WaterSetup, edges: np.ndarray) -> np.ndarray:
+    """:func:`_solve`, kept on disk under :func:`virtualrig.paths.cache_dir` ("bem"), keyed on everything the
+    solution depends on: the mesh's vertices and faces, the segment edges, ρ, g, capytaine's version and
+    :data:`CACHE_VERSION`.  A table that cannot be read or written is recomputed (a cache is never a source of
+    error); the table read back is the array that was solved, so results do not depend on the cache."""
+    cpt = _capytaine()
+    digest = hashlib.sha256()
+    for part in (np.ascontiguousarray(mesh.vertices, dtype=float), np.ascontiguousarray(mesh.faces, dtype=np.int64),
+                 np.ascontiguousarray(edges, dtype=float), np.array([setup.density, STANDARD_GRAVITY])):
+        digest.update(part.tobytes())
+    digest.update(f"{cpt.__version__}/{CACHE_VERSION}".encode())
+    path = cache_dir("bem") / f"{digest.hexdigest()[:32]}.npy"
+    with contextlib.suppress(OSError, ValueError):
+        matrix = np.load(path, allow_pickle=False)
+        if matrix.shape == (2 * (len(edges) - 1),) * 2 and np.all(np.isfinite(matrix)):
+            return matrix
+    matrix = _solve(mesh, hull, setup, edges)
+    with contextlib.suppress(OSError):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        partial = path.with_suffix(f".{os.getpid()}.tmp")
+        with open(partial, "wb") as handle:
+            np.save(handle, matrix, allow_pickle=False)
+        os.replace(partial, path)  # whole or absent: a reader never sees half a table
+    return matrix
 
 
 #: Largest mismatch between an imported mesh's length and the hull's, relative.
