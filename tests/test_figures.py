@@ -117,6 +117,18 @@ def test_the_programme_damping_figure_is_log_log_with_the_truth_in_the_legend():
     plt.close(fig)
 
 
+def test_a_decay_fit_that_found_no_decay_is_named_not_drawn_on_the_log_axis():
+    """A condition whose decay fit gave ζ ≤ 0 (the C6-S-85a programme's beating container mode did) drew a
+    negative error bar and stopped the programme's report (the C6-S-85a grain's 5-node decay, a friction decay,
+    read −5.1 %); now the point is left off the log axis and the legend says how many were."""
+    doc = _programme()
+    doc["conditions"][1]["modes"][2]["zeta_by_method"]["decaying_cosine"] = -0.002
+    fig = draw_damping_frequency(doc)
+    names = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert any(n.startswith("water: identified") and n.endswith("1 at ζ ≤ 0 not drawn") for n in names)
+    plt.close(fig)
+
+
 def test_five_components_are_two_rows_with_one_legend_that_covers_nothing():
     fig = draw_components(_programme())
     visible = [ax for ax in fig.axes if ax.get_visible()]

@@ -34,8 +34,12 @@ def draw_damping_frequency(doc: dict):
         t = np.array([np.nan if m["truth_zeta"] is None else m["truth_zeta"] for m in c["modes"]])
         sd = _interval([m.get("zeta_sd") for m in c["modes"]])
         color = f"C{k % 10}"
-        ax.errorbar(f, 100 * z, yerr=100 * np.minimum(sd, 0.999 * z), fmt="o", color=color, ms=5, capsize=2,
-                    label=f"{c['name']}: identified ({method.replace('_', ' ')})")
+        drawn = z > 0  # a log axis has no place for a decay fit that found no decay (ζ ≤ 0): say so instead
+        hidden = int(np.sum(np.isfinite(z) & ~drawn))
+        ax.errorbar(f[drawn], 100 * z[drawn], yerr=100 * np.minimum(sd[drawn], 0.999 * z[drawn]), fmt="o",
+                    color=color, ms=5, capsize=2,
+                    label=f"{c['name']}: identified ({method.replace('_', ' ')})"
+                    + (f"; {hidden} at ζ ≤ 0 not drawn" if hidden else ""))
         ax.plot(f, 100 * t, "-", color=color, alpha=0.5, label=f"{c['name']}: truth")
     ax.set(xscale="log", yscale="log", xlabel="frequency (Hz)", ylabel="damping ratio ζ (%)",
            title=f"{doc['name']}: damping against frequency (95 % intervals)")

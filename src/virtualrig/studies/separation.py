@@ -224,11 +224,22 @@ def _verdict(comp: Component, modes: list[dict], cargo_kinds: set, tables: dict)
     if comp.kind == "cargo" and "bulk" in cargo_kinds:
         flagged = [m["mode"] for m in modes if (tables[comp.with_condition][m["mode"]]["amplitude_dependence"] or {})
                    .get("amplitude_dependent")]
-        if not flagged and measured and max(measured) <= STUCK_ZETA:
+        # A mode whose frequency the cargo moved (its bed's mass coupling, not its friction) says nothing about
+        # the friction: its difference is the coupling's, so the stuck test is asked of the other modes.
+        shifted = [m for m in modes if abs(m.get("frequency_ratio", 1.0) - 1) > FREQUENCY_MATCH]
+        steady = [abs(m["measured"]) for m in modes if m not in shifted and m.get("measured") is not None
+                  and np.isfinite(m["measured"])]
+        if not flagged and steady and max(steady) <= STUCK_ZETA:
+            moved = ("" if not shifted else "; " + ", ".join(
+                f"mode {m['mode']}'s frequency moved {100 * (m['frequency_ratio'] - 1):+.1f} %" for m in shifted)
+                + " with the cargo on its bed (a mass coupling that changes the mode, so its ζ difference, "
+                + ", ".join(f"{100 * m['measured']:+.4f} %" for m in shifted if m.get("measured") is not None)
+                + ", is not the friction's)")
+            where = "every mode" if not shifted else "every mode it did not move"
             return ("negligible", f"the bulk cargo's friction damped nothing measurable at this drive level: the ζ "
-                    f"difference is at most {100 * max(measured):.4f} % on every mode and no decay's decrement changes "
+                    f"difference is at most {100 * max(steady):.4f} % on {where} and no decay's decrement changes "
                     "with amplitude (the cargo stuck, its inertia load below F_c, or its friction is too weak to "
-                    "matter here). Fix: to measure the friction, drive harder or softer ([sequence.dwell] "
+                    f"matter here){moved}. Fix: to measure the friction, drive harder or softer ([sequence.dwell] "
                     "drive_level or amplitude) at two or more levels")
         return ("confounded", "bulk cargo damps by Coulomb friction: its ζ depends on amplitude (4F_c/(πkX)), so one "
                 "dwell amplitude gives one point of a curve, and there is no single true ζ to score it on"
