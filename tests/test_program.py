@@ -359,3 +359,24 @@ def test_modes_are_tracked_by_shape_and_a_missed_measurement_is_a_failure_not_a_
     message = _failed_measurement("containers", row)
     assert "containers" in message and "5-node" in message and "+20.0 %" in message and "hardly see" in message
     assert _failed_measurement("containers", row | {"error": 0.001}) is None
+
+
+def test_a_bulk_cargo_that_moved_one_mode_is_still_judged_stuck_on_the_others():
+    """The full-scale CORT's ore on the BEM's J: its 6 Hz bed moves the 6-node mode −7.6 % (a mass coupling), so that
+    mode's ζ difference (+0.007 %) is not the friction's; on the modes it left alone the difference is at most
+    0.0005 %, so the friction damped nothing measurable ('negligible', naming the moved mode).  Where an unmoved
+    mode's difference is above the stuck threshold, or a decay is flagged amplitude-dependent, it stays
+    'confounded'."""
+    from virtualrig.studies.program_file import Component
+    from virtualrig.studies.separation import _verdict
+
+    component = Component("ore", "cargo", "ore", "ballast")
+    def modes(moved_measured=7e-5, other=5e-6):
+        return [{"mode": m, "label": f"{m + 1}-node", "measured": other, "frequency_ratio": 1.001} for m in (1, 2, 3, 4)] \
+            + [{"mode": 5, "label": "6-node", "measured": moved_measured, "frequency_ratio": 0.924}]
+    tables = {"ore": {m: {"amplitude_dependence": {"amplitude_dependent": False}} for m in range(1, 6)}}
+    verdict, reason = _verdict(component, modes(), {"bulk"}, tables)
+    assert verdict == "negligible" and "mode 5's frequency moved -7.6 %" in reason and "+0.0070 %" in reason
+    assert _verdict(component, modes(other=2e-4), {"bulk"}, tables)[0] == "confounded"
+    tables["ore"][2]["amplitude_dependence"]["amplitude_dependent"] = True
+    assert _verdict(component, modes(), {"bulk"}, tables)[0] == "confounded"
