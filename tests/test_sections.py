@@ -269,3 +269,57 @@ def test_offsets_that_are_not_a_section_are_refused_with_their_key():
     hull = hull_from_dict(_hull_document({"offsets": entries}), source="ship.toml")
     with pytest.raises(InputError, match=r"ship.toml, key 'sections.offsets\[1\]'.*waterline"):
         water_lines(hull, WaterSetup(density=RHO), nodes=0)
+
+
+# --- The shipped hulls with lines ------------------------------------------------------------------------------
+
+@pytest.mark.parametrize(("lines", "uniform", "water_density"), [("cort-lines", "cort", 1000.0),
+                                                                 ("c6-s-85a-lines", "c6-s-85a", 1025.0)])
+def test_hulls_with_lines_keep_their_tables_totals(lines, uniform, water_density):
+    """The assumed lines keep Table 3-2's or 3-3's displacement (∫m_s dx = Δ within 0.2 %), principal dimensions
+    (widest waterline beam, midship draught), midship bending stiffness, and a block coefficient from their
+    sections within 2.5 % of Δ/(ρLBT); their sections are Lewis forms a water model can use at every station."""
+    from virtualrig.description.hull_file import load_hull
+    from virtualrig.paths import hull_file
+
+    shaped, table = load_hull(hull_file(lines)), load_hull(hull_file(uniform))
+    length = shaped.length
+    assert length == pytest.approx(table.length)
+    assert shaped.structural_mass.moments(0.0, length)[0] == pytest.approx(shaped.displacement, rel=2e-3)
+    assert shaped.displacement == pytest.approx(table.displacement, rel=1e-9)
+    assert shaped.bending_stiffness(0.5 * length) == pytest.approx(table.bending_stiffness(0.5 * length), rel=1e-3)
+    beams = shaped.buoyancy_spring.values / (water_density * G)
+    assert beams.max() == pytest.approx(shaped.beam, rel=1e-3)
+    assert shaped.sections.draught(0.5 * length) == pytest.approx(shaped.draught, rel=1e-3)
+    x = shaped.buoyancy_spring.x
+    areas = shaped.sections.area_coefficient(x) * beams * shaped.sections.draught(x)
+    block = np.trapezoid(areas, x) / (length * shaped.beam * shaped.draught)
+    assert block == pytest.approx(shaped.displacement / (water_density * length * shaped.beam * shaped.draught),
+                                  rel=0.025)
+    added, _ = water_lines(shaped, WaterSetup(density=water_density), nodes=0)
+    assert np.all(added.values >= 0) and added.values.max() > 0
+
+
+def test_the_container_ships_lines_end_in_a_transom_and_a_stem_so_speed_damps():
+    """The C6-S-85a on its lines: the stem's section vanishes (no end warning at speed), the transom's does not,
+    and at Fn = 0.2 the stern's speed term adds damping to the 2-node mode (exact complex-mode ζ), where the
+    uniform table's square ends cancel it to 0.003 points."""
+    from dataclasses import replace
+
+    from virtualrig.description.hull_file import load_hull
+    from virtualrig.model.assembly import build
+    from virtualrig.model.modal import modal_analysis
+    from virtualrig.paths import hull_file
+    from virtualrig.units import speed_from_froude
+
+    hull = load_hull(hull_file("c6-s-85a-lines"))
+    added, _ = water_lines(hull, WaterSetup(density=RHO), nodes=0)
+    assert added(np.array([hull.length]))[0] == 0.0 and added(np.array([0.0]))[0] > 0.05 * added.values.max()
+    wet = replace(hull, added_mass=added)
+    assert end_warnings(wet) == []
+    speed = speed_from_froude(0.2, hull.length)
+    zeta = []
+    for u in (0.0, speed):
+        modal = modal_analysis(build(wet, 20, speed=u), 12)
+        zeta.append(float(modal.zeta[modal.flexible_index(1)]))
+    assert zeta[1] - zeta[0] > 1e-3
