@@ -208,3 +208,25 @@ def test_solved_tables_are_kept_and_a_damaged_one_is_solved_again(tmp_path, monk
     repaired = segment_added_mass(hull, setup, edges, along=20, around=4)
     assert np.array_equal(repaired.three_d, first.three_d)
     assert not list((tmp_path / "bem").glob("*.tmp"))
+
+
+@pytest.mark.slow
+def test_a_long_box_meshed_from_measured_offsets_has_the_close_fit_sections_added_mass_amidships():
+    """The BEM mesh lofted from close-fit maps of offsets: a 60-beam box of rectangular sections (B/T = 2) given as
+    offsets at its two ends has, on its middle segment, the close-fit section's 2-D m∞ within 1 % (the flow there
+    is two-dimensional), which is 8 % above what the fullest Lewis form of that section would carry."""
+    from virtualrig.description.hull import HullSections, SectionOffsets
+    from virtualrig.physics.section_map import close_fit_map
+
+    beam, draught, length = 1.0, 0.5, 60.0
+    y = np.concatenate([np.full(6, 0.5 * beam), np.linspace(0.5 * beam, 0.0, 7)])
+    z = np.concatenate([-np.linspace(0.0, draught, 6, endpoint=False), np.full(7, -draught)])
+    hull = replace(_prism(length, beam, draught), sections=HullSections(
+        offsets=(SectionOffsets(0.0, y, z), SectionOffsets(length, y, z))))
+    setup = WaterSetup(density=RHO)
+    bem = segment_added_mass(hull, setup, np.linspace(0.0, length, 21), along=60)
+    heave = np.arange(0, 40, 2)
+    per_length = bem.three_d[heave[10], heave].sum() / (length / 20)
+    section = close_fit_map(y, z).added_mass(RHO)
+    assert per_length == pytest.approx(section, rel=0.01)
+    assert section > 1.07 * lewis_added_mass(beam, draught, 0.99, RHO)
