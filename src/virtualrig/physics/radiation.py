@@ -139,14 +139,9 @@ def section_radiation(beam: float, draught: float, area_coefficient: float, omeg
         Draught T, in m.
     area_coefficient
         Section area coefficient σ = A/(BT).
-    omega
-        Circular frequency ω, in rad/s (> 0).
-    density
-        Water density ρ, in kg/m³.
-    gravity
-        g, in m/s².
-    multipoles, points
-        Size of the expansion and of the collocation.
+    omega, density, gravity, multipoles, points
+        As for :func:`map_radiation`: ω in rad/s (> 0), ρ in kg/m³, g in m/s², the expansion's and the
+        collocation's sizes.
     """
     return map_radiation(lewis_map(0.5 * beam, draught, area_coefficient), omega, density, gravity, multipoles, points)
 
