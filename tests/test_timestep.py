@@ -205,3 +205,33 @@ def test_a_heavily_damped_measured_mode_is_sampled_finely_enough():
     assert 1.0 < fastest < 1.5  # the modes the docstring names
     assert exp.sample_rate >= SAMPLES_PER_MEASURED_CYCLE * fastest
     assert exp.hull_model.model.opt.timestep <= 1.0 / exp.sample_rate + 1e-15
+
+
+@pytest.mark.slow
+def test_each_modes_own_model_meets_the_tolerances_on_its_own_mode_at_the_shared_step():
+    """Water evaluated per mode: every mode's own model keeps the survey model's step (one sample clock), but its
+    own J moves its mode.  On the C6-S-85a's lines (ballasted, BEM J) the survey model's rule gives 2.5 ms, at
+    which the 6-node mode's own model errs −1.2 × 10⁻⁵ in frequency (tolerance 10⁻⁵); the experiment is then set
+    up at the next step of the series, where every own model meets both tolerances on its own mode (checked
+    here with the same closed form, independently of the choice), and the survey model too."""
+    from pathlib import Path
+
+    from virtualrig.model.timestep import FREQUENCY_TOLERANCE, ZETA_TOLERANCE, modal_rk4_error
+    from virtualrig.rig.dwell import prepare_mode_model
+    from virtualrig.studies.program_file import condition_document, load_program
+
+    program = load_program(Path(scenarios_dir()) / "programs" / "c6-s-85a-lines.toml")
+    scenario = scenario_from_dict(condition_document(program.base, program.conditions[0]), source="test",
+                                  base_dir=program.base_dir)
+    survey_alone = run_model(scenario).model.opt.timestep
+    exp = setup_experiment(scenario)
+    dt = float(exp.hull_model.model.opt.timestep)
+    assert dt < survey_alone
+    assert not any("makes RK4 bias" in w for w in exp.warnings)
+    for mode in scenario.sequence.dwell_modes:
+        prepare_mode_model(exp, mode)
+        own = exp.model_for(mode)
+        assert own.hull_model.model.opt.timestep == dt
+        zeta_error, frequency_error = modal_rk4_error(own.modal, mode_index(own.modal, mode), dt)
+        assert abs(zeta_error) <= ZETA_TOLERANCE and abs(frequency_error) <= FREQUENCY_TOLERANCE
+    assert not any("makes RK4 bias" in w for w in exp.warnings)

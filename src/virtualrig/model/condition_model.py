@@ -185,7 +185,8 @@ def _bem_j_factor(scenario: Scenario, bem, key: int | str) -> float:
 
 
 def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = None, bem=None,
-                        timestep_from_user: bool | None = None) -> ModeModel:
+                        timestep_from_user: bool | None = None,
+                        measures: tuple[int | str, ...] | None = None) -> ModeModel:
     """The condition's model with the water evaluated at mode ``key``'s own frequency (a fixed point).
 
     The coefficients depend on ω and the mode's frequency on the coefficients: starting from the
@@ -195,7 +196,9 @@ def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = 
     (None: the scenario's ``j_factor_nodes``; 0: none); with ``bem`` (:func:`bem_added_mass`) the J is
     the mode's own from the BEM instead.  ``timestep_from_user`` says whether the scenario's time step was set
     by the user (default: whether it is set), which decides whether a step beyond RK4's accuracy tolerance on a
-    measured mode is refused or reported (:func:`virtualrig.model.timestep.check_accuracy`).
+    measured mode is refused or reported (:func:`virtualrig.model.timestep.check_accuracy`).  ``measures`` are the
+    modes measured on this model, whose accuracy is checked (default: every mode the scenario measures; a
+    mode's own model measures that mode alone).
     """
     water = scenario.water
     omega = None
@@ -225,7 +228,7 @@ def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = 
     user_set = (scenario.timestep is not None) if timestep_from_user is None else timestep_from_user
     check_timestep(hull_model, scenario.source, user_set=user_set)
     modal, modal_driven = modal_pair(hull_model)
-    accuracy = check_accuracy(hull_model, modal, measured_modes(scenario, modal), scenario.source,
+    accuracy = check_accuracy(hull_model, modal, measured_modes(scenario, modal, measures), scenario.source,
                               user_set=user_set)
     if j is None:
         j = 1.0 if water is None else townsin_j_for(hull, water, nodes)
@@ -241,11 +244,11 @@ def scenario_measured(scenario: Scenario) -> tuple[int | str, ...]:
     return tuple(scenario.sequence.dwell_modes)
 
 
-def measured_modes(scenario: Scenario, modal: ModalModel) -> list[int]:
-    """Indices in ``modal`` of the modes the scenario measures (:func:`scenario_measured`) present in the model
-    (a missing one is reported when its dwell starts)."""
+def measured_modes(scenario: Scenario, modal: ModalModel, keys: tuple[int | str, ...] | None = None) -> list[int]:
+    """Indices in ``modal`` of the modes the scenario measures (:func:`scenario_measured`; or ``keys``) present in
+    the model (a missing one is reported when its dwell starts)."""
     found = []
-    for key in scenario_measured(scenario):
+    for key in scenario_measured(scenario) if keys is None else keys:
         with contextlib.suppress(ModelError):
             found.append(mode_index(modal, key))
     return found

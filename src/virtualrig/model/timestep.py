@@ -119,6 +119,11 @@ def recommended_timestep(hull_model: HullModel, measured: Sequence[int | str] = 
     if not (np.isfinite(dt) and dt > 0):
         raise ModelError(f"the model's eigenvalues give no positive finite time step ({dt!r} s): check the hull's "
                          "masses and stiffnesses, or set hull.timestep")
+    return series_step(dt)
+
+
+def series_step(dt: float) -> float:
+    """The largest step of :data:`STEP_SERIES` (in its decade) not above ``dt``, in s."""
     exponent = np.floor(np.log10(dt))
     for mantissa in STEP_SERIES:
         if mantissa * 10**exponent <= dt * (1 + 1e-12):

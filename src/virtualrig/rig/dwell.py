@@ -34,7 +34,8 @@ def prepare_mode_model(exp: Experiment, key: int | str) -> None:
 
     Flexible modes get the J-factor of their node count (Townsin) or of their shape (BEM); rigid-body modes none
     with Townsin (J = 1, strip theory) and their own with the BEM.  The
-    model keeps the survey model's time step, so every phase has the same sample clock.
+    model keeps the survey model's time step, so every phase has the same sample clock; its RK4 accuracy is checked
+    on the one mode measured on it.
     """
     water = exp.scenario.water
     if water is None or not water.per_mode or key in exp.mode_models:
@@ -42,7 +43,7 @@ def prepare_mode_model(exp: Experiment, key: int | str) -> None:
     nodes = 0 if isinstance(key, str) else key + 1
     sc = replace(exp.scenario, timestep=float(exp.hull_model.model.opt.timestep))
     exp.mode_models[key] = evaluated_condition(sc, key, nodes, bem=exp.bem,
-                                               timestep_from_user=exp.scenario.timestep is not None)
+                                               timestep_from_user=exp.scenario.timestep is not None, measures=(key,))
     exp.warnings.extend(exp.mode_models[key].accuracy_warnings)
 
 

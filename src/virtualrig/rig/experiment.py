@@ -21,8 +21,10 @@ channels; identification may use only the latter.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import time
+from dataclasses import replace
 
 from virtualrig.constants import SURVEY_MODES, SURVEY_STOP_FACTOR
 from virtualrig.description.exciters import local_resonance_warnings
@@ -36,10 +38,10 @@ from virtualrig.model.condition_model import (
     per_mode_j_check,
     survey_key,
 )
-from virtualrig.model.modal import distinct_frequencies
-from virtualrig.model.timestep import default_sample_rate
+from virtualrig.model.modal import distinct_frequencies, mode_index
+from virtualrig.model.timestep import default_sample_rate, largest_accurate_timestep, series_step
 from virtualrig.physics.speed import speed_validity_warning
-from virtualrig.rig.dwell import run_dwell_and_decay, run_rigid_decay
+from virtualrig.rig.dwell import prepare_mode_model, run_dwell_and_decay, run_rigid_decay
 from virtualrig.rig.instruments import ANTI_ALIAS_FRACTION, SensorChain, channel_list
 from virtualrig.rig.observer import RunObserver
 from virtualrig.rig.records import Experiment
@@ -49,10 +51,18 @@ from virtualrig.units import froude_number
 LOG = logging.getLogger(__name__)
 
 
-def setup_experiment(scenario: Scenario) -> Experiment:
-    """Build the model of a scenario and its modal models, before any phase runs."""
+def setup_experiment(scenario: Scenario, _step: float | None = None) -> Experiment:
+    """Build the model of a scenario and its modal models, before any phase runs.
+
+    Where the water is evaluated per mode and the time step is the rule's, every measured mode's own model is
+    built here too, at the survey model's step (all phases share one sample clock): where that step is beyond
+    RK4's tolerances on the one mode an own model measures (its J differs from the survey model's, so its
+    frequency does), the whole experiment is set up again at the largest step of the rule's series that meets
+    every own mode's (``_step``, internal).
+    """
     bem = bem_added_mass(scenario)
-    main = evaluated_condition(scenario, survey_key(scenario), bem=bem)
+    main = evaluated_condition(scenario if _step is None else replace(scenario, timestep=_step), survey_key(scenario),
+                               bem=bem, timestep_from_user=scenario.timestep is not None)
     hull_model, modal = main.hull_model, main.modal
     exciters = [e.spec for e in hull_model.exciters]
     rate = scenario.instruments.sample_rate or default_sample_rate(modal, measured_modes(scenario, modal))
@@ -79,7 +89,31 @@ def setup_experiment(scenario: Scenario) -> Experiment:
     if main.iterations:
         LOG.debug(f"{scenario.name}: the water's coefficients took {main.iterations} model build(s) to their "
                   "frequency fixed point")
+    if _step is None and scenario.water is not None and scenario.water.per_mode and scenario.timestep is None:
+        step = _own_models_step(exp)
+        if step is not None:
+            LOG.info(f"{scenario.name}: the modes' own models need a step of at most {1e3 * step:.4g} ms; the "
+                     "experiment is set up again at it")
+            return setup_experiment(scenario, _step=step)
     return exp
+
+
+def _own_models_step(exp: Experiment) -> float | None:
+    """Build each measured mode's own model (kept in ``exp.mode_models``) and return the rule's series step that
+    meets RK4's tolerances on every own model's own mode, where it is below the survey model's; else None."""
+    scenario = exp.scenario
+    keys = ([exp.modal.kinds[n] for n in exp.modal.hull_modes if exp.modal.kinds[n] in ("heave", "pitch")]
+            if scenario.rigid else list(scenario.sequence.dwell_modes))
+    dt = float(exp.hull_model.model.opt.timestep)
+    needed = dt
+    for key in keys:
+        with contextlib.suppress(ModelError):  # a mode the model lacks is reported when its dwell starts
+            prepare_mode_model(exp, key)
+            own = exp.model_for(key)
+            n = mode_index(own.modal, key)
+            needed = min(needed, largest_accurate_timestep(float(own.modal.omega[n]),
+                                                           float(max(own.modal.zeta[n], 0.0))))
+    return None if needed >= dt * (1 - 1e-12) else series_step(needed)
 
 
 def run_experiment(scenario: Scenario, progress=None, observer: RunObserver | None = None) -> Experiment:
