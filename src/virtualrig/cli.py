@@ -137,7 +137,8 @@ def _parser() -> argparse.ArgumentParser:
                                    "frequency.")
     p.add_argument("scenario", help="scenario file or shipped name (medium = 'water', with a [condition.water] "
                                     "table)")
-    p.add_argument("--bem", action="store_true", help="also compute the BEM J-factors (needs the bem extra)")
+    p.add_argument("--bem", action="store_true", help="also compute the BEM J-factors where the scenario uses "
+                   "Townsin's (with the BEM's, the default in deep water, they are computed anyway)")
     p.add_argument("--out", type=Path, default=None, metavar="DIR", help="write water.json and water.png here")
 
     p = command("size-exciter", help="size an electrohydraulic exciter (eqs. 3-8 to 3-11)",
