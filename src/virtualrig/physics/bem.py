@@ -106,23 +106,54 @@ def sections_hull_mesh(hull: Hull, setup: WaterSetup, along: int = PANELS_ALONG,
     along, around
         Panels along the hull and around each half section.
     """
-    cpt = _capytaine()
-    stations = np.linspace(0.0, hull.length, along + 1)
-    rings = section_rings(hull, setup, stations, around)
-    per_ring = len(rings[0])
-    vertices = [[x, y, z] for x, ring in zip(stations, rings, strict=True) for y, z in ring]
-    faces = []
-    for i in range(along):
-        for j in range(per_ring - 1):
-            a = i * per_ring + j
-            faces.append([a, a + 1, a + 1 + per_ring, a + per_ring])
-    for i, aft in ((0, True), (along, False)):  # flat ends: a fan from the waterline centre
-        centre = len(vertices)
-        vertices.append([stations[i], 0.0, 0.0])
-        for j in range(per_ring - 1):
-            a = i * per_ring + j
-            faces.append([centre, a + 1, a, a] if aft else [centre, a, a + 1, a + 1])
-    return cpt.Mesh(np.array(vertices), np.array(faces), name=f"{hull.name} (strip-theory sections)")
+    return _as_mesh(HullPanels.of(hull, setup, along, around))
+
+
+@dataclass(frozen=True, eq=False)
+class HullPanels:
+    """A hull mesh as plain arrays (capytaine's ``Mesh`` checks its quality when built, about a second for the
+    finer mesh: a table read from the cache needs only these).
+
+    Parameters
+    ----------
+    vertices
+        Points (x, y, z), in m.
+    faces
+        Quadrilaterals as four vertex indices (a repeated index for a triangle).
+    name
+        The mesh's name.
+    """
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    name: str
+
+    @classmethod
+    def of(cls, hull: Hull, setup: WaterSetup, along: int, around: int) -> HullPanels:
+        """The sections' mesh (see :func:`sections_hull_mesh`)."""
+        stations = np.linspace(0.0, hull.length, along + 1)
+        rings = section_rings(hull, setup, stations, around)
+        per_ring = len(rings[0])
+        vertices = [[x, y, z] for x, ring in zip(stations, rings, strict=True) for y, z in ring]
+        faces = []
+        for i in range(along):
+            for j in range(per_ring - 1):
+                a = i * per_ring + j
+                faces.append([a, a + 1, a + 1 + per_ring, a + per_ring])
+        for i, aft in ((0, True), (along, False)):  # flat ends: a fan from the waterline centre
+            centre = len(vertices)
+            vertices.append([stations[i], 0.0, 0.0])
+            for j in range(per_ring - 1):
+                a = i * per_ring + j
+                faces.append([centre, a + 1, a, a] if aft else [centre, a, a + 1, a + 1])
+        return cls(np.array(vertices), np.array(faces), f"{hull.name} (strip-theory sections)")
+
+
+def _as_mesh(panels):
+    """A capytaine mesh of :class:`HullPanels` (a capytaine mesh passes through)."""
+    if not isinstance(panels, HullPanels):
+        return panels
+    return _capytaine().Mesh(panels.vertices, panels.faces, name=panels.name)
 
 
 def segment_dofs(mesh, edges: np.ndarray) -> dict[str, np.ndarray]:
@@ -209,10 +240,10 @@ def segment_added_mass(hull: Hull, setup: WaterSetup, edges: np.ndarray, along: 
         mesh = imported_mesh(setup.mesh, hull)
         matrix = _cached_solve(mesh, hull, setup, edges)
         return SegmentAddedMass(edges, matrix, strip, mesh.nb_faces)
-    coarse = sections_hull_mesh(hull, setup, along, around)
-    fine = sections_hull_mesh(hull, setup, along, 2 * around)
+    coarse = HullPanels.of(hull, setup, along, around)
+    fine = HullPanels.of(hull, setup, along, 2 * around)
     matrix = 2.0 * _cached_solve(fine, hull, setup, edges) - _cached_solve(coarse, hull, setup, edges)
-    return SegmentAddedMass(edges, matrix, strip, fine.nb_faces)
+    return SegmentAddedMass(edges, matrix, strip, len(fine.faces))
 
 
 CACHE_VERSION = 1
@@ -220,8 +251,9 @@ CACHE_VERSION = 1
 
 
 def _cached_solve(mesh, hull: Hull, setup: WaterSetup, edges: np.ndarray) -> np.ndarray:
-    """:func:`_solve`, kept on disk under :func:`virtualrig.paths.cache_dir` ("bem"), keyed on everything the
-    solution depends on: the mesh's vertices and faces, the segment edges, ρ, g, capytaine's version and
+    """:func:`_solve` of ``mesh`` (:class:`HullPanels` or a capytaine mesh, built only on a miss), kept on disk
+    under :func:`virtualrig.paths.cache_dir` ("bem"), keyed on everything the solution depends on: the mesh's
+    vertices and faces, the segment edges, ρ, g, capytaine's version and
     :data:`CACHE_VERSION`.  A table that cannot be read or written is recomputed (a cache is never a source of
     error); the table read back is the array that was solved, so results do not depend on the cache."""
     cpt = _capytaine()
@@ -235,7 +267,7 @@ def _cached_solve(mesh, hull: Hull, setup: WaterSetup, edges: np.ndarray) -> np.
         matrix = np.load(path, allow_pickle=False)
         if matrix.shape == (2 * (len(edges) - 1),) * 2 and np.all(np.isfinite(matrix)):
             return matrix
-    matrix = _solve(mesh, hull, setup, edges)
+    matrix = _solve(_as_mesh(mesh), hull, setup, edges)
     with contextlib.suppress(OSError):
         path.parent.mkdir(parents=True, exist_ok=True)
         partial = path.with_suffix(f".{os.getpid()}.tmp")
