@@ -112,6 +112,11 @@ class HullSections:
     area_coefficient: LineProperty | None = None
     offsets: tuple[SectionOffsets, ...] = ()
 
+    @property
+    def given(self) -> bool:
+        """True where the hull describes its sections at all (a table or offsets)."""
+        return bool(self.offsets) or self.draught is not None or self.area_coefficient is not None
+
     def scaled(self, length_factor: float) -> HullSections:
         """The same sections on a geometrically similar hull ``length_factor`` times as large."""
         lam = length_factor

@@ -372,9 +372,7 @@ def scenario_from_dict(data: dict, *, source: str, base_dir: Path) -> Scenario:
     if support_damping and medium != "air":
         raise r.err(f"is for the in-air test on springs; must be left out in {medium}", "condition.support_damping")
     water = _water(r, medium, Path(base_dir))
-    sections = hull.sections
-    if water is None and hull.added_mass.is_zero and (sections.offsets or sections.draught is not None
-                                                      or sections.area_coefficient is not None):
+    if water is None and hull.added_mass.is_zero and hull.sections.given:
         raise r.err(f"is needed: hull {hull.name!r} describes its sections and gives no added mass of its own, so "
                     "the water model must make it from them (without it the hull would be tested as in a vacuum)",
                     "condition.water")

@@ -59,8 +59,9 @@ def per_mode_j_check(scenario: Scenario, bem=None) -> list[dict]:
 
 def _bem_against_townsin(scenario: Scenario, bem, base_hull: Hull, water) -> list[dict]:
     out = []
+    j_bems = _bem_j_factors(scenario, bem, scenario.sequence.dwell_modes)
     for mode in scenario.sequence.dwell_modes:
-        j_bem = _bem_j_factor(scenario, bem, mode)
+        j_bem = j_bems[mode]
         j_townsin = townsin_j_for(base_hull, water, mode + 1)
         frequencies = []
         for j in (j_bem, j_townsin):
@@ -173,15 +174,19 @@ def bem_added_mass(scenario: Scenario):
     return segment_added_mass(hull, water, np.linspace(0.0, hull.length, scenario.segments + 1))
 
 
-def _bem_j_factor(scenario: Scenario, bem, key: int | str) -> float:
-    """Mode ``key``'s J on the BEM matrix, with its shape from the unreduced (J = 1) high-frequency model."""
+def _bem_j_factors(scenario: Scenario, bem, keys) -> dict:
+    """Each mode in ``keys``'s J on the BEM matrix, with its shape from the unreduced (J = 1) high-frequency model
+    (built once for all of them)."""
     water = replace(scenario.water, radiation=False)
     sc = replace(scenario, water=water)
     hull_model = build_condition(sc, *condition_hull(sc, None, 0))
     modal = modal_analysis(hull_model, mode_count(hull_model))
-    n = mode_index(modal, key)
-    return float(bem.j_factors(modal.centre_jac_w @ modal.shapes[:, [n]],
-                               modal.centre_jac_slope @ modal.shapes[:, [n]])[0])
+    out = {}
+    for key in keys:
+        n = mode_index(modal, key)
+        out[key] = float(bem.j_factors(modal.centre_jac_w @ modal.shapes[:, [n]],
+                                       modal.centre_jac_slope @ modal.shapes[:, [n]])[0])
+    return out
 
 
 def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = None, bem=None,
@@ -205,7 +210,7 @@ def evaluated_condition(scenario: Scenario, key: int | str, nodes: int | None = 
     iterations = 0
     j, source = None, "townsin"
     if bem is not None:
-        j, source = _bem_j_factor(scenario, bem, key), "bem"
+        j, source = _bem_j_factors(scenario, bem, [key])[key], "bem"
     if water is not None and water.radiation:
         def mode_omega(sc: Scenario, at: float | None) -> float:
             hull_model = build_condition(sc, *condition_hull(sc, at, nodes, j))
