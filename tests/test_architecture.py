@@ -22,7 +22,8 @@ ROOT = Path(__file__).resolve().parents[1] / "src" / "virtualrig"
 
 STAGES = ["base", "description", "physics", "condition", "model", "excitation", "rig", "identify", "output",
           "studies", "top"]
-BASE = {"errors", "constants", "units", "plausibility", "io", "paths", "spectral", "manifest", "version", "progress"}
+BASE = {"errors", "constants", "units", "plausibility", "io", "paths", "spectral", "manifest", "version", "progress",
+        "cores"}
 PURE = ("description", "physics", "identify")
 LONG_MODULE = 500
 

@@ -28,7 +28,16 @@ errors derive from :class:`virtualrig.errors.VirtualrigError`.
 
 from __future__ import annotations
 
-from virtualrig.version import VERSION as __version__
+import os as _os
+
+# The models' matrices are small (tens of DOF), so BLAS threads gain nothing, and OpenBLAS's idle threads spin
+# on the core that a survey's second rollout thread or a side process needs: one BLAS thread unless the user
+# chose otherwise.  Read when numpy loads, so it holds where virtualrig is imported first (the command line,
+# programme and campaign workers).  Measured on the 2-core machine: the default run 35 s with OpenBLAS's own
+# threads, 21 s with one.
+_os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+from virtualrig.version import VERSION as __version__  # noqa: E402
 
 _API = {"export", "identify_folder", "identify_test", "import_test", "load_hull", "load_run", "load_scenario",
         "load_test", "measured_dataset", "model_of", "run", "save_test"}

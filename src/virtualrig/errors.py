@@ -43,6 +43,10 @@ class SimulationError(VirtualrigError, RuntimeError):
     """A simulation diverged, raised MuJoCo warnings, or broke a physical limit."""
 
 
+class SideProcessError(VirtualrigError, RuntimeError):
+    """Work done in a side process (:mod:`virtualrig.cores`) failed; the message carries its error."""
+
+
 def unknown_key_message(key: str, allowed: list[str] | tuple[str, ...] | set[str]) -> str:
     """Phrase an unknown-key complaint with a close-match suggestion.
 

@@ -145,6 +145,13 @@ class HullModel:
         return self.segmented.hull
 
     @property
+    def is_linear(self) -> bool:
+        """Whether the model's equations of motion are linear but for the geometry of finite rotations: true
+        unless the cargo slides with friction (its elements' anchors are actuator states, ``model.na`` > 0).
+        Forward speed is linear (its callback's forces are linear in the state)."""
+        return self.model.na == 0 and self.cargo_friction is None
+
+    @property
     def n_segments(self) -> int:
         """Number of segments."""
         return self.segmented.n_segments

@@ -382,20 +382,33 @@ def truth_arrays(exp: Experiment) -> dict[str, np.ndarray]:
 
 
 def write_run(exp: Experiment, out_dir: str | Path) -> dict:
-    """Write results.json, timeseries.npz and truth.npz; returns the results document."""
+    """Write results.json, timeseries.npz and truth.npz and the exports (:func:`write_exports`); returns the
+    results document."""
+    doc = write_run_records(exp, out_dir)
+    write_exports(exp, doc, out_dir)
+    return doc
+
+
+def write_run_records(exp: Experiment, out_dir: str | Path) -> dict:
+    """Write what identification reads, results.json and timeseries.npz; returns the results document."""
     out = Path(out_dir)
     doc = results_dict(exp)
     validate_results(doc)
     write_bytes_atomic(out / "timeseries.npz", _npz_bytes(timeseries_arrays(exp)))
-    write_bytes_atomic(out / "truth.npz", _npz_bytes(truth_arrays(exp)))
     write_json_atomic(out / "results.json", doc)
-    # The measured test as a real test would have it, and the model as an analyst would: no truth in either.
+    return doc
+
+
+def write_exports(exp: Experiment, doc: dict, out_dir: str | Path) -> None:
+    """Write truth.npz, and the measured test as a real test would have it and the model as an analyst would
+    (``measured.nc``, ``frf.nc``, ``model.json``: no truth in any of them)."""
+    out = Path(out_dir)
+    write_bytes_atomic(out / "truth.npz", _npz_bytes(truth_arrays(exp)))
     measured = measured_data(exp, doc)
     write_measured(measured, out / MEASURED_FILE)
     write_frf(measured, out / FRF_FILE)  # the survey's FRFs and coherence, as exported
     write_model(doc["modal_model"], out / MODEL_FILE, source=f"virtualrig {doc['software']['virtualrig']} model of "
                                                              f"scenario {exp.scenario.name} ({exp.scenario.source})")
-    return doc
 
 
 def measured_data(exp: Experiment, doc: dict) -> RunData:

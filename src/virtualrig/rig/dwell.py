@@ -179,7 +179,7 @@ def starts_steady(exp: Experiment, bench: ModeModel, mode: int) -> bool:
     elements' anchors are actuator states: ``model.na`` > 0) is not linear; asked to start steady, it starts from
     rest with a warning."""
     asked = exp.scenario.sequence.dwell_start
-    linear = bench.hull_model.model.na == 0 and bench.hull_model.cargo_friction is None
+    linear = bench.hull_model.is_linear
     if asked == "steady_state" and not linear:
         exp.warnings.append(f"mode {mode}: the dwell starts from rest although sequence.dwell.start asks for the "
                             "steady state: the model is not linear (cargo friction), so no linear steady state "

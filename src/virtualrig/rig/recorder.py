@@ -47,10 +47,11 @@ class PhaseRecorder:
         self.exp.observer.phase_begins(self.exp, start)
 
     def run(self, control, nstep: int, start, chain: SensorChain, progress=None, cadence_offset: int = 0, *,
-            phase: str, t0: float = 0.0):
+            phase: str, t0: float = 0.0, pieces=()):
         """Step the bench's model for phase ``phase`` (whose time origin is ``t0``, s); the truth is recorded
         every ``chain.q`` steps on one cadence through the phase (and, with ``cadence_offset``, continuing a
-        previous phase's: a decay goes on from its dwell)."""
+        previous phase's: a decay goes on from its dwell); ``pieces`` as for
+        :func:`virtualrig.rig.simulate.run`."""
         hm = self.bench.hull_model
         observer = self.exp.observer
 
@@ -59,7 +60,7 @@ class PhaseRecorder:
 
         traj, final = run(hm, control, nstep, start=start, record_every=chain.q,
                           record_offset=cadence_offset + chain.count, sensor_sink=chain, progress=progress,
-                          state_sink=None if observer is NO_OBSERVER else streamed)
+                          state_sink=None if observer is NO_OBSERVER else streamed, pieces=pieces)
         return traj, final
 
     def truth(self, traj: Trajectory, t0: float) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:

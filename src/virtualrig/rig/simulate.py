@@ -17,7 +17,7 @@ from mujoco import rollout
 from virtualrig.errors import SimulationError
 from virtualrig.excitation.plan import ForcePlan
 from virtualrig.model.mjcf import HullModel, InstalledExciter
-from virtualrig.model.modal import Linearisation, control_influence
+from virtualrig.model.modal import Linearisation, control_influence, generalised_force, rest_data
 
 CHUNK_STEPS = 20000
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -127,7 +127,8 @@ def initial_state(hull_model: HullModel, qpos: np.ndarray | None = None, qvel: n
 
 
 def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None = None, record_every: int = 1,
-        record_offset: int = 0, progress=None, sensor_sink=None, state_sink=None) -> tuple[Trajectory, np.ndarray]:
+        record_offset: int = 0, progress=None, sensor_sink=None, state_sink=None,
+        pieces: list[tuple[int, np.ndarray]] = ()) -> tuple[Trajectory, np.ndarray]:
     """Step the model open-loop.
 
     Parameters
@@ -154,6 +155,12 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
     state_sink
         Optional callable ``state_sink(times, qpos)`` that receives each chunk's kept records as soon as the chunk
         is simulated (a live view of the run).
+    pieces
+        Later pieces of the run, ``(step, state)`` with ascending steps in (0, nstep): each piece starts at its
+        step from the given full-physics state (:func:`linear_states`) and runs to the next one's, all pieces
+        side by side on threads of their own (one ``mujoco.rollout`` call steps them together).  The sinks
+        receive every piece in order of time: the first as it runs, the others when it ends.  The records are
+        the same for any number of cores; they differ from an unsplit run's by the piece states' error.
 
     Returns
     -------
@@ -161,50 +168,106 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
         The records and the final full-physics state.
     """
     model = hull_model.model
-    data = mujoco.MjData(model)
-    state = initial_state(hull_model) if start is None else np.array(start, dtype=float)
+    first = initial_state(hull_model) if start is None else np.array(start, dtype=float)
+    starts = [0] + [int(step) for step, _ in pieces]
+    if any(b <= a for a, b in zip(starts, [*starts[1:], nstep], strict=True)):
+        raise ValueError(f"pieces: steps must ascend within (0, {nstep}), got {starts[1:]}")
+    lengths = np.diff([*starts, nstep])
+    states = [first] + [np.array(state, dtype=float) for _, state in pieces]
+    datas = [mujoco.MjData(model) for _ in states]
+    t0 = first[0]
     qs, vs = _state_slices(model)
-    times, qpos, qvel, ctrls = [], [], [], []
+    records = [([], [], [], []) for _ in states]  # times, qpos, qvel, controls at each kept state
+    later_chunks: list[list[tuple]] = [[] for _ in states]  # the sinks' arguments of pieces after the first
     done = 0
-    t0 = state[0]
-    while done < nstep:
-        n = min(CHUNK_STEPS, nstep - done)
-        # Two steps either side: a command is a function of time, so before a run's first step it gives what came
-        # before (the same dwell's previous chunk; zero before a command's start).
-        around = np.asarray(control(np.arange(done - 2, done + n + 2)), dtype=float).reshape(n + 4, model.nu)
-        ctrl = around[2:-2]
-        ctrl_at_reading = staircase_reading(around[:-1])  # at each step's start, where the sensors read
-        ctrl_at_state = staircase_reading(around[1:])  # at each step's end, the recorded states
-        with hull_model.callbacks_installed():
-            out, sensors = rollout.rollout(model, data, state[None, :], ctrl[None, :, :], nstep=n)
-        out = out[0]
-        if sensor_sink is not None:
-            sensor_sink(np.concatenate(([state[0]], out[:-1, 0])), sensors[0], ctrl, ctrl_at_reading)
-        if not np.all(np.isfinite(out[-1])) or not np.all(np.isfinite(out[:, qs])):
-            bad = int(np.argmax(~np.all(np.isfinite(out), axis=1)))
-            when = t0 + (done + bad + 1) * model.opt.timestep
-            raise SimulationError(f"the simulation diverged (NaN) at t = {when:.4g} s; "
-                                  f"the time step {model.opt.timestep:g} s may be too coarse for the model's "
-                                  "highest mode")
-        taken = record_offset + done
-        keep = slice(record_every - 1 - (taken % record_every) if taken % record_every else record_every - 1, n,
-                     record_every)
-        times.append(out[keep, 0])
-        qpos.append(out[keep, qs])
-        qvel.append(out[keep, vs])
-        ctrls.append(ctrl_at_state[keep])
-        if state_sink is not None and len(times[-1]):
-            state_sink(times[-1], qpos[-1])
-        state = out[-1].copy()
-        done += n
+    while done < lengths.max():
+        steps = np.minimum(CHUNK_STEPS, lengths - done)
+        for n in np.unique(steps[steps > 0]):
+            group = [j for j in range(len(states)) if steps[j] == n]
+            arounds = [np.asarray(control(np.arange(starts[j] + done - 2, starts[j] + done + n + 2)), dtype=float
+                                  ).reshape(n + 4, model.nu) for j in group]
+            with hull_model.callbacks_installed():
+                outs, sensors = rollout.rollout(model, [datas[j] for j in group], np.stack([states[j] for j in group]),
+                                                np.stack([a[2:-2] for a in arounds]), nstep=int(n))
+            for j, around, out, sensed in zip(group, arounds, outs, sensors, strict=True):
+                # Two steps either side: a command is a function of time, so before a run's first step it gives
+                # what came before (the same dwell's previous chunk; zero before a command's start).
+                ctrl = around[2:-2]
+                if not np.all(np.isfinite(out[-1])) or not np.all(np.isfinite(out[:, qs])):
+                    bad = int(np.argmax(~np.all(np.isfinite(out), axis=1)))
+                    when = t0 + (starts[j] + done + bad + 1) * model.opt.timestep
+                    raise SimulationError(f"the simulation diverged (NaN) at t = {when:.4g} s; the time step "
+                                          f"{model.opt.timestep:g} s may be too coarse for the model's highest mode")
+                taken = record_offset + starts[j] + done
+                keep = slice(record_every - 1 - (taken % record_every) if taken % record_every else record_every - 1,
+                             n, record_every)
+                kept = (out[keep, 0], out[keep, qs], out[keep, vs], staircase_reading(around[1:])[keep])
+                for store, part in zip(records[j], kept, strict=True):
+                    store.append(part)
+                sinks = (np.concatenate(([states[j][0]], out[:-1, 0])), sensed, ctrl,
+                         staircase_reading(around[:-1]))  # at each step's start, where the sensors read
+                if j == 0:
+                    _to_sinks(sensor_sink, state_sink, sinks, kept)
+                else:
+                    later_chunks[j].append((sinks, kept))
+                states[j] = out[-1].copy()
+        done += int(steps.max())
         if progress is not None:
-            progress(done, nstep)
-    warnings = [w.number for w in data.warning]
+            progress(int(np.minimum(lengths, done).sum()), nstep)
+    for chunks in later_chunks[1:]:
+        for sinks, kept in chunks:
+            _to_sinks(sensor_sink, state_sink, sinks, kept)
+    warnings = [sum(w.number for w in counts) for counts in zip(*(d.warning for d in datas), strict=True)]
     if any(warnings):
         raise SimulationError(f"MuJoCo raised warnings during the run (counts {warnings}): the model is unstable "
                               "or badly conditioned")
-    return Trajectory(np.concatenate(times), np.concatenate(qpos), np.concatenate(qvel),
-                      np.concatenate(ctrls)), state
+    joined = [np.concatenate([part for piece in records for part in piece[k]]) for k in range(4)]
+    return Trajectory(*joined), states[-1]
+
+
+def _to_sinks(sensor_sink, state_sink, sinks: tuple, kept: tuple) -> None:
+    if sensor_sink is not None:
+        sensor_sink(*sinks)
+    if state_sink is not None and len(kept[0]):
+        state_sink(kept[0], kept[1])
+
+
+def linear_states(hull_model: HullModel, lin: Linearisation, control, steps: list[int]) -> list[np.ndarray]:
+    """Full-physics states at ``steps`` (ascending) of a run of ``control`` from rest, stepped on the linear
+    model: the discrete map that MuJoCo's RK4 applies to a linear system whose control is held over each step,
+    x ← R(hA) x + h S(hA) B u with R(z) = 1 + z + z²/2 + z³/6 + z⁴/24 and S(z) = 1 + z/2 + z²/6 + z³/24, A and B
+    the first-order form of ``lin`` and the controls' generalised forces.  Exact for a linear model but for
+    rounding; for the full physics it is off by what the linearisation leaves out (on the default run's survey,
+    sensor readings spliced at its middle differ from an unsplit run's by 1e-5 of each channel's largest)."""
+    model = hull_model.model
+    nv = model.nv
+    minv = np.linalg.inv(lin.mass)
+    a = np.block([[np.zeros((nv, nv)), np.eye(nv)],
+                  [-minv @ lin.full_stiffness, -minv @ lin.full_damping]]) * model.opt.timestep
+    eye = np.eye(2 * nv)
+    a2 = a @ a
+    a3 = a2 @ a
+    advance = eye + a + a2 / 2 + a3 / 6 + a3 @ a / 24
+    # The rest state's own residual force (what holds it off equilibrium by the rounding of its set-up: 1.5e-5 N
+    # on the bulker in air, whose drift an unsplit run carries) rides with the controls' as a constant input.
+    forces = np.column_stack([control_influence(hull_model), generalised_force(model, rest_data(hull_model))])
+    forcing = model.opt.timestep * (eye + a / 2 + a2 / 6 + a3 / 24) @ np.vstack(
+        [np.zeros((nv, model.nu + 1)), minv @ forces])
+    x = np.zeros(2 * nv)
+    result, taken = [], 0
+    for step in steps:
+        inputs = np.column_stack([np.asarray(control(np.arange(taken, step)), dtype=float).reshape(step - taken, model.nu),
+                                  np.ones(step - taken)])
+        pushes = inputs @ forcing.T
+        for push in pushes:
+            x = advance @ x + push
+        taken = step
+        qpos = model.qpos0.copy()
+        mujoco.mj_integratePos(model, qpos, x[:nv].copy(), 1.0)
+        state = initial_state(hull_model, qpos=qpos, qvel=x[nv:])
+        state[0] = step * model.opt.timestep
+        result.append(state)
+    return result
 
 
 def ramp(t: np.ndarray, rise: float) -> np.ndarray:

@@ -16,6 +16,7 @@ from virtualrig.rig.recorder import PhaseRecorder, make_phase
 from virtualrig.rig.records import Experiment, Phase, SurveyFacts
 from virtualrig.rig.simulate import (
     initial_state,
+    linear_states,
     ramp,
     sine_coefficients,
 )
@@ -23,6 +24,14 @@ from virtualrig.spectral import h1_estimate, mac, mobility_from_accelerance, ope
 
 UNMATCHED = 0.05
 """A survey peak further than this (relative) from every model frequency is reported as unmatched."""
+
+
+SURVEY_PIECES = 2
+"""A linear model's survey runs as this many pieces side by side (on threads of their own), each but the first
+started from the linear model's state at its start (:func:`virtualrig.rig.simulate.linear_states`); a fixed
+number, so that the records are the same on any machine.  On the 2-core machine the survey's stepping takes 0.51
+of one piece's wall time; its records differ from one piece's by 1e-5 of each channel's largest (the geometry
+and exciter terms the linear model leaves out)."""
 
 
 EXPONENTIAL_WINDOW_END = 0.05
@@ -135,8 +144,12 @@ def run_survey(exp: Experiment, progress=None) -> Phase:
     recorder = PhaseRecorder(exp, exp.main)
     recorder.begin(PhaseStart("survey", "survey", f"survey: swept sine {f_start:.4g} to {f_stop:.4g} Hz",
                               duration + tail, command.expected_peak(hm, modal), modal))
-    traj, _ = recorder.run(lambda s: command.controls(hm, (s + 0.5) * dt), nstep, initial_state(hm), chain, progress,
-                           phase="survey")
+    def control(steps):
+        return command.controls(hm, (steps + 0.5) * dt)
+
+    splits = [round(k * nstep / SURVEY_PIECES) for k in range(1, SURVEY_PIECES)] if hm.is_linear else []
+    pieces = list(zip(splits, linear_states(hm, exp.main.modal_driven.linear, control, splits), strict=True))
+    traj, _ = recorder.run(control, nstep, initial_state(hm), chain, progress, phase="survey", pieces=pieces)
     events = chain.limit_events()
     # Exponential window, exact for a linear system: it moves every pole left by σ (adds ζ = σ/ω), so that
     # lightly damped modes stop ringing before the record ends.  Identification subtracts it again.

@@ -30,6 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
+from virtualrig.cores import Beside
 from virtualrig.description.scenario import scenario_from_dict
 from virtualrig.errors import InputError, VirtualrigError
 from virtualrig.identify.pipeline import identify_and_write
@@ -38,7 +39,7 @@ from virtualrig.manifest import MJCF_FOLDER, begin_run_folder, read_manifest, ru
 from virtualrig.model.mjcf_export import write_model_files
 from virtualrig.output.figures import write_figures
 from virtualrig.output.program_figures import components_figure, damping_frequency_figure
-from virtualrig.output.results import write_run
+from virtualrig.output.results import write_exports, write_run_records
 from virtualrig.progress import PhaseProgress
 from virtualrig.rig.experiment import run_sequence, setup_experiment
 from virtualrig.rig.records import Experiment
@@ -114,13 +115,18 @@ def write_and_identify(exp: Experiment, out: Path, *, identify: bool = True, sav
     run's live :class:`virtualrig.output.recording.Recording`, if any) gets the identification and is closed."""
     scenario = exp.scenario
     begin_run_folder(out)  # the folder is visibly incomplete (no manifest) until the end
-    doc = write_run(exp, out)
-    write_figures(exp, out)
-    if save_mjcf:
-        write_run_models(exp, out / MJCF_FOLDER)
+    doc = write_run_records(exp, out)
+
+    def side_work():
+        write_exports(exp, doc, out)
+        write_figures(exp, out)
+        if save_mjcf:
+            write_run_models(exp, out / MJCF_FOLDER)
+
     ident, traces = None, []
-    if identify:
-        ident, traces = identify_and_write(out)
+    with Beside(side_work):  # on a second core while identification runs here
+        if identify:
+            ident, traces = identify_and_write(out)
     if recording is not None:
         recording.finish(exp, ident, out / "figures", decays=traces)
     write_manifest(out, scenario)

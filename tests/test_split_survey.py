@@ -1,0 +1,92 @@
+"""The survey in pieces side by side (issue 13): the linear model's RK4 map against MuJoCo's RK4, and a survey
+run in two pieces against the same survey in one, on a non-uniform, fore-aft asymmetric hull in water and on
+the 1/100 CORT in water at forward speed (whose compiled callback then runs on two threads)."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import mujoco
+import numpy as np
+import pytest
+from mujoco import rollout
+
+from scenario_files import DELETE, shipped_scenario_document
+from virtualrig.description.scenario import scenario_from_dict
+from virtualrig.paths import scenarios_dir
+
+
+def test_the_linear_states_are_mujocos_rk4_on_a_linear_model():
+    """Two masses on springs and dampers (coupled, one driven by a motor), stepped by MuJoCo's RK4 under a
+    control that changes every step: :func:`linear_states` gives the same states to rounding (1e-10 of the
+    largest), at several steps of one call."""
+    from virtualrig.model.modal import linearise
+    from virtualrig.rig.simulate import initial_state, linear_states
+
+    xml = ('<mujoco><option integrator="RK4" timestep="0.01" gravity="0 0 0"/><worldbody>'
+           '<body><joint name="a" type="slide" stiffness="40" damping="0.3"/><geom size=".1" mass="1.3"/>'
+           '<body><joint name="b" type="slide" stiffness="90" damping="0.7"/><geom size=".1" mass="0.6"/>'
+           '</body></body></worldbody><actuator><motor joint="b" gear="2"/></actuator></mujoco>')
+    model = mujoco.MjModel.from_xml_string(xml)
+    article = SimpleNamespace(model=model)
+    rng = np.random.default_rng(3)
+    controls = rng.normal(size=(600, 1))
+
+    def control(steps):
+        return controls[steps]
+
+    states = linear_states(article, linearise(article), control, [150, 401, 600])
+    out, _ = rollout.rollout(model, mujoco.MjData(model), initial_state(article)[None], controls[None], nstep=600)
+    for step, state in zip([150, 401, 600], states, strict=True):
+        expected = out[0, step - 1]
+        scale = np.max(np.abs(out[0, :, 1:]))
+        np.testing.assert_allclose(state, expected, atol=1e-10 * scale)
+
+
+def _survey(doc: dict, pieces: int, monkeypatch):
+    from virtualrig.rig import survey
+    from virtualrig.rig.experiment import setup_experiment
+
+    monkeypatch.setattr(survey, "SURVEY_PIECES", pieces)
+    exp = setup_experiment(scenario_from_dict(doc, source="split.toml", base_dir=scenarios_dir()))
+    return exp, survey.run_survey(exp)
+
+
+QUIET = {"instruments": {"snr_db": DELETE}}
+CASES = {
+    "bulker in water": shipped_scenario_document("cort-full-scale", QUIET | {
+        "hull": {"file": "hulls/illustrative-bulker.toml", "segments": 10},
+        "condition": {"water": {"j_factor": "townsin"}}, "sequence": {"survey": {"duration": "60 s"}}}),
+    "1/100 CORT in water at Fn 0.15": shipped_scenario_document("cort-model-water", QUIET | {
+        "hull": {"segments": 10}, "condition": {"froude_number": 0.15, "water": {"per_mode": False,
+                                                                                  "j_factor": "townsin"}},
+        "sequence": {"survey": {"duration": "12 s"}}}),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", list(CASES))
+def test_a_survey_in_two_pieces_measures_what_one_piece_measures(case, monkeypatch):
+    """Every accelerometer (what the survey analyses) of the two-piece survey within 1e-5 of that channel's
+    largest reading of the one-piece survey, every channel within 1e-3 (measured: below 1e-6 but the idle
+    exciters' strokes, 2e-4 of their micrometres; the splice error is what the linear model leaves out: finite
+    rotations, the moving masses' geometry, its matrices' differencing), the true modal coordinates within 1e-5
+    of the largest, the survey's peaks within 1e-6 (relative) and its operating shapes with MAC above 0.99999."""
+    from virtualrig.spectral import mac
+
+    one, whole = _survey(CASES[case], 1, monkeypatch)
+    two, split = _survey(CASES[case], 2, monkeypatch)
+    assert split.values.shape == whole.values.shape
+    np.testing.assert_allclose(split.times, whole.times, rtol=0, atol=1e-9)  # MuJoCo sums its steps
+    scale = np.max(np.abs(whole.values), axis=0)
+    read = scale > 0
+    worst = np.max(np.abs(split.values - whole.values)[:, read], axis=0) / scale[read]
+    assert np.max(worst) < 1e-3, worst
+    acc = [i for i, c in enumerate(one.channels) if c.kind == "acc"]
+    assert np.max(np.abs(split.values - whole.values)[:, acc] / scale[acc]) < 1e-5
+    np.testing.assert_allclose(split.truth_times, whole.truth_times, rtol=0, atol=1e-9)
+    eta_scale = np.max(np.abs(whole.modal_coordinates))
+    assert np.max(np.abs(split.modal_coordinates - whole.modal_coordinates)) < 1e-5 * eta_scale
+    np.testing.assert_allclose(two.survey["peaks"], one.survey["peaks"], rtol=1e-6)
+    for a, b in zip(two.survey["shapes"], one.survey["shapes"], strict=True):
+        assert mac(a, b) > 0.99999
