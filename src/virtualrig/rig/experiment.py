@@ -22,8 +22,10 @@ channels; identification may use only the latter.
 from __future__ import annotations
 
 import contextlib
+import copy
 import logging
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import replace
 
 from virtualrig.constants import SURVEY_MODES, SURVEY_STOP_FACTOR
@@ -43,7 +45,7 @@ from virtualrig.model.timestep import default_sample_rate, largest_accurate_time
 from virtualrig.physics.speed import speed_validity_warning
 from virtualrig.rig.dwell import prepare_mode_model, run_dwell_and_decay, run_rigid_decay
 from virtualrig.rig.instruments import ANTI_ALIAS_FRACTION, SensorChain, channel_list
-from virtualrig.rig.observer import RunObserver
+from virtualrig.rig.observer import NO_OBSERVER, RunObserver
 from virtualrig.rig.records import Experiment
 from virtualrig.rig.survey import run_survey
 from virtualrig.units import froude_number
@@ -116,6 +118,33 @@ def _own_models_step(exp: Experiment) -> float | None:
     return None if needed >= dt * (1 - 1e-12) else series_step(needed)
 
 
+DWELL_THREADS = 2
+"""Dwells (each with its stop and decay) run this many at a time where :func:`side_by_side` allows, each on its
+own copy of its model (mujoco.rollout releases the GIL; the records are bit for bit those of one after the
+other: the noise of each phase is seeded by its place in the sequence, not by when it runs).  On the 2-core
+machine the default run's five dwells took 0.55 of their one-after-the-other wall time."""
+
+
+def side_by_side(exp: Experiment, modes: list[int]) -> bool:
+    """Whether the dwells of ``modes`` may run side by side: nobody watches the run live (a recording takes its
+    phases in order) and no model of theirs has a compiled callback (MuJoCo's callbacks are global: forward
+    speed and cargo friction, each model's own coefficients, run one model at a time)."""
+    benches = [exp.model_for(mode).hull_model for mode in modes]
+    return exp.observer is NO_OBSERVER and all(b.speed_forces is None and b.cargo_friction is None for b in benches)
+
+
+def _private_view(exp: Experiment, mode: int) -> Experiment:
+    """A view of ``exp`` for one dwell beside others: its own lists of phases and warnings, its own plans, and
+    its own copy of the model the mode is measured on (a dwell switches the moving masses' servos in the
+    model)."""
+    bench = exp.model_for(mode)
+    hull_model = replace(bench.hull_model, model=copy.copy(bench.hull_model.model))
+    own = replace(bench, hull_model=hull_model)
+    if mode in exp.mode_models:
+        return replace(exp, phases=list(exp.phases), warnings=[], plans={}, mode_models={**exp.mode_models, mode: own})
+    return replace(exp, main=own, phases=list(exp.phases), warnings=[], plans={})
+
+
 def run_experiment(scenario: Scenario, progress=None, observer: RunObserver | None = None) -> Experiment:
     """Run the whole sequence of a scenario: survey, then dwell and decay on each mode.
 
@@ -162,15 +191,33 @@ def run_sequence(exp: Experiment, progress=None, observer: RunObserver | None = 
             run_rigid_decay(exp, int(n), index, reporter(exp.modal.label(n)))
             timed(f"{exp.modal.label(n)} decay", phase_started)
         return exp
-    for index, mode in enumerate(scenario.sequence.dwell_modes):
+    modes = list(scenario.sequence.dwell_modes)
+    for mode in modes:
         try:
             exp.modal_driven.flexible_index(mode)
         except ModelError as exc:
             raise SimulationError(f"{scenario.source}: dwell mode {mode} is not in the model: {exc}") from None
+
+    def dwell_and_decay(view: Experiment, index: int, mode: int) -> Experiment:
         phase_started = time.perf_counter()
-        LOG.info(f"mode {mode} ({exp.modal_driven.label(exp.modal_driven.flexible_index(mode))}): dwell, stop and "
+        LOG.info(f"mode {mode} ({view.modal_driven.label(view.modal_driven.flexible_index(mode))}): dwell, stop and "
                  "free decay")
-        run_dwell_and_decay(exp, mode, index, reporter(f"mode {mode}"))
+        run_dwell_and_decay(view, mode, index, reporter(f"mode {mode}"))
         timed(f"mode {mode} dwell and decay", phase_started)
+        return view
+
+    if len(modes) > 1 and side_by_side(exp, modes):
+        for mode in modes:  # every own model built here, before the threads (a no-op where the set-up built them)
+            prepare_mode_model(exp, mode)
+        with ThreadPoolExecutor(DWELL_THREADS) as pool:
+            views = list(pool.map(lambda job: dwell_and_decay(_private_view(exp, job[1]), *job), enumerate(modes)))
+        before = len(exp.phases)
+        for view in views:  # in the sequence's order, as one after the other would have left them
+            exp.phases += view.phases[before:]
+            exp.warnings += view.warnings
+            exp.plans.update(view.plans)
+    else:
+        for index, mode in enumerate(modes):
+            dwell_and_decay(exp, index, mode)
     exp.water_j_check = per_mode_j_check(scenario, exp.bem)
     return exp

@@ -71,7 +71,7 @@ class SweepCommand:
         phase = 2 * np.pi * self.f_start * np.expm1(k * t) / k
         omega = 2 * np.pi * self.f_start * np.exp(k * t)
         e = hull_model.exciters[self.exciter]
-        a, b = np.vectorize(lambda w: sine_coefficients(e, 1.0, w))(omega)
+        a, b = sine_coefficients(e, 1.0, omega)
         ctrl[:, e.actuator] = (self.taper(times) * self.force_amplitude(hull_model, omega)
                                * (a * np.sin(phase) + b * np.cos(phase)))
         return ctrl

@@ -1,6 +1,7 @@
-"""The survey in pieces side by side (issue 13): the linear model's RK4 map against MuJoCo's RK4, and a survey
-run in two pieces against the same survey in one, on a non-uniform, fore-aft asymmetric hull in water and on
-the 1/100 CORT in water at forward speed (whose compiled callback then runs on two threads)."""
+"""Phases side by side (issue 13).  The survey in pieces: the linear model's RK4 map against MuJoCo's RK4, and a
+survey run in two pieces against the same survey in one, on a non-uniform, fore-aft asymmetric hull in water
+and on the 1/100 CORT in water at forward speed (whose compiled callback then runs on two threads).  Dwells on
+threads: bit for bit what one after the other records."""
 
 from __future__ import annotations
 
@@ -90,3 +91,30 @@ def test_a_survey_in_two_pieces_measures_what_one_piece_measures(case, monkeypat
     np.testing.assert_allclose(two.survey["peaks"], one.survey["peaks"], rtol=1e-6)
     for a, b in zip(two.survey["shapes"], one.survey["shapes"], strict=True):
         assert mac(a, b) > 0.99999
+
+
+DWELLS = shipped_scenario_document("cort-model-air", {
+    "hull": {"segments": 10}, "sequence": {"survey": {"duration": "8 s"}, "dwell": {"modes": [1, 2, 3]},
+                                           "decay": {"cycles": 10}}})
+
+
+@pytest.mark.slow
+def test_dwells_side_by_side_record_bit_for_bit_what_one_after_the_other_records(monkeypatch):
+    """Three dwells with their stops and decays on two threads, each on its own copy of the model, against the
+    same three one after the other: every phase's channels, noise and truth identical to the bit, the warnings
+    and plans in the same order."""
+    from virtualrig.rig import experiment
+
+    runs = {}
+    for together in (True, False):
+        monkeypatch.setattr(experiment, "side_by_side", lambda exp, modes, together=together: together)
+        runs[together] = experiment.run_experiment(scenario_from_dict(DWELLS, source="dwells.toml",
+                                                                      base_dir=scenarios_dir()))
+    apart, together = runs[False], runs[True]
+    assert [p.name for p in together.phases] == [p.name for p in apart.phases]
+    for a, b in zip(together.phases, apart.phases, strict=True):
+        for field in ("times", "values", "noise_rms", "truth_times", "modal_coordinates"):
+            np.testing.assert_array_equal(getattr(a, field), getattr(b, field), err_msg=f"{a.name}.{field}")
+        assert a.info == b.info
+    assert together.warnings == apart.warnings
+    assert list(together.plans) == list(apart.plans) == [1, 2, 3]
