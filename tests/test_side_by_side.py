@@ -5,6 +5,7 @@ threads: bit for bit what one after the other records."""
 
 from __future__ import annotations
 
+import json
 from types import SimpleNamespace
 
 import mujoco
@@ -118,3 +119,39 @@ def test_dwells_side_by_side_record_bit_for_bit_what_one_after_the_other_records
         assert a.info == b.info
     assert together.warnings == apart.warnings
     assert list(together.plans) == list(apart.plans) == [1, 2, 3]
+
+
+@pytest.mark.slow
+def test_the_default_runs_truth_and_identified_damping_move_less_than_issue_13s_tolerances(tmp_path, monkeypatch):
+    """The default run with its survey in one piece and in two: the truth the same (the dwells' true purity, at
+    the survey's frequency, within 1e-6), every method's ζ of every mode as measured within 0.1 % (relative) and
+    every identified frequency within 0.01 %.  Measured: every method's estimate before any correction within
+    1.3e-6.  Half power and the pole fit report their ζ less the survey bootstrap's bias, whose noise draws are
+    seeded by the record's bytes (:mod:`virtualrig.identify.survey_bootstrap`): any change to the record redraws
+    them, so the corrected values move by the bootstrap's own Monte Carlo noise (here up to 1.6e-3 of ζ on the
+    6-node mode, 0.7 of the replicates' spread): held within twice that spread."""
+    from virtualrig import api
+    from virtualrig.rig import survey
+
+    results = {}
+    for pieces in (1, 2):
+        monkeypatch.setattr(survey, "SURVEY_PIECES", pieces)
+        api.run("cort-model-air", tmp_path / f"pieces_{pieces}")
+        results[pieces] = json.loads((tmp_path / f"pieces_{pieces}" / "results.json").read_text())
+    one, two = results[1], results[2]
+    assert two["ground_truth"]["modes"] == one["ground_truth"]["modes"]  # the model's own: the same
+    for a, b in zip(one["ground_truth"]["dwell"], two["ground_truth"]["dwell"], strict=True):
+        assert b["purity"] == pytest.approx(a["purity"], rel=1e-6)  # the dwell's frequency is the survey's
+    for mode_one, mode_two in zip(one["identification"]["modes"], two["identification"]["modes"], strict=True):
+        for a, b in zip(mode_one["methods"], mode_two["methods"], strict=True):
+            assert b["method"] == a["method"]
+            where = (mode_one["mode"], a["method"])
+            if "bootstrap_bias" in a:
+                assert b["uncorrected_zeta"] == pytest.approx(a["uncorrected_zeta"], rel=1e-3), where
+                assert abs(b["zeta"] - a["zeta"]) <= 2 * a["bootstrap_sd"], where
+            else:
+                assert b["zeta"] == pytest.approx(a["zeta"], rel=1e-3), where
+            if a.get("frequency_hz") is not None:
+                assert b["frequency_hz"] == pytest.approx(a["frequency_hz"], rel=1e-4)
+    for a, b in zip(one["survey"]["modes"], two["survey"]["modes"], strict=True):
+        assert b["frequency_hz"] == pytest.approx(a["frequency_hz"], rel=1e-4)

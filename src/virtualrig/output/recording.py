@@ -186,6 +186,8 @@ class Recording(RunObserver):
         The recording id (default :func:`recording_id`).
     """
 
+    in_order = True  # a viewer shows one phase after the other
+
     def __init__(self, path: str | Path, scenario, *, spawn: bool = False, connect: str | None = None,
                  recording: str | None = None):
         self.path = Path(path)

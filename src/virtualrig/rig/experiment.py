@@ -45,7 +45,7 @@ from virtualrig.model.timestep import default_sample_rate, largest_accurate_time
 from virtualrig.physics.speed import speed_validity_warning
 from virtualrig.rig.dwell import prepare_mode_model, run_dwell_and_decay, run_rigid_decay
 from virtualrig.rig.instruments import ANTI_ALIAS_FRACTION, SensorChain, channel_list
-from virtualrig.rig.observer import NO_OBSERVER, RunObserver
+from virtualrig.rig.observer import RunObserver
 from virtualrig.rig.records import Experiment
 from virtualrig.rig.survey import run_survey
 from virtualrig.units import froude_number
@@ -126,11 +126,12 @@ machine the default run's five dwells took 0.55 of their one-after-the-other wal
 
 
 def side_by_side(exp: Experiment, modes: list[int]) -> bool:
-    """Whether the dwells of ``modes`` may run side by side: nobody watches the run live (a recording takes its
-    phases in order) and no model of theirs has a compiled callback (MuJoCo's callbacks are global: forward
-    speed and cargo friction, each model's own coefficients, run one model at a time)."""
+    """Whether the dwells of ``modes`` may run side by side: the run's observer does not need its phases in
+    order (:attr:`virtualrig.rig.observer.RunObserver.in_order`: a live recording does) and no model of theirs
+    has a compiled callback (MuJoCo's callbacks are global: forward speed and cargo friction, each model's own
+    coefficients, run one model at a time)."""
     benches = [exp.model_for(mode).hull_model for mode in modes]
-    return exp.observer is NO_OBSERVER and all(b.speed_forces is None and b.cargo_friction is None for b in benches)
+    return not exp.observer.in_order and all(b.speed_forces is None and b.cargo_friction is None for b in benches)
 
 
 def _private_view(exp: Experiment, mode: int) -> Experiment:

@@ -49,6 +49,11 @@ class PhaseStart:
 class RunObserver:
     """Receives a run as it is produced; this one ignores everything (a run without an observer)."""
 
+    in_order = False
+    """Whether the observer needs the phases one after the other (a live view does): with True the dwells
+    never run side by side.  An observer that leaves it False may be called from several threads at once, its
+    phases' events interleaved."""
+
     def run_begins(self, exp) -> None:
         """The model is built and the modes known (``exp``: :class:`virtualrig.rig.records.Experiment`)."""
 
