@@ -1,6 +1,7 @@
 """Rig overhead against bare MuJoCo stepping of the same compiled model, as ratios within one run.
 
     python benchmarks/bench_rig.py [--steps 20000] [--scenarios]
+    python benchmarks/bench_rig.py --segment-cost
 
 For each segment count the hull (CORT, three exciters, five stations) is stepped (a) by bare
 ``mujoco.rollout`` with the same number of steps and a zero control array, and (b) by the rig: a dwell's
@@ -9,7 +10,8 @@ decimator, states kept for ground truth.  The ratio bare/rig is the rig's speed 
 (target: 0.9 or better).  A plain Python ``mj_step`` loop is shown for reference.  Wall-clock numbers vary
 between machines and runs; only the ratios within one run mean something.  The forward-speed callback is
 and the bulk cargo's friction elements are timed the same way: bare rollout of the model with and without
-its compiled callbacks installed.
+its compiled callbacks installed.  ``--segment-cost`` times issue 13's short run (the default scenario with a
+12 s survey and three dwells: set-up and simulation) at 20 and 40 segments, and gives their ratio.
 """
 
 from __future__ import annotations
@@ -104,11 +106,37 @@ def ore_model(n_segments: int):
     return build(make_room(hull, [ore]), n_segments, cargo=[ore])
 
 
+SHORT_RUN = {"instruments": {"snr_db": 60}, "sequence": {"survey": {"duration": "12 s"}, "dwell": {"modes": [1, 2, 3]}}}
+"""Issue 13's short run: the default scenario with a 12 s survey and three dwells."""
+
+
+def segment_cost(segments=(20, 40), repeats: int = 2) -> dict[int, float]:
+    """The short run's simulation wall time (set-up and all phases, s) at each segment count, best of
+    ``repeats``, interleaved."""
+    from virtualrig.api import load_scenario
+    from virtualrig.rig.experiment import run_experiment
+
+    best: dict[int, float] = {}
+    for _ in range(repeats):
+        for n in segments:
+            scenario = load_scenario("cort-model-air", SHORT_RUN | {"hull": {"segments": n}})
+            t = time.perf_counter()
+            run_experiment(scenario)
+            best[n] = min(best.get(n, np.inf), time.perf_counter() - t)
+    return best
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--steps", type=int, default=20000)
     parser.add_argument("--scenarios", action="store_true", help="also time the shipped scenarios end to end")
+    parser.add_argument("--segment-cost", action="store_true",
+                        help="only the short run (12 s survey, three dwells) at 20 and 40 segments")
     args = parser.parse_args()
+    if args.segment_cost:
+        cost = segment_cost()
+        print(f"short run: 20 segments {cost[20]:.1f} s, 40 segments {cost[40]:.1f} s, ratio {cost[40] / cost[20]:.2f}")
+        return
     print(f"{'N':>4} {'nv':>4} {'dt (s)':>9} {'bare steps/s':>13} {'rig steps/s':>12} {'py loop':>9} {'rig/bare':>9}")
     for n in (10, 20, 50, 100):
         r = bench_segments(n, args.steps)

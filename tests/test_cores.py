@@ -4,6 +4,8 @@ first, with the same files."""
 
 from __future__ import annotations
 
+import multiprocessing
+import os
 import signal
 import time
 
@@ -49,3 +51,21 @@ def test_an_error_in_the_block_stops_the_side_process(tmp_path):
         raise KeyError("identification failed")
     assert side._process.exitcode == -signal.SIGTERM  # stopped, not waited for
     assert not target.exists()
+
+
+def _in_a_daemon(folder: str) -> None:
+    from pathlib import Path
+
+    with Beside(lambda: (Path(folder) / "side.txt").write_text(str(os.getpid()))):
+        pass
+    (Path(folder) / "main.txt").write_text(str(os.getpid()))
+
+
+@needs_fork
+def test_a_daemonic_process_does_the_side_work_itself(tmp_path):
+    """A daemonic process (a Dask worker's) may not start children: the work runs in it, first."""
+    worker = multiprocessing.get_context("fork").Process(target=_in_a_daemon, args=(str(tmp_path),), daemon=True)
+    worker.start()
+    worker.join()
+    assert worker.exitcode == 0
+    assert (tmp_path / "side.txt").read_text() == (tmp_path / "main.txt").read_text()

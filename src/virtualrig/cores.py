@@ -22,7 +22,8 @@ FORK = "fork" in multiprocessing.get_all_start_methods()
 
 
 class Beside:
-    """Run ``work()`` beside the ``with`` block, in a forked child (or, without fork, before the block).
+    """Run ``work()`` beside the ``with`` block, in a forked child (or, without fork or in a daemonic process,
+    before the block).
 
     Leaving the block waits for the child and raises :class:`SideProcessError` with the child's traceback if
     it failed; an error inside the block stops the child first.  ``work`` must only write files: what it
@@ -38,7 +39,8 @@ class Beside:
 
     def __init__(self, work: Callable[[], object], fork: bool = FORK):
         self.work = work
-        self.fork = fork and FORK
+        # a daemonic process (a Dask worker's, say) may not have children: there the work runs first
+        self.fork = fork and FORK and not multiprocessing.current_process().daemon
         self._process = None
         self._reader = None
 

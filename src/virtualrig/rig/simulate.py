@@ -170,7 +170,7 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
     model = hull_model.model
     first = initial_state(hull_model) if start is None else np.array(start, dtype=float)
     starts = [0] + [int(step) for step, _ in pieces]
-    if any(b <= a for a, b in zip(starts, [*starts[1:], nstep], strict=True)):
+    if pieces and any(b <= a for a, b in zip(starts, [*starts[1:], nstep], strict=True)):
         raise ValueError(f"pieces: steps must ascend within (0, {nstep}), got {starts[1:]}")
     lengths = np.diff([*starts, nstep])
     states = [first] + [np.array(state, dtype=float) for _, state in pieces]
