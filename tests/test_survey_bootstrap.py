@@ -15,6 +15,7 @@ import scipy.signal
 
 from virtualrig.identify.frf import fit_band, half_power_estimate, pole_fits, windowed_h1
 from virtualrig.identify.survey_bootstrap import (
+    MIN_FINITE_SHARE,
     SurveyModel,
     bootstrap_survey_methods,
     fit_survey_model,
@@ -115,7 +116,9 @@ def test_bootstrap_takes_off_the_short_records_bias_on_an_independent_system():
     error = np.array([e.zeta for e in half_c]) / zeta - 1
     assert raw_error[0] > 0.02, raw_error  # the bias to be taken off is real on this record
     assert np.all(np.abs(error) < 0.003), error
-    assert all(e.extra["bootstrap_records"] == 40 for e in poles_c)
+    # The pole fit's pick on this system moves with rounding (one BLAS thread or two: its 1st mode by 1.2 %), and
+    # with it whether a replicate yields a pole: 38 or 40 of 40 here, above the share an interval needs.
+    assert all(e.extra["bootstrap_records"] >= MIN_FINITE_SHARE * 40 for e in poles_c)
     assert summary["replicates"] == 40 and summary["modes_modelled"] == 2
 
 
