@@ -14,7 +14,9 @@ own frequency, its own J-factor), each dwell-and-decay and each rigid-body decay
 the J-factor's mode, and each dwell is tuned to the survey's peak moved by the ratio of its own model's
 frequency to the survey model's.  The truth of each mode is its own model's.
 
-Each dwell starts from rest, as if the hull had settled between tests.  Ground truth (modal coordinates,
+Each dwell starts in the linear model's steady forced response (from rest where the model is not linear, or
+where the scenario asks); the dwells run two at a time where nothing needs them in order
+(:func:`side_by_side`).  Ground truth (modal coordinates,
 power dissipated by each damping mechanism, the true damping of each mode) is kept apart from the measured
 channels; identification may use only the latter.
 """
@@ -122,7 +124,7 @@ DWELL_THREADS = 2
 """Dwells (each with its stop and decay) run this many at a time where :func:`side_by_side` allows, each on its
 own copy of its model (mujoco.rollout releases the GIL; the records are bit for bit those of one after the
 other: the noise of each phase is seeded by its place in the sequence, not by when it runs).  On the 2-core
-machine the default run's five dwells took 0.55 of their one-after-the-other wall time."""
+machine the default run's five dwells took 0.58 of their one-after-the-other wall time."""
 
 
 def side_by_side(exp: Experiment, modes: list[int]) -> bool:
