@@ -48,6 +48,13 @@ class Linearisation:
         """K + H, in N/m per DOF pair."""
         return self.stiffness if self.circulatory is None else self.stiffness + self.circulatory
 
+    def first_order(self) -> np.ndarray:
+        """The first-order system matrix A = [[0, I], [−M⁻¹(K + H), −M⁻¹(C + G)]] of the state (q, q̇), in 1/s
+        and 1/s² per block."""
+        nv = self.mass.shape[0]
+        minv = np.linalg.inv(self.mass)
+        return np.block([[np.zeros((nv, nv)), np.eye(nv)], [-minv @ self.full_stiffness, -minv @ self.full_damping]])
+
     def dynamic_stiffness(self, omega: float) -> np.ndarray:
         """K + H − ω²M + iω(C + G) at ``omega`` rad/s: the complex amplitude of the generalised force that holds
         the motion q = Re(X e^(iωt)) is this times X."""
@@ -413,9 +420,7 @@ def _complex_mode_damping(lin: Linearisation, vectors: np.ndarray) -> tuple[np.n
     if not np.any(lin.full_damping) and lin.circulatory is None:
         omega = np.sqrt(np.maximum(np.diag(vectors.T @ lin.stiffness @ vectors), 0.0))
         return np.zeros(n_modes), omega
-    minv = np.linalg.inv(lin.mass)
-    a = np.block([[np.zeros((nv, nv)), np.eye(nv)], [-minv @ lin.full_stiffness, -minv @ lin.full_damping]])
-    eigvals, eigvecs = np.linalg.eig(a)
+    eigvals, eigvecs = np.linalg.eig(lin.first_order())
     keep = eigvals.imag > 0
     poles, psi = eigvals[keep], eigvecs[:nv, keep]
     zeta = np.full(n_modes, np.nan)

@@ -159,10 +159,7 @@ def stuck(hull_model: HullModel, lin: Linearisation) -> Linearisation:
 
 def first_order_eigenvalues(lin: Linearisation) -> np.ndarray:
     """Eigenvalues λ of the first-order system [[0, I], [−M⁻¹K, −M⁻¹C]], in 1/s."""
-    nv = lin.mass.shape[0]
-    minv = np.linalg.inv(lin.mass)
-    a = np.block([[np.zeros((nv, nv)), np.eye(nv)], [-minv @ lin.full_stiffness, -minv @ lin.full_damping]])
-    return np.linalg.eigvals(a)
+    return np.linalg.eigvals(lin.first_order())
 
 
 def fastest_rate(lin: Linearisation) -> float:

@@ -242,8 +242,7 @@ def linear_states(hull_model: HullModel, lin: Linearisation, control, steps: lis
     model = hull_model.model
     nv = model.nv
     minv = np.linalg.inv(lin.mass)
-    a = np.block([[np.zeros((nv, nv)), np.eye(nv)],
-                  [-minv @ lin.full_stiffness, -minv @ lin.full_damping]]) * model.opt.timestep
+    a = lin.first_order() * model.opt.timestep
     eye = np.eye(2 * nv)
     a2 = a @ a
     a3 = a2 @ a

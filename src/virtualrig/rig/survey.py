@@ -148,7 +148,8 @@ def run_survey(exp: Experiment, progress=None) -> Phase:
         return command.controls(hm, (steps + 0.5) * dt)
 
     splits = [round(k * nstep / SURVEY_PIECES) for k in range(1, SURVEY_PIECES)] if hm.is_linear else []
-    pieces = list(zip(splits, linear_states(hm, exp.main.modal_driven.linear, control, splits), strict=True))
+    pieces = list(zip(splits, linear_states(hm, exp.main.modal_driven.linear, control, splits), strict=True)
+                  ) if splits else []
     traj, _ = recorder.run(control, nstep, initial_state(hm), chain, progress, phase="survey", pieces=pieces)
     events = chain.limit_events()
     # Exponential window, exact for a linear system: it moves every pole left by σ (adds ζ = σ/ω), so that
