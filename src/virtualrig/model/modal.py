@@ -49,10 +49,8 @@ class Linearisation:
         return self.stiffness if self.circulatory is None else self.stiffness + self.circulatory
 
     def first_order(self) -> np.ndarray:
-        """The first-order system matrix A = [[0, I], [−M⁻¹(K + H), −M⁻¹(C + G)]] of the state (q, q̇), in 1/s
-        and 1/s² per block."""
-        nv = self.mass.shape[0]
-        minv = np.linalg.inv(self.mass)
+        """A = [[0, I], [−M⁻¹(K + H), −M⁻¹(C + G)]], the first-order system of the state (q, q̇)."""
+        nv, minv = self.mass.shape[0], np.linalg.inv(self.mass)
         return np.block([[np.zeros((nv, nv)), np.eye(nv)], [-minv @ self.full_stiffness, -minv @ self.full_damping]])
 
     def dynamic_stiffness(self, omega: float) -> np.ndarray:
@@ -415,14 +413,13 @@ def _count_nodes(w: np.ndarray) -> int:
 
 def _complex_mode_damping(lin: Linearisation, vectors: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Exact damping ratio of the complex mode that best matches each undamped mode (by MAC)."""
-    nv = lin.mass.shape[0]
     n_modes = vectors.shape[1]
     if not np.any(lin.full_damping) and lin.circulatory is None:
         omega = np.sqrt(np.maximum(np.diag(vectors.T @ lin.stiffness @ vectors), 0.0))
         return np.zeros(n_modes), omega
     eigvals, eigvecs = np.linalg.eig(lin.first_order())
     keep = eigvals.imag > 0
-    poles, psi = eigvals[keep], eigvecs[:nv, keep]
+    poles, psi = eigvals[keep], eigvecs[: lin.mass.shape[0], keep]
     zeta = np.full(n_modes, np.nan)
     damped = np.full(n_modes, np.nan)
     weighted = lin.mass @ vectors
