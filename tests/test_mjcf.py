@@ -3,11 +3,12 @@
 import re
 
 import mujoco
+import numpy as np
 import pytest
 
 from conftest import HULLS_DIR, SHIPPED_HULLS
 from virtualrig.description.hull_file import load_hull
-from virtualrig.model import names
+from virtualrig.model import modal, names
 from virtualrig.model.assembly import build
 from virtualrig.model.mjcf_export import model_xml, scene_xml
 from virtualrig.paths import mjcf_dir
@@ -54,3 +55,33 @@ def test_hinge_spring_reads_the_bending_moment_alone(cort):
     data.qpos[0] = 0.2  # heave loads every buoyancy spring
     mujoco.mj_forward(hull_model.model, data)
     assert data.qfrc_spring[dof] == pytest.approx(-hull_model.segmented.joint_stiffness[5] * 1e-4, rel=1e-12)
+
+
+def test_ground_mechanisms_at_one_point_share_an_actuator_and_keep_their_damping():
+    """A non-uniform, fore-aft asymmetric hull (the illustrative bulker: buoyancy and hydrodynamic damping at
+    the same points on some segments, at points of their own on others).  Mechanisms that share a point share
+    an actuator, and the ground damping MuJoCo applies (the linearised C less the joints', exciters' and
+    cargo's) equals c·JᵀJ summed over every mechanism's two points per segment, the Jacobians J of the vertical
+    velocity taken at the points of the lumped tables (mj_jac, not the actuators' sites)."""
+    hull_model = build(load_hull(HULLS_DIR / "illustrative-bulker.toml"))
+    model, seg = hull_model.model, hull_model.segmented
+    actuators = [model.actuator(i).name for i in range(model.nu)]
+    shared = [a for a in actuators if "+" in a]
+    assert shared and any(re.fullmatch(names.GROUND_PATTERN, a) and "+" not in a for a in actuators[3:])
+    data = modal.rest_data(hull_model)
+    expected = np.zeros((model.nv, model.nv))
+    jacp = np.zeros((3, model.nv))
+    for kind in names.GROUND_KINDS[1:]:
+        for i, (total, xbar, spread) in enumerate(getattr(seg, kind)):
+            for x in (xbar - spread, xbar + spread):
+                body = model.body(names.segment(i)).id
+                point = data.xpos[body] + data.xmat[body].reshape(3, 3) @ [x - seg.centres[i], 0.0, 0.0]
+                mujoco.mj_jac(model, data, jacp, None, point, body)
+                expected += 0.5 * total * np.outer(jacp[2], jacp[2])
+    by_mechanism = modal.mechanism_damping_matrices(hull_model)
+    others = sum(by_mechanism[k] for k in ("kelvin_voigt", "exciters", "cargo", "forward_speed"))
+    ground = modal.linearise(hull_model).damping - others
+    assert np.abs(expected).max() > 0
+    np.testing.assert_allclose(ground, expected, atol=1e-6 * np.abs(expected).max())
+    np.testing.assert_allclose(sum(by_mechanism[k] for k in names.GROUND_KINDS[1:]), expected,
+                               atol=1e-9 * np.abs(expected).max())

@@ -40,286 +40,206 @@
   </asset>
 
   <worldbody>
-    <site name="buoyancy_0_aft_ground" class="spring_site" pos="0.0201287 0 0"/>
-    <site name="buoyancy_0_fwd_ground" class="spring_site" pos="0.0751213 0 0"/>
-    <site name="buoyancy_1_aft_ground" class="spring_site" pos="0.115379 0 0"/>
-    <site name="buoyancy_1_fwd_ground" class="spring_site" pos="0.170371 0 0"/>
-    <site name="buoyancy_2_aft_ground" class="spring_site" pos="0.210629 0 0"/>
-    <site name="buoyancy_2_fwd_ground" class="spring_site" pos="0.265621 0 0"/>
-    <site name="buoyancy_3_aft_ground" class="spring_site" pos="0.305879 0 0"/>
-    <site name="buoyancy_3_fwd_ground" class="spring_site" pos="0.360871 0 0"/>
-    <site name="buoyancy_4_aft_ground" class="spring_site" pos="0.401129 0 0"/>
-    <site name="buoyancy_4_fwd_ground" class="spring_site" pos="0.456121 0 0"/>
-    <site name="buoyancy_5_aft_ground" class="spring_site" pos="0.496379 0 0"/>
-    <site name="buoyancy_5_fwd_ground" class="spring_site" pos="0.551371 0 0"/>
-    <site name="buoyancy_6_aft_ground" class="spring_site" pos="0.591629 0 0"/>
-    <site name="buoyancy_6_fwd_ground" class="spring_site" pos="0.646621 0 0"/>
-    <site name="buoyancy_7_aft_ground" class="spring_site" pos="0.686879 0 0"/>
-    <site name="buoyancy_7_fwd_ground" class="spring_site" pos="0.741871 0 0"/>
-    <site name="buoyancy_8_aft_ground" class="spring_site" pos="0.782129 0 0"/>
-    <site name="buoyancy_8_fwd_ground" class="spring_site" pos="0.837121 0 0"/>
-    <site name="buoyancy_9_aft_ground" class="spring_site" pos="0.877379 0 0"/>
-    <site name="buoyancy_9_fwd_ground" class="spring_site" pos="0.932371 0 0"/>
-    <site name="buoyancy_10_aft_ground" class="spring_site" pos="0.972629 0 0"/>
-    <site name="buoyancy_10_fwd_ground" class="spring_site" pos="1.02762 0 0"/>
-    <site name="buoyancy_11_aft_ground" class="spring_site" pos="1.06788 0 0"/>
-    <site name="buoyancy_11_fwd_ground" class="spring_site" pos="1.12287 0 0"/>
-    <site name="buoyancy_12_aft_ground" class="spring_site" pos="1.16313 0 0"/>
-    <site name="buoyancy_12_fwd_ground" class="spring_site" pos="1.21812 0 0"/>
-    <site name="buoyancy_13_aft_ground" class="spring_site" pos="1.25838 0 0"/>
-    <site name="buoyancy_13_fwd_ground" class="spring_site" pos="1.31337 0 0"/>
-    <site name="buoyancy_14_aft_ground" class="spring_site" pos="1.35363 0 0"/>
-    <site name="buoyancy_14_fwd_ground" class="spring_site" pos="1.40862 0 0"/>
-    <site name="buoyancy_15_aft_ground" class="spring_site" pos="1.44888 0 0"/>
-    <site name="buoyancy_15_fwd_ground" class="spring_site" pos="1.50387 0 0"/>
-    <site name="buoyancy_16_aft_ground" class="spring_site" pos="1.54413 0 0"/>
-    <site name="buoyancy_16_fwd_ground" class="spring_site" pos="1.59912 0 0"/>
-    <site name="buoyancy_17_aft_ground" class="spring_site" pos="1.63938 0 0"/>
-    <site name="buoyancy_17_fwd_ground" class="spring_site" pos="1.69437 0 0"/>
-    <site name="buoyancy_18_aft_ground" class="spring_site" pos="1.73463 0 0"/>
-    <site name="buoyancy_18_fwd_ground" class="spring_site" pos="1.78962 0 0"/>
-    <site name="buoyancy_19_aft_ground" class="spring_site" pos="1.82988 0 0"/>
-    <site name="buoyancy_19_fwd_ground" class="spring_site" pos="1.88487 0 0"/>
-    <site name="structural_viscous_0_aft_ground" class="spring_site" pos="0.0201287 0 0"/>
-    <site name="structural_viscous_0_fwd_ground" class="spring_site" pos="0.0751213 0 0"/>
-    <site name="structural_viscous_1_aft_ground" class="spring_site" pos="0.115379 0 0"/>
-    <site name="structural_viscous_1_fwd_ground" class="spring_site" pos="0.170371 0 0"/>
-    <site name="structural_viscous_2_aft_ground" class="spring_site" pos="0.210629 0 0"/>
-    <site name="structural_viscous_2_fwd_ground" class="spring_site" pos="0.265621 0 0"/>
-    <site name="structural_viscous_3_aft_ground" class="spring_site" pos="0.305879 0 0"/>
-    <site name="structural_viscous_3_fwd_ground" class="spring_site" pos="0.360871 0 0"/>
-    <site name="structural_viscous_4_aft_ground" class="spring_site" pos="0.401129 0 0"/>
-    <site name="structural_viscous_4_fwd_ground" class="spring_site" pos="0.456121 0 0"/>
-    <site name="structural_viscous_5_aft_ground" class="spring_site" pos="0.496379 0 0"/>
-    <site name="structural_viscous_5_fwd_ground" class="spring_site" pos="0.551371 0 0"/>
-    <site name="structural_viscous_6_aft_ground" class="spring_site" pos="0.591629 0 0"/>
-    <site name="structural_viscous_6_fwd_ground" class="spring_site" pos="0.646621 0 0"/>
-    <site name="structural_viscous_7_aft_ground" class="spring_site" pos="0.686879 0 0"/>
-    <site name="structural_viscous_7_fwd_ground" class="spring_site" pos="0.741871 0 0"/>
-    <site name="structural_viscous_8_aft_ground" class="spring_site" pos="0.782129 0 0"/>
-    <site name="structural_viscous_8_fwd_ground" class="spring_site" pos="0.837121 0 0"/>
-    <site name="structural_viscous_9_aft_ground" class="spring_site" pos="0.877379 0 0"/>
-    <site name="structural_viscous_9_fwd_ground" class="spring_site" pos="0.932371 0 0"/>
-    <site name="structural_viscous_10_aft_ground" class="spring_site" pos="0.972629 0 0"/>
-    <site name="structural_viscous_10_fwd_ground" class="spring_site" pos="1.02762 0 0"/>
-    <site name="structural_viscous_11_aft_ground" class="spring_site" pos="1.06788 0 0"/>
-    <site name="structural_viscous_11_fwd_ground" class="spring_site" pos="1.12287 0 0"/>
-    <site name="structural_viscous_12_aft_ground" class="spring_site" pos="1.16313 0 0"/>
-    <site name="structural_viscous_12_fwd_ground" class="spring_site" pos="1.21812 0 0"/>
-    <site name="structural_viscous_13_aft_ground" class="spring_site" pos="1.25838 0 0"/>
-    <site name="structural_viscous_13_fwd_ground" class="spring_site" pos="1.31337 0 0"/>
-    <site name="structural_viscous_14_aft_ground" class="spring_site" pos="1.35363 0 0"/>
-    <site name="structural_viscous_14_fwd_ground" class="spring_site" pos="1.40862 0 0"/>
-    <site name="structural_viscous_15_aft_ground" class="spring_site" pos="1.44888 0 0"/>
-    <site name="structural_viscous_15_fwd_ground" class="spring_site" pos="1.50387 0 0"/>
-    <site name="structural_viscous_16_aft_ground" class="spring_site" pos="1.54413 0 0"/>
-    <site name="structural_viscous_16_fwd_ground" class="spring_site" pos="1.59912 0 0"/>
-    <site name="structural_viscous_17_aft_ground" class="spring_site" pos="1.63938 0 0"/>
-    <site name="structural_viscous_17_fwd_ground" class="spring_site" pos="1.69437 0 0"/>
-    <site name="structural_viscous_18_aft_ground" class="spring_site" pos="1.73463 0 0"/>
-    <site name="structural_viscous_18_fwd_ground" class="spring_site" pos="1.78962 0 0"/>
-    <site name="structural_viscous_19_aft_ground" class="spring_site" pos="1.82988 0 0"/>
-    <site name="structural_viscous_19_fwd_ground" class="spring_site" pos="1.88487 0 0"/>
+    <site name="buoyancy+structural_viscous_0_aft_ground" class="spring_site" pos="0.0201287 0 0"/>
+    <site name="buoyancy+structural_viscous_0_fwd_ground" class="spring_site" pos="0.0751213 0 0"/>
+    <site name="buoyancy+structural_viscous_1_aft_ground" class="spring_site" pos="0.115379 0 0"/>
+    <site name="buoyancy+structural_viscous_1_fwd_ground" class="spring_site" pos="0.170371 0 0"/>
+    <site name="buoyancy+structural_viscous_2_aft_ground" class="spring_site" pos="0.210629 0 0"/>
+    <site name="buoyancy+structural_viscous_2_fwd_ground" class="spring_site" pos="0.265621 0 0"/>
+    <site name="buoyancy+structural_viscous_3_aft_ground" class="spring_site" pos="0.305879 0 0"/>
+    <site name="buoyancy+structural_viscous_3_fwd_ground" class="spring_site" pos="0.360871 0 0"/>
+    <site name="buoyancy+structural_viscous_4_aft_ground" class="spring_site" pos="0.401129 0 0"/>
+    <site name="buoyancy+structural_viscous_4_fwd_ground" class="spring_site" pos="0.456121 0 0"/>
+    <site name="buoyancy+structural_viscous_5_aft_ground" class="spring_site" pos="0.496379 0 0"/>
+    <site name="buoyancy+structural_viscous_5_fwd_ground" class="spring_site" pos="0.551371 0 0"/>
+    <site name="buoyancy+structural_viscous_6_aft_ground" class="spring_site" pos="0.591629 0 0"/>
+    <site name="buoyancy+structural_viscous_6_fwd_ground" class="spring_site" pos="0.646621 0 0"/>
+    <site name="buoyancy+structural_viscous_7_aft_ground" class="spring_site" pos="0.686879 0 0"/>
+    <site name="buoyancy+structural_viscous_7_fwd_ground" class="spring_site" pos="0.741871 0 0"/>
+    <site name="buoyancy+structural_viscous_8_aft_ground" class="spring_site" pos="0.782129 0 0"/>
+    <site name="buoyancy+structural_viscous_8_fwd_ground" class="spring_site" pos="0.837121 0 0"/>
+    <site name="buoyancy+structural_viscous_9_aft_ground" class="spring_site" pos="0.877379 0 0"/>
+    <site name="buoyancy+structural_viscous_9_fwd_ground" class="spring_site" pos="0.932371 0 0"/>
+    <site name="buoyancy+structural_viscous_10_aft_ground" class="spring_site" pos="0.972629 0 0"/>
+    <site name="buoyancy+structural_viscous_10_fwd_ground" class="spring_site" pos="1.02762 0 0"/>
+    <site name="buoyancy+structural_viscous_11_aft_ground" class="spring_site" pos="1.06788 0 0"/>
+    <site name="buoyancy+structural_viscous_11_fwd_ground" class="spring_site" pos="1.12287 0 0"/>
+    <site name="buoyancy+structural_viscous_12_aft_ground" class="spring_site" pos="1.16313 0 0"/>
+    <site name="buoyancy+structural_viscous_12_fwd_ground" class="spring_site" pos="1.21812 0 0"/>
+    <site name="buoyancy+structural_viscous_13_aft_ground" class="spring_site" pos="1.25838 0 0"/>
+    <site name="buoyancy+structural_viscous_13_fwd_ground" class="spring_site" pos="1.31337 0 0"/>
+    <site name="buoyancy+structural_viscous_14_aft_ground" class="spring_site" pos="1.35363 0 0"/>
+    <site name="buoyancy+structural_viscous_14_fwd_ground" class="spring_site" pos="1.40862 0 0"/>
+    <site name="buoyancy+structural_viscous_15_aft_ground" class="spring_site" pos="1.44888 0 0"/>
+    <site name="buoyancy+structural_viscous_15_fwd_ground" class="spring_site" pos="1.50387 0 0"/>
+    <site name="buoyancy+structural_viscous_16_aft_ground" class="spring_site" pos="1.54413 0 0"/>
+    <site name="buoyancy+structural_viscous_16_fwd_ground" class="spring_site" pos="1.59912 0 0"/>
+    <site name="buoyancy+structural_viscous_17_aft_ground" class="spring_site" pos="1.63938 0 0"/>
+    <site name="buoyancy+structural_viscous_17_fwd_ground" class="spring_site" pos="1.69437 0 0"/>
+    <site name="buoyancy+structural_viscous_18_aft_ground" class="spring_site" pos="1.73463 0 0"/>
+    <site name="buoyancy+structural_viscous_18_fwd_ground" class="spring_site" pos="1.78962 0 0"/>
+    <site name="buoyancy+structural_viscous_19_aft_ground" class="spring_site" pos="1.82988 0 0"/>
+    <site name="buoyancy+structural_viscous_19_fwd_ground" class="spring_site" pos="1.88487 0 0"/>
     <body name="segment_0" pos="0.047625 0 0">
       <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
       <joint name="root_heave" type="slide"/>
       <joint name="root_pitch" pos="0.904875 0 0" axis="0 1 0"/>
       <geom name="segment_0_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
       <site name="segment_0_centre" class="instrument"/>
-      <site name="buoyancy_0_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-      <site name="buoyancy_0_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-      <site name="structural_viscous_0_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-      <site name="structural_viscous_0_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+      <site name="buoyancy+structural_viscous_0_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+      <site name="buoyancy+structural_viscous_0_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
       <body name="segment_1" pos="0.09525 0 0">
         <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
         <joint name="bend_0" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
         <geom name="segment_1_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
         <site name="segment_1_centre" class="instrument"/>
         <site name="joint_0" class="instrument" pos="-0.047625 0 0"/>
-        <site name="buoyancy_1_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-        <site name="buoyancy_1_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-        <site name="structural_viscous_1_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-        <site name="structural_viscous_1_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+        <site name="buoyancy+structural_viscous_1_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+        <site name="buoyancy+structural_viscous_1_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
         <body name="segment_2" pos="0.09525 0 0">
           <inertial pos="5.55112e-17 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
           <joint name="bend_1" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
           <geom name="segment_2_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
           <site name="segment_2_centre" class="instrument"/>
           <site name="joint_1" class="instrument" pos="-0.047625 0 0"/>
-          <site name="buoyancy_2_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-          <site name="buoyancy_2_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-          <site name="structural_viscous_2_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-          <site name="structural_viscous_2_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+          <site name="buoyancy+structural_viscous_2_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+          <site name="buoyancy+structural_viscous_2_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
           <body name="segment_3" pos="0.09525 0 0">
             <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
             <joint name="bend_2" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
             <geom name="segment_3_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
             <site name="segment_3_centre" class="instrument"/>
             <site name="joint_2" class="instrument" pos="-0.047625 0 0"/>
-            <site name="buoyancy_3_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-            <site name="buoyancy_3_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-            <site name="structural_viscous_3_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-            <site name="structural_viscous_3_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+            <site name="buoyancy+structural_viscous_3_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+            <site name="buoyancy+structural_viscous_3_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
             <body name="segment_4" pos="0.09525 0 0">
               <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
               <joint name="bend_3" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
               <geom name="segment_4_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
               <site name="segment_4_centre" class="instrument"/>
               <site name="joint_3" class="instrument" pos="-0.047625 0 0"/>
-              <site name="buoyancy_4_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-              <site name="buoyancy_4_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-              <site name="structural_viscous_4_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-              <site name="structural_viscous_4_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+              <site name="buoyancy+structural_viscous_4_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+              <site name="buoyancy+structural_viscous_4_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
               <body name="segment_5" pos="0.09525 0 0">
                 <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                 <joint name="bend_4" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                 <geom name="segment_5_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                 <site name="segment_5_centre" class="instrument"/>
                 <site name="joint_4" class="instrument" pos="-0.047625 0 0"/>
-                <site name="buoyancy_5_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                <site name="buoyancy_5_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                <site name="structural_viscous_5_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                <site name="structural_viscous_5_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                <site name="buoyancy+structural_viscous_5_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                <site name="buoyancy+structural_viscous_5_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                 <body name="segment_6" pos="0.09525 0 0">
                   <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                   <joint name="bend_5" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                   <geom name="segment_6_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                   <site name="segment_6_centre" class="instrument"/>
                   <site name="joint_5" class="instrument" pos="-0.047625 0 0"/>
-                  <site name="buoyancy_6_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                  <site name="buoyancy_6_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                  <site name="structural_viscous_6_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                  <site name="structural_viscous_6_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                  <site name="buoyancy+structural_viscous_6_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                  <site name="buoyancy+structural_viscous_6_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                   <body name="segment_7" pos="0.09525 0 0">
                     <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                     <joint name="bend_6" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                     <geom name="segment_7_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                     <site name="segment_7_centre" class="instrument"/>
                     <site name="joint_6" class="instrument" pos="-0.047625 0 0"/>
-                    <site name="buoyancy_7_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                    <site name="buoyancy_7_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                    <site name="structural_viscous_7_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                    <site name="structural_viscous_7_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                    <site name="buoyancy+structural_viscous_7_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                    <site name="buoyancy+structural_viscous_7_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                     <body name="segment_8" pos="0.09525 0 0">
                       <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                       <joint name="bend_7" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                       <geom name="segment_8_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                       <site name="segment_8_centre" class="instrument"/>
                       <site name="joint_7" class="instrument" pos="-0.047625 0 0"/>
-                      <site name="buoyancy_8_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                      <site name="buoyancy_8_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                      <site name="structural_viscous_8_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                      <site name="structural_viscous_8_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                      <site name="buoyancy+structural_viscous_8_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                      <site name="buoyancy+structural_viscous_8_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                       <body name="segment_9" pos="0.09525 0 0">
                         <inertial pos="1.11022e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                         <joint name="bend_8" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                         <geom name="segment_9_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                         <site name="segment_9_centre" class="instrument"/>
                         <site name="joint_8" class="instrument" pos="-0.047625 0 0"/>
-                        <site name="buoyancy_9_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                        <site name="buoyancy_9_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                        <site name="structural_viscous_9_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                        <site name="structural_viscous_9_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                        <site name="buoyancy+structural_viscous_9_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                        <site name="buoyancy+structural_viscous_9_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                         <body name="segment_10" pos="0.09525 0 0">
                           <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                           <joint name="bend_9" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                           <geom name="segment_10_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                           <site name="segment_10_centre" class="instrument"/>
                           <site name="joint_9" class="instrument" pos="-0.047625 0 0"/>
-                          <site name="buoyancy_10_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                          <site name="buoyancy_10_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                          <site name="structural_viscous_10_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                          <site name="structural_viscous_10_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                          <site name="buoyancy+structural_viscous_10_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                          <site name="buoyancy+structural_viscous_10_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                           <body name="segment_11" pos="0.09525 0 0">
                             <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                             <joint name="bend_10" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                             <geom name="segment_11_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                             <site name="segment_11_centre" class="instrument"/>
                             <site name="joint_10" class="instrument" pos="-0.047625 0 0"/>
-                            <site name="buoyancy_11_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                            <site name="buoyancy_11_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                            <site name="structural_viscous_11_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                            <site name="structural_viscous_11_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                            <site name="buoyancy+structural_viscous_11_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                            <site name="buoyancy+structural_viscous_11_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                             <body name="segment_12" pos="0.09525 0 0">
                               <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                               <joint name="bend_11" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                               <geom name="segment_12_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                               <site name="segment_12_centre" class="instrument"/>
                               <site name="joint_11" class="instrument" pos="-0.047625 0 0"/>
-                              <site name="buoyancy_12_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                              <site name="buoyancy_12_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                              <site name="structural_viscous_12_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                              <site name="structural_viscous_12_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                              <site name="buoyancy+structural_viscous_12_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                              <site name="buoyancy+structural_viscous_12_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                               <body name="segment_13" pos="0.09525 0 0">
                                 <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                                 <joint name="bend_12" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                                 <geom name="segment_13_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                 <site name="segment_13_centre" class="instrument"/>
                                 <site name="joint_12" class="instrument" pos="-0.047625 0 0"/>
-                                <site name="buoyancy_13_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                <site name="buoyancy_13_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                <site name="structural_viscous_13_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                <site name="structural_viscous_13_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                                <site name="buoyancy+structural_viscous_13_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                                <site name="buoyancy+structural_viscous_13_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                 <body name="segment_14" pos="0.09525 0 0">
                                   <inertial pos="-2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                                   <joint name="bend_13" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                                   <geom name="segment_14_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                   <site name="segment_14_centre" class="instrument"/>
                                   <site name="joint_13" class="instrument" pos="-0.047625 0 0"/>
-                                  <site name="buoyancy_14_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                  <site name="buoyancy_14_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                  <site name="structural_viscous_14_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                  <site name="structural_viscous_14_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                                  <site name="buoyancy+structural_viscous_14_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                                  <site name="buoyancy+structural_viscous_14_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                   <body name="segment_15" pos="0.09525 0 0">
                                     <inertial pos="2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                                     <joint name="bend_14" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                                     <geom name="segment_15_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                     <site name="segment_15_centre" class="instrument"/>
                                     <site name="joint_14" class="instrument" pos="-0.047625 0 0"/>
-                                    <site name="buoyancy_15_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                    <site name="buoyancy_15_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                    <site name="structural_viscous_15_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                    <site name="structural_viscous_15_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                                    <site name="buoyancy+structural_viscous_15_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                                    <site name="buoyancy+structural_viscous_15_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                     <body name="segment_16" pos="0.09525 0 0">
                                       <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                                       <joint name="bend_15" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                                       <geom name="segment_16_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                       <site name="segment_16_centre" class="instrument"/>
                                       <site name="joint_15" class="instrument" pos="-0.047625 0 0"/>
-                                      <site name="buoyancy_16_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                      <site name="buoyancy_16_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                      <site name="structural_viscous_16_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                      <site name="structural_viscous_16_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                                      <site name="buoyancy+structural_viscous_16_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                                      <site name="buoyancy+structural_viscous_16_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                       <body name="segment_17" pos="0.09525 0 0">
                                         <inertial pos="-2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                                         <joint name="bend_16" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                                         <geom name="segment_17_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                         <site name="segment_17_centre" class="instrument"/>
                                         <site name="joint_16" class="instrument" pos="-0.047625 0 0"/>
-                                        <site name="buoyancy_17_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                        <site name="buoyancy_17_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                        <site name="structural_viscous_17_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                        <site name="structural_viscous_17_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                                        <site name="buoyancy+structural_viscous_17_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                                        <site name="buoyancy+structural_viscous_17_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                         <body name="segment_18" pos="0.09525 0 0">
                                           <inertial pos="-2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                                           <joint name="bend_17" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                                           <geom name="segment_18_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                           <site name="segment_18_centre" class="instrument"/>
                                           <site name="joint_17" class="instrument" pos="-0.047625 0 0"/>
-                                          <site name="buoyancy_18_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                          <site name="buoyancy_18_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                          <site name="structural_viscous_18_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                          <site name="structural_viscous_18_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                                          <site name="buoyancy+structural_viscous_18_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                                          <site name="buoyancy+structural_viscous_18_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                           <body name="segment_19" pos="0.09525 0 0">
                                             <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
                                             <joint name="bend_18" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
                                             <geom name="segment_19_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                                             <site name="segment_19_centre" class="instrument"/>
                                             <site name="joint_18" class="instrument" pos="-0.047625 0 0"/>
-                                            <site name="buoyancy_19_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                            <site name="buoyancy_19_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                            <site name="structural_viscous_19_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                            <site name="structural_viscous_19_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                                            <site name="buoyancy+structural_viscous_19_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                                            <site name="buoyancy+structural_viscous_19_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                                           </body>
                                         </body>
                                       </body>
@@ -343,86 +263,46 @@
   </worldbody>
 
   <actuator>
-    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="buoyancy_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="buoyancy_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="buoyancy_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="buoyancy_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="buoyancy_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_6_aft" site="buoyancy_6_aft_site" refsite="buoyancy_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_6_fwd" site="buoyancy_6_fwd_site" refsite="buoyancy_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_7_aft" site="buoyancy_7_aft_site" refsite="buoyancy_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_7_fwd" site="buoyancy_7_fwd_site" refsite="buoyancy_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_8_aft" site="buoyancy_8_aft_site" refsite="buoyancy_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_8_fwd" site="buoyancy_8_fwd_site" refsite="buoyancy_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_9_aft" site="buoyancy_9_aft_site" refsite="buoyancy_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_9_fwd" site="buoyancy_9_fwd_site" refsite="buoyancy_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_10_aft" site="buoyancy_10_aft_site" refsite="buoyancy_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_10_fwd" site="buoyancy_10_fwd_site" refsite="buoyancy_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_11_aft" site="buoyancy_11_aft_site" refsite="buoyancy_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_11_fwd" site="buoyancy_11_fwd_site" refsite="buoyancy_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_12_aft" site="buoyancy_12_aft_site" refsite="buoyancy_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_12_fwd" site="buoyancy_12_fwd_site" refsite="buoyancy_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_13_aft" site="buoyancy_13_aft_site" refsite="buoyancy_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_13_fwd" site="buoyancy_13_fwd_site" refsite="buoyancy_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="buoyancy_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="buoyancy_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="buoyancy_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="buoyancy_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697"/>
-    <general name="structural_viscous_0_aft" site="structural_viscous_0_aft_site" refsite="structural_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_0_fwd" site="structural_viscous_0_fwd_site" refsite="structural_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_1_aft" site="structural_viscous_1_aft_site" refsite="structural_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_1_fwd" site="structural_viscous_1_fwd_site" refsite="structural_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_2_aft" site="structural_viscous_2_aft_site" refsite="structural_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_2_fwd" site="structural_viscous_2_fwd_site" refsite="structural_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_3_aft" site="structural_viscous_3_aft_site" refsite="structural_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_3_fwd" site="structural_viscous_3_fwd_site" refsite="structural_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_4_aft" site="structural_viscous_4_aft_site" refsite="structural_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_4_fwd" site="structural_viscous_4_fwd_site" refsite="structural_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_5_aft" site="structural_viscous_5_aft_site" refsite="structural_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_5_fwd" site="structural_viscous_5_fwd_site" refsite="structural_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_6_aft" site="structural_viscous_6_aft_site" refsite="structural_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_6_fwd" site="structural_viscous_6_fwd_site" refsite="structural_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_7_aft" site="structural_viscous_7_aft_site" refsite="structural_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_7_fwd" site="structural_viscous_7_fwd_site" refsite="structural_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_8_aft" site="structural_viscous_8_aft_site" refsite="structural_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_8_fwd" site="structural_viscous_8_fwd_site" refsite="structural_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_9_aft" site="structural_viscous_9_aft_site" refsite="structural_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_9_fwd" site="structural_viscous_9_fwd_site" refsite="structural_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_10_aft" site="structural_viscous_10_aft_site" refsite="structural_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_10_fwd" site="structural_viscous_10_fwd_site" refsite="structural_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_11_aft" site="structural_viscous_11_aft_site" refsite="structural_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_11_fwd" site="structural_viscous_11_fwd_site" refsite="structural_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_12_aft" site="structural_viscous_12_aft_site" refsite="structural_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_12_fwd" site="structural_viscous_12_fwd_site" refsite="structural_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_13_aft" site="structural_viscous_13_aft_site" refsite="structural_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_13_fwd" site="structural_viscous_13_fwd_site" refsite="structural_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_14_aft" site="structural_viscous_14_aft_site" refsite="structural_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_14_fwd" site="structural_viscous_14_fwd_site" refsite="structural_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_15_aft" site="structural_viscous_15_aft_site" refsite="structural_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_15_fwd" site="structural_viscous_15_fwd_site" refsite="structural_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_16_aft" site="structural_viscous_16_aft_site" refsite="structural_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_16_fwd" site="structural_viscous_16_fwd_site" refsite="structural_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_17_aft" site="structural_viscous_17_aft_site" refsite="structural_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_17_fwd" site="structural_viscous_17_fwd_site" refsite="structural_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_18_aft" site="structural_viscous_18_aft_site" refsite="structural_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_18_fwd" site="structural_viscous_18_fwd_site" refsite="structural_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_19_aft" site="structural_viscous_19_aft_site" refsite="structural_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
-    <general name="structural_viscous_19_fwd" site="structural_viscous_19_fwd_site" refsite="structural_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -2.37649"/>
+    <general name="buoyancy+structural_viscous_0_aft" site="buoyancy+structural_viscous_0_aft_site" refsite="buoyancy+structural_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_0_fwd" site="buoyancy+structural_viscous_0_fwd_site" refsite="buoyancy+structural_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_1_aft" site="buoyancy+structural_viscous_1_aft_site" refsite="buoyancy+structural_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_1_fwd" site="buoyancy+structural_viscous_1_fwd_site" refsite="buoyancy+structural_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_2_aft" site="buoyancy+structural_viscous_2_aft_site" refsite="buoyancy+structural_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_2_fwd" site="buoyancy+structural_viscous_2_fwd_site" refsite="buoyancy+structural_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_3_aft" site="buoyancy+structural_viscous_3_aft_site" refsite="buoyancy+structural_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_3_fwd" site="buoyancy+structural_viscous_3_fwd_site" refsite="buoyancy+structural_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_4_aft" site="buoyancy+structural_viscous_4_aft_site" refsite="buoyancy+structural_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_4_fwd" site="buoyancy+structural_viscous_4_fwd_site" refsite="buoyancy+structural_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_5_aft" site="buoyancy+structural_viscous_5_aft_site" refsite="buoyancy+structural_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_5_fwd" site="buoyancy+structural_viscous_5_fwd_site" refsite="buoyancy+structural_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_6_aft" site="buoyancy+structural_viscous_6_aft_site" refsite="buoyancy+structural_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_6_fwd" site="buoyancy+structural_viscous_6_fwd_site" refsite="buoyancy+structural_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_7_aft" site="buoyancy+structural_viscous_7_aft_site" refsite="buoyancy+structural_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_7_fwd" site="buoyancy+structural_viscous_7_fwd_site" refsite="buoyancy+structural_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_8_aft" site="buoyancy+structural_viscous_8_aft_site" refsite="buoyancy+structural_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_8_fwd" site="buoyancy+structural_viscous_8_fwd_site" refsite="buoyancy+structural_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_9_aft" site="buoyancy+structural_viscous_9_aft_site" refsite="buoyancy+structural_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_9_fwd" site="buoyancy+structural_viscous_9_fwd_site" refsite="buoyancy+structural_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_10_aft" site="buoyancy+structural_viscous_10_aft_site" refsite="buoyancy+structural_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_10_fwd" site="buoyancy+structural_viscous_10_fwd_site" refsite="buoyancy+structural_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_11_aft" site="buoyancy+structural_viscous_11_aft_site" refsite="buoyancy+structural_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_11_fwd" site="buoyancy+structural_viscous_11_fwd_site" refsite="buoyancy+structural_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_12_aft" site="buoyancy+structural_viscous_12_aft_site" refsite="buoyancy+structural_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_12_fwd" site="buoyancy+structural_viscous_12_fwd_site" refsite="buoyancy+structural_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_13_aft" site="buoyancy+structural_viscous_13_aft_site" refsite="buoyancy+structural_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_13_fwd" site="buoyancy+structural_viscous_13_fwd_site" refsite="buoyancy+structural_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_14_aft" site="buoyancy+structural_viscous_14_aft_site" refsite="buoyancy+structural_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_14_fwd" site="buoyancy+structural_viscous_14_fwd_site" refsite="buoyancy+structural_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_15_aft" site="buoyancy+structural_viscous_15_aft_site" refsite="buoyancy+structural_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_15_fwd" site="buoyancy+structural_viscous_15_fwd_site" refsite="buoyancy+structural_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_16_aft" site="buoyancy+structural_viscous_16_aft_site" refsite="buoyancy+structural_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_16_fwd" site="buoyancy+structural_viscous_16_fwd_site" refsite="buoyancy+structural_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_17_aft" site="buoyancy+structural_viscous_17_aft_site" refsite="buoyancy+structural_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_17_fwd" site="buoyancy+structural_viscous_17_fwd_site" refsite="buoyancy+structural_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_18_aft" site="buoyancy+structural_viscous_18_aft_site" refsite="buoyancy+structural_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_18_fwd" site="buoyancy+structural_viscous_18_fwd_site" refsite="buoyancy+structural_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_19_aft" site="buoyancy+structural_viscous_19_aft_site" refsite="buoyancy+structural_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_19_fwd" site="buoyancy+structural_viscous_19_fwd_site" refsite="buoyancy+structural_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
   </actuator>
 
   <sensor>

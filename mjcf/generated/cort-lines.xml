@@ -41,84 +41,60 @@
 
   <worldbody>
     <site name="buoyancy_0_aft_ground" class="spring_site" pos="3.27702 0 0"/>
-    <site name="buoyancy_0_fwd_ground" class="spring_site" pos="11.9727 0 0"/>
-    <site name="buoyancy_1_aft_ground" class="spring_site" pos="18.3353 0 0"/>
-    <site name="buoyancy_1_fwd_ground" class="spring_site" pos="27.0312 0 0"/>
-    <site name="buoyancy_2_aft_ground" class="spring_site" pos="33.3258 0 0"/>
-    <site name="buoyancy_2_fwd_ground" class="spring_site" pos="42.0234 0 0"/>
-    <site name="buoyancy_3_aft_ground" class="spring_site" pos="48.3904 0 0"/>
-    <site name="buoyancy_3_fwd_ground" class="spring_site" pos="57.088 0 0"/>
-    <site name="buoyancy_4_aft_ground" class="spring_site" pos="63.4425 0 0"/>
-    <site name="buoyancy_4_fwd_ground" class="spring_site" pos="72.1401 0 0"/>
-    <site name="buoyancy_5_aft_ground" class="spring_site" pos="78.5073 0 0"/>
-    <site name="buoyancy_5_fwd_ground" class="spring_site" pos="87.2049 0 0"/>
-    <site name="buoyancy_6_aft_ground" class="spring_site" pos="93.572 0 0"/>
-    <site name="buoyancy_6_fwd_ground" class="spring_site" pos="102.27 0 0"/>
-    <site name="buoyancy_7_aft_ground" class="spring_site" pos="108.637 0 0"/>
-    <site name="buoyancy_7_fwd_ground" class="spring_site" pos="117.334 0 0"/>
-    <site name="buoyancy_8_aft_ground" class="spring_site" pos="123.701 0 0"/>
-    <site name="buoyancy_8_fwd_ground" class="spring_site" pos="132.399 0 0"/>
-    <site name="buoyancy_9_aft_ground" class="spring_site" pos="138.766 0 0"/>
-    <site name="buoyancy_9_fwd_ground" class="spring_site" pos="147.464 0 0"/>
-    <site name="buoyancy_10_aft_ground" class="spring_site" pos="153.831 0 0"/>
-    <site name="buoyancy_10_fwd_ground" class="spring_site" pos="162.529 0 0"/>
-    <site name="buoyancy_11_aft_ground" class="spring_site" pos="168.896 0 0"/>
-    <site name="buoyancy_11_fwd_ground" class="spring_site" pos="177.593 0 0"/>
-    <site name="buoyancy_12_aft_ground" class="spring_site" pos="183.96 0 0"/>
-    <site name="buoyancy_12_fwd_ground" class="spring_site" pos="192.658 0 0"/>
-    <site name="buoyancy_13_aft_ground" class="spring_site" pos="199.025 0 0"/>
-    <site name="buoyancy_13_fwd_ground" class="spring_site" pos="207.723 0 0"/>
-    <site name="buoyancy_14_aft_ground" class="spring_site" pos="214.09 0 0"/>
-    <site name="buoyancy_14_fwd_ground" class="spring_site" pos="222.788 0 0"/>
-    <site name="buoyancy_15_aft_ground" class="spring_site" pos="229.155 0 0"/>
-    <site name="buoyancy_15_fwd_ground" class="spring_site" pos="237.852 0 0"/>
-    <site name="buoyancy_16_aft_ground" class="spring_site" pos="244.2 0 0"/>
-    <site name="buoyancy_16_fwd_ground" class="spring_site" pos="252.898 0 0"/>
-    <site name="buoyancy_17_aft_ground" class="spring_site" pos="259.265 0 0"/>
-    <site name="buoyancy_17_fwd_ground" class="spring_site" pos="267.962 0 0"/>
-    <site name="buoyancy_18_aft_ground" class="spring_site" pos="274.107 0 0"/>
-    <site name="buoyancy_18_fwd_ground" class="spring_site" pos="282.79 0 0"/>
-    <site name="buoyancy_19_aft_ground" class="spring_site" pos="289.114 0 0"/>
-    <site name="buoyancy_19_fwd_ground" class="spring_site" pos="297.79 0 0"/>
     <site name="hydrodynamic_viscous_0_aft_ground" class="spring_site" pos="3.18355 0 0"/>
+    <site name="buoyancy_0_fwd_ground" class="spring_site" pos="11.9727 0 0"/>
     <site name="hydrodynamic_viscous_0_fwd_ground" class="spring_site" pos="11.8812 0 0"/>
+    <site name="buoyancy_1_aft_ground" class="spring_site" pos="18.3353 0 0"/>
     <site name="hydrodynamic_viscous_1_aft_ground" class="spring_site" pos="18.2483 0 0"/>
+    <site name="buoyancy_1_fwd_ground" class="spring_site" pos="27.0312 0 0"/>
     <site name="hydrodynamic_viscous_1_fwd_ground" class="spring_site" pos="26.9459 0 0"/>
+    <site name="buoyancy_2_aft_ground" class="spring_site" pos="33.3258 0 0"/>
     <site name="hydrodynamic_viscous_2_aft_ground" class="spring_site" pos="33.313 0 0"/>
+    <site name="buoyancy_2_fwd_ground" class="spring_site" pos="42.0234 0 0"/>
     <site name="hydrodynamic_viscous_2_fwd_ground" class="spring_site" pos="42.0107 0 0"/>
+    <site name="buoyancy_3_aft_ground" class="spring_site" pos="48.3904 0 0"/>
     <site name="hydrodynamic_viscous_3_aft_ground" class="spring_site" pos="48.3778 0 0"/>
+    <site name="buoyancy_3_fwd_ground" class="spring_site" pos="57.088 0 0"/>
     <site name="hydrodynamic_viscous_3_fwd_ground" class="spring_site" pos="57.0754 0 0"/>
-    <site name="hydrodynamic_viscous_4_aft_ground" class="spring_site" pos="63.4425 0 0"/>
-    <site name="hydrodynamic_viscous_4_fwd_ground" class="spring_site" pos="72.1401 0 0"/>
-    <site name="hydrodynamic_viscous_5_aft_ground" class="spring_site" pos="78.5073 0 0"/>
-    <site name="hydrodynamic_viscous_5_fwd_ground" class="spring_site" pos="87.2049 0 0"/>
-    <site name="hydrodynamic_viscous_6_aft_ground" class="spring_site" pos="93.572 0 0"/>
-    <site name="hydrodynamic_viscous_6_fwd_ground" class="spring_site" pos="102.27 0 0"/>
-    <site name="hydrodynamic_viscous_7_aft_ground" class="spring_site" pos="108.637 0 0"/>
-    <site name="hydrodynamic_viscous_7_fwd_ground" class="spring_site" pos="117.334 0 0"/>
-    <site name="hydrodynamic_viscous_8_aft_ground" class="spring_site" pos="123.701 0 0"/>
-    <site name="hydrodynamic_viscous_8_fwd_ground" class="spring_site" pos="132.399 0 0"/>
-    <site name="hydrodynamic_viscous_9_aft_ground" class="spring_site" pos="138.766 0 0"/>
-    <site name="hydrodynamic_viscous_9_fwd_ground" class="spring_site" pos="147.464 0 0"/>
-    <site name="hydrodynamic_viscous_10_aft_ground" class="spring_site" pos="153.831 0 0"/>
-    <site name="hydrodynamic_viscous_10_fwd_ground" class="spring_site" pos="162.529 0 0"/>
-    <site name="hydrodynamic_viscous_11_aft_ground" class="spring_site" pos="168.896 0 0"/>
-    <site name="hydrodynamic_viscous_11_fwd_ground" class="spring_site" pos="177.593 0 0"/>
-    <site name="hydrodynamic_viscous_12_aft_ground" class="spring_site" pos="183.96 0 0"/>
-    <site name="hydrodynamic_viscous_12_fwd_ground" class="spring_site" pos="192.658 0 0"/>
-    <site name="hydrodynamic_viscous_13_aft_ground" class="spring_site" pos="199.025 0 0"/>
-    <site name="hydrodynamic_viscous_13_fwd_ground" class="spring_site" pos="207.723 0 0"/>
-    <site name="hydrodynamic_viscous_14_aft_ground" class="spring_site" pos="214.09 0 0"/>
-    <site name="hydrodynamic_viscous_14_fwd_ground" class="spring_site" pos="222.788 0 0"/>
-    <site name="hydrodynamic_viscous_15_aft_ground" class="spring_site" pos="229.155 0 0"/>
-    <site name="hydrodynamic_viscous_15_fwd_ground" class="spring_site" pos="237.852 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_4_aft_ground" class="spring_site" pos="63.4425 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_4_fwd_ground" class="spring_site" pos="72.1401 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_5_aft_ground" class="spring_site" pos="78.5073 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_5_fwd_ground" class="spring_site" pos="87.2049 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_6_aft_ground" class="spring_site" pos="93.572 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_6_fwd_ground" class="spring_site" pos="102.27 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_7_aft_ground" class="spring_site" pos="108.637 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_7_fwd_ground" class="spring_site" pos="117.334 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_8_aft_ground" class="spring_site" pos="123.701 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_8_fwd_ground" class="spring_site" pos="132.399 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_9_aft_ground" class="spring_site" pos="138.766 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_9_fwd_ground" class="spring_site" pos="147.464 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_10_aft_ground" class="spring_site" pos="153.831 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_10_fwd_ground" class="spring_site" pos="162.529 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_11_aft_ground" class="spring_site" pos="168.896 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_11_fwd_ground" class="spring_site" pos="177.593 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_12_aft_ground" class="spring_site" pos="183.96 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_12_fwd_ground" class="spring_site" pos="192.658 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_13_aft_ground" class="spring_site" pos="199.025 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_13_fwd_ground" class="spring_site" pos="207.723 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_14_aft_ground" class="spring_site" pos="214.09 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_14_fwd_ground" class="spring_site" pos="222.788 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_15_aft_ground" class="spring_site" pos="229.155 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_15_fwd_ground" class="spring_site" pos="237.852 0 0"/>
+    <site name="buoyancy_16_aft_ground" class="spring_site" pos="244.2 0 0"/>
     <site name="hydrodynamic_viscous_16_aft_ground" class="spring_site" pos="244.219 0 0"/>
+    <site name="buoyancy_16_fwd_ground" class="spring_site" pos="252.898 0 0"/>
     <site name="hydrodynamic_viscous_16_fwd_ground" class="spring_site" pos="252.917 0 0"/>
+    <site name="buoyancy_17_aft_ground" class="spring_site" pos="259.265 0 0"/>
     <site name="hydrodynamic_viscous_17_aft_ground" class="spring_site" pos="259.284 0 0"/>
+    <site name="buoyancy_17_fwd_ground" class="spring_site" pos="267.962 0 0"/>
     <site name="hydrodynamic_viscous_17_fwd_ground" class="spring_site" pos="267.982 0 0"/>
+    <site name="buoyancy_18_aft_ground" class="spring_site" pos="274.107 0 0"/>
     <site name="hydrodynamic_viscous_18_aft_ground" class="spring_site" pos="274.349 0 0"/>
+    <site name="buoyancy_18_fwd_ground" class="spring_site" pos="282.79 0 0"/>
     <site name="hydrodynamic_viscous_18_fwd_ground" class="spring_site" pos="283.047 0 0"/>
+    <site name="buoyancy_19_aft_ground" class="spring_site" pos="289.114 0 0"/>
     <site name="hydrodynamic_viscous_19_aft_ground" class="spring_site" pos="289.414 0 0"/>
+    <site name="buoyancy_19_fwd_ground" class="spring_site" pos="297.79 0 0"/>
     <site name="hydrodynamic_viscous_19_fwd_ground" class="spring_site" pos="298.111 0 0"/>
     <body name="segment_0" pos="7.53237 0 0">
       <inertial pos="0.46169 0 0" mass="2.35537e+06" diaginertia="8.36821e+07 4.40432e+07 4.40432e+07"/>
@@ -127,8 +103,8 @@
       <geom name="segment_0_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
       <site name="segment_0_centre" class="instrument"/>
       <site name="buoyancy_0_aft_site" class="spring_site" pos="-4.25535 0 0"/>
-      <site name="buoyancy_0_fwd_site" class="spring_site" pos="4.44031 0 0"/>
       <site name="hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+      <site name="buoyancy_0_fwd_site" class="spring_site" pos="4.44031 0 0"/>
       <site name="hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="4.34882 0 0"/>
       <body name="segment_1" pos="15.0647 0 0">
         <inertial pos="0.337551 0 0" mass="3.22159e+06" diaginertia="1.15065e+08 6.05604e+07 6.05604e+07"/>
@@ -137,8 +113,8 @@
         <site name="segment_1_centre" class="instrument"/>
         <site name="joint_0" class="instrument" pos="-7.53237 0 0"/>
         <site name="buoyancy_1_aft_site" class="spring_site" pos="-4.26183 0 0"/>
-        <site name="buoyancy_1_fwd_site" class="spring_site" pos="4.4341 0 0"/>
         <site name="hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+        <site name="buoyancy_1_fwd_site" class="spring_site" pos="4.4341 0 0"/>
         <site name="hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="4.34882 0 0"/>
         <body name="segment_2" pos="15.0647 0 0">
           <inertial pos="0.0601054 0 0" mass="3.74434e+06" diaginertia="1.3452e+08 7.08002e+07 7.08002e+07"/>
@@ -147,8 +123,8 @@
           <site name="segment_2_centre" class="instrument"/>
           <site name="joint_1" class="instrument" pos="-7.53237 0 0"/>
           <site name="buoyancy_2_aft_site" class="spring_site" pos="-4.33606 0 0"/>
-          <site name="buoyancy_2_fwd_site" class="spring_site" pos="4.36153 0 0"/>
           <site name="hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+          <site name="buoyancy_2_fwd_site" class="spring_site" pos="4.36153 0 0"/>
           <site name="hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="4.34882 0 0"/>
           <body name="segment_3" pos="15.0647 0 0">
             <inertial pos="0.0573592 0 0" mass="3.92361e+06" diaginertia="1.40963e+08 7.41912e+07 7.41912e+07"/>
@@ -157,8 +133,8 @@
             <site name="segment_3_centre" class="instrument"/>
             <site name="joint_2" class="instrument" pos="-7.53237 0 0"/>
             <site name="buoyancy_3_aft_site" class="spring_site" pos="-4.33619 0 0"/>
-            <site name="buoyancy_3_fwd_site" class="spring_site" pos="4.3614 0 0"/>
             <site name="hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+            <site name="buoyancy_3_fwd_site" class="spring_site" pos="4.3614 0 0"/>
             <site name="hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="4.34882 0 0"/>
             <body name="segment_4" pos="15.0647 0 0">
               <inertial pos="0.00258917 0 0" mass="4.01739e+06" diaginertia="1.44358e+08 7.59776e+07 7.59776e+07"/>
@@ -166,120 +142,96 @@
               <geom name="segment_4_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
               <site name="segment_4_centre" class="instrument"/>
               <site name="joint_3" class="instrument" pos="-7.53237 0 0"/>
-              <site name="buoyancy_4_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-              <site name="buoyancy_4_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-              <site name="hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-              <site name="hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="4.34882 0 0"/>
               <body name="segment_5" pos="15.0647 0 0">
                 <inertial pos="0.00258384 0 0" mass="4.02568e+06" diaginertia="1.44655e+08 7.61343e+07 7.61343e+07"/>
                 <joint name="bend_4" class="bend" stiffness="1.82745e+12" damping="4.56862e+09" pos="-7.53237 0 0"/>
                 <geom name="segment_5_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                 <site name="segment_5_centre" class="instrument"/>
                 <site name="joint_4" class="instrument" pos="-7.53237 0 0"/>
-                <site name="buoyancy_5_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                <site name="buoyancy_5_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                <site name="hydrodynamic_viscous_5_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                <site name="hydrodynamic_viscous_5_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_5_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_5_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                 <body name="segment_6" pos="15.0647 0 0">
                   <inertial pos="1.42109e-14 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
                   <joint name="bend_5" class="bend" stiffness="1.95787e+12" damping="4.89468e+09" pos="-7.53237 0 0"/>
                   <geom name="segment_6_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                   <site name="segment_6_centre" class="instrument"/>
                   <site name="joint_5" class="instrument" pos="-7.53237 0 0"/>
-                  <site name="buoyancy_6_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                  <site name="buoyancy_6_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                  <site name="hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                  <site name="hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                   <body name="segment_7" pos="15.0647 0 0">
                     <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
                     <joint name="bend_6" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="-7.53237 0 0"/>
                     <geom name="segment_7_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                     <site name="segment_7_centre" class="instrument"/>
                     <site name="joint_6" class="instrument" pos="-7.53237 0 0"/>
-                    <site name="buoyancy_7_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                    <site name="buoyancy_7_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                    <site name="hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                    <site name="hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                     <body name="segment_8" pos="15.0647 0 0">
                       <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
                       <joint name="bend_7" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="-7.53237 0 0"/>
                       <geom name="segment_8_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                       <site name="segment_8_centre" class="instrument"/>
                       <site name="joint_7" class="instrument" pos="-7.53237 0 0"/>
-                      <site name="buoyancy_8_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                      <site name="buoyancy_8_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                      <site name="hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                      <site name="hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                       <body name="segment_9" pos="15.0647 0 0">
                         <inertial pos="-2.84217e-14 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
                         <joint name="bend_8" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="-7.53237 0 0"/>
                         <geom name="segment_9_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                         <site name="segment_9_centre" class="instrument"/>
                         <site name="joint_8" class="instrument" pos="-7.53237 0 0"/>
-                        <site name="buoyancy_9_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                        <site name="buoyancy_9_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                        <site name="hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                        <site name="hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                         <body name="segment_10" pos="15.0647 0 0">
                           <inertial pos="-2.84217e-14 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
                           <joint name="bend_9" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="-7.53237 0 0"/>
                           <geom name="segment_10_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                           <site name="segment_10_centre" class="instrument"/>
                           <site name="joint_9" class="instrument" pos="-7.53237 0 0"/>
-                          <site name="buoyancy_10_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                          <site name="buoyancy_10_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                          <site name="hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                          <site name="hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                          <site name="buoyancy+hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                          <site name="buoyancy+hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                           <body name="segment_11" pos="15.0647 0 0">
                             <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
                             <joint name="bend_10" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="-7.53237 0 0"/>
                             <geom name="segment_11_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                             <site name="segment_11_centre" class="instrument"/>
                             <site name="joint_10" class="instrument" pos="-7.53237 0 0"/>
-                            <site name="buoyancy_11_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                            <site name="buoyancy_11_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                            <site name="hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                            <site name="hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                            <site name="buoyancy+hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                            <site name="buoyancy+hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                             <body name="segment_12" pos="15.0647 0 0">
                               <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
                               <joint name="bend_11" class="bend" stiffness="1.97049e+12" damping="4.92623e+09" pos="-7.53237 0 0"/>
                               <geom name="segment_12_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                               <site name="segment_12_centre" class="instrument"/>
                               <site name="joint_11" class="instrument" pos="-7.53237 0 0"/>
-                              <site name="buoyancy_12_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                              <site name="buoyancy_12_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                              <site name="hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                              <site name="hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                              <site name="buoyancy+hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                              <site name="buoyancy+hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                               <body name="segment_13" pos="15.0647 0 0">
                                 <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
                                 <joint name="bend_12" class="bend" stiffness="1.92718e+12" damping="4.81794e+09" pos="-7.53237 0 0"/>
                                 <geom name="segment_13_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                                 <site name="segment_13_centre" class="instrument"/>
                                 <site name="joint_12" class="instrument" pos="-7.53237 0 0"/>
-                                <site name="buoyancy_13_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                <site name="buoyancy_13_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                <site name="hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                <site name="hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                                <site name="buoyancy+hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                                <site name="buoyancy+hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                                 <body name="segment_14" pos="15.0647 0 0">
                                   <inertial pos="-0.00258384 0 0" mass="4.02568e+06" diaginertia="1.44655e+08 7.61343e+07 7.61343e+07"/>
                                   <joint name="bend_13" class="bend" stiffness="1.86504e+12" damping="4.66261e+09" pos="-7.53237 0 0"/>
                                   <geom name="segment_14_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                                   <site name="segment_14_centre" class="instrument"/>
                                   <site name="joint_13" class="instrument" pos="-7.53237 0 0"/>
-                                  <site name="buoyancy_14_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                  <site name="buoyancy_14_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                  <site name="hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                  <site name="hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                                  <site name="buoyancy+hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                                  <site name="buoyancy+hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                                   <body name="segment_15" pos="15.0647 0 0">
                                     <inertial pos="-0.00258917 0 0" mass="4.01739e+06" diaginertia="1.44358e+08 7.59776e+07 7.59776e+07"/>
                                     <joint name="bend_14" class="bend" stiffness="1.72855e+12" damping="4.32138e+09" pos="-7.53237 0 0"/>
                                     <geom name="segment_15_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                                     <site name="segment_15_centre" class="instrument"/>
                                     <site name="joint_14" class="instrument" pos="-7.53237 0 0"/>
-                                    <site name="buoyancy_15_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                    <site name="buoyancy_15_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                    <site name="hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                    <site name="hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                                    <site name="buoyancy+hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                                    <site name="buoyancy+hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                                     <body name="segment_16" pos="15.0647 0 0">
                                       <inertial pos="-0.0465583 0 0" mass="3.94018e+06" diaginertia="1.41567e+08 7.4509e+07 7.4509e+07"/>
                                       <joint name="bend_15" class="bend" stiffness="1.56687e+12" damping="3.91718e+09" pos="-7.53237 0 0"/>
@@ -287,8 +239,8 @@
                                       <site name="segment_16_centre" class="instrument"/>
                                       <site name="joint_15" class="instrument" pos="-7.53237 0 0"/>
                                       <site name="buoyancy_16_aft_site" class="spring_site" pos="-4.36776 0 0"/>
-                                      <site name="buoyancy_16_fwd_site" class="spring_site" pos="4.32979 0 0"/>
                                       <site name="hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                                      <site name="buoyancy_16_fwd_site" class="spring_site" pos="4.32979 0 0"/>
                                       <site name="hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                                       <body name="segment_17" pos="15.0647 0 0">
                                         <inertial pos="-0.0483515 0 0" mass="3.79405e+06" diaginertia="1.36316e+08 7.1745e+07 7.1745e+07"/>
@@ -297,8 +249,8 @@
                                         <site name="segment_17_centre" class="instrument"/>
                                         <site name="joint_16" class="instrument" pos="-7.53237 0 0"/>
                                         <site name="buoyancy_17_aft_site" class="spring_site" pos="-4.36805 0 0"/>
-                                        <site name="buoyancy_17_fwd_site" class="spring_site" pos="4.3295 0 0"/>
                                         <site name="hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                                        <site name="buoyancy_17_fwd_site" class="spring_site" pos="4.3295 0 0"/>
                                         <site name="hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                                         <body name="segment_18" pos="15.0647 0 0">
                                           <inertial pos="-0.293167 0 0" mass="3.33194e+06" diaginertia="1.19183e+08 6.2728e+07 6.2728e+07"/>
@@ -307,8 +259,8 @@
                                           <site name="segment_18_centre" class="instrument"/>
                                           <site name="joint_17" class="instrument" pos="-7.53237 0 0"/>
                                           <site name="buoyancy_18_aft_site" class="spring_site" pos="-4.59063 0 0"/>
-                                          <site name="buoyancy_18_fwd_site" class="spring_site" pos="4.09273 0 0"/>
                                           <site name="hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                                          <site name="buoyancy_18_fwd_site" class="spring_site" pos="4.09273 0 0"/>
                                           <site name="hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                                           <body name="segment_19" pos="15.0647 0 0">
                                             <inertial pos="-0.382487 0 0" mass="2.55385e+06" diaginertia="9.10581e+07 4.79253e+07 4.79253e+07"/>
@@ -317,8 +269,8 @@
                                             <site name="segment_19_centre" class="instrument"/>
                                             <site name="joint_18" class="instrument" pos="-7.53237 0 0"/>
                                             <site name="buoyancy_19_aft_site" class="spring_site" pos="-4.64824 0 0"/>
-                                            <site name="buoyancy_19_fwd_site" class="spring_site" pos="4.02718 0 0"/>
                                             <site name="hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                                            <site name="buoyancy_19_fwd_site" class="spring_site" pos="4.02718 0 0"/>
                                             <site name="hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                                           </body>
                                         </body>
@@ -344,84 +296,60 @@
 
   <actuator>
     <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="buoyancy_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.05684e+07 -2.07834e+06"/>
-    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.25299e+07 -2.07834e+06"/>
-    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.48831e+07 -2.23144e+06"/>
-    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.67099e+07 -2.23144e+06"/>
-    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81597e+07 -2.31975e+06"/>
-    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.85597e+07 -2.31975e+06"/>
-    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.90408e+07 -2.34328e+06"/>
-    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.94367e+07 -2.34328e+06"/>
-    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="buoyancy_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.96868e+07 -2.35504e+06"/>
-    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="buoyancy_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97103e+07 -2.35504e+06"/>
-    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="buoyancy_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97275e+07 -2.35504e+06"/>
-    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="buoyancy_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97509e+07 -2.35504e+06"/>
-    <general name="buoyancy_6_aft" site="buoyancy_6_aft_site" refsite="buoyancy_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_6_fwd" site="buoyancy_6_fwd_site" refsite="buoyancy_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_7_aft" site="buoyancy_7_aft_site" refsite="buoyancy_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_7_fwd" site="buoyancy_7_fwd_site" refsite="buoyancy_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_8_aft" site="buoyancy_8_aft_site" refsite="buoyancy_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_8_fwd" site="buoyancy_8_fwd_site" refsite="buoyancy_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_9_aft" site="buoyancy_9_aft_site" refsite="buoyancy_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_9_fwd" site="buoyancy_9_fwd_site" refsite="buoyancy_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_10_aft" site="buoyancy_10_aft_site" refsite="buoyancy_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_10_fwd" site="buoyancy_10_fwd_site" refsite="buoyancy_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_11_aft" site="buoyancy_11_aft_site" refsite="buoyancy_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_11_fwd" site="buoyancy_11_fwd_site" refsite="buoyancy_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_12_aft" site="buoyancy_12_aft_site" refsite="buoyancy_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_12_fwd" site="buoyancy_12_fwd_site" refsite="buoyancy_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_13_aft" site="buoyancy_13_aft_site" refsite="buoyancy_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_13_fwd" site="buoyancy_13_fwd_site" refsite="buoyancy_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06"/>
-    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="buoyancy_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97509e+07 -2.35504e+06"/>
-    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="buoyancy_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97275e+07 -2.35504e+06"/>
-    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="buoyancy_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97103e+07 -2.35504e+06"/>
-    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="buoyancy_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.96868e+07 -2.35504e+06"/>
-    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.94425e+07 -2.33737e+06"/>
-    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.91975e+07 -2.33737e+06"/>
-    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.87279e+07 -2.30202e+06"/>
-    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.84791e+07 -2.30202e+06"/>
-    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.6504e+07 -2.07828e+06"/>
-    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.61712e+07 -2.07828e+06"/>
-    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.27301e+07 -1.66615e+06"/>
-    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.23146e+07 -1.66615e+06"/>
     <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="hydrodynamic_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.25299e+07 -2.07834e+06"/>
     <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="hydrodynamic_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.48831e+07 -2.23144e+06"/>
     <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="hydrodynamic_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.67099e+07 -2.23144e+06"/>
     <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="hydrodynamic_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81597e+07 -2.31975e+06"/>
     <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="hydrodynamic_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.85597e+07 -2.31975e+06"/>
     <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="hydrodynamic_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.90408e+07 -2.34328e+06"/>
     <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="hydrodynamic_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.94367e+07 -2.34328e+06"/>
     <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="hydrodynamic_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_4_aft" site="hydrodynamic_viscous_4_aft_site" refsite="hydrodynamic_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_4_fwd" site="hydrodynamic_viscous_4_fwd_site" refsite="hydrodynamic_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_5_aft" site="hydrodynamic_viscous_5_aft_site" refsite="hydrodynamic_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_5_fwd" site="hydrodynamic_viscous_5_fwd_site" refsite="hydrodynamic_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_6_aft" site="hydrodynamic_viscous_6_aft_site" refsite="hydrodynamic_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_6_fwd" site="hydrodynamic_viscous_6_fwd_site" refsite="hydrodynamic_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_7_aft" site="hydrodynamic_viscous_7_aft_site" refsite="hydrodynamic_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_7_fwd" site="hydrodynamic_viscous_7_fwd_site" refsite="hydrodynamic_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_8_aft" site="hydrodynamic_viscous_8_aft_site" refsite="hydrodynamic_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_8_fwd" site="hydrodynamic_viscous_8_fwd_site" refsite="hydrodynamic_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_9_aft" site="hydrodynamic_viscous_9_aft_site" refsite="hydrodynamic_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_9_fwd" site="hydrodynamic_viscous_9_fwd_site" refsite="hydrodynamic_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_10_aft" site="hydrodynamic_viscous_10_aft_site" refsite="hydrodynamic_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_10_fwd" site="hydrodynamic_viscous_10_fwd_site" refsite="hydrodynamic_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_11_aft" site="hydrodynamic_viscous_11_aft_site" refsite="hydrodynamic_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_11_fwd" site="hydrodynamic_viscous_11_fwd_site" refsite="hydrodynamic_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_12_aft" site="hydrodynamic_viscous_12_aft_site" refsite="hydrodynamic_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_12_fwd" site="hydrodynamic_viscous_12_fwd_site" refsite="hydrodynamic_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_13_aft" site="hydrodynamic_viscous_13_aft_site" refsite="hydrodynamic_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_13_fwd" site="hydrodynamic_viscous_13_fwd_site" refsite="hydrodynamic_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_14_aft" site="hydrodynamic_viscous_14_aft_site" refsite="hydrodynamic_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_14_fwd" site="hydrodynamic_viscous_14_fwd_site" refsite="hydrodynamic_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_15_aft" site="hydrodynamic_viscous_15_aft_site" refsite="hydrodynamic_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="hydrodynamic_viscous_15_fwd" site="hydrodynamic_viscous_15_fwd_site" refsite="hydrodynamic_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_4_aft" site="buoyancy+hydrodynamic_viscous_4_aft_site" refsite="buoyancy+hydrodynamic_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.96868e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_4_fwd" site="buoyancy+hydrodynamic_viscous_4_fwd_site" refsite="buoyancy+hydrodynamic_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97103e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_5_aft" site="buoyancy+hydrodynamic_viscous_5_aft_site" refsite="buoyancy+hydrodynamic_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97275e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_5_fwd" site="buoyancy+hydrodynamic_viscous_5_fwd_site" refsite="buoyancy+hydrodynamic_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97509e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_6_aft" site="buoyancy+hydrodynamic_viscous_6_aft_site" refsite="buoyancy+hydrodynamic_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_6_fwd" site="buoyancy+hydrodynamic_viscous_6_fwd_site" refsite="buoyancy+hydrodynamic_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_7_aft" site="buoyancy+hydrodynamic_viscous_7_aft_site" refsite="buoyancy+hydrodynamic_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_7_fwd" site="buoyancy+hydrodynamic_viscous_7_fwd_site" refsite="buoyancy+hydrodynamic_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_aft" site="buoyancy+hydrodynamic_viscous_8_aft_site" refsite="buoyancy+hydrodynamic_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_fwd" site="buoyancy+hydrodynamic_viscous_8_fwd_site" refsite="buoyancy+hydrodynamic_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_aft" site="buoyancy+hydrodynamic_viscous_9_aft_site" refsite="buoyancy+hydrodynamic_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_fwd" site="buoyancy+hydrodynamic_viscous_9_fwd_site" refsite="buoyancy+hydrodynamic_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_10_aft" site="buoyancy+hydrodynamic_viscous_10_aft_site" refsite="buoyancy+hydrodynamic_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_10_fwd" site="buoyancy+hydrodynamic_viscous_10_fwd_site" refsite="buoyancy+hydrodynamic_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_11_aft" site="buoyancy+hydrodynamic_viscous_11_aft_site" refsite="buoyancy+hydrodynamic_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_11_fwd" site="buoyancy+hydrodynamic_viscous_11_fwd_site" refsite="buoyancy+hydrodynamic_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_12_aft" site="buoyancy+hydrodynamic_viscous_12_aft_site" refsite="buoyancy+hydrodynamic_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_12_fwd" site="buoyancy+hydrodynamic_viscous_12_fwd_site" refsite="buoyancy+hydrodynamic_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_13_aft" site="buoyancy+hydrodynamic_viscous_13_aft_site" refsite="buoyancy+hydrodynamic_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_13_fwd" site="buoyancy+hydrodynamic_viscous_13_fwd_site" refsite="buoyancy+hydrodynamic_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_14_aft" site="buoyancy+hydrodynamic_viscous_14_aft_site" refsite="buoyancy+hydrodynamic_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97509e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_14_fwd" site="buoyancy+hydrodynamic_viscous_14_fwd_site" refsite="buoyancy+hydrodynamic_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97275e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_15_aft" site="buoyancy+hydrodynamic_viscous_15_aft_site" refsite="buoyancy+hydrodynamic_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97103e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_15_fwd" site="buoyancy+hydrodynamic_viscous_15_fwd_site" refsite="buoyancy+hydrodynamic_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.96868e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.94425e+07 -2.33737e+06"/>
     <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="hydrodynamic_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.91975e+07 -2.33737e+06"/>
     <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="hydrodynamic_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.87279e+07 -2.30202e+06"/>
     <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="hydrodynamic_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.84791e+07 -2.30202e+06"/>
     <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="hydrodynamic_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.6504e+07 -2.07828e+06"/>
     <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="hydrodynamic_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.61712e+07 -2.07828e+06"/>
     <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="hydrodynamic_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.27301e+07 -1.66615e+06"/>
     <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="hydrodynamic_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.23146e+07 -1.66615e+06"/>
     <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="hydrodynamic_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
   </actuator>
 

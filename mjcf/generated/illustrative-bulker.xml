@@ -41,84 +41,68 @@
 
   <worldbody>
     <site name="buoyancy_0_aft_ground" class="spring_site" pos="2.51423 0 0"/>
-    <site name="buoyancy_0_fwd_ground" class="spring_site" pos="8.23846 0 0"/>
-    <site name="buoyancy_1_aft_ground" class="spring_site" pos="12.3842 0 0"/>
-    <site name="buoyancy_1_fwd_ground" class="spring_site" pos="18.1343 0 0"/>
-    <site name="buoyancy_2_aft_ground" class="spring_site" pos="22.1907 0 0"/>
-    <site name="buoyancy_2_fwd_ground" class="spring_site" pos="27.9622 0 0"/>
-    <site name="buoyancy_3_aft_ground" class="spring_site" pos="32.1841 0 0"/>
-    <site name="buoyancy_3_fwd_ground" class="spring_site" pos="37.9559 0 0"/>
-    <site name="buoyancy_4_aft_ground" class="spring_site" pos="42.1266 0 0"/>
-    <site name="buoyancy_4_fwd_ground" class="spring_site" pos="47.9001 0 0"/>
-    <site name="buoyancy_5_aft_ground" class="spring_site" pos="52.1264 0 0"/>
-    <site name="buoyancy_5_fwd_ground" class="spring_site" pos="57.8998 0 0"/>
-    <site name="buoyancy_6_aft_ground" class="spring_site" pos="62.1132 0 0"/>
-    <site name="buoyancy_6_fwd_ground" class="spring_site" pos="67.8868 0 0"/>
-    <site name="buoyancy_7_aft_ground" class="spring_site" pos="72.1132 0 0"/>
-    <site name="buoyancy_7_fwd_ground" class="spring_site" pos="77.8868 0 0"/>
-    <site name="buoyancy_8_aft_ground" class="spring_site" pos="82.1132 0 0"/>
-    <site name="buoyancy_8_fwd_ground" class="spring_site" pos="87.8868 0 0"/>
-    <site name="buoyancy_9_aft_ground" class="spring_site" pos="92.1132 0 0"/>
-    <site name="buoyancy_9_fwd_ground" class="spring_site" pos="97.8868 0 0"/>
-    <site name="buoyancy_10_aft_ground" class="spring_site" pos="102.113 0 0"/>
-    <site name="buoyancy_10_fwd_ground" class="spring_site" pos="107.887 0 0"/>
-    <site name="buoyancy_11_aft_ground" class="spring_site" pos="112.113 0 0"/>
-    <site name="buoyancy_11_fwd_ground" class="spring_site" pos="117.887 0 0"/>
-    <site name="buoyancy_12_aft_ground" class="spring_site" pos="122.113 0 0"/>
-    <site name="buoyancy_12_fwd_ground" class="spring_site" pos="127.887 0 0"/>
-    <site name="buoyancy_13_aft_ground" class="spring_site" pos="132.113 0 0"/>
-    <site name="buoyancy_13_fwd_ground" class="spring_site" pos="137.887 0 0"/>
-    <site name="buoyancy_14_aft_ground" class="spring_site" pos="142.087 0 0"/>
-    <site name="buoyancy_14_fwd_ground" class="spring_site" pos="147.86 0 0"/>
-    <site name="buoyancy_15_aft_ground" class="spring_site" pos="152.086 0 0"/>
-    <site name="buoyancy_15_fwd_ground" class="spring_site" pos="157.859 0 0"/>
-    <site name="buoyancy_16_aft_ground" class="spring_site" pos="161.997 0 0"/>
-    <site name="buoyancy_16_fwd_ground" class="spring_site" pos="167.765 0 0"/>
-    <site name="buoyancy_17_aft_ground" class="spring_site" pos="171.978 0 0"/>
-    <site name="buoyancy_17_fwd_ground" class="spring_site" pos="177.745 0 0"/>
-    <site name="buoyancy_18_aft_ground" class="spring_site" pos="181.717 0 0"/>
-    <site name="buoyancy_18_fwd_ground" class="spring_site" pos="187.426 0 0"/>
-    <site name="buoyancy_19_aft_ground" class="spring_site" pos="191.369 0 0"/>
-    <site name="buoyancy_19_fwd_ground" class="spring_site" pos="196.866 0 0"/>
     <site name="hydrodynamic_viscous_0_aft_ground" class="spring_site" pos="4.30964 0 0"/>
+    <site name="buoyancy_0_fwd_ground" class="spring_site" pos="8.23846 0 0"/>
     <site name="hydrodynamic_viscous_0_fwd_ground" class="spring_site" pos="9.02369 0 0"/>
+    <site name="buoyancy_1_aft_ground" class="spring_site" pos="12.3842 0 0"/>
     <site name="hydrodynamic_viscous_1_aft_ground" class="spring_site" pos="12.7228 0 0"/>
+    <site name="buoyancy_1_fwd_ground" class="spring_site" pos="18.1343 0 0"/>
     <site name="hydrodynamic_viscous_1_fwd_ground" class="spring_site" pos="18.3883 0 0"/>
+    <site name="buoyancy_2_aft_ground" class="spring_site" pos="22.1907 0 0"/>
     <site name="hydrodynamic_viscous_2_aft_ground" class="spring_site" pos="22.3044 0 0"/>
+    <site name="buoyancy_2_fwd_ground" class="spring_site" pos="27.9622 0 0"/>
     <site name="hydrodynamic_viscous_2_fwd_ground" class="spring_site" pos="28.066 0 0"/>
+    <site name="buoyancy_3_aft_ground" class="spring_site" pos="32.1841 0 0"/>
     <site name="hydrodynamic_viscous_3_aft_ground" class="spring_site" pos="32.2687 0 0"/>
+    <site name="buoyancy_3_fwd_ground" class="spring_site" pos="37.9559 0 0"/>
     <site name="hydrodynamic_viscous_3_fwd_ground" class="spring_site" pos="38.0343 0 0"/>
+    <site name="buoyancy_4_aft_ground" class="spring_site" pos="42.1266 0 0"/>
     <site name="hydrodynamic_viscous_4_aft_ground" class="spring_site" pos="42.1132 0 0"/>
+    <site name="buoyancy_4_fwd_ground" class="spring_site" pos="47.9001 0 0"/>
     <site name="hydrodynamic_viscous_4_fwd_ground" class="spring_site" pos="47.8868 0 0"/>
+    <site name="buoyancy_5_aft_ground" class="spring_site" pos="52.1264 0 0"/>
     <site name="hydrodynamic_viscous_5_aft_ground" class="spring_site" pos="52.1132 0 0"/>
+    <site name="buoyancy_5_fwd_ground" class="spring_site" pos="57.8998 0 0"/>
     <site name="hydrodynamic_viscous_5_fwd_ground" class="spring_site" pos="57.8868 0 0"/>
-    <site name="hydrodynamic_viscous_6_aft_ground" class="spring_site" pos="62.1132 0 0"/>
-    <site name="hydrodynamic_viscous_6_fwd_ground" class="spring_site" pos="67.8868 0 0"/>
-    <site name="hydrodynamic_viscous_7_aft_ground" class="spring_site" pos="72.1132 0 0"/>
-    <site name="hydrodynamic_viscous_7_fwd_ground" class="spring_site" pos="77.8868 0 0"/>
-    <site name="hydrodynamic_viscous_8_aft_ground" class="spring_site" pos="82.1132 0 0"/>
-    <site name="hydrodynamic_viscous_8_fwd_ground" class="spring_site" pos="87.8868 0 0"/>
-    <site name="hydrodynamic_viscous_9_aft_ground" class="spring_site" pos="92.1132 0 0"/>
-    <site name="hydrodynamic_viscous_9_fwd_ground" class="spring_site" pos="97.8868 0 0"/>
-    <site name="hydrodynamic_viscous_10_aft_ground" class="spring_site" pos="102.113 0 0"/>
-    <site name="hydrodynamic_viscous_10_fwd_ground" class="spring_site" pos="107.887 0 0"/>
-    <site name="hydrodynamic_viscous_11_aft_ground" class="spring_site" pos="112.113 0 0"/>
-    <site name="hydrodynamic_viscous_11_fwd_ground" class="spring_site" pos="117.887 0 0"/>
-    <site name="hydrodynamic_viscous_12_aft_ground" class="spring_site" pos="122.113 0 0"/>
-    <site name="hydrodynamic_viscous_12_fwd_ground" class="spring_site" pos="127.887 0 0"/>
-    <site name="hydrodynamic_viscous_13_aft_ground" class="spring_site" pos="132.113 0 0"/>
-    <site name="hydrodynamic_viscous_13_fwd_ground" class="spring_site" pos="137.887 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_6_aft_ground" class="spring_site" pos="62.1132 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_6_fwd_ground" class="spring_site" pos="67.8868 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_7_aft_ground" class="spring_site" pos="72.1132 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_7_fwd_ground" class="spring_site" pos="77.8868 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_8_aft_ground" class="spring_site" pos="82.1132 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_8_fwd_ground" class="spring_site" pos="87.8868 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_9_aft_ground" class="spring_site" pos="92.1132 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_9_fwd_ground" class="spring_site" pos="97.8868 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_10_aft_ground" class="spring_site" pos="102.113 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_10_fwd_ground" class="spring_site" pos="107.887 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_11_aft_ground" class="spring_site" pos="112.113 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_11_fwd_ground" class="spring_site" pos="117.887 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_12_aft_ground" class="spring_site" pos="122.113 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_12_fwd_ground" class="spring_site" pos="127.887 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_13_aft_ground" class="spring_site" pos="132.113 0 0"/>
+    <site name="buoyancy+hydrodynamic_viscous_13_fwd_ground" class="spring_site" pos="137.887 0 0"/>
+    <site name="buoyancy_14_aft_ground" class="spring_site" pos="142.087 0 0"/>
     <site name="hydrodynamic_viscous_14_aft_ground" class="spring_site" pos="142.113 0 0"/>
+    <site name="buoyancy_14_fwd_ground" class="spring_site" pos="147.86 0 0"/>
     <site name="hydrodynamic_viscous_14_fwd_ground" class="spring_site" pos="147.887 0 0"/>
+    <site name="buoyancy_15_aft_ground" class="spring_site" pos="152.086 0 0"/>
     <site name="hydrodynamic_viscous_15_aft_ground" class="spring_site" pos="152.113 0 0"/>
+    <site name="buoyancy_15_fwd_ground" class="spring_site" pos="157.859 0 0"/>
     <site name="hydrodynamic_viscous_15_fwd_ground" class="spring_site" pos="157.887 0 0"/>
+    <site name="buoyancy_16_aft_ground" class="spring_site" pos="161.997 0 0"/>
     <site name="hydrodynamic_viscous_16_aft_ground" class="spring_site" pos="161.966 0 0"/>
+    <site name="buoyancy_16_fwd_ground" class="spring_site" pos="167.765 0 0"/>
     <site name="hydrodynamic_viscous_16_fwd_ground" class="spring_site" pos="167.731 0 0"/>
+    <site name="buoyancy_17_aft_ground" class="spring_site" pos="171.978 0 0"/>
     <site name="hydrodynamic_viscous_17_aft_ground" class="spring_site" pos="171.934 0 0"/>
+    <site name="buoyancy_17_fwd_ground" class="spring_site" pos="177.745 0 0"/>
     <site name="hydrodynamic_viscous_17_fwd_ground" class="spring_site" pos="177.696 0 0"/>
+    <site name="buoyancy_18_aft_ground" class="spring_site" pos="181.717 0 0"/>
     <site name="hydrodynamic_viscous_18_aft_ground" class="spring_site" pos="181.612 0 0"/>
+    <site name="buoyancy_18_fwd_ground" class="spring_site" pos="187.426 0 0"/>
     <site name="hydrodynamic_viscous_18_fwd_ground" class="spring_site" pos="187.277 0 0"/>
+    <site name="buoyancy_19_aft_ground" class="spring_site" pos="191.369 0 0"/>
     <site name="hydrodynamic_viscous_19_aft_ground" class="spring_site" pos="190.976 0 0"/>
+    <site name="buoyancy_19_fwd_ground" class="spring_site" pos="196.866 0 0"/>
     <site name="hydrodynamic_viscous_19_fwd_ground" class="spring_site" pos="195.69 0 0"/>
     <body name="segment_0" pos="5 0 0">
       <inertial pos="0.691057 0 0" mass="1025000" diaginertia="1.52991e+07 8.05217e+06 8.05217e+06"/>
@@ -127,8 +111,8 @@
       <geom name="segment_0_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
       <site name="segment_0_centre" class="instrument"/>
       <site name="buoyancy_0_aft_site" class="spring_site" pos="-2.48577 0 0"/>
-      <site name="buoyancy_0_fwd_site" class="spring_site" pos="3.23846 0 0"/>
       <site name="hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-0.690356 0 0"/>
+      <site name="buoyancy_0_fwd_site" class="spring_site" pos="3.23846 0 0"/>
       <site name="hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="4.02369 0 0"/>
       <body name="segment_1" pos="10 0 0">
         <inertial pos="0.377778 0 0" mass="1875000" diaginertia="2.91791e+07 1.53574e+07 1.53574e+07"/>
@@ -138,8 +122,8 @@
         <site name="segment_1_centre" class="instrument"/>
         <site name="joint_0" class="instrument" pos="-5 0 0"/>
         <site name="buoyancy_1_aft_site" class="spring_site" pos="-2.61583 0 0"/>
-        <site name="buoyancy_1_fwd_site" class="spring_site" pos="3.13434 0 0"/>
         <site name="hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-2.27723 0 0"/>
+        <site name="buoyancy_1_fwd_site" class="spring_site" pos="3.13434 0 0"/>
         <site name="hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="3.38834 0 0"/>
         <body name="segment_2" pos="10 0 0">
           <inertial pos="0.192308 0 0" mass="2600000" diaginertia="4.0984e+07 2.15705e+07 2.15705e+07"/>
@@ -149,8 +133,8 @@
           <site name="segment_2_centre" class="instrument"/>
           <site name="joint_1" class="instrument" pos="-5 0 0"/>
           <site name="buoyancy_2_aft_site" class="spring_site" pos="-2.80929 0 0"/>
-          <site name="buoyancy_2_fwd_site" class="spring_site" pos="2.96219 0 0"/>
           <site name="hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-2.69562 0 0"/>
+          <site name="buoyancy_2_fwd_site" class="spring_site" pos="2.96219 0 0"/>
           <site name="hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="3.06599 0 0"/>
           <body name="segment_3" pos="10 0 0">
             <inertial pos="0.15625 0 0" mass="3200000" diaginertia="5.05182e+07 2.65885e+07 2.65885e+07"/>
@@ -160,8 +144,8 @@
             <site name="segment_3_centre" class="instrument"/>
             <site name="joint_2" class="instrument" pos="-5 0 0"/>
             <site name="buoyancy_3_aft_site" class="spring_site" pos="-2.81587 0 0"/>
-            <site name="buoyancy_3_fwd_site" class="spring_site" pos="2.95593 0 0"/>
             <site name="hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-2.73126 0 0"/>
+            <site name="buoyancy_3_fwd_site" class="spring_site" pos="2.95593 0 0"/>
             <site name="hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="3.03429 0 0"/>
             <body name="segment_4" pos="10 0 0">
               <inertial pos="0.0118203 0 0" mass="3525000" diaginertia="5.58116e+07 2.93745e+07 2.93745e+07"/>
@@ -171,8 +155,8 @@
               <site name="segment_4_centre" class="instrument"/>
               <site name="joint_3" class="instrument" pos="-5 0 0"/>
               <site name="buoyancy_4_aft_site" class="spring_site" pos="-2.87339 0 0"/>
-              <site name="buoyancy_4_fwd_site" class="spring_site" pos="2.90005 0 0"/>
               <site name="hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+              <site name="buoyancy_4_fwd_site" class="spring_site" pos="2.90005 0 0"/>
               <site name="hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="2.88675 0 0"/>
               <body name="segment_5" pos="10 0 0">
                 <inertial pos="0.011655 0 0" mass="3575000" diaginertia="5.66032e+07 2.97912e+07 2.97912e+07"/>
@@ -182,8 +166,8 @@
                 <site name="segment_5_centre" class="instrument"/>
                 <site name="joint_4" class="instrument" pos="-5 0 0"/>
                 <site name="buoyancy_5_aft_site" class="spring_site" pos="-2.8736 0 0"/>
-                <site name="buoyancy_5_fwd_site" class="spring_site" pos="2.89984 0 0"/>
                 <site name="hydrodynamic_viscous_5_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                <site name="buoyancy_5_fwd_site" class="spring_site" pos="2.89984 0 0"/>
                 <site name="hydrodynamic_viscous_5_fwd_site" class="spring_site" pos="2.88675 0 0"/>
                 <body name="segment_6" pos="10 0 0">
                   <inertial pos="0.0114943 0 0" mass="3625000" diaginertia="5.73949e+07 3.02079e+07 3.02079e+07"/>
@@ -192,10 +176,8 @@
                   <geom name="segment_6_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                   <site name="segment_6_centre" class="instrument"/>
                   <site name="joint_5" class="instrument" pos="-5 0 0"/>
-                  <site name="buoyancy_6_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                  <site name="buoyancy_6_fwd_site" class="spring_site" pos="2.88675 0 0"/>
-                  <site name="hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                  <site name="hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="2.88675 0 0"/>
                   <body name="segment_7" pos="10 0 0">
                     <inertial pos="0.0113379 0 0" mass="3675000" diaginertia="5.81866e+07 3.06245e+07 3.06245e+07"/>
                     <joint name="shear_6" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
@@ -203,10 +185,8 @@
                     <geom name="segment_7_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                     <site name="segment_7_centre" class="instrument"/>
                     <site name="joint_6" class="instrument" pos="-5 0 0"/>
-                    <site name="buoyancy_7_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                    <site name="buoyancy_7_fwd_site" class="spring_site" pos="2.88675 0 0"/>
-                    <site name="hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                    <site name="hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="2.88675 0 0"/>
                     <body name="segment_8" pos="10 0 0">
                       <inertial pos="0 0 0" mass="3700000" diaginertia="5.85833e+07 3.08333e+07 3.08333e+07"/>
                       <joint name="shear_7" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
@@ -214,10 +194,8 @@
                       <geom name="segment_8_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                       <site name="segment_8_centre" class="instrument"/>
                       <site name="joint_7" class="instrument" pos="-5 0 0"/>
-                      <site name="buoyancy_8_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                      <site name="buoyancy_8_fwd_site" class="spring_site" pos="2.88675 0 0"/>
-                      <site name="hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                      <site name="hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="2.88675 0 0"/>
                       <body name="segment_9" pos="10 0 0">
                         <inertial pos="0 0 0" mass="3700000" diaginertia="5.85833e+07 3.08333e+07 3.08333e+07"/>
                         <joint name="shear_8" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
@@ -225,10 +203,8 @@
                         <geom name="segment_9_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                         <site name="segment_9_centre" class="instrument"/>
                         <site name="joint_8" class="instrument" pos="-5 0 0"/>
-                        <site name="buoyancy_9_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                        <site name="buoyancy_9_fwd_site" class="spring_site" pos="2.88675 0 0"/>
-                        <site name="hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                        <site name="hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="2.88675 0 0"/>
                         <body name="segment_10" pos="10 0 0">
                           <inertial pos="0 0 0" mass="3700000" diaginertia="5.85833e+07 3.08333e+07 3.08333e+07"/>
                           <joint name="shear_9" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
@@ -236,10 +212,8 @@
                           <geom name="segment_10_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                           <site name="segment_10_centre" class="instrument"/>
                           <site name="joint_9" class="instrument" pos="-5 0 0"/>
-                          <site name="buoyancy_10_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                          <site name="buoyancy_10_fwd_site" class="spring_site" pos="2.88675 0 0"/>
-                          <site name="hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                          <site name="hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                          <site name="buoyancy+hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                          <site name="buoyancy+hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="2.88675 0 0"/>
                           <body name="segment_11" pos="10 0 0">
                             <inertial pos="0 0 0" mass="3700000" diaginertia="5.85833e+07 3.08333e+07 3.08333e+07"/>
                             <joint name="shear_10" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
@@ -247,10 +221,8 @@
                             <geom name="segment_11_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                             <site name="segment_11_centre" class="instrument"/>
                             <site name="joint_10" class="instrument" pos="-5 0 0"/>
-                            <site name="buoyancy_11_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                            <site name="buoyancy_11_fwd_site" class="spring_site" pos="2.88675 0 0"/>
-                            <site name="hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                            <site name="hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                            <site name="buoyancy+hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                            <site name="buoyancy+hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="2.88675 0 0"/>
                             <body name="segment_12" pos="10 0 0">
                               <inertial pos="-0.0113379 0 0" mass="3675000" diaginertia="5.81866e+07 3.06245e+07 3.06245e+07"/>
                               <joint name="shear_11" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
@@ -258,10 +230,8 @@
                               <geom name="segment_12_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                               <site name="segment_12_centre" class="instrument"/>
                               <site name="joint_11" class="instrument" pos="-5 0 0"/>
-                              <site name="buoyancy_12_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                              <site name="buoyancy_12_fwd_site" class="spring_site" pos="2.88675 0 0"/>
-                              <site name="hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                              <site name="hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                              <site name="buoyancy+hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                              <site name="buoyancy+hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="2.88675 0 0"/>
                               <body name="segment_13" pos="10 0 0">
                                 <inertial pos="-0.0114943 0 0" mass="3625000" diaginertia="5.73949e+07 3.02079e+07 3.02079e+07"/>
                                 <joint name="shear_12" class="shear" stiffness="1.6e+10" pos="-5 0 0"/>
@@ -269,10 +239,8 @@
                                 <geom name="segment_13_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                                 <site name="segment_13_centre" class="instrument"/>
                                 <site name="joint_12" class="instrument" pos="-5 0 0"/>
-                                <site name="buoyancy_13_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                                <site name="buoyancy_13_fwd_site" class="spring_site" pos="2.88675 0 0"/>
-                                <site name="hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                                <site name="hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                                <site name="buoyancy+hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                                <site name="buoyancy+hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="2.88675 0 0"/>
                                 <body name="segment_14" pos="10 0 0">
                                   <inertial pos="-0.059952 0 0" mass="3475000" diaginertia="5.49971e+07 2.89458e+07 2.89458e+07"/>
                                   <joint name="shear_13" class="shear" stiffness="1.58733e+10" pos="-5 0 0"/>
@@ -281,8 +249,8 @@
                                   <site name="segment_14_centre" class="instrument"/>
                                   <site name="joint_13" class="instrument" pos="-5 0 0"/>
                                   <site name="buoyancy_14_aft_site" class="spring_site" pos="-2.91309 0 0"/>
-                                  <site name="buoyancy_14_fwd_site" class="spring_site" pos="2.86018 0 0"/>
                                   <site name="hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                                  <site name="buoyancy_14_fwd_site" class="spring_site" pos="2.86018 0 0"/>
                                   <site name="hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="2.88675 0 0"/>
                                   <body name="segment_15" pos="10 0 0">
                                     <inertial pos="-0.0645995 0 0" mass="3225000" diaginertia="5.10369e+07 2.68615e+07 2.68615e+07"/>
@@ -292,8 +260,8 @@
                                     <site name="segment_15_centre" class="instrument"/>
                                     <site name="joint_14" class="instrument" pos="-5 0 0"/>
                                     <site name="buoyancy_15_aft_site" class="spring_site" pos="-2.91394 0 0"/>
-                                    <site name="buoyancy_15_fwd_site" class="spring_site" pos="2.8593 0 0"/>
                                     <site name="hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                                    <site name="buoyancy_15_fwd_site" class="spring_site" pos="2.8593 0 0"/>
                                     <site name="hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="2.88675 0 0"/>
                                     <body name="segment_16" pos="10 0 0">
                                       <inertial pos="-0.212121 0 0" mass="2750000" diaginertia="4.33066e+07 2.27929e+07 2.27929e+07"/>
@@ -303,8 +271,8 @@
                                       <site name="segment_16_centre" class="instrument"/>
                                       <site name="joint_15" class="instrument" pos="-5 0 0"/>
                                       <site name="buoyancy_16_aft_site" class="spring_site" pos="-3.00334 0 0"/>
-                                      <site name="buoyancy_16_fwd_site" class="spring_site" pos="2.76525 0 0"/>
                                       <site name="hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-3.03429 0 0"/>
+                                      <site name="buoyancy_16_fwd_site" class="spring_site" pos="2.76525 0 0"/>
                                       <site name="hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="2.73126 0 0"/>
                                       <body name="segment_17" pos="10 0 0">
                                         <inertial pos="-0.284553 0 0" mass="2050000" diaginertia="3.2143e+07 1.69173e+07 1.69173e+07"/>
@@ -314,8 +282,8 @@
                                         <site name="segment_17_centre" class="instrument"/>
                                         <site name="joint_16" class="instrument" pos="-5 0 0"/>
                                         <site name="buoyancy_17_aft_site" class="spring_site" pos="-3.0223 0 0"/>
-                                        <site name="buoyancy_17_fwd_site" class="spring_site" pos="2.74452 0 0"/>
                                         <site name="hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-3.06599 0 0"/>
+                                        <site name="buoyancy_17_fwd_site" class="spring_site" pos="2.74452 0 0"/>
                                         <site name="hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="2.69562 0 0"/>
                                         <body name="segment_18" pos="10 0 0">
                                           <inertial pos="-0.393939 0 0" mass="1375000" diaginertia="2.13654e+07 1.12449e+07 1.12449e+07"/>
@@ -325,8 +293,8 @@
                                           <site name="segment_18_centre" class="instrument"/>
                                           <site name="joint_17" class="instrument" pos="-5 0 0"/>
                                           <site name="buoyancy_18_aft_site" class="spring_site" pos="-3.28333 0 0"/>
-                                          <site name="buoyancy_18_fwd_site" class="spring_site" pos="2.42619 0 0"/>
                                           <site name="hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-3.38834 0 0"/>
+                                          <site name="buoyancy_18_fwd_site" class="spring_site" pos="2.42619 0 0"/>
                                           <site name="hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="2.27723 0 0"/>
                                           <body name="segment_19" pos="10 0 0">
                                             <inertial pos="-0.747126 0 0" mass="725000" diaginertia="1.07102e+07 5.63697e+06 5.63697e+06"/>
@@ -336,8 +304,8 @@
                                             <site name="segment_19_centre" class="instrument"/>
                                             <site name="joint_18" class="instrument" pos="-5 0 0"/>
                                             <site name="buoyancy_19_aft_site" class="spring_site" pos="-3.63095 0 0"/>
-                                            <site name="buoyancy_19_fwd_site" class="spring_site" pos="1.86624 0 0"/>
                                             <site name="hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-4.02369 0 0"/>
+                                            <site name="buoyancy_19_fwd_site" class="spring_site" pos="1.86624 0 0"/>
                                             <site name="hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="0.690356 0 0"/>
                                           </body>
                                         </body>
@@ -363,84 +331,68 @@
 
   <actuator>
     <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="buoyancy_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.47327e+06 -779016"/>
-    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="5.57855e+06 -779016"/>
-    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.81474e+06 -1.13083e+06"/>
-    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.57272e+06 -1.13083e+06"/>
-    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.22368e+07 -1.36956e+06"/>
-    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.32605e+07 -1.36956e+06"/>
-    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.52219e+07 -1.49521e+06"/>
-    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.61594e+07 -1.49521e+06"/>
-    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="buoyancy_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72933e+07 -1.5706e+06"/>
-    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="buoyancy_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72752e+07 -1.5706e+06"/>
-    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="buoyancy_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.75383e+07 -1.59573e+06"/>
-    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="buoyancy_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.75205e+07 -1.59573e+06"/>
-    <general name="buoyancy_6_aft" site="buoyancy_6_aft_site" refsite="buoyancy_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.77038e+07 -1.60829e+06"/>
-    <general name="buoyancy_6_fwd" site="buoyancy_6_fwd_site" refsite="buoyancy_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.78453e+07 -1.60829e+06"/>
-    <general name="buoyancy_7_aft" site="buoyancy_7_aft_site" refsite="buoyancy_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.79489e+07 -1.60829e+06"/>
-    <general name="buoyancy_7_fwd" site="buoyancy_7_fwd_site" refsite="buoyancy_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.80905e+07 -1.60829e+06"/>
-    <general name="buoyancy_8_aft" site="buoyancy_8_aft_site" refsite="buoyancy_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
-    <general name="buoyancy_8_fwd" site="buoyancy_8_fwd_site" refsite="buoyancy_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
-    <general name="buoyancy_9_aft" site="buoyancy_9_aft_site" refsite="buoyancy_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
-    <general name="buoyancy_9_fwd" site="buoyancy_9_fwd_site" refsite="buoyancy_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
-    <general name="buoyancy_10_aft" site="buoyancy_10_aft_site" refsite="buoyancy_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
-    <general name="buoyancy_10_fwd" site="buoyancy_10_fwd_site" refsite="buoyancy_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
-    <general name="buoyancy_11_aft" site="buoyancy_11_aft_site" refsite="buoyancy_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
-    <general name="buoyancy_11_fwd" site="buoyancy_11_fwd_site" refsite="buoyancy_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06"/>
-    <general name="buoyancy_12_aft" site="buoyancy_12_aft_site" refsite="buoyancy_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.80905e+07 -1.60829e+06"/>
-    <general name="buoyancy_12_fwd" site="buoyancy_12_fwd_site" refsite="buoyancy_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.79489e+07 -1.60829e+06"/>
-    <general name="buoyancy_13_aft" site="buoyancy_13_aft_site" refsite="buoyancy_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.78453e+07 -1.60829e+06"/>
-    <general name="buoyancy_13_fwd" site="buoyancy_13_fwd_site" refsite="buoyancy_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.77038e+07 -1.60829e+06"/>
-    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="buoyancy_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72368e+07 -1.58316e+06"/>
-    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="buoyancy_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.68413e+07 -1.58316e+06"/>
-    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="buoyancy_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.60174e+07 -1.5329e+06"/>
-    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="buoyancy_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.5609e+07 -1.5329e+06"/>
-    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.39193e+07 -1.40725e+06"/>
-    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.3049e+07 -1.40725e+06"/>
-    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.05596e+07 -1.20622e+06"/>
-    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.54402e+06 -1.20622e+06"/>
-    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.66028e+06 -879534"/>
-    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.82386e+06 -879534"/>
-    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.38001e+06 -427202"/>
-    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.72981e+06 -427202"/>
     <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="hydrodynamic_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
+    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="5.57855e+06 -779016"/>
     <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="hydrodynamic_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
+    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.81474e+06 -1.13083e+06"/>
     <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="hydrodynamic_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
+    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.57272e+06 -1.13083e+06"/>
     <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="hydrodynamic_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
+    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.22368e+07 -1.36956e+06"/>
     <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="hydrodynamic_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
+    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.32605e+07 -1.36956e+06"/>
     <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="hydrodynamic_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
+    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.52219e+07 -1.49521e+06"/>
     <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="hydrodynamic_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
+    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.61594e+07 -1.49521e+06"/>
     <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="hydrodynamic_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
+    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="buoyancy_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72933e+07 -1.5706e+06"/>
     <general name="hydrodynamic_viscous_4_aft" site="hydrodynamic_viscous_4_aft_site" refsite="hydrodynamic_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="buoyancy_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72752e+07 -1.5706e+06"/>
     <general name="hydrodynamic_viscous_4_fwd" site="hydrodynamic_viscous_4_fwd_site" refsite="hydrodynamic_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="buoyancy_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.75383e+07 -1.59573e+06"/>
     <general name="hydrodynamic_viscous_5_aft" site="hydrodynamic_viscous_5_aft_site" refsite="hydrodynamic_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="buoyancy_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.75205e+07 -1.59573e+06"/>
     <general name="hydrodynamic_viscous_5_fwd" site="hydrodynamic_viscous_5_fwd_site" refsite="hydrodynamic_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_6_aft" site="hydrodynamic_viscous_6_aft_site" refsite="hydrodynamic_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_6_fwd" site="hydrodynamic_viscous_6_fwd_site" refsite="hydrodynamic_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_7_aft" site="hydrodynamic_viscous_7_aft_site" refsite="hydrodynamic_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_7_fwd" site="hydrodynamic_viscous_7_fwd_site" refsite="hydrodynamic_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_8_aft" site="hydrodynamic_viscous_8_aft_site" refsite="hydrodynamic_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_8_fwd" site="hydrodynamic_viscous_8_fwd_site" refsite="hydrodynamic_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_9_aft" site="hydrodynamic_viscous_9_aft_site" refsite="hydrodynamic_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_9_fwd" site="hydrodynamic_viscous_9_fwd_site" refsite="hydrodynamic_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_10_aft" site="hydrodynamic_viscous_10_aft_site" refsite="hydrodynamic_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_10_fwd" site="hydrodynamic_viscous_10_fwd_site" refsite="hydrodynamic_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_11_aft" site="hydrodynamic_viscous_11_aft_site" refsite="hydrodynamic_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_11_fwd" site="hydrodynamic_viscous_11_fwd_site" refsite="hydrodynamic_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_12_aft" site="hydrodynamic_viscous_12_aft_site" refsite="hydrodynamic_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_12_fwd" site="hydrodynamic_viscous_12_fwd_site" refsite="hydrodynamic_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_13_aft" site="hydrodynamic_viscous_13_aft_site" refsite="hydrodynamic_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="hydrodynamic_viscous_13_fwd" site="hydrodynamic_viscous_13_fwd_site" refsite="hydrodynamic_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_6_aft" site="buoyancy+hydrodynamic_viscous_6_aft_site" refsite="buoyancy+hydrodynamic_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.77038e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_6_fwd" site="buoyancy+hydrodynamic_viscous_6_fwd_site" refsite="buoyancy+hydrodynamic_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.78453e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_7_aft" site="buoyancy+hydrodynamic_viscous_7_aft_site" refsite="buoyancy+hydrodynamic_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.79489e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_7_fwd" site="buoyancy+hydrodynamic_viscous_7_fwd_site" refsite="buoyancy+hydrodynamic_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.80905e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_aft" site="buoyancy+hydrodynamic_viscous_8_aft_site" refsite="buoyancy+hydrodynamic_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_fwd" site="buoyancy+hydrodynamic_viscous_8_fwd_site" refsite="buoyancy+hydrodynamic_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_aft" site="buoyancy+hydrodynamic_viscous_9_aft_site" refsite="buoyancy+hydrodynamic_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_fwd" site="buoyancy+hydrodynamic_viscous_9_fwd_site" refsite="buoyancy+hydrodynamic_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_10_aft" site="buoyancy+hydrodynamic_viscous_10_aft_site" refsite="buoyancy+hydrodynamic_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_10_fwd" site="buoyancy+hydrodynamic_viscous_10_fwd_site" refsite="buoyancy+hydrodynamic_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_11_aft" site="buoyancy+hydrodynamic_viscous_11_aft_site" refsite="buoyancy+hydrodynamic_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_11_fwd" site="buoyancy+hydrodynamic_viscous_11_fwd_site" refsite="buoyancy+hydrodynamic_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_12_aft" site="buoyancy+hydrodynamic_viscous_12_aft_site" refsite="buoyancy+hydrodynamic_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.80905e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_12_fwd" site="buoyancy+hydrodynamic_viscous_12_fwd_site" refsite="buoyancy+hydrodynamic_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.79489e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_13_aft" site="buoyancy+hydrodynamic_viscous_13_aft_site" refsite="buoyancy+hydrodynamic_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.78453e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_13_fwd" site="buoyancy+hydrodynamic_viscous_13_fwd_site" refsite="buoyancy+hydrodynamic_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.77038e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="buoyancy_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72368e+07 -1.58316e+06"/>
     <general name="hydrodynamic_viscous_14_aft" site="hydrodynamic_viscous_14_aft_site" refsite="hydrodynamic_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="buoyancy_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.68413e+07 -1.58316e+06"/>
     <general name="hydrodynamic_viscous_14_fwd" site="hydrodynamic_viscous_14_fwd_site" refsite="hydrodynamic_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="buoyancy_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.60174e+07 -1.5329e+06"/>
     <general name="hydrodynamic_viscous_15_aft" site="hydrodynamic_viscous_15_aft_site" refsite="hydrodynamic_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="buoyancy_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.5609e+07 -1.5329e+06"/>
     <general name="hydrodynamic_viscous_15_fwd" site="hydrodynamic_viscous_15_fwd_site" refsite="hydrodynamic_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.39193e+07 -1.40725e+06"/>
     <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="hydrodynamic_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
+    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.3049e+07 -1.40725e+06"/>
     <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="hydrodynamic_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
+    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.05596e+07 -1.20622e+06"/>
     <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="hydrodynamic_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
+    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.54402e+06 -1.20622e+06"/>
     <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="hydrodynamic_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
+    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.66028e+06 -879534"/>
     <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="hydrodynamic_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
+    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.82386e+06 -879534"/>
     <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="hydrodynamic_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
+    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.38001e+06 -427202"/>
     <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="hydrodynamic_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
+    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.72981e+06 -427202"/>
     <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="hydrodynamic_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
   </actuator>
 

@@ -10,8 +10,9 @@ The model is a chain of N rigid segments along x in the vertical (x–z) plane:
   site-attached ``general`` actuators with an affine bias F₀ − k z − c ż: an exactly vertical spring that
   writes into ``qfrc_actuator`` and so leaves each hinge's ``qfrc_spring`` equal to its bending moment
   (docs/design.md).  F₀ carries the weight of everything on the segment, so the hull rests undeformed at z = 0;
-* viscous damping to ground (structural C_v, eq. 2-25, and hydrodynamic) is built the same way, one
-  actuator pair per mechanism, so the power each mechanism dissipates can be read apart.
+* viscous damping to ground (structural C_v, eq. 2-25, and hydrodynamic) is built the same way, at two points
+  per segment and mechanism; mechanisms at one point share an actuator (:func:`_add_ground_elements`), and
+  the power each dissipates is read apart from its own damping matrix.
 
 The MjSpec is the source of exact numbers; ``to_xml`` keeps 6 significant digits, and
 :mod:`virtualrig.model.mjcf_export` writes files that rest all the same (docs/design.md).
@@ -512,52 +513,72 @@ def _add_cargo(spec: mujoco.MjSpec, seg: SegmentedHull, cargo, carried, beam: fl
     return cargo_shares
 
 
+SAME_POINT = 1e-12
+"""Ground mechanisms whose points lie within this share of the hull's length act at one point (the tables of a
+uniform hull put them a rounding error apart)."""
+
+
 def _add_ground_elements(spec: mujoco.MjSpec, seg: SegmentedHull, carried: list[list[tuple[float, float]]]
                          ) -> dict[str, list[tuple[str, float, float, float]]]:
-    """Buoyancy springs and viscous dampers to ground, two per segment, with equilibrium preloads."""
+    """Buoyancy springs and viscous dampers to ground, two points per segment, with equilibrium preloads.
+
+    The mechanisms that act at the same point of a segment share one actuator (:func:`names.shared_ground`)
+    whose affine bias is their sum; a mechanism at a point of its own has its own
+    (:func:`names.ground_element`).  Each site actuator costs MuJoCo a site Jacobian in every evaluation of the
+    forces (``mj_transmission``): on the 20-segment CORT model in air it was 35 % of ``mj_forward``, with two
+    mechanisms at every point.  The bookkeeping by mechanism (stiffness, damping and point of each, the
+    actuator it acts through) is returned as before, so each mechanism's damping matrix and power stay
+    apart (:func:`virtualrig.model.modal.mechanism_damping_matrices`)."""
     gravity = -float(spec.option.gravity[2])
     spring_default = spec.find_default("spring_site")
     sources = {"buoyancy": seg.buoyancy, "structural_viscous": seg.structural_viscous,
                "hydrodynamic_viscous": seg.hydrodynamic_viscous, "hydrodynamic_radiation": seg.hydrodynamic_radiation,
                "support_viscous": seg.support_viscous}
-    ground = {}
     if np.any(seg.buoyancy[:, 0] <= 0):
         raise InputError("every segment needs a positive buoyancy spring (ρ g B): the hull would not float")
-    for kind, table in sources.items():
-        elements = []
-        for i in range(seg.n_segments):
-            total, xbar, spread = table[i]
-            if total <= 0:
-                continue
-            body = spec.body(names.segment(i))
-            if kind == "buoyancy":
-                weight = gravity * sum(m for m, _ in carried[i])
-                x_weight = sum(m * x for m, x in carried[i]) / sum(m for m, _ in carried[i])
-                # Preloads that carry this segment's weight and its moment about x̄.
-                fwd = weight * (0.5 + (x_weight - xbar) / (2 * spread)) if spread > 0 else 0.5 * weight
-                preloads = {"aft": weight - fwd, "fwd": fwd}
-            for side, sign in zip(_SIDES, (-1.0, 1.0), strict=True):
-                x = xbar + sign * spread
-                site = body.add_site(name=names.ground_site(kind, i, side), default=spring_default,
-                                     pos=[x - seg.centres[i], 0, 0])
-                del site
-                spec.worldbody.add_site(name=names.ground_reference(kind, i, side), default=spring_default,
-                                        pos=[x, 0, 0])
-                act = spec.add_actuator(name=names.ground_element(kind, i, side),
-                                        trntype=mujoco.mjtTrn.mjTRN_SITE,
-                                        target=names.ground_site(kind, i, side),
-                                        refsite=names.ground_reference(kind, i, side))
-                act.gear = [0, 0, 1, 0, 0, 0]
-                act.group = names.HIDDEN_ACTUATOR_GROUP
-                act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
-                act.gainprm[0] = 0.0
-                act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+    ground: dict[str, list[tuple[str, float, float, float]]] = {kind: [] for kind in sources}
+    for i in range(seg.n_segments):
+        weight = gravity * sum(m for m, _ in carried[i])
+        x_weight = sum(m * x for m, x in carried[i]) / sum(m for m, _ in carried[i])
+        for side, sign in zip(_SIDES, (-1.0, 1.0), strict=True):
+            points: dict[float, list[tuple[str, float, float, float]]] = {}  # x: (kind, preload, k, c)
+            for kind, table in sources.items():
+                total, xbar, spread = table[i]
+                if total <= 0:
+                    continue
                 half = 0.5 * total
                 if kind == "buoyancy":
-                    act.biasprm[:3] = [preloads[side], -half, 0.0]
-                    elements.append((act.name, half, 0.0, x))
+                    # Preloads that carry this segment's weight and its moment about x̄.
+                    fwd = weight * (0.5 + (x_weight - xbar) / (2 * spread)) if spread > 0 else 0.5 * weight
+                    element = (kind, fwd if side == "fwd" else weight - fwd, half, 0.0)
                 else:
-                    act.biasprm[:3] = [0.0, 0.0, -half]
-                    elements.append((act.name, 0.0, half, x))
-        ground[kind] = elements
+                    element = (kind, 0.0, 0.0, half)
+                x = float(xbar + sign * spread)
+                at = next((p for p in points if abs(p - x) <= SAME_POINT * float(seg.edges[-1])), x)
+                points.setdefault(at, []).append(element)
+            for x, elements in points.items():
+                name = (names.ground_element(elements[0][0], i, side) if len(elements) == 1
+                        else names.shared_ground(i, side, [e[0] for e in elements]))
+                _add_ground_actuator(spec, spring_default, name, names.segment(i), x - seg.centres[i], x,
+                                     sum(e[1] for e in elements), sum(e[2] for e in elements),
+                                     sum(e[3] for e in elements))
+                for kind, _, k, c in elements:
+                    ground[kind].append((name, k, c, x))
     return ground
+
+
+def _add_ground_actuator(spec: mujoco.MjSpec, site_default, name: str, body: str, local_x: float, x: float,
+                         preload: float, stiffness: float, damping: float) -> None:
+    """One ground element: a site on ``body`` at ``local_x`` (m along the segment), its world-fixed reference at
+    x (m), and a site actuator between them with the affine bias preload − stiffness·z − damping·ż (N, N/m,
+    N·s/m), exactly vertical (the gear in the world reference's frame)."""
+    spec.body(body).add_site(name=names.site_of(name), default=site_default, pos=[local_x, 0, 0])
+    spec.worldbody.add_site(name=names.reference_of(name), default=site_default, pos=[x, 0, 0])
+    act = spec.add_actuator(name=name, trntype=mujoco.mjtTrn.mjTRN_SITE, target=names.site_of(name),
+                            refsite=names.reference_of(name))
+    act.gear = [0, 0, 1, 0, 0, 0]
+    act.group = names.HIDDEN_ACTUATOR_GROUP
+    act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+    act.gainprm[0] = 0.0
+    act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+    act.biasprm[:3] = [preload, -stiffness, -damping]

@@ -20,9 +20,10 @@ BEND_PATTERN = r"bend_(\d+)"
 SHEAR_PATTERN = r"shear_(\d+)"
 CENTRE_SITE_PATTERN = r"segment_(\d+)_centre"
 JOINT_SITE_PATTERN = r"joint_(\d+)"
-#: Ground elements: buoyancy springs and viscous dampers, two per segment (aft and forward point).
-GROUND_PATTERN = (r"(buoyancy|structural_viscous|hydrodynamic_viscous|hydrodynamic_radiation|support_viscous)"
-                  r"_(\d+)_(aft|fwd)")
+_GROUND_KIND = r"(?:buoyancy|structural_viscous|hydrodynamic_viscous|hydrodynamic_radiation|support_viscous)"
+#: Ground elements: buoyancy springs and viscous dampers, two points per segment (aft and forward); the
+#: mechanisms acting at one point share an actuator named by them all (``buoyancy+structural_viscous_3_aft``).
+GROUND_PATTERN = rf"({_GROUND_KIND}(?:\+{_GROUND_KIND})*)_(\d+)_(aft|fwd)"
 GROUND_KINDS = ("buoyancy", "structural_viscous", "hydrodynamic_viscous", "hydrodynamic_radiation", "support_viscous")
 
 
@@ -81,14 +82,20 @@ def ground_element(kind: str, i: int, side: str) -> str:
     return f"{kind}_{i}_{side}"
 
 
-def ground_site(kind: str, i: int, side: str) -> str:
+def shared_ground(i: int, side: str, kinds: list[str]) -> str:
+    """Ground actuator that several mechanisms (``kinds``, see :data:`GROUND_KINDS`) acting at one point of segment
+    i share, side aft/fwd: their names joined by ``+``."""
+    return ground_element("+".join(kinds), i, side)
+
+
+def site_of(ground_actuator: str) -> str:
     """Hull-side site of a ground element."""
-    return f"{ground_element(kind, i, side)}_site"
+    return f"{ground_actuator}_site"
 
 
-def ground_reference(kind: str, i: int, side: str) -> str:
+def reference_of(ground_actuator: str) -> str:
     """World-fixed reference site of a ground element."""
-    return f"{ground_element(kind, i, side)}_ground"
+    return f"{ground_actuator}_ground"
 
 
 EXCITER_PATTERN = r"exciter_(\d+)"
