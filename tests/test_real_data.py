@@ -142,6 +142,7 @@ def test_netcdf_export_opens_in_xarray_with_units(tiny, tmp_path):
 
     _, run = tiny
     assert main(["export", str(run), "--format", "netcdf", "--out", str(tmp_path)]) == 0
+    # Read with h5netcdf, a netCDF-4 implementation other than the one that wrote them (netCDF4-python).
     with xr.open_datatree(tmp_path / "measured.nc", engine="h5netcdf") as tree:
         assert tree.ds.attrs["format"] == "virtualrig measured test"
         survey = tree["phases/survey"].ds

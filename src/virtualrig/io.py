@@ -24,6 +24,13 @@ def write_bytes_atomic(path: str | Path, payload: bytes) -> Path:
     return write_file_atomic(path, write)
 
 
+NETCDF_ENGINE = "netcdf4"
+"""The xarray backend every netCDF-4 file is written and read with: netCDF4-python, Unidata's own binding (its
+wheels carry the C library).  On the default run's ``measured.nc`` (11 groups, 385 variables) it wrote in 0.42 s
+and read in 0.33 s where h5netcdf took 2.4 s and 1.5–2.0 s, the difference being h5netcdf's per-variable
+metadata work in Python; the files are the same netCDF-4 either way."""
+
+
 def write_file_atomic(path: str | Path, write) -> Path:
     """Have ``write(tmp)`` write the file at the temporary path ``tmp`` (in the same folder), then rename it to
     ``path``: whole or not at all.  For writers that want a file name rather than bytes (netCDF through

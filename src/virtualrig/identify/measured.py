@@ -39,7 +39,7 @@ import numpy as np
 
 from virtualrig.errors import InputError
 from virtualrig.identify.data import RunData
-from virtualrig.io import write_file_atomic
+from virtualrig.io import NETCDF_ENGINE, write_file_atomic
 
 FORMAT = "virtualrig measured test"
 FORMAT_VERSION = 1
@@ -161,7 +161,7 @@ def channel_nodes(names: list[str], x) -> list[int]:
 def write_measured(data: RunData, path: str | Path, title: str | None = None) -> Path:
     """Write a run's measured test to ``path`` (netCDF-4), whole or not at all."""
     tree = measured_tree(data, title)
-    return write_file_atomic(path, lambda tmp: tree.to_netcdf(tmp, engine="h5netcdf"))
+    return write_file_atomic(path, lambda tmp: tree.to_netcdf(tmp, engine=NETCDF_ENGINE))
 
 
 def _fill_to_nan(values: np.ndarray) -> np.ndarray:
@@ -182,7 +182,7 @@ def read_measured(path: str | Path, model: dict | None = None) -> RunData:
     if not path.is_file():
         raise InputError("measured-test file not found", source=str(path))
     try:
-        tree = xr.open_datatree(path, engine="h5netcdf")
+        tree = xr.open_datatree(path, engine=NETCDF_ENGINE)
     except (OSError, ValueError) as exc:
         raise InputError(f"must be a netCDF-4 measured-test file, got one that cannot be read ({exc})",
                          source=str(path)) from None

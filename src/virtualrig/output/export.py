@@ -21,7 +21,7 @@ from virtualrig.errors import InputError
 from virtualrig.identify.data import RunData
 from virtualrig.identify.frf import survey_frf
 from virtualrig.identify.measured import channel_kind, channel_nodes, phase_table, write_measured
-from virtualrig.io import write_bytes_atomic, write_file_atomic, write_json_atomic, write_text_atomic
+from virtualrig.io import NETCDF_ENGINE, write_bytes_atomic, write_file_atomic, write_json_atomic, write_text_atomic
 from virtualrig.version import VERSION
 
 FORMATS = ("uff58", "netcdf", "csv")
@@ -166,7 +166,7 @@ def write_frf(data: RunData, path: Path) -> Path | None:
                "reference": f"force_{frf['exciter']}", "exponential_window_per_s": frf["window_per_s"],
                "note": "the FRF is computed under the exponential window (every pole's zeta reads sigma/omega high); "
                        "the coherence is Welch-averaged over 8 Hann segments of the unwindowed record"})
-    return write_file_atomic(path, lambda tmp: ds.to_netcdf(tmp, engine="h5netcdf"))
+    return write_file_atomic(path, lambda tmp: ds.to_netcdf(tmp, engine=NETCDF_ENGINE))
 
 
 def export_netcdf(data: RunData, out: Path, ident: dict | None = None) -> list[Path]:

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from virtualrig.io import write_figure_atomic, write_file_atomic, write_json_atomic
+from virtualrig.io import NETCDF_ENGINE, write_figure_atomic, write_file_atomic, write_json_atomic
 from virtualrig.studies.campaign import Campaign
 
 FILL = 9.969209968386869e36
@@ -174,7 +174,7 @@ def write_campaign_results(campaign: Campaign, records: list[dict], out: str | P
     ``plan``, the planning answer, where the campaign states a target)."""
     out = Path(out)
     ds = campaign_dataset(campaign, records)
-    write_file_atomic(out / "campaign.nc", lambda tmp: ds.to_netcdf(tmp, engine="h5netcdf"))
+    write_file_atomic(out / "campaign.nc", lambda tmp: ds.to_netcdf(tmp, engine=NETCDF_ENGINE))
     summary = summaries(ds)
     failed = [{"run": r["index"], "key": r["key"], "error": r["error"]} for r in records if r["status"] != "ok"]
     document = {"campaign": campaign.source, "runs": len(records), "failed": failed, "summaries": summary}
