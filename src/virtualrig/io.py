@@ -81,12 +81,14 @@ def _finite_or_none(value):
     return value
 
 
-def write_figure_atomic(figure, path: str | Path, dpi: int = 110) -> Path:
-    """Save a matplotlib figure as PNG atomically and close it."""
+def write_figure_atomic(figure, path: str | Path, dpi: int = 110, crop: bool = True) -> Path:
+    """Save a matplotlib figure as PNG atomically and close it.  ``crop``: to the bounding box of what is drawn
+    (``bbox_inches="tight"``, for a figure whose layout leaves things outside it), which draws the figure twice;
+    a figure laid out to fit (constrained or tight layout) saves in one draw without it."""
     import matplotlib.pyplot as plt
 
     buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
+    figure.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight" if crop else None)
     plt.close(figure)
     return write_bytes_atomic(path, buffer.getvalue())
 

@@ -3,6 +3,7 @@ decay envelopes on a log-amplitude scale."""
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import matplotlib
@@ -14,7 +15,8 @@ from matplotlib.ticker import ScalarFormatter  # noqa: E402
 
 from virtualrig.io import write_figure_atomic
 
-_save = write_figure_atomic
+_save = functools.partial(write_figure_atomic, crop=False)
+"""Every figure here is laid out to fit (constrained or tight layout): saved in one draw, uncropped."""
 
 
 def damping_figure(identification: dict, path: Path) -> Path:

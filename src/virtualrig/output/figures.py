@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import matplotlib
@@ -16,7 +17,8 @@ from virtualrig.rig.instruments import station_name
 from virtualrig.rig.records import Experiment, phase_key
 from virtualrig.spectral import h1_estimate
 
-_save = write_figure_atomic
+_save = functools.partial(write_figure_atomic, crop=False)
+"""Every figure here is laid out to fit (constrained or tight layout): saved in one draw, uncropped."""
 
 
 #: Engineering prefixes a panel's values are shown in, so that no "1e-5" multiplier sits over the panel above.
@@ -65,7 +67,8 @@ def draw_frf(exp: Experiment):
     survey, phase = exp.survey, exp.phase("survey")
     lines = survey_frf_lines(exp)
     f, mob = lines["frequency_hz"], lines["mobility"]
-    fig, (ax1, ax2, ax3) = plt.subplots(3, 1, figsize=(9, 8), sharex=True, height_ratios=(3, 2, 1.2))
+    fig, (ax1, ax2, ax3) = plt.subplots(3, 1, figsize=(9, 8), sharex=True, height_ratios=(3, 2, 1.2),
+                                        layout="constrained")
     for k, x in enumerate(survey["stations"]):
         ax1.loglog(f, np.abs(mob[:, k]), lw=0.9, color=f"C{k}", label=f"{station_name(k)}  x = {x:.4g} m")
         angle = np.degrees(np.angle(mob[:, k]))
@@ -86,7 +89,7 @@ def draw_frf(exp: Experiment):
     # Beside the axes, not over the data: and with a fixed place, since matplotlib's "best" search over 10⁵
     # points costs seconds (and warns).
     ax1.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), title="station", title_fontsize=7)
-    ax1.set_title(f"{exp.scenario.title}: survey H1 from exciter {phase.info.exciter} (exponential window σ = "
+    ax1.set_title(f"{exp.scenario.title}\nsurvey H1 from exciter {phase.info.exciter} (exponential window σ = "
                   f"{phase.info.exponential_window_per_s:.3g} 1/s; coherence of {WELCH_SEGMENTS} Welch segments)",
                   fontsize=9)
     return fig
@@ -119,7 +122,8 @@ def draw_shapes(exp: Experiment):
     survey = exp.survey
     x = np.linspace(0, exp.hull.length, 200)
     n = len(survey["modes"])
-    fig, axes = plt.subplots(n, 1, figsize=(7, 1.3 * n + 0.9), sharex=True, sharey=True, squeeze=False)
+    fig, axes = plt.subplots(n, 1, figsize=(7, 1.3 * n + 0.9), sharex=True, sharey=True, squeeze=False,
+                             layout="constrained")
     for ax, (m, curve, ods) in zip(axes[:, 0], fitted_shapes(exp, x), strict=False):
         ax.plot(x, curve, "C0-", lw=1.2, label="model shape")
         ax.plot(survey["stations"], ods, "C3o", ms=4, label="survey ODS")
@@ -228,7 +232,7 @@ def speed_sweep_figure(sweep: dict, path: Path) -> Path:
     for ax in (ax_f, ax_z):
         ax.grid(True, alpha=0.3)
     ax_z.legend(fontsize=8)
-    return write_figure_atomic(fig, path)
+    return _save(fig, path)
 
 
 def water_figure(study: dict, path: Path) -> Path:

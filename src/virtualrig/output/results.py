@@ -348,8 +348,10 @@ def validate_results(doc: object, schema: object = RESULTS_SCHEMA, where: str = 
 
 
 def _npz_bytes(arrays: dict[str, np.ndarray]) -> bytes:
+    """The arrays as an uncompressed ``.npz``: deflate took the default run's measured channels from 19.3 to
+    18.3 MB and its truth from 9.6 to 9.1 MB (noisy doubles hardly compress) at 1.4 s of its wall time."""
     buffer = io.BytesIO()
-    np.savez_compressed(buffer, **arrays)
+    np.savez(buffer, **arrays)
     return buffer.getvalue()
 
 
