@@ -171,6 +171,12 @@ def whole_command() -> float:
         return time.perf_counter() - t
 
 
+def cell(seconds: float | None, unit: float) -> str:
+    """A stage's wall time (s) and its share of the reference workload (units), or a dash where the kind of run
+    has no such stage (side by side, the dwells and decays overlap and are timed together)."""
+    return "–" if seconds is None else f"{seconds:.2f} s {seconds / unit:5.2f} u"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("scenario", nargs="?", default="cort-model-air")
@@ -204,9 +210,7 @@ def main() -> None:
     stages = list(dict.fromkeys(k for times in best.values() for k in times))
     print(f"{'stage':<26}" + "".join(f"{key:>30}" for key in best))
     for stage in stages:
-        print(f"{stage:<26}" + "".join(
-            f"{best[key].get(stage, float('nan')):>20.2f} s {best[key].get(stage, float('nan')) / unit:>5.2f} u"
-            for key in best))
+        print(f"{stage:<26}" + "".join(f"{cell(best[key].get(stage), unit):>30}" for key in best))
     for label in kinds if not args.no_recording else ():
         if f"{label}, recorded" not in best:
             continue

@@ -188,10 +188,15 @@ class HullModel:
         """Install the model's compiled MuJoCo callbacks (forward speed, cargo friction) for a ``with`` block:
         every simulation of the model runs inside one."""
         with contextlib.ExitStack() as stack:
-            for callbacks in (self.speed_forces, self.cargo_friction):
-                if callbacks is not None:
-                    stack.enter_context(callbacks.installed())
+            for callbacks in self.compiled_callbacks:
+                stack.enter_context(callbacks.installed())
             yield self
+
+    @property
+    def compiled_callbacks(self) -> list:
+        """The compiled MuJoCo callbacks a run of this model installs (forward speed, cargo friction); MuJoCo's
+        callbacks are global, so a model that has any runs alone."""
+        return [c for c in (self.speed_forces, self.cargo_friction) if c is not None]
 
     def attached_dofs(self) -> np.ndarray:
         """DOF addresses of everything that rides on the hull but is not its shape: exciters and cargo."""

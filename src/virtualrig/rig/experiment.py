@@ -133,7 +133,7 @@ def side_by_side(exp: Experiment, modes: list[int]) -> bool:
     has a compiled callback (MuJoCo's callbacks are global: forward speed and cargo friction, each model's own
     coefficients, run one model at a time)."""
     benches = [exp.model_for(mode).hull_model for mode in modes]
-    return not exp.observer.in_order and all(b.speed_forces is None and b.cargo_friction is None for b in benches)
+    return not exp.observer.in_order and not any(b.compiled_callbacks for b in benches)
 
 
 def _private_view(exp: Experiment, mode: int) -> Experiment:
