@@ -40,82 +40,7 @@
   </asset>
 
   <worldbody>
-    <site name="buoyancy_0_aft_ground" class="spring_site" pos="2.17963 0 0"/>
-    <site name="hydrodynamic_viscous_0_aft_ground" class="spring_site" pos="2.01287 0 0"/>
-    <site name="buoyancy_0_fwd_ground" class="spring_site" pos="7.66934 0 0"/>
-    <site name="hydrodynamic_viscous_0_fwd_ground" class="spring_site" pos="7.51213 0 0"/>
-    <site name="buoyancy_1_aft_ground" class="spring_site" pos="11.6757 0 0"/>
-    <site name="hydrodynamic_viscous_1_aft_ground" class="spring_site" pos="11.5379 0 0"/>
-    <site name="buoyancy_1_fwd_ground" class="spring_site" pos="17.1684 0 0"/>
-    <site name="hydrodynamic_viscous_1_fwd_ground" class="spring_site" pos="17.0371 0 0"/>
-    <site name="buoyancy_2_aft_ground" class="spring_site" pos="21.1255 0 0"/>
-    <site name="hydrodynamic_viscous_2_aft_ground" class="spring_site" pos="21.0629 0 0"/>
-    <site name="buoyancy_2_fwd_ground" class="spring_site" pos="26.6234 0 0"/>
-    <site name="hydrodynamic_viscous_2_fwd_ground" class="spring_site" pos="26.5621 0 0"/>
-    <site name="buoyancy_3_aft_ground" class="spring_site" pos="30.646 0 0"/>
-    <site name="hydrodynamic_viscous_3_aft_ground" class="spring_site" pos="30.5879 0 0"/>
-    <site name="buoyancy_3_fwd_ground" class="spring_site" pos="36.144 0 0"/>
-    <site name="hydrodynamic_viscous_3_fwd_ground" class="spring_site" pos="36.0871 0 0"/>
-    <site name="buoyancy_4_aft_ground" class="spring_site" pos="40.1382 0 0"/>
-    <site name="hydrodynamic_viscous_4_aft_ground" class="spring_site" pos="40.1129 0 0"/>
-    <site name="buoyancy_4_fwd_ground" class="spring_site" pos="45.6372 0 0"/>
-    <site name="hydrodynamic_viscous_4_fwd_ground" class="spring_site" pos="45.6121 0 0"/>
-    <site name="buoyancy_5_aft_ground" class="spring_site" pos="49.6624 0 0"/>
-    <site name="hydrodynamic_viscous_5_aft_ground" class="spring_site" pos="49.6379 0 0"/>
-    <site name="buoyancy_5_fwd_ground" class="spring_site" pos="55.1614 0 0"/>
-    <site name="hydrodynamic_viscous_5_fwd_ground" class="spring_site" pos="55.1371 0 0"/>
-    <site name="buoyancy_6_aft_ground" class="spring_site" pos="59.1669 0 0"/>
-    <site name="hydrodynamic_viscous_6_aft_ground" class="spring_site" pos="59.1629 0 0"/>
-    <site name="buoyancy_6_fwd_ground" class="spring_site" pos="64.6661 0 0"/>
-    <site name="hydrodynamic_viscous_6_fwd_ground" class="spring_site" pos="64.6621 0 0"/>
-    <site name="buoyancy_7_aft_ground" class="spring_site" pos="68.6919 0 0"/>
-    <site name="hydrodynamic_viscous_7_aft_ground" class="spring_site" pos="68.6879 0 0"/>
-    <site name="buoyancy_7_fwd_ground" class="spring_site" pos="74.1911 0 0"/>
-    <site name="hydrodynamic_viscous_7_fwd_ground" class="spring_site" pos="74.1871 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_8_aft_ground" class="spring_site" pos="78.2129 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_8_fwd_ground" class="spring_site" pos="83.7121 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_9_aft_ground" class="spring_site" pos="87.7379 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_9_fwd_ground" class="spring_site" pos="93.2371 0 0"/>
-    <site name="buoyancy_10_aft_ground" class="spring_site" pos="97.2509 0 0"/>
-    <site name="hydrodynamic_viscous_10_aft_ground" class="spring_site" pos="97.2629 0 0"/>
-    <site name="buoyancy_10_fwd_ground" class="spring_site" pos="102.75 0 0"/>
-    <site name="hydrodynamic_viscous_10_fwd_ground" class="spring_site" pos="102.762 0 0"/>
-    <site name="buoyancy_11_aft_ground" class="spring_site" pos="106.776 0 0"/>
-    <site name="hydrodynamic_viscous_11_aft_ground" class="spring_site" pos="106.788 0 0"/>
-    <site name="buoyancy_11_fwd_ground" class="spring_site" pos="112.275 0 0"/>
-    <site name="hydrodynamic_viscous_11_fwd_ground" class="spring_site" pos="112.287 0 0"/>
-    <site name="buoyancy_12_aft_ground" class="spring_site" pos="116.267 0 0"/>
-    <site name="hydrodynamic_viscous_12_aft_ground" class="spring_site" pos="116.313 0 0"/>
-    <site name="buoyancy_12_fwd_ground" class="spring_site" pos="121.765 0 0"/>
-    <site name="hydrodynamic_viscous_12_fwd_ground" class="spring_site" pos="121.812 0 0"/>
-    <site name="buoyancy_13_aft_ground" class="spring_site" pos="125.789 0 0"/>
-    <site name="hydrodynamic_viscous_13_aft_ground" class="spring_site" pos="125.838 0 0"/>
-    <site name="buoyancy_13_fwd_ground" class="spring_site" pos="131.288 0 0"/>
-    <site name="hydrodynamic_viscous_13_fwd_ground" class="spring_site" pos="131.337 0 0"/>
-    <site name="buoyancy_14_aft_ground" class="spring_site" pos="135.277 0 0"/>
-    <site name="hydrodynamic_viscous_14_aft_ground" class="spring_site" pos="135.363 0 0"/>
-    <site name="buoyancy_14_fwd_ground" class="spring_site" pos="140.773 0 0"/>
-    <site name="hydrodynamic_viscous_14_fwd_ground" class="spring_site" pos="140.862 0 0"/>
-    <site name="buoyancy_15_aft_ground" class="spring_site" pos="144.791 0 0"/>
-    <site name="hydrodynamic_viscous_15_aft_ground" class="spring_site" pos="144.888 0 0"/>
-    <site name="buoyancy_15_fwd_ground" class="spring_site" pos="150.287 0 0"/>
-    <site name="hydrodynamic_viscous_15_fwd_ground" class="spring_site" pos="150.387 0 0"/>
-    <site name="buoyancy_16_aft_ground" class="spring_site" pos="154.237 0 0"/>
-    <site name="hydrodynamic_viscous_16_aft_ground" class="spring_site" pos="154.413 0 0"/>
-    <site name="buoyancy_16_fwd_ground" class="spring_site" pos="159.724 0 0"/>
-    <site name="hydrodynamic_viscous_16_fwd_ground" class="spring_site" pos="159.912 0 0"/>
-    <site name="buoyancy_17_aft_ground" class="spring_site" pos="163.712 0 0"/>
-    <site name="hydrodynamic_viscous_17_aft_ground" class="spring_site" pos="163.938 0 0"/>
-    <site name="buoyancy_17_fwd_ground" class="spring_site" pos="169.191 0 0"/>
-    <site name="hydrodynamic_viscous_17_fwd_ground" class="spring_site" pos="169.437 0 0"/>
-    <site name="buoyancy_18_aft_ground" class="spring_site" pos="172.985 0 0"/>
-    <site name="hydrodynamic_viscous_18_aft_ground" class="spring_site" pos="173.463 0 0"/>
-    <site name="buoyancy_18_fwd_ground" class="spring_site" pos="178.382 0 0"/>
-    <site name="hydrodynamic_viscous_18_fwd_ground" class="spring_site" pos="178.962 0 0"/>
-    <site name="buoyancy_19_aft_ground" class="spring_site" pos="181.905 0 0"/>
-    <site name="hydrodynamic_viscous_19_aft_ground" class="spring_site" pos="182.988 0 0"/>
-    <site name="buoyancy_19_fwd_ground" class="spring_site" pos="186.395 0 0"/>
-    <site name="hydrodynamic_viscous_19_fwd_ground" class="spring_site" pos="188.487 0 0"/>
+    <site name="ground_reference" class="spring_site"/>
     <body name="segment_0" pos="4.7625 0 0">
       <inertial pos="0.374606 0 0" mass="619601" diaginertia="8.7353e+06 4.59753e+06 4.59753e+06"/>
       <joint name="root_heave" type="slide"/>
@@ -335,82 +260,82 @@
   </worldbody>
 
   <actuator>
-    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="buoyancy_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.80277e+06 -804346"/>
-    <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="hydrodynamic_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.27344e+06 -804346"/>
-    <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="hydrodynamic_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.27659e+06 -968499"/>
-    <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="hydrodynamic_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.66726e+06 -968499"/>
-    <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="hydrodynamic_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="5.5807e+06 -1.09325e+06"/>
-    <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="hydrodynamic_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.03229e+06 -1.09325e+06"/>
-    <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="hydrodynamic_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.83239e+06 -1.17861e+06"/>
-    <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="hydrodynamic_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="7.25125e+06 -1.17861e+06"/>
-    <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="hydrodynamic_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="buoyancy_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="7.97571e+06 -1.24099e+06"/>
-    <general name="hydrodynamic_viscous_4_aft" site="hydrodynamic_viscous_4_aft_site" refsite="hydrodynamic_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="buoyancy_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.48284e+06 -1.24099e+06"/>
-    <general name="hydrodynamic_viscous_4_fwd" site="hydrodynamic_viscous_4_fwd_site" refsite="hydrodynamic_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="buoyancy_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.1231e+06 -1.28039e+06"/>
-    <general name="hydrodynamic_viscous_5_aft" site="hydrodynamic_viscous_5_aft_site" refsite="hydrodynamic_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="buoyancy_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.61462e+06 -1.28039e+06"/>
-    <general name="hydrodynamic_viscous_5_fwd" site="hydrodynamic_viscous_5_fwd_site" refsite="hydrodynamic_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_6_aft" site="buoyancy_6_aft_site" refsite="buoyancy_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.00962e+07 -1.30337e+06"/>
-    <general name="hydrodynamic_viscous_6_aft" site="hydrodynamic_viscous_6_aft_site" refsite="hydrodynamic_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_6_fwd" site="buoyancy_6_fwd_site" refsite="buoyancy_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.0456e+07 -1.30337e+06"/>
-    <general name="hydrodynamic_viscous_6_fwd" site="hydrodynamic_viscous_6_fwd_site" refsite="hydrodynamic_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_7_aft" site="buoyancy_7_aft_site" refsite="buoyancy_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.0772e+07 -1.30994e+06"/>
-    <general name="hydrodynamic_viscous_7_aft" site="hydrodynamic_viscous_7_aft_site" refsite="hydrodynamic_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_7_fwd" site="buoyancy_7_fwd_site" refsite="buoyancy_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.11299e+07 -1.30994e+06"/>
-    <general name="hydrodynamic_viscous_7_fwd" site="hydrodynamic_viscous_7_fwd_site" refsite="hydrodynamic_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy+hydrodynamic_viscous_8_aft" site="buoyancy+hydrodynamic_viscous_8_aft_site" refsite="buoyancy+hydrodynamic_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.12884e+07 -1.31322e+06 -162878"/>
-    <general name="buoyancy+hydrodynamic_viscous_8_fwd" site="buoyancy+hydrodynamic_viscous_8_fwd_site" refsite="buoyancy+hydrodynamic_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.12884e+07 -1.31322e+06 -162878"/>
-    <general name="buoyancy+hydrodynamic_viscous_9_aft" site="buoyancy+hydrodynamic_viscous_9_aft_site" refsite="buoyancy+hydrodynamic_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.12884e+07 -1.31322e+06 -162877"/>
-    <general name="buoyancy+hydrodynamic_viscous_9_fwd" site="buoyancy+hydrodynamic_viscous_9_fwd_site" refsite="buoyancy+hydrodynamic_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.12884e+07 -1.31322e+06 -162877"/>
-    <general name="buoyancy_10_aft" site="buoyancy_10_aft_site" refsite="buoyancy_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.11229e+07 -1.30337e+06"/>
-    <general name="hydrodynamic_viscous_10_aft" site="hydrodynamic_viscous_10_aft_site" refsite="hydrodynamic_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_10_fwd" site="buoyancy_10_fwd_site" refsite="buoyancy_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.08981e+07 -1.30337e+06"/>
-    <general name="hydrodynamic_viscous_10_fwd" site="hydrodynamic_viscous_10_fwd_site" refsite="hydrodynamic_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_11_aft" site="buoyancy_11_aft_site" refsite="buoyancy_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.05689e+07 -1.28367e+06"/>
-    <general name="hydrodynamic_viscous_11_aft" site="hydrodynamic_viscous_11_aft_site" refsite="hydrodynamic_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_11_fwd" site="buoyancy_11_fwd_site" refsite="buoyancy_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.03406e+07 -1.28367e+06"/>
-    <general name="hydrodynamic_viscous_11_fwd" site="hydrodynamic_viscous_11_fwd_site" refsite="hydrodynamic_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_12_aft" site="buoyancy_12_aft_site" refsite="buoyancy_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.75715e+06 -1.23771e+06"/>
-    <general name="hydrodynamic_viscous_12_aft" site="hydrodynamic_viscous_12_aft_site" refsite="hydrodynamic_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_12_fwd" site="buoyancy_12_fwd_site" refsite="buoyancy_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.37288e+06 -1.23771e+06"/>
-    <general name="hydrodynamic_viscous_12_fwd" site="hydrodynamic_viscous_12_fwd_site" refsite="hydrodynamic_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_13_aft" site="buoyancy_13_aft_site" refsite="buoyancy_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.54541e+06 -1.16548e+06"/>
-    <general name="hydrodynamic_viscous_13_aft" site="hydrodynamic_viscous_13_aft_site" refsite="hydrodynamic_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_13_fwd" site="buoyancy_13_fwd_site" refsite="buoyancy_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.13732e+06 -1.16548e+06"/>
-    <general name="hydrodynamic_viscous_13_fwd" site="hydrodynamic_viscous_13_fwd_site" refsite="hydrodynamic_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="buoyancy_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="7.28378e+06 -1.07027e+06"/>
-    <general name="hydrodynamic_viscous_14_aft" site="hydrodynamic_viscous_14_aft_site" refsite="hydrodynamic_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="buoyancy_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="7.15481e+06 -1.07027e+06"/>
-    <general name="hydrodynamic_viscous_14_fwd" site="hydrodynamic_viscous_14_fwd_site" refsite="hydrodynamic_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="buoyancy_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.27131e+06 -952083"/>
-    <general name="hydrodynamic_viscous_15_aft" site="hydrodynamic_viscous_15_aft_site" refsite="hydrodynamic_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="buoyancy_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.12631e+06 -952083"/>
-    <general name="hydrodynamic_viscous_15_fwd" site="hydrodynamic_viscous_15_fwd_site" refsite="hydrodynamic_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="5.15377e+06 -801063"/>
-    <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="hydrodynamic_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="5.33833e+06 -801063"/>
-    <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="hydrodynamic_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.24105e+06 -617213"/>
-    <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="hydrodynamic_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.48095e+06 -617213"/>
-    <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="hydrodynamic_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.01385e+06 -393966"/>
-    <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="hydrodynamic_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.55976e+06 -393966"/>
-    <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="hydrodynamic_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
-    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.03932e+06 -131322"/>
-    <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="hydrodynamic_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
-    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.0076e+06 -131322"/>
-    <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="hydrodynamic_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.80277e+06 -804346"/>
+    <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.27344e+06 -804346"/>
+    <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.27659e+06 -968499"/>
+    <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.66726e+06 -968499"/>
+    <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="5.5807e+06 -1.09325e+06"/>
+    <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.03229e+06 -1.09325e+06"/>
+    <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.83239e+06 -1.17861e+06"/>
+    <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="7.25125e+06 -1.17861e+06"/>
+    <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="7.97571e+06 -1.24099e+06"/>
+    <general name="hydrodynamic_viscous_4_aft" site="hydrodynamic_viscous_4_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.48284e+06 -1.24099e+06"/>
+    <general name="hydrodynamic_viscous_4_fwd" site="hydrodynamic_viscous_4_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.1231e+06 -1.28039e+06"/>
+    <general name="hydrodynamic_viscous_5_aft" site="hydrodynamic_viscous_5_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.61462e+06 -1.28039e+06"/>
+    <general name="hydrodynamic_viscous_5_fwd" site="hydrodynamic_viscous_5_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_6_aft" site="buoyancy_6_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.00962e+07 -1.30337e+06"/>
+    <general name="hydrodynamic_viscous_6_aft" site="hydrodynamic_viscous_6_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_6_fwd" site="buoyancy_6_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.0456e+07 -1.30337e+06"/>
+    <general name="hydrodynamic_viscous_6_fwd" site="hydrodynamic_viscous_6_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_7_aft" site="buoyancy_7_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.0772e+07 -1.30994e+06"/>
+    <general name="hydrodynamic_viscous_7_aft" site="hydrodynamic_viscous_7_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_7_fwd" site="buoyancy_7_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.11299e+07 -1.30994e+06"/>
+    <general name="hydrodynamic_viscous_7_fwd" site="hydrodynamic_viscous_7_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_aft" site="buoyancy+hydrodynamic_viscous_8_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.12884e+07 -1.31322e+06 -162878"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_fwd" site="buoyancy+hydrodynamic_viscous_8_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.12884e+07 -1.31322e+06 -162878"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_aft" site="buoyancy+hydrodynamic_viscous_9_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.12884e+07 -1.31322e+06 -162877"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_fwd" site="buoyancy+hydrodynamic_viscous_9_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.12884e+07 -1.31322e+06 -162877"/>
+    <general name="buoyancy_10_aft" site="buoyancy_10_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.11229e+07 -1.30337e+06"/>
+    <general name="hydrodynamic_viscous_10_aft" site="hydrodynamic_viscous_10_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_10_fwd" site="buoyancy_10_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.08981e+07 -1.30337e+06"/>
+    <general name="hydrodynamic_viscous_10_fwd" site="hydrodynamic_viscous_10_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_11_aft" site="buoyancy_11_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.05689e+07 -1.28367e+06"/>
+    <general name="hydrodynamic_viscous_11_aft" site="hydrodynamic_viscous_11_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_11_fwd" site="buoyancy_11_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.03406e+07 -1.28367e+06"/>
+    <general name="hydrodynamic_viscous_11_fwd" site="hydrodynamic_viscous_11_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_12_aft" site="buoyancy_12_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.75715e+06 -1.23771e+06"/>
+    <general name="hydrodynamic_viscous_12_aft" site="hydrodynamic_viscous_12_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_12_fwd" site="buoyancy_12_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.37288e+06 -1.23771e+06"/>
+    <general name="hydrodynamic_viscous_12_fwd" site="hydrodynamic_viscous_12_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_13_aft" site="buoyancy_13_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.54541e+06 -1.16548e+06"/>
+    <general name="hydrodynamic_viscous_13_aft" site="hydrodynamic_viscous_13_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_13_fwd" site="buoyancy_13_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.13732e+06 -1.16548e+06"/>
+    <general name="hydrodynamic_viscous_13_fwd" site="hydrodynamic_viscous_13_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="7.28378e+06 -1.07027e+06"/>
+    <general name="hydrodynamic_viscous_14_aft" site="hydrodynamic_viscous_14_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="7.15481e+06 -1.07027e+06"/>
+    <general name="hydrodynamic_viscous_14_fwd" site="hydrodynamic_viscous_14_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.27131e+06 -952083"/>
+    <general name="hydrodynamic_viscous_15_aft" site="hydrodynamic_viscous_15_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.12631e+06 -952083"/>
+    <general name="hydrodynamic_viscous_15_fwd" site="hydrodynamic_viscous_15_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="5.15377e+06 -801063"/>
+    <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="5.33833e+06 -801063"/>
+    <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.24105e+06 -617213"/>
+    <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.48095e+06 -617213"/>
+    <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.01385e+06 -393966"/>
+    <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.55976e+06 -393966"/>
+    <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162877"/>
+    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.03932e+06 -131322"/>
+    <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
+    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.0076e+06 -131322"/>
+    <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -162878"/>
   </actuator>
 
   <sensor>

@@ -40,46 +40,7 @@
   </asset>
 
   <worldbody>
-    <site name="buoyancy+structural_viscous_0_aft_ground" class="spring_site" pos="0.0201287 0 0"/>
-    <site name="buoyancy+structural_viscous_0_fwd_ground" class="spring_site" pos="0.0751213 0 0"/>
-    <site name="buoyancy+structural_viscous_1_aft_ground" class="spring_site" pos="0.115379 0 0"/>
-    <site name="buoyancy+structural_viscous_1_fwd_ground" class="spring_site" pos="0.170371 0 0"/>
-    <site name="buoyancy+structural_viscous_2_aft_ground" class="spring_site" pos="0.210629 0 0"/>
-    <site name="buoyancy+structural_viscous_2_fwd_ground" class="spring_site" pos="0.265621 0 0"/>
-    <site name="buoyancy+structural_viscous_3_aft_ground" class="spring_site" pos="0.305879 0 0"/>
-    <site name="buoyancy+structural_viscous_3_fwd_ground" class="spring_site" pos="0.360871 0 0"/>
-    <site name="buoyancy+structural_viscous_4_aft_ground" class="spring_site" pos="0.401129 0 0"/>
-    <site name="buoyancy+structural_viscous_4_fwd_ground" class="spring_site" pos="0.456121 0 0"/>
-    <site name="buoyancy+structural_viscous_5_aft_ground" class="spring_site" pos="0.496379 0 0"/>
-    <site name="buoyancy+structural_viscous_5_fwd_ground" class="spring_site" pos="0.551371 0 0"/>
-    <site name="buoyancy+structural_viscous_6_aft_ground" class="spring_site" pos="0.591629 0 0"/>
-    <site name="buoyancy+structural_viscous_6_fwd_ground" class="spring_site" pos="0.646621 0 0"/>
-    <site name="buoyancy+structural_viscous_7_aft_ground" class="spring_site" pos="0.686879 0 0"/>
-    <site name="buoyancy+structural_viscous_7_fwd_ground" class="spring_site" pos="0.741871 0 0"/>
-    <site name="buoyancy+structural_viscous_8_aft_ground" class="spring_site" pos="0.782129 0 0"/>
-    <site name="buoyancy+structural_viscous_8_fwd_ground" class="spring_site" pos="0.837121 0 0"/>
-    <site name="buoyancy+structural_viscous_9_aft_ground" class="spring_site" pos="0.877379 0 0"/>
-    <site name="buoyancy+structural_viscous_9_fwd_ground" class="spring_site" pos="0.932371 0 0"/>
-    <site name="buoyancy+structural_viscous_10_aft_ground" class="spring_site" pos="0.972629 0 0"/>
-    <site name="buoyancy+structural_viscous_10_fwd_ground" class="spring_site" pos="1.02762 0 0"/>
-    <site name="buoyancy+structural_viscous_11_aft_ground" class="spring_site" pos="1.06788 0 0"/>
-    <site name="buoyancy+structural_viscous_11_fwd_ground" class="spring_site" pos="1.12287 0 0"/>
-    <site name="buoyancy+structural_viscous_12_aft_ground" class="spring_site" pos="1.16313 0 0"/>
-    <site name="buoyancy+structural_viscous_12_fwd_ground" class="spring_site" pos="1.21812 0 0"/>
-    <site name="buoyancy+structural_viscous_13_aft_ground" class="spring_site" pos="1.25838 0 0"/>
-    <site name="buoyancy+structural_viscous_13_fwd_ground" class="spring_site" pos="1.31337 0 0"/>
-    <site name="buoyancy+structural_viscous_14_aft_ground" class="spring_site" pos="1.35363 0 0"/>
-    <site name="buoyancy+structural_viscous_14_fwd_ground" class="spring_site" pos="1.40862 0 0"/>
-    <site name="buoyancy+structural_viscous_15_aft_ground" class="spring_site" pos="1.44888 0 0"/>
-    <site name="buoyancy+structural_viscous_15_fwd_ground" class="spring_site" pos="1.50387 0 0"/>
-    <site name="buoyancy+structural_viscous_16_aft_ground" class="spring_site" pos="1.54413 0 0"/>
-    <site name="buoyancy+structural_viscous_16_fwd_ground" class="spring_site" pos="1.59912 0 0"/>
-    <site name="buoyancy+structural_viscous_17_aft_ground" class="spring_site" pos="1.63938 0 0"/>
-    <site name="buoyancy+structural_viscous_17_fwd_ground" class="spring_site" pos="1.69437 0 0"/>
-    <site name="buoyancy+structural_viscous_18_aft_ground" class="spring_site" pos="1.73463 0 0"/>
-    <site name="buoyancy+structural_viscous_18_fwd_ground" class="spring_site" pos="1.78962 0 0"/>
-    <site name="buoyancy+structural_viscous_19_aft_ground" class="spring_site" pos="1.82988 0 0"/>
-    <site name="buoyancy+structural_viscous_19_fwd_ground" class="spring_site" pos="1.88487 0 0"/>
+    <site name="ground_reference" class="spring_site"/>
     <body name="segment_0" pos="0.047625 0 0">
       <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
       <joint name="root_heave" type="slide"/>
@@ -263,46 +224,46 @@
   </worldbody>
 
   <actuator>
-    <general name="buoyancy+structural_viscous_0_aft" site="buoyancy+structural_viscous_0_aft_site" refsite="buoyancy+structural_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_0_fwd" site="buoyancy+structural_viscous_0_fwd_site" refsite="buoyancy+structural_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_1_aft" site="buoyancy+structural_viscous_1_aft_site" refsite="buoyancy+structural_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_1_fwd" site="buoyancy+structural_viscous_1_fwd_site" refsite="buoyancy+structural_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_2_aft" site="buoyancy+structural_viscous_2_aft_site" refsite="buoyancy+structural_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_2_fwd" site="buoyancy+structural_viscous_2_fwd_site" refsite="buoyancy+structural_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_3_aft" site="buoyancy+structural_viscous_3_aft_site" refsite="buoyancy+structural_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_3_fwd" site="buoyancy+structural_viscous_3_fwd_site" refsite="buoyancy+structural_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_4_aft" site="buoyancy+structural_viscous_4_aft_site" refsite="buoyancy+structural_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_4_fwd" site="buoyancy+structural_viscous_4_fwd_site" refsite="buoyancy+structural_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_5_aft" site="buoyancy+structural_viscous_5_aft_site" refsite="buoyancy+structural_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_5_fwd" site="buoyancy+structural_viscous_5_fwd_site" refsite="buoyancy+structural_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_6_aft" site="buoyancy+structural_viscous_6_aft_site" refsite="buoyancy+structural_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_6_fwd" site="buoyancy+structural_viscous_6_fwd_site" refsite="buoyancy+structural_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_7_aft" site="buoyancy+structural_viscous_7_aft_site" refsite="buoyancy+structural_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_7_fwd" site="buoyancy+structural_viscous_7_fwd_site" refsite="buoyancy+structural_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_8_aft" site="buoyancy+structural_viscous_8_aft_site" refsite="buoyancy+structural_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_8_fwd" site="buoyancy+structural_viscous_8_fwd_site" refsite="buoyancy+structural_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_9_aft" site="buoyancy+structural_viscous_9_aft_site" refsite="buoyancy+structural_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_9_fwd" site="buoyancy+structural_viscous_9_fwd_site" refsite="buoyancy+structural_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_10_aft" site="buoyancy+structural_viscous_10_aft_site" refsite="buoyancy+structural_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_10_fwd" site="buoyancy+structural_viscous_10_fwd_site" refsite="buoyancy+structural_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_11_aft" site="buoyancy+structural_viscous_11_aft_site" refsite="buoyancy+structural_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_11_fwd" site="buoyancy+structural_viscous_11_fwd_site" refsite="buoyancy+structural_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_12_aft" site="buoyancy+structural_viscous_12_aft_site" refsite="buoyancy+structural_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_12_fwd" site="buoyancy+structural_viscous_12_fwd_site" refsite="buoyancy+structural_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_13_aft" site="buoyancy+structural_viscous_13_aft_site" refsite="buoyancy+structural_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_13_fwd" site="buoyancy+structural_viscous_13_fwd_site" refsite="buoyancy+structural_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_14_aft" site="buoyancy+structural_viscous_14_aft_site" refsite="buoyancy+structural_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_14_fwd" site="buoyancy+structural_viscous_14_fwd_site" refsite="buoyancy+structural_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_15_aft" site="buoyancy+structural_viscous_15_aft_site" refsite="buoyancy+structural_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_15_fwd" site="buoyancy+structural_viscous_15_fwd_site" refsite="buoyancy+structural_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_16_aft" site="buoyancy+structural_viscous_16_aft_site" refsite="buoyancy+structural_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_16_fwd" site="buoyancy+structural_viscous_16_fwd_site" refsite="buoyancy+structural_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_17_aft" site="buoyancy+structural_viscous_17_aft_site" refsite="buoyancy+structural_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_17_fwd" site="buoyancy+structural_viscous_17_fwd_site" refsite="buoyancy+structural_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_18_aft" site="buoyancy+structural_viscous_18_aft_site" refsite="buoyancy+structural_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_18_fwd" site="buoyancy+structural_viscous_18_fwd_site" refsite="buoyancy+structural_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_19_aft" site="buoyancy+structural_viscous_19_aft_site" refsite="buoyancy+structural_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
-    <general name="buoyancy+structural_viscous_19_fwd" site="buoyancy+structural_viscous_19_fwd_site" refsite="buoyancy+structural_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_0_aft" site="buoyancy+structural_viscous_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_0_fwd" site="buoyancy+structural_viscous_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_1_aft" site="buoyancy+structural_viscous_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_1_fwd" site="buoyancy+structural_viscous_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_2_aft" site="buoyancy+structural_viscous_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_2_fwd" site="buoyancy+structural_viscous_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_3_aft" site="buoyancy+structural_viscous_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_3_fwd" site="buoyancy+structural_viscous_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_4_aft" site="buoyancy+structural_viscous_4_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_4_fwd" site="buoyancy+structural_viscous_4_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_5_aft" site="buoyancy+structural_viscous_5_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_5_fwd" site="buoyancy+structural_viscous_5_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_6_aft" site="buoyancy+structural_viscous_6_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_6_fwd" site="buoyancy+structural_viscous_6_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_7_aft" site="buoyancy+structural_viscous_7_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_7_fwd" site="buoyancy+structural_viscous_7_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_8_aft" site="buoyancy+structural_viscous_8_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_8_fwd" site="buoyancy+structural_viscous_8_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_9_aft" site="buoyancy+structural_viscous_9_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_9_fwd" site="buoyancy+structural_viscous_9_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_10_aft" site="buoyancy+structural_viscous_10_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_10_fwd" site="buoyancy+structural_viscous_10_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_11_aft" site="buoyancy+structural_viscous_11_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_11_fwd" site="buoyancy+structural_viscous_11_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_12_aft" site="buoyancy+structural_viscous_12_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_12_fwd" site="buoyancy+structural_viscous_12_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_13_aft" site="buoyancy+structural_viscous_13_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_13_fwd" site="buoyancy+structural_viscous_13_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_14_aft" site="buoyancy+structural_viscous_14_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_14_fwd" site="buoyancy+structural_viscous_14_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_15_aft" site="buoyancy+structural_viscous_15_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_15_fwd" site="buoyancy+structural_viscous_15_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_16_aft" site="buoyancy+structural_viscous_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_16_fwd" site="buoyancy+structural_viscous_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_17_aft" site="buoyancy+structural_viscous_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_17_fwd" site="buoyancy+structural_viscous_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_18_aft" site="buoyancy+structural_viscous_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_18_fwd" site="buoyancy+structural_viscous_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_19_aft" site="buoyancy+structural_viscous_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
+    <general name="buoyancy+structural_viscous_19_fwd" site="buoyancy+structural_viscous_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="25.0455 -127.697 -2.37649"/>
   </actuator>
 
   <sensor>

@@ -40,46 +40,7 @@
   </asset>
 
   <worldbody>
-    <site name="buoyancy+hydrodynamic_viscous_0_aft_ground" class="spring_site" pos="2.01287 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_0_fwd_ground" class="spring_site" pos="7.51213 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_1_aft_ground" class="spring_site" pos="11.5379 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_1_fwd_ground" class="spring_site" pos="17.0371 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_2_aft_ground" class="spring_site" pos="21.0629 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_2_fwd_ground" class="spring_site" pos="26.5621 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_3_aft_ground" class="spring_site" pos="30.5879 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_3_fwd_ground" class="spring_site" pos="36.0871 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_4_aft_ground" class="spring_site" pos="40.1129 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_4_fwd_ground" class="spring_site" pos="45.6121 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_5_aft_ground" class="spring_site" pos="49.6379 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_5_fwd_ground" class="spring_site" pos="55.1371 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_6_aft_ground" class="spring_site" pos="59.1629 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_6_fwd_ground" class="spring_site" pos="64.6621 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_7_aft_ground" class="spring_site" pos="68.6879 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_7_fwd_ground" class="spring_site" pos="74.1871 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_8_aft_ground" class="spring_site" pos="78.2129 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_8_fwd_ground" class="spring_site" pos="83.7121 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_9_aft_ground" class="spring_site" pos="87.7379 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_9_fwd_ground" class="spring_site" pos="93.2371 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_10_aft_ground" class="spring_site" pos="97.2629 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_10_fwd_ground" class="spring_site" pos="102.762 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_11_aft_ground" class="spring_site" pos="106.788 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_11_fwd_ground" class="spring_site" pos="112.287 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_12_aft_ground" class="spring_site" pos="116.313 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_12_fwd_ground" class="spring_site" pos="121.812 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_13_aft_ground" class="spring_site" pos="125.838 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_13_fwd_ground" class="spring_site" pos="131.337 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_14_aft_ground" class="spring_site" pos="135.363 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_14_fwd_ground" class="spring_site" pos="140.862 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_15_aft_ground" class="spring_site" pos="144.888 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_15_fwd_ground" class="spring_site" pos="150.387 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_16_aft_ground" class="spring_site" pos="154.413 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_16_fwd_ground" class="spring_site" pos="159.912 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_17_aft_ground" class="spring_site" pos="163.938 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_17_fwd_ground" class="spring_site" pos="169.437 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_18_aft_ground" class="spring_site" pos="173.463 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_18_fwd_ground" class="spring_site" pos="178.962 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_19_aft_ground" class="spring_site" pos="182.988 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_19_fwd_ground" class="spring_site" pos="188.487 0 0"/>
+    <site name="ground_reference" class="spring_site"/>
     <body name="segment_0" pos="4.7625 0 0">
       <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
       <joint name="root_heave" type="slide"/>
@@ -263,46 +224,46 @@
   </worldbody>
 
   <actuator>
-    <general name="buoyancy+hydrodynamic_viscous_0_aft" site="buoyancy+hydrodynamic_viscous_0_aft_site" refsite="buoyancy+hydrodynamic_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_0_fwd" site="buoyancy+hydrodynamic_viscous_0_fwd_site" refsite="buoyancy+hydrodynamic_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_1_aft" site="buoyancy+hydrodynamic_viscous_1_aft_site" refsite="buoyancy+hydrodynamic_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_1_fwd" site="buoyancy+hydrodynamic_viscous_1_fwd_site" refsite="buoyancy+hydrodynamic_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_2_aft" site="buoyancy+hydrodynamic_viscous_2_aft_site" refsite="buoyancy+hydrodynamic_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_2_fwd" site="buoyancy+hydrodynamic_viscous_2_fwd_site" refsite="buoyancy+hydrodynamic_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_3_aft" site="buoyancy+hydrodynamic_viscous_3_aft_site" refsite="buoyancy+hydrodynamic_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_3_fwd" site="buoyancy+hydrodynamic_viscous_3_fwd_site" refsite="buoyancy+hydrodynamic_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_4_aft" site="buoyancy+hydrodynamic_viscous_4_aft_site" refsite="buoyancy+hydrodynamic_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_4_fwd" site="buoyancy+hydrodynamic_viscous_4_fwd_site" refsite="buoyancy+hydrodynamic_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_5_aft" site="buoyancy+hydrodynamic_viscous_5_aft_site" refsite="buoyancy+hydrodynamic_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_5_fwd" site="buoyancy+hydrodynamic_viscous_5_fwd_site" refsite="buoyancy+hydrodynamic_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_6_aft" site="buoyancy+hydrodynamic_viscous_6_aft_site" refsite="buoyancy+hydrodynamic_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_6_fwd" site="buoyancy+hydrodynamic_viscous_6_fwd_site" refsite="buoyancy+hydrodynamic_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_7_aft" site="buoyancy+hydrodynamic_viscous_7_aft_site" refsite="buoyancy+hydrodynamic_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_7_fwd" site="buoyancy+hydrodynamic_viscous_7_fwd_site" refsite="buoyancy+hydrodynamic_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_8_aft" site="buoyancy+hydrodynamic_viscous_8_aft_site" refsite="buoyancy+hydrodynamic_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_8_fwd" site="buoyancy+hydrodynamic_viscous_8_fwd_site" refsite="buoyancy+hydrodynamic_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_9_aft" site="buoyancy+hydrodynamic_viscous_9_aft_site" refsite="buoyancy+hydrodynamic_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_9_fwd" site="buoyancy+hydrodynamic_viscous_9_fwd_site" refsite="buoyancy+hydrodynamic_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_10_aft" site="buoyancy+hydrodynamic_viscous_10_aft_site" refsite="buoyancy+hydrodynamic_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_10_fwd" site="buoyancy+hydrodynamic_viscous_10_fwd_site" refsite="buoyancy+hydrodynamic_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_11_aft" site="buoyancy+hydrodynamic_viscous_11_aft_site" refsite="buoyancy+hydrodynamic_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_11_fwd" site="buoyancy+hydrodynamic_viscous_11_fwd_site" refsite="buoyancy+hydrodynamic_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_12_aft" site="buoyancy+hydrodynamic_viscous_12_aft_site" refsite="buoyancy+hydrodynamic_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_12_fwd" site="buoyancy+hydrodynamic_viscous_12_fwd_site" refsite="buoyancy+hydrodynamic_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_13_aft" site="buoyancy+hydrodynamic_viscous_13_aft_site" refsite="buoyancy+hydrodynamic_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_13_fwd" site="buoyancy+hydrodynamic_viscous_13_fwd_site" refsite="buoyancy+hydrodynamic_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_14_aft" site="buoyancy+hydrodynamic_viscous_14_aft_site" refsite="buoyancy+hydrodynamic_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_14_fwd" site="buoyancy+hydrodynamic_viscous_14_fwd_site" refsite="buoyancy+hydrodynamic_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_15_aft" site="buoyancy+hydrodynamic_viscous_15_aft_site" refsite="buoyancy+hydrodynamic_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_15_fwd" site="buoyancy+hydrodynamic_viscous_15_fwd_site" refsite="buoyancy+hydrodynamic_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_16_aft" site="buoyancy+hydrodynamic_viscous_16_aft_site" refsite="buoyancy+hydrodynamic_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_16_fwd" site="buoyancy+hydrodynamic_viscous_16_fwd_site" refsite="buoyancy+hydrodynamic_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_17_aft" site="buoyancy+hydrodynamic_viscous_17_aft_site" refsite="buoyancy+hydrodynamic_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_17_fwd" site="buoyancy+hydrodynamic_viscous_17_fwd_site" refsite="buoyancy+hydrodynamic_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_18_aft" site="buoyancy+hydrodynamic_viscous_18_aft_site" refsite="buoyancy+hydrodynamic_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_18_fwd" site="buoyancy+hydrodynamic_viscous_18_fwd_site" refsite="buoyancy+hydrodynamic_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_19_aft" site="buoyancy+hydrodynamic_viscous_19_aft_site" refsite="buoyancy+hydrodynamic_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
-    <general name="buoyancy+hydrodynamic_viscous_19_fwd" site="buoyancy+hydrodynamic_viscous_19_fwd_site" refsite="buoyancy+hydrodynamic_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_0_aft" site="buoyancy+hydrodynamic_viscous_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_0_fwd" site="buoyancy+hydrodynamic_viscous_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_1_aft" site="buoyancy+hydrodynamic_viscous_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_1_fwd" site="buoyancy+hydrodynamic_viscous_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_2_aft" site="buoyancy+hydrodynamic_viscous_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_2_fwd" site="buoyancy+hydrodynamic_viscous_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_3_aft" site="buoyancy+hydrodynamic_viscous_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_3_fwd" site="buoyancy+hydrodynamic_viscous_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_4_aft" site="buoyancy+hydrodynamic_viscous_4_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_4_fwd" site="buoyancy+hydrodynamic_viscous_4_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_5_aft" site="buoyancy+hydrodynamic_viscous_5_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_5_fwd" site="buoyancy+hydrodynamic_viscous_5_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_6_aft" site="buoyancy+hydrodynamic_viscous_6_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_6_fwd" site="buoyancy+hydrodynamic_viscous_6_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_7_aft" site="buoyancy+hydrodynamic_viscous_7_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_7_fwd" site="buoyancy+hydrodynamic_viscous_7_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_aft" site="buoyancy+hydrodynamic_viscous_8_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_fwd" site="buoyancy+hydrodynamic_viscous_8_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_aft" site="buoyancy+hydrodynamic_viscous_9_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_fwd" site="buoyancy+hydrodynamic_viscous_9_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_10_aft" site="buoyancy+hydrodynamic_viscous_10_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_10_fwd" site="buoyancy+hydrodynamic_viscous_10_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_11_aft" site="buoyancy+hydrodynamic_viscous_11_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_11_fwd" site="buoyancy+hydrodynamic_viscous_11_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_12_aft" site="buoyancy+hydrodynamic_viscous_12_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_12_fwd" site="buoyancy+hydrodynamic_viscous_12_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_13_aft" site="buoyancy+hydrodynamic_viscous_13_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_13_fwd" site="buoyancy+hydrodynamic_viscous_13_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_14_aft" site="buoyancy+hydrodynamic_viscous_14_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_14_fwd" site="buoyancy+hydrodynamic_viscous_14_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_15_aft" site="buoyancy+hydrodynamic_viscous_15_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_15_fwd" site="buoyancy+hydrodynamic_viscous_15_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_16_aft" site="buoyancy+hydrodynamic_viscous_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_16_fwd" site="buoyancy+hydrodynamic_viscous_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_17_aft" site="buoyancy+hydrodynamic_viscous_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_17_fwd" site="buoyancy+hydrodynamic_viscous_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_18_aft" site="buoyancy+hydrodynamic_viscous_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_18_fwd" site="buoyancy+hydrodynamic_viscous_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_19_aft" site="buoyancy+hydrodynamic_viscous_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
+    <general name="buoyancy+hydrodynamic_viscous_19_fwd" site="buoyancy+hydrodynamic_viscous_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.50455e+07 -1.27697e+06 -342424"/>
   </actuator>
 
   <sensor>

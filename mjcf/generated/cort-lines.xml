@@ -40,62 +40,7 @@
   </asset>
 
   <worldbody>
-    <site name="buoyancy_0_aft_ground" class="spring_site" pos="3.27702 0 0"/>
-    <site name="hydrodynamic_viscous_0_aft_ground" class="spring_site" pos="3.18355 0 0"/>
-    <site name="buoyancy_0_fwd_ground" class="spring_site" pos="11.9727 0 0"/>
-    <site name="hydrodynamic_viscous_0_fwd_ground" class="spring_site" pos="11.8812 0 0"/>
-    <site name="buoyancy_1_aft_ground" class="spring_site" pos="18.3353 0 0"/>
-    <site name="hydrodynamic_viscous_1_aft_ground" class="spring_site" pos="18.2483 0 0"/>
-    <site name="buoyancy_1_fwd_ground" class="spring_site" pos="27.0312 0 0"/>
-    <site name="hydrodynamic_viscous_1_fwd_ground" class="spring_site" pos="26.9459 0 0"/>
-    <site name="buoyancy_2_aft_ground" class="spring_site" pos="33.3258 0 0"/>
-    <site name="hydrodynamic_viscous_2_aft_ground" class="spring_site" pos="33.313 0 0"/>
-    <site name="buoyancy_2_fwd_ground" class="spring_site" pos="42.0234 0 0"/>
-    <site name="hydrodynamic_viscous_2_fwd_ground" class="spring_site" pos="42.0107 0 0"/>
-    <site name="buoyancy_3_aft_ground" class="spring_site" pos="48.3904 0 0"/>
-    <site name="hydrodynamic_viscous_3_aft_ground" class="spring_site" pos="48.3778 0 0"/>
-    <site name="buoyancy_3_fwd_ground" class="spring_site" pos="57.088 0 0"/>
-    <site name="hydrodynamic_viscous_3_fwd_ground" class="spring_site" pos="57.0754 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_4_aft_ground" class="spring_site" pos="63.4425 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_4_fwd_ground" class="spring_site" pos="72.1401 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_5_aft_ground" class="spring_site" pos="78.5073 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_5_fwd_ground" class="spring_site" pos="87.2049 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_6_aft_ground" class="spring_site" pos="93.572 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_6_fwd_ground" class="spring_site" pos="102.27 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_7_aft_ground" class="spring_site" pos="108.637 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_7_fwd_ground" class="spring_site" pos="117.334 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_8_aft_ground" class="spring_site" pos="123.701 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_8_fwd_ground" class="spring_site" pos="132.399 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_9_aft_ground" class="spring_site" pos="138.766 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_9_fwd_ground" class="spring_site" pos="147.464 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_10_aft_ground" class="spring_site" pos="153.831 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_10_fwd_ground" class="spring_site" pos="162.529 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_11_aft_ground" class="spring_site" pos="168.896 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_11_fwd_ground" class="spring_site" pos="177.593 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_12_aft_ground" class="spring_site" pos="183.96 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_12_fwd_ground" class="spring_site" pos="192.658 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_13_aft_ground" class="spring_site" pos="199.025 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_13_fwd_ground" class="spring_site" pos="207.723 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_14_aft_ground" class="spring_site" pos="214.09 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_14_fwd_ground" class="spring_site" pos="222.788 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_15_aft_ground" class="spring_site" pos="229.155 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_15_fwd_ground" class="spring_site" pos="237.852 0 0"/>
-    <site name="buoyancy_16_aft_ground" class="spring_site" pos="244.2 0 0"/>
-    <site name="hydrodynamic_viscous_16_aft_ground" class="spring_site" pos="244.219 0 0"/>
-    <site name="buoyancy_16_fwd_ground" class="spring_site" pos="252.898 0 0"/>
-    <site name="hydrodynamic_viscous_16_fwd_ground" class="spring_site" pos="252.917 0 0"/>
-    <site name="buoyancy_17_aft_ground" class="spring_site" pos="259.265 0 0"/>
-    <site name="hydrodynamic_viscous_17_aft_ground" class="spring_site" pos="259.284 0 0"/>
-    <site name="buoyancy_17_fwd_ground" class="spring_site" pos="267.962 0 0"/>
-    <site name="hydrodynamic_viscous_17_fwd_ground" class="spring_site" pos="267.982 0 0"/>
-    <site name="buoyancy_18_aft_ground" class="spring_site" pos="274.107 0 0"/>
-    <site name="hydrodynamic_viscous_18_aft_ground" class="spring_site" pos="274.349 0 0"/>
-    <site name="buoyancy_18_fwd_ground" class="spring_site" pos="282.79 0 0"/>
-    <site name="hydrodynamic_viscous_18_fwd_ground" class="spring_site" pos="283.047 0 0"/>
-    <site name="buoyancy_19_aft_ground" class="spring_site" pos="289.114 0 0"/>
-    <site name="hydrodynamic_viscous_19_aft_ground" class="spring_site" pos="289.414 0 0"/>
-    <site name="buoyancy_19_fwd_ground" class="spring_site" pos="297.79 0 0"/>
-    <site name="hydrodynamic_viscous_19_fwd_ground" class="spring_site" pos="298.111 0 0"/>
+    <site name="ground_reference" class="spring_site"/>
     <body name="segment_0" pos="7.53237 0 0">
       <inertial pos="0.46169 0 0" mass="2.35537e+06" diaginertia="8.36821e+07 4.40432e+07 4.40432e+07"/>
       <joint name="root_heave" type="slide"/>
@@ -295,62 +240,62 @@
   </worldbody>
 
   <actuator>
-    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="buoyancy_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.05684e+07 -2.07834e+06"/>
-    <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="hydrodynamic_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.25299e+07 -2.07834e+06"/>
-    <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="hydrodynamic_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.48831e+07 -2.23144e+06"/>
-    <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="hydrodynamic_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.67099e+07 -2.23144e+06"/>
-    <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="hydrodynamic_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81597e+07 -2.31975e+06"/>
-    <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="hydrodynamic_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.85597e+07 -2.31975e+06"/>
-    <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="hydrodynamic_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.90408e+07 -2.34328e+06"/>
-    <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="hydrodynamic_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.94367e+07 -2.34328e+06"/>
-    <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="hydrodynamic_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_4_aft" site="buoyancy+hydrodynamic_viscous_4_aft_site" refsite="buoyancy+hydrodynamic_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.96868e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_4_fwd" site="buoyancy+hydrodynamic_viscous_4_fwd_site" refsite="buoyancy+hydrodynamic_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97103e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_5_aft" site="buoyancy+hydrodynamic_viscous_5_aft_site" refsite="buoyancy+hydrodynamic_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97275e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_5_fwd" site="buoyancy+hydrodynamic_viscous_5_fwd_site" refsite="buoyancy+hydrodynamic_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97509e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_6_aft" site="buoyancy+hydrodynamic_viscous_6_aft_site" refsite="buoyancy+hydrodynamic_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_6_fwd" site="buoyancy+hydrodynamic_viscous_6_fwd_site" refsite="buoyancy+hydrodynamic_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_7_aft" site="buoyancy+hydrodynamic_viscous_7_aft_site" refsite="buoyancy+hydrodynamic_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_7_fwd" site="buoyancy+hydrodynamic_viscous_7_fwd_site" refsite="buoyancy+hydrodynamic_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_8_aft" site="buoyancy+hydrodynamic_viscous_8_aft_site" refsite="buoyancy+hydrodynamic_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_8_fwd" site="buoyancy+hydrodynamic_viscous_8_fwd_site" refsite="buoyancy+hydrodynamic_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_9_aft" site="buoyancy+hydrodynamic_viscous_9_aft_site" refsite="buoyancy+hydrodynamic_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_9_fwd" site="buoyancy+hydrodynamic_viscous_9_fwd_site" refsite="buoyancy+hydrodynamic_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_10_aft" site="buoyancy+hydrodynamic_viscous_10_aft_site" refsite="buoyancy+hydrodynamic_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_10_fwd" site="buoyancy+hydrodynamic_viscous_10_fwd_site" refsite="buoyancy+hydrodynamic_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_11_aft" site="buoyancy+hydrodynamic_viscous_11_aft_site" refsite="buoyancy+hydrodynamic_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_11_fwd" site="buoyancy+hydrodynamic_viscous_11_fwd_site" refsite="buoyancy+hydrodynamic_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_12_aft" site="buoyancy+hydrodynamic_viscous_12_aft_site" refsite="buoyancy+hydrodynamic_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_12_fwd" site="buoyancy+hydrodynamic_viscous_12_fwd_site" refsite="buoyancy+hydrodynamic_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_13_aft" site="buoyancy+hydrodynamic_viscous_13_aft_site" refsite="buoyancy+hydrodynamic_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_13_fwd" site="buoyancy+hydrodynamic_viscous_13_fwd_site" refsite="buoyancy+hydrodynamic_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_14_aft" site="buoyancy+hydrodynamic_viscous_14_aft_site" refsite="buoyancy+hydrodynamic_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97509e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_14_fwd" site="buoyancy+hydrodynamic_viscous_14_fwd_site" refsite="buoyancy+hydrodynamic_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97275e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_15_aft" site="buoyancy+hydrodynamic_viscous_15_aft_site" refsite="buoyancy+hydrodynamic_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97103e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy+hydrodynamic_viscous_15_fwd" site="buoyancy+hydrodynamic_viscous_15_fwd_site" refsite="buoyancy+hydrodynamic_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.96868e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.94425e+07 -2.33737e+06"/>
-    <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="hydrodynamic_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.91975e+07 -2.33737e+06"/>
-    <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="hydrodynamic_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.87279e+07 -2.30202e+06"/>
-    <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="hydrodynamic_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.84791e+07 -2.30202e+06"/>
-    <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="hydrodynamic_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.6504e+07 -2.07828e+06"/>
-    <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="hydrodynamic_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.61712e+07 -2.07828e+06"/>
-    <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="hydrodynamic_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.27301e+07 -1.66615e+06"/>
-    <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="hydrodynamic_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.23146e+07 -1.66615e+06"/>
-    <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="hydrodynamic_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.05684e+07 -2.07834e+06"/>
+    <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.25299e+07 -2.07834e+06"/>
+    <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.48831e+07 -2.23144e+06"/>
+    <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.67099e+07 -2.23144e+06"/>
+    <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81597e+07 -2.31975e+06"/>
+    <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.85597e+07 -2.31975e+06"/>
+    <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.90408e+07 -2.34328e+06"/>
+    <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.94367e+07 -2.34328e+06"/>
+    <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_4_aft" site="buoyancy+hydrodynamic_viscous_4_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.96868e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_4_fwd" site="buoyancy+hydrodynamic_viscous_4_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97103e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_5_aft" site="buoyancy+hydrodynamic_viscous_5_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97275e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_5_fwd" site="buoyancy+hydrodynamic_viscous_5_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97509e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_6_aft" site="buoyancy+hydrodynamic_viscous_6_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_6_fwd" site="buoyancy+hydrodynamic_viscous_6_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_7_aft" site="buoyancy+hydrodynamic_viscous_7_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_7_fwd" site="buoyancy+hydrodynamic_viscous_7_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_aft" site="buoyancy+hydrodynamic_viscous_8_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_fwd" site="buoyancy+hydrodynamic_viscous_8_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_aft" site="buoyancy+hydrodynamic_viscous_9_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_fwd" site="buoyancy+hydrodynamic_viscous_9_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_10_aft" site="buoyancy+hydrodynamic_viscous_10_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_10_fwd" site="buoyancy+hydrodynamic_viscous_10_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_11_aft" site="buoyancy+hydrodynamic_viscous_11_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_11_fwd" site="buoyancy+hydrodynamic_viscous_11_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_12_aft" site="buoyancy+hydrodynamic_viscous_12_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_12_fwd" site="buoyancy+hydrodynamic_viscous_12_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_13_aft" site="buoyancy+hydrodynamic_viscous_13_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_13_fwd" site="buoyancy+hydrodynamic_viscous_13_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97595e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_14_aft" site="buoyancy+hydrodynamic_viscous_14_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97509e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_14_fwd" site="buoyancy+hydrodynamic_viscous_14_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97275e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_15_aft" site="buoyancy+hydrodynamic_viscous_15_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97103e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_15_fwd" site="buoyancy+hydrodynamic_viscous_15_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.96868e+07 -2.35504e+06 -244049"/>
+    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.94425e+07 -2.33737e+06"/>
+    <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.91975e+07 -2.33737e+06"/>
+    <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.87279e+07 -2.30202e+06"/>
+    <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.84791e+07 -2.30202e+06"/>
+    <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.6504e+07 -2.07828e+06"/>
+    <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.61712e+07 -2.07828e+06"/>
+    <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.27301e+07 -1.66615e+06"/>
+    <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.23146e+07 -1.66615e+06"/>
+    <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
   </actuator>
 
   <sensor>

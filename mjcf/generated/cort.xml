@@ -40,46 +40,7 @@
   </asset>
 
   <worldbody>
-    <site name="buoyancy+hydrodynamic_viscous_0_aft_ground" class="spring_site" pos="3.18355 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_0_fwd_ground" class="spring_site" pos="11.8812 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_1_aft_ground" class="spring_site" pos="18.2483 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_1_fwd_ground" class="spring_site" pos="26.9459 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_2_aft_ground" class="spring_site" pos="33.313 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_2_fwd_ground" class="spring_site" pos="42.0107 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_3_aft_ground" class="spring_site" pos="48.3778 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_3_fwd_ground" class="spring_site" pos="57.0754 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_4_aft_ground" class="spring_site" pos="63.4425 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_4_fwd_ground" class="spring_site" pos="72.1401 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_5_aft_ground" class="spring_site" pos="78.5073 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_5_fwd_ground" class="spring_site" pos="87.2049 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_6_aft_ground" class="spring_site" pos="93.572 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_6_fwd_ground" class="spring_site" pos="102.27 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_7_aft_ground" class="spring_site" pos="108.637 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_7_fwd_ground" class="spring_site" pos="117.334 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_8_aft_ground" class="spring_site" pos="123.701 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_8_fwd_ground" class="spring_site" pos="132.399 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_9_aft_ground" class="spring_site" pos="138.766 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_9_fwd_ground" class="spring_site" pos="147.464 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_10_aft_ground" class="spring_site" pos="153.831 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_10_fwd_ground" class="spring_site" pos="162.529 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_11_aft_ground" class="spring_site" pos="168.896 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_11_fwd_ground" class="spring_site" pos="177.593 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_12_aft_ground" class="spring_site" pos="183.96 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_12_fwd_ground" class="spring_site" pos="192.658 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_13_aft_ground" class="spring_site" pos="199.025 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_13_fwd_ground" class="spring_site" pos="207.723 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_14_aft_ground" class="spring_site" pos="214.09 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_14_fwd_ground" class="spring_site" pos="222.788 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_15_aft_ground" class="spring_site" pos="229.155 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_15_fwd_ground" class="spring_site" pos="237.852 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_16_aft_ground" class="spring_site" pos="244.219 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_16_fwd_ground" class="spring_site" pos="252.917 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_17_aft_ground" class="spring_site" pos="259.284 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_17_fwd_ground" class="spring_site" pos="267.982 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_18_aft_ground" class="spring_site" pos="274.349 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_18_fwd_ground" class="spring_site" pos="283.047 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_19_aft_ground" class="spring_site" pos="289.414 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_19_fwd_ground" class="spring_site" pos="298.111 0 0"/>
+    <site name="ground_reference" class="spring_site"/>
     <body name="segment_0" pos="7.53237 0 0">
       <inertial pos="-8.88178e-16 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
       <joint name="root_heave" type="slide"/>
@@ -263,46 +224,46 @@
   </worldbody>
 
   <actuator>
-    <general name="buoyancy+hydrodynamic_viscous_0_aft" site="buoyancy+hydrodynamic_viscous_0_aft_site" refsite="buoyancy+hydrodynamic_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_0_fwd" site="buoyancy+hydrodynamic_viscous_0_fwd_site" refsite="buoyancy+hydrodynamic_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_1_aft" site="buoyancy+hydrodynamic_viscous_1_aft_site" refsite="buoyancy+hydrodynamic_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_1_fwd" site="buoyancy+hydrodynamic_viscous_1_fwd_site" refsite="buoyancy+hydrodynamic_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_2_aft" site="buoyancy+hydrodynamic_viscous_2_aft_site" refsite="buoyancy+hydrodynamic_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_2_fwd" site="buoyancy+hydrodynamic_viscous_2_fwd_site" refsite="buoyancy+hydrodynamic_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_3_aft" site="buoyancy+hydrodynamic_viscous_3_aft_site" refsite="buoyancy+hydrodynamic_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_3_fwd" site="buoyancy+hydrodynamic_viscous_3_fwd_site" refsite="buoyancy+hydrodynamic_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_4_aft" site="buoyancy+hydrodynamic_viscous_4_aft_site" refsite="buoyancy+hydrodynamic_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_4_fwd" site="buoyancy+hydrodynamic_viscous_4_fwd_site" refsite="buoyancy+hydrodynamic_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_5_aft" site="buoyancy+hydrodynamic_viscous_5_aft_site" refsite="buoyancy+hydrodynamic_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_5_fwd" site="buoyancy+hydrodynamic_viscous_5_fwd_site" refsite="buoyancy+hydrodynamic_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_6_aft" site="buoyancy+hydrodynamic_viscous_6_aft_site" refsite="buoyancy+hydrodynamic_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_6_fwd" site="buoyancy+hydrodynamic_viscous_6_fwd_site" refsite="buoyancy+hydrodynamic_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_7_aft" site="buoyancy+hydrodynamic_viscous_7_aft_site" refsite="buoyancy+hydrodynamic_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_7_fwd" site="buoyancy+hydrodynamic_viscous_7_fwd_site" refsite="buoyancy+hydrodynamic_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_8_aft" site="buoyancy+hydrodynamic_viscous_8_aft_site" refsite="buoyancy+hydrodynamic_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_8_fwd" site="buoyancy+hydrodynamic_viscous_8_fwd_site" refsite="buoyancy+hydrodynamic_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_9_aft" site="buoyancy+hydrodynamic_viscous_9_aft_site" refsite="buoyancy+hydrodynamic_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_9_fwd" site="buoyancy+hydrodynamic_viscous_9_fwd_site" refsite="buoyancy+hydrodynamic_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_10_aft" site="buoyancy+hydrodynamic_viscous_10_aft_site" refsite="buoyancy+hydrodynamic_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_10_fwd" site="buoyancy+hydrodynamic_viscous_10_fwd_site" refsite="buoyancy+hydrodynamic_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_11_aft" site="buoyancy+hydrodynamic_viscous_11_aft_site" refsite="buoyancy+hydrodynamic_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_11_fwd" site="buoyancy+hydrodynamic_viscous_11_fwd_site" refsite="buoyancy+hydrodynamic_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_12_aft" site="buoyancy+hydrodynamic_viscous_12_aft_site" refsite="buoyancy+hydrodynamic_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_12_fwd" site="buoyancy+hydrodynamic_viscous_12_fwd_site" refsite="buoyancy+hydrodynamic_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_13_aft" site="buoyancy+hydrodynamic_viscous_13_aft_site" refsite="buoyancy+hydrodynamic_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_13_fwd" site="buoyancy+hydrodynamic_viscous_13_fwd_site" refsite="buoyancy+hydrodynamic_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_14_aft" site="buoyancy+hydrodynamic_viscous_14_aft_site" refsite="buoyancy+hydrodynamic_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_14_fwd" site="buoyancy+hydrodynamic_viscous_14_fwd_site" refsite="buoyancy+hydrodynamic_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_15_aft" site="buoyancy+hydrodynamic_viscous_15_aft_site" refsite="buoyancy+hydrodynamic_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_15_fwd" site="buoyancy+hydrodynamic_viscous_15_fwd_site" refsite="buoyancy+hydrodynamic_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_16_aft" site="buoyancy+hydrodynamic_viscous_16_aft_site" refsite="buoyancy+hydrodynamic_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_16_fwd" site="buoyancy+hydrodynamic_viscous_16_fwd_site" refsite="buoyancy+hydrodynamic_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_17_aft" site="buoyancy+hydrodynamic_viscous_17_aft_site" refsite="buoyancy+hydrodynamic_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_17_fwd" site="buoyancy+hydrodynamic_viscous_17_fwd_site" refsite="buoyancy+hydrodynamic_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_18_aft" site="buoyancy+hydrodynamic_viscous_18_aft_site" refsite="buoyancy+hydrodynamic_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_18_fwd" site="buoyancy+hydrodynamic_viscous_18_fwd_site" refsite="buoyancy+hydrodynamic_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_19_aft" site="buoyancy+hydrodynamic_viscous_19_aft_site" refsite="buoyancy+hydrodynamic_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
-    <general name="buoyancy+hydrodynamic_viscous_19_fwd" site="buoyancy+hydrodynamic_viscous_19_fwd_site" refsite="buoyancy+hydrodynamic_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_0_aft" site="buoyancy+hydrodynamic_viscous_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_0_fwd" site="buoyancy+hydrodynamic_viscous_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_1_aft" site="buoyancy+hydrodynamic_viscous_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_1_fwd" site="buoyancy+hydrodynamic_viscous_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_2_aft" site="buoyancy+hydrodynamic_viscous_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_2_fwd" site="buoyancy+hydrodynamic_viscous_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_3_aft" site="buoyancy+hydrodynamic_viscous_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_3_fwd" site="buoyancy+hydrodynamic_viscous_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_4_aft" site="buoyancy+hydrodynamic_viscous_4_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_4_fwd" site="buoyancy+hydrodynamic_viscous_4_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_5_aft" site="buoyancy+hydrodynamic_viscous_5_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_5_fwd" site="buoyancy+hydrodynamic_viscous_5_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_6_aft" site="buoyancy+hydrodynamic_viscous_6_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_6_fwd" site="buoyancy+hydrodynamic_viscous_6_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_7_aft" site="buoyancy+hydrodynamic_viscous_7_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_7_fwd" site="buoyancy+hydrodynamic_viscous_7_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_aft" site="buoyancy+hydrodynamic_viscous_8_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_fwd" site="buoyancy+hydrodynamic_viscous_8_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_aft" site="buoyancy+hydrodynamic_viscous_9_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_fwd" site="buoyancy+hydrodynamic_viscous_9_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_10_aft" site="buoyancy+hydrodynamic_viscous_10_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_10_fwd" site="buoyancy+hydrodynamic_viscous_10_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_11_aft" site="buoyancy+hydrodynamic_viscous_11_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_11_fwd" site="buoyancy+hydrodynamic_viscous_11_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_12_aft" site="buoyancy+hydrodynamic_viscous_12_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_12_fwd" site="buoyancy+hydrodynamic_viscous_12_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_13_aft" site="buoyancy+hydrodynamic_viscous_13_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_13_fwd" site="buoyancy+hydrodynamic_viscous_13_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_14_aft" site="buoyancy+hydrodynamic_viscous_14_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_14_fwd" site="buoyancy+hydrodynamic_viscous_14_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_15_aft" site="buoyancy+hydrodynamic_viscous_15_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_15_fwd" site="buoyancy+hydrodynamic_viscous_15_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_16_aft" site="buoyancy+hydrodynamic_viscous_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_16_fwd" site="buoyancy+hydrodynamic_viscous_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_17_aft" site="buoyancy+hydrodynamic_viscous_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_17_fwd" site="buoyancy+hydrodynamic_viscous_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_18_aft" site="buoyancy+hydrodynamic_viscous_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_18_fwd" site="buoyancy+hydrodynamic_viscous_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_19_aft" site="buoyancy+hydrodynamic_viscous_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
+    <general name="buoyancy+hydrodynamic_viscous_19_fwd" site="buoyancy+hydrodynamic_viscous_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.92773e+07 -2.3024e+06 -267399"/>
   </actuator>
 
   <sensor>

@@ -40,70 +40,7 @@
   </asset>
 
   <worldbody>
-    <site name="buoyancy_0_aft_ground" class="spring_site" pos="2.51423 0 0"/>
-    <site name="hydrodynamic_viscous_0_aft_ground" class="spring_site" pos="4.30964 0 0"/>
-    <site name="buoyancy_0_fwd_ground" class="spring_site" pos="8.23846 0 0"/>
-    <site name="hydrodynamic_viscous_0_fwd_ground" class="spring_site" pos="9.02369 0 0"/>
-    <site name="buoyancy_1_aft_ground" class="spring_site" pos="12.3842 0 0"/>
-    <site name="hydrodynamic_viscous_1_aft_ground" class="spring_site" pos="12.7228 0 0"/>
-    <site name="buoyancy_1_fwd_ground" class="spring_site" pos="18.1343 0 0"/>
-    <site name="hydrodynamic_viscous_1_fwd_ground" class="spring_site" pos="18.3883 0 0"/>
-    <site name="buoyancy_2_aft_ground" class="spring_site" pos="22.1907 0 0"/>
-    <site name="hydrodynamic_viscous_2_aft_ground" class="spring_site" pos="22.3044 0 0"/>
-    <site name="buoyancy_2_fwd_ground" class="spring_site" pos="27.9622 0 0"/>
-    <site name="hydrodynamic_viscous_2_fwd_ground" class="spring_site" pos="28.066 0 0"/>
-    <site name="buoyancy_3_aft_ground" class="spring_site" pos="32.1841 0 0"/>
-    <site name="hydrodynamic_viscous_3_aft_ground" class="spring_site" pos="32.2687 0 0"/>
-    <site name="buoyancy_3_fwd_ground" class="spring_site" pos="37.9559 0 0"/>
-    <site name="hydrodynamic_viscous_3_fwd_ground" class="spring_site" pos="38.0343 0 0"/>
-    <site name="buoyancy_4_aft_ground" class="spring_site" pos="42.1266 0 0"/>
-    <site name="hydrodynamic_viscous_4_aft_ground" class="spring_site" pos="42.1132 0 0"/>
-    <site name="buoyancy_4_fwd_ground" class="spring_site" pos="47.9001 0 0"/>
-    <site name="hydrodynamic_viscous_4_fwd_ground" class="spring_site" pos="47.8868 0 0"/>
-    <site name="buoyancy_5_aft_ground" class="spring_site" pos="52.1264 0 0"/>
-    <site name="hydrodynamic_viscous_5_aft_ground" class="spring_site" pos="52.1132 0 0"/>
-    <site name="buoyancy_5_fwd_ground" class="spring_site" pos="57.8998 0 0"/>
-    <site name="hydrodynamic_viscous_5_fwd_ground" class="spring_site" pos="57.8868 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_6_aft_ground" class="spring_site" pos="62.1132 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_6_fwd_ground" class="spring_site" pos="67.8868 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_7_aft_ground" class="spring_site" pos="72.1132 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_7_fwd_ground" class="spring_site" pos="77.8868 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_8_aft_ground" class="spring_site" pos="82.1132 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_8_fwd_ground" class="spring_site" pos="87.8868 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_9_aft_ground" class="spring_site" pos="92.1132 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_9_fwd_ground" class="spring_site" pos="97.8868 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_10_aft_ground" class="spring_site" pos="102.113 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_10_fwd_ground" class="spring_site" pos="107.887 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_11_aft_ground" class="spring_site" pos="112.113 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_11_fwd_ground" class="spring_site" pos="117.887 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_12_aft_ground" class="spring_site" pos="122.113 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_12_fwd_ground" class="spring_site" pos="127.887 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_13_aft_ground" class="spring_site" pos="132.113 0 0"/>
-    <site name="buoyancy+hydrodynamic_viscous_13_fwd_ground" class="spring_site" pos="137.887 0 0"/>
-    <site name="buoyancy_14_aft_ground" class="spring_site" pos="142.087 0 0"/>
-    <site name="hydrodynamic_viscous_14_aft_ground" class="spring_site" pos="142.113 0 0"/>
-    <site name="buoyancy_14_fwd_ground" class="spring_site" pos="147.86 0 0"/>
-    <site name="hydrodynamic_viscous_14_fwd_ground" class="spring_site" pos="147.887 0 0"/>
-    <site name="buoyancy_15_aft_ground" class="spring_site" pos="152.086 0 0"/>
-    <site name="hydrodynamic_viscous_15_aft_ground" class="spring_site" pos="152.113 0 0"/>
-    <site name="buoyancy_15_fwd_ground" class="spring_site" pos="157.859 0 0"/>
-    <site name="hydrodynamic_viscous_15_fwd_ground" class="spring_site" pos="157.887 0 0"/>
-    <site name="buoyancy_16_aft_ground" class="spring_site" pos="161.997 0 0"/>
-    <site name="hydrodynamic_viscous_16_aft_ground" class="spring_site" pos="161.966 0 0"/>
-    <site name="buoyancy_16_fwd_ground" class="spring_site" pos="167.765 0 0"/>
-    <site name="hydrodynamic_viscous_16_fwd_ground" class="spring_site" pos="167.731 0 0"/>
-    <site name="buoyancy_17_aft_ground" class="spring_site" pos="171.978 0 0"/>
-    <site name="hydrodynamic_viscous_17_aft_ground" class="spring_site" pos="171.934 0 0"/>
-    <site name="buoyancy_17_fwd_ground" class="spring_site" pos="177.745 0 0"/>
-    <site name="hydrodynamic_viscous_17_fwd_ground" class="spring_site" pos="177.696 0 0"/>
-    <site name="buoyancy_18_aft_ground" class="spring_site" pos="181.717 0 0"/>
-    <site name="hydrodynamic_viscous_18_aft_ground" class="spring_site" pos="181.612 0 0"/>
-    <site name="buoyancy_18_fwd_ground" class="spring_site" pos="187.426 0 0"/>
-    <site name="hydrodynamic_viscous_18_fwd_ground" class="spring_site" pos="187.277 0 0"/>
-    <site name="buoyancy_19_aft_ground" class="spring_site" pos="191.369 0 0"/>
-    <site name="hydrodynamic_viscous_19_aft_ground" class="spring_site" pos="190.976 0 0"/>
-    <site name="buoyancy_19_fwd_ground" class="spring_site" pos="196.866 0 0"/>
-    <site name="hydrodynamic_viscous_19_fwd_ground" class="spring_site" pos="195.69 0 0"/>
+    <site name="ground_reference" class="spring_site"/>
     <body name="segment_0" pos="5 0 0">
       <inertial pos="0.691057 0 0" mass="1025000" diaginertia="1.52991e+07 8.05217e+06 8.05217e+06"/>
       <joint name="root_heave" type="slide"/>
@@ -330,70 +267,70 @@
   </worldbody>
 
   <actuator>
-    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="buoyancy_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.47327e+06 -779016"/>
-    <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="hydrodynamic_viscous_0_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
-    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="buoyancy_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="5.57855e+06 -779016"/>
-    <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="hydrodynamic_viscous_0_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
-    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="buoyancy_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.81474e+06 -1.13083e+06"/>
-    <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="hydrodynamic_viscous_1_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
-    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="buoyancy_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.57272e+06 -1.13083e+06"/>
-    <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="hydrodynamic_viscous_1_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
-    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="buoyancy_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.22368e+07 -1.36956e+06"/>
-    <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="hydrodynamic_viscous_2_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
-    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="buoyancy_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.32605e+07 -1.36956e+06"/>
-    <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="hydrodynamic_viscous_2_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
-    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="buoyancy_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.52219e+07 -1.49521e+06"/>
-    <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="hydrodynamic_viscous_3_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
-    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="buoyancy_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.61594e+07 -1.49521e+06"/>
-    <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="hydrodynamic_viscous_3_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
-    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="buoyancy_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72933e+07 -1.5706e+06"/>
-    <general name="hydrodynamic_viscous_4_aft" site="hydrodynamic_viscous_4_aft_site" refsite="hydrodynamic_viscous_4_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="buoyancy_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72752e+07 -1.5706e+06"/>
-    <general name="hydrodynamic_viscous_4_fwd" site="hydrodynamic_viscous_4_fwd_site" refsite="hydrodynamic_viscous_4_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="buoyancy_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.75383e+07 -1.59573e+06"/>
-    <general name="hydrodynamic_viscous_5_aft" site="hydrodynamic_viscous_5_aft_site" refsite="hydrodynamic_viscous_5_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="buoyancy_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.75205e+07 -1.59573e+06"/>
-    <general name="hydrodynamic_viscous_5_fwd" site="hydrodynamic_viscous_5_fwd_site" refsite="hydrodynamic_viscous_5_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_6_aft" site="buoyancy+hydrodynamic_viscous_6_aft_site" refsite="buoyancy+hydrodynamic_viscous_6_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.77038e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_6_fwd" site="buoyancy+hydrodynamic_viscous_6_fwd_site" refsite="buoyancy+hydrodynamic_viscous_6_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.78453e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_7_aft" site="buoyancy+hydrodynamic_viscous_7_aft_site" refsite="buoyancy+hydrodynamic_viscous_7_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.79489e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_7_fwd" site="buoyancy+hydrodynamic_viscous_7_fwd_site" refsite="buoyancy+hydrodynamic_viscous_7_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.80905e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_8_aft" site="buoyancy+hydrodynamic_viscous_8_aft_site" refsite="buoyancy+hydrodynamic_viscous_8_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_8_fwd" site="buoyancy+hydrodynamic_viscous_8_fwd_site" refsite="buoyancy+hydrodynamic_viscous_8_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_9_aft" site="buoyancy+hydrodynamic_viscous_9_aft_site" refsite="buoyancy+hydrodynamic_viscous_9_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_9_fwd" site="buoyancy+hydrodynamic_viscous_9_fwd_site" refsite="buoyancy+hydrodynamic_viscous_9_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_10_aft" site="buoyancy+hydrodynamic_viscous_10_aft_site" refsite="buoyancy+hydrodynamic_viscous_10_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_10_fwd" site="buoyancy+hydrodynamic_viscous_10_fwd_site" refsite="buoyancy+hydrodynamic_viscous_10_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_11_aft" site="buoyancy+hydrodynamic_viscous_11_aft_site" refsite="buoyancy+hydrodynamic_viscous_11_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_11_fwd" site="buoyancy+hydrodynamic_viscous_11_fwd_site" refsite="buoyancy+hydrodynamic_viscous_11_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_12_aft" site="buoyancy+hydrodynamic_viscous_12_aft_site" refsite="buoyancy+hydrodynamic_viscous_12_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.80905e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_12_fwd" site="buoyancy+hydrodynamic_viscous_12_fwd_site" refsite="buoyancy+hydrodynamic_viscous_12_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.79489e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_13_aft" site="buoyancy+hydrodynamic_viscous_13_aft_site" refsite="buoyancy+hydrodynamic_viscous_13_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.78453e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy+hydrodynamic_viscous_13_fwd" site="buoyancy+hydrodynamic_viscous_13_fwd_site" refsite="buoyancy+hydrodynamic_viscous_13_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.77038e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="buoyancy_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72368e+07 -1.58316e+06"/>
-    <general name="hydrodynamic_viscous_14_aft" site="hydrodynamic_viscous_14_aft_site" refsite="hydrodynamic_viscous_14_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="buoyancy_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.68413e+07 -1.58316e+06"/>
-    <general name="hydrodynamic_viscous_14_fwd" site="hydrodynamic_viscous_14_fwd_site" refsite="hydrodynamic_viscous_14_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="buoyancy_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.60174e+07 -1.5329e+06"/>
-    <general name="hydrodynamic_viscous_15_aft" site="hydrodynamic_viscous_15_aft_site" refsite="hydrodynamic_viscous_15_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="buoyancy_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.5609e+07 -1.5329e+06"/>
-    <general name="hydrodynamic_viscous_15_fwd" site="hydrodynamic_viscous_15_fwd_site" refsite="hydrodynamic_viscous_15_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="buoyancy_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.39193e+07 -1.40725e+06"/>
-    <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="hydrodynamic_viscous_16_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
-    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="buoyancy_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.3049e+07 -1.40725e+06"/>
-    <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="hydrodynamic_viscous_16_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
-    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="buoyancy_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.05596e+07 -1.20622e+06"/>
-    <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="hydrodynamic_viscous_17_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
-    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="buoyancy_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.54402e+06 -1.20622e+06"/>
-    <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="hydrodynamic_viscous_17_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
-    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="buoyancy_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.66028e+06 -879534"/>
-    <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="hydrodynamic_viscous_18_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
-    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="buoyancy_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.82386e+06 -879534"/>
-    <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="hydrodynamic_viscous_18_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
-    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="buoyancy_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.38001e+06 -427202"/>
-    <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="hydrodynamic_viscous_19_aft_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
-    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="buoyancy_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.72981e+06 -427202"/>
-    <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="hydrodynamic_viscous_19_fwd_ground" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
+    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.47327e+06 -779016"/>
+    <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
+    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="5.57855e+06 -779016"/>
+    <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
+    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.81474e+06 -1.13083e+06"/>
+    <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
+    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.57272e+06 -1.13083e+06"/>
+    <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
+    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.22368e+07 -1.36956e+06"/>
+    <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
+    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.32605e+07 -1.36956e+06"/>
+    <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
+    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.52219e+07 -1.49521e+06"/>
+    <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
+    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.61594e+07 -1.49521e+06"/>
+    <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
+    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72933e+07 -1.5706e+06"/>
+    <general name="hydrodynamic_viscous_4_aft" site="hydrodynamic_viscous_4_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72752e+07 -1.5706e+06"/>
+    <general name="hydrodynamic_viscous_4_fwd" site="hydrodynamic_viscous_4_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.75383e+07 -1.59573e+06"/>
+    <general name="hydrodynamic_viscous_5_aft" site="hydrodynamic_viscous_5_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.75205e+07 -1.59573e+06"/>
+    <general name="hydrodynamic_viscous_5_fwd" site="hydrodynamic_viscous_5_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_6_aft" site="buoyancy+hydrodynamic_viscous_6_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.77038e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_6_fwd" site="buoyancy+hydrodynamic_viscous_6_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.78453e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_7_aft" site="buoyancy+hydrodynamic_viscous_7_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.79489e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_7_fwd" site="buoyancy+hydrodynamic_viscous_7_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.80905e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_aft" site="buoyancy+hydrodynamic_viscous_8_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_8_fwd" site="buoyancy+hydrodynamic_viscous_8_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_aft" site="buoyancy+hydrodynamic_viscous_9_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_9_fwd" site="buoyancy+hydrodynamic_viscous_9_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_10_aft" site="buoyancy+hydrodynamic_viscous_10_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_10_fwd" site="buoyancy+hydrodynamic_viscous_10_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_11_aft" site="buoyancy+hydrodynamic_viscous_11_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_11_fwd" site="buoyancy+hydrodynamic_viscous_11_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81423e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_12_aft" site="buoyancy+hydrodynamic_viscous_12_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.80905e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_12_fwd" site="buoyancy+hydrodynamic_viscous_12_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.79489e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_13_aft" site="buoyancy+hydrodynamic_viscous_13_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.78453e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_13_fwd" site="buoyancy+hydrodynamic_viscous_13_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.77038e+07 -1.60829e+06 -150000"/>
+    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72368e+07 -1.58316e+06"/>
+    <general name="hydrodynamic_viscous_14_aft" site="hydrodynamic_viscous_14_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.68413e+07 -1.58316e+06"/>
+    <general name="hydrodynamic_viscous_14_fwd" site="hydrodynamic_viscous_14_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.60174e+07 -1.5329e+06"/>
+    <general name="hydrodynamic_viscous_15_aft" site="hydrodynamic_viscous_15_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.5609e+07 -1.5329e+06"/>
+    <general name="hydrodynamic_viscous_15_fwd" site="hydrodynamic_viscous_15_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.39193e+07 -1.40725e+06"/>
+    <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
+    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.3049e+07 -1.40725e+06"/>
+    <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
+    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.05596e+07 -1.20622e+06"/>
+    <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
+    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.54402e+06 -1.20622e+06"/>
+    <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
+    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.66028e+06 -879534"/>
+    <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
+    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.82386e+06 -879534"/>
+    <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
+    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.38001e+06 -427202"/>
+    <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
+    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.72981e+06 -427202"/>
+    <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
   </actuator>
 
   <sensor>

@@ -542,6 +542,7 @@ def _add_ground_elements(spec: mujoco.MjSpec, seg: SegmentedHull, carried: list[
     if np.any(seg.buoyancy[:, 0] <= 0):
         raise InputError("every segment needs a positive buoyancy spring (ρ g B): the hull would not float")
     ground: dict[str, list[tuple[str, float, float, float]]] = {kind: [] for kind in sources}
+    spec.worldbody.add_site(name=names.GROUND_REFERENCE, default=spring_default, pos=[0, 0, 0])
     for i in range(seg.n_segments):
         weight = gravity * sum(m for m, _ in carried[i])
         x_weight = sum(m * x for m, x in carried[i]) / sum(m for m, _ in carried[i])
@@ -564,7 +565,7 @@ def _add_ground_elements(spec: mujoco.MjSpec, seg: SegmentedHull, carried: list[
             for x, elements in points.items():
                 name = (names.ground_element(elements[0][0], i, side) if len(elements) == 1
                         else names.shared_ground(i, side, [e[0] for e in elements]))
-                _add_ground_actuator(spec, spring_default, name, names.segment(i), x - seg.centres[i], x,
+                _add_ground_actuator(spec, spring_default, name, names.segment(i), x - seg.centres[i],
                                      sum(e[1] for e in elements), sum(e[2] for e in elements),
                                      sum(e[3] for e in elements))
                 for kind, _, k, c in elements:
@@ -572,15 +573,15 @@ def _add_ground_elements(spec: mujoco.MjSpec, seg: SegmentedHull, carried: list[
     return ground
 
 
-def _add_ground_actuator(spec: mujoco.MjSpec, site_default, name: str, body: str, local_x: float, x: float,
+def _add_ground_actuator(spec: mujoco.MjSpec, site_default, name: str, body: str, local_x: float,
                          preload: float, stiffness: float, damping: float) -> None:
-    """One ground element: a site on ``body`` at ``local_x`` (m along the segment), its world-fixed reference at
-    x (m), and a site actuator between them with the affine bias preload − stiffness·z − damping·ż (N, N/m,
-    N·s/m), exactly vertical (the gear in the world reference's frame)."""
+    """One ground element: a site on ``body`` at ``local_x`` (m along the segment) and a site actuator from the
+    world's :data:`~virtualrig.model.names.GROUND_REFERENCE` to it with the affine bias preload − stiffness·z −
+    damping·ż (N, N/m, N·s/m), exactly vertical: the gear is in the reference's frame, the world's, so the
+    actuator's length is the site's height, wherever along x the reference stands."""
     spec.body(body).add_site(name=names.site_of(name), default=site_default, pos=[local_x, 0, 0])
-    spec.worldbody.add_site(name=names.reference_of(name), default=site_default, pos=[x, 0, 0])
     act = spec.add_actuator(name=name, trntype=mujoco.mjtTrn.mjTRN_SITE, target=names.site_of(name),
-                            refsite=names.reference_of(name))
+                            refsite=names.GROUND_REFERENCE)
     act.gear = [0, 0, 1, 0, 0, 0]
     act.group = names.HIDDEN_ACTUATOR_GROUP
     act.gaintype = mujoco.mjtGain.mjGAIN_FIXED

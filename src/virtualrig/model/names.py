@@ -93,9 +93,8 @@ def site_of(ground_actuator: str) -> str:
     return f"{ground_actuator}_site"
 
 
-def reference_of(ground_actuator: str) -> str:
-    """World-fixed reference site of a ground element."""
-    return f"{ground_actuator}_ground"
+GROUND_REFERENCE = "ground_reference"
+"""The world-fixed site every ground element is measured from: at the origin, its frame the world's."""
 
 
 EXCITER_PATTERN = r"exciter_(\d+)"
