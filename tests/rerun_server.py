@@ -4,6 +4,8 @@
 from __future__ import annotations
 
 import contextlib
+import os
+import signal
 import socket
 import subprocess
 import sys
@@ -37,6 +39,26 @@ def _accepts(port: int) -> bool:
     return False
 
 
+def _start(argv: list[str], **popen) -> subprocess.Popen:
+    """``python -m rerun ARGV`` in a session (process group) of its own: ``python -m rerun`` runs rerun's binary as
+    a child, which outlived a terminated wrapper (orphaned servers and headless viewers were found still running
+    an hour after their tests)."""
+    return subprocess.Popen([sys.executable, "-m", "rerun", *argv], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, start_new_session=True, **popen)
+
+
+def _stop(process: subprocess.Popen) -> None:
+    """End the wrapper and rerun's binary with it (the whole process group), killing what ignores SIGTERM."""
+    for sig, wait in ((signal.SIGTERM, 20), (signal.SIGKILL, 5)):
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, sig)
+        try:
+            process.wait(timeout=wait)
+            break
+        except subprocess.TimeoutExpired:
+            continue
+
+
 class LocalServer:
     """``rerun --port P --save FILE`` in a process of its own; :attr:`url` is where a run streams to."""
 
@@ -44,8 +66,7 @@ class LocalServer:
         self.saved = Path(saved)
         self.port = _free_port()
         self.url = f"rerun+http://127.0.0.1:{self.port}/proxy"
-        self.process = subprocess.Popen([sys.executable, "-m", "rerun", "--port", str(self.port), "--save",
-                                         str(self.saved)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        self.process = _start(["--port", str(self.port), "--save", str(self.saved)])
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline:
             if _accepts(self.port):
@@ -71,11 +92,7 @@ class LocalServer:
         return rows
 
     def close(self) -> None:
-        self.process.terminate()
-        try:
-            self.process.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            self.process.kill()
+        _stop(self.process)
 
 
 VULKAN_DRIVERS = Path("/usr/share/vulkan/icd.d")
@@ -103,9 +120,8 @@ class HeadlessViewer:
         environment = os.environ | {"WGPU_BACKEND": "vulkan", "XDG_RUNTIME_DIR": os.environ.get("XDG_RUNTIME_DIR",
                                                                                                    "/tmp")}
         port = _free_port()
-        self.process = subprocess.Popen([sys.executable, "-m", "rerun", "--headless", "--hide-welcome-screen",
-                                         "--window-size", window, "--port", str(port)], env=environment,
-                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        self.process = _start(["--headless", "--hide-welcome-screen", "--window-size", window, "--port", str(port)],
+                              env=environment)
         deadline = time.monotonic() + 60
         while not _accepts(port):
             if self.process.poll() is not None or time.monotonic() > deadline:
@@ -169,8 +185,4 @@ class HeadlessViewer:
     def close(self) -> None:
         with contextlib.suppress(Exception):
             self.client.quit()
-        self.process.terminate()
-        try:
-            self.process.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            self.process.kill()
+        _stop(self.process)

@@ -41,17 +41,20 @@ def live_run(tmp_path_factory):
             seen["received_before_dwell"] = server.rows_when(survey, timeout=30)
         original_begins(self, exp, start)
 
-    recording.Recording.phase_begins, recording.spawn_viewer = phase_begins, lambda stream, port=9876: server.url
     try:
-        path = scenario_file(tmp, edited(shipped("cort-model-air"), TINY))
-        assert main(["run", str(path), "--out", str(tmp / "out"), "--rrd", str(tmp / "run.rrd"), "--spawn",
-                     "--quiet"]) == 0
+        # Patched for this run alone: the module's other tests record with the Recording as it is.
+        recording.Recording.phase_begins, recording.spawn_viewer = phase_begins, lambda stream, port=9876: server.url
+        try:
+            path = scenario_file(tmp, edited(shipped("cort-model-air"), TINY))
+            assert main(["run", str(path), "--out", str(tmp / "out"), "--rrd", str(tmp / "run.rrd"), "--spawn",
+                         "--quiet"]) == 0
+        finally:
+            recording.Recording.phase_begins, recording.spawn_viewer = original_begins, original_spawn
         file_rows = rrd_rows(tmp / "run.rrd")
         yield {"exp": seen["exp"], "starts": seen["starts"], "file": file_rows, "received": server.rows_when(file_rows),
                "before_dwell": rrd_rows(tmp / "before_dwell.rrd"), "received_before_dwell":
                seen["received_before_dwell"], "tmp": tmp}
     finally:
-        recording.Recording.phase_begins, recording.spawn_viewer = original_begins, original_spawn
         server.close()
 
 
