@@ -528,12 +528,12 @@ def _add_ground_elements(spec: mujoco.MjSpec, seg: SegmentedHull, carried: list[
     """Buoyancy springs and viscous dampers to ground, two points per segment, with equilibrium preloads.
 
     The mechanisms that act at the same point of a segment share one actuator (:func:`names.shared_ground`)
-    whose affine bias is their sum; a mechanism at a point of its own has its own
-    (:func:`names.ground_element`).  Each site actuator costs MuJoCo a site Jacobian in every evaluation of the
-    forces (``mj_transmission``): on the 20-segment CORT model in air it was 35 % of ``mj_forward``, with two
-    mechanisms at every point.  The bookkeeping by mechanism (stiffness, damping and point of each, the
-    actuator it acts through) is returned as before, so each mechanism's damping matrix and power stay
-    apart (:func:`virtualrig.model.modal.mechanism_damping_matrices`)."""
+    whose affine bias is their sum; a mechanism at a point of its own has its own.  Each site actuator costs
+    MuJoCo a site Jacobian in every evaluation of the forces (``mj_transmission``): on the 20-segment CORT
+    model in air it was 35 % of ``mj_forward``, with two mechanisms at every point.  The bookkeeping by
+    mechanism (stiffness, damping and point of each, the actuator it acts through) is returned as before, so
+    each mechanism's damping matrix and power stay apart
+    (:func:`virtualrig.model.modal.mechanism_damping_matrices`)."""
     gravity = -float(spec.option.gravity[2])
     spring_default = spec.find_default("spring_site")
     sources = {"buoyancy": seg.buoyancy, "structural_viscous": seg.structural_viscous,
@@ -563,8 +563,7 @@ def _add_ground_elements(spec: mujoco.MjSpec, seg: SegmentedHull, carried: list[
                 at = next((p for p in points if abs(p - x) <= SAME_POINT * float(seg.edges[-1])), x)
                 points.setdefault(at, []).append(element)
             for x, elements in points.items():
-                name = (names.ground_element(elements[0][0], i, side) if len(elements) == 1
-                        else names.shared_ground(i, side, [e[0] for e in elements]))
+                name = names.shared_ground(i, side, [e[0] for e in elements])
                 _add_ground_actuator(spec, spring_default, name, names.segment(i), x - seg.centres[i],
                                      sum(e[1] for e in elements), sum(e[2] for e in elements),
                                      sum(e[3] for e in elements))

@@ -20,11 +20,11 @@ BEND_PATTERN = r"bend_(\d+)"
 SHEAR_PATTERN = r"shear_(\d+)"
 CENTRE_SITE_PATTERN = r"segment_(\d+)_centre"
 JOINT_SITE_PATTERN = r"joint_(\d+)"
-_GROUND_KIND = r"(?:buoyancy|structural_viscous|hydrodynamic_viscous|hydrodynamic_radiation|support_viscous)"
+GROUND_KINDS = ("buoyancy", "structural_viscous", "hydrodynamic_viscous", "hydrodynamic_radiation", "support_viscous")
+_GROUND_KIND = f"(?:{'|'.join(GROUND_KINDS)})"
 #: Ground elements: buoyancy springs and viscous dampers, two points per segment (aft and forward); the
 #: mechanisms acting at one point share an actuator named by them all (``buoyancy+structural_viscous_3_aft``).
 GROUND_PATTERN = rf"({_GROUND_KIND}(?:\+{_GROUND_KIND})*)_(\d+)_(aft|fwd)"
-GROUND_KINDS = ("buoyancy", "structural_viscous", "hydrodynamic_viscous", "hydrodynamic_radiation", "support_viscous")
 
 
 def segment(i: int) -> str:
@@ -83,8 +83,8 @@ def ground_element(kind: str, i: int, side: str) -> str:
 
 
 def shared_ground(i: int, side: str, kinds: list[str]) -> str:
-    """Ground actuator that several mechanisms (``kinds``, see :data:`GROUND_KINDS`) acting at one point of segment
-    i share, side aft/fwd: their names joined by ``+``."""
+    """Ground actuator of the mechanisms (``kinds``, see :data:`GROUND_KINDS`) acting at one point of segment i,
+    side aft/fwd: their names joined by ``+`` (one mechanism alone: :func:`ground_element`'s name)."""
     return ground_element("+".join(kinds), i, side)
 
 
