@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import subprocess
@@ -27,6 +28,26 @@ def cli_process(*argv: str, **popen) -> subprocess.Popen:
     ignored, and Python then never raises KeyboardInterrupt, so a test's SIGINT would do nothing."""
     return subprocess.Popen([sys.executable, "-m", "virtualrig.cli", *argv], env=dict(os.environ),
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL), **popen)
+
+
+def ended(process: subprocess.Popen, timeout: float) -> tuple[str, str]:
+    """``process.communicate(timeout=timeout)``, but a process still running then fails the test, with what it
+    wrote, after it and its children are killed (no process or pipe left behind for a later test to trip on)."""
+    try:
+        return process.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        import psutil  # rerun-sdk depends on it
+
+        try:
+            family = [psutil.Process(process.pid), *psutil.Process(process.pid).children(recursive=True)]
+        except psutil.NoSuchProcess:
+            family = []
+        for member in family:
+            with contextlib.suppress(psutil.NoSuchProcess):
+                member.kill()
+        out, err = process.communicate()
+        pytest.fail(f"{process.args} had not ended {timeout:g} s later (killed); its stderr ended:\n"
+                    f"{(err or '')[-4000:]}")
 
 
 #: Fixtures that run a whole default-size scenario or programme: every test using one is in the slow lane

@@ -1,6 +1,7 @@
 """Work beside the caller's in a forked process (:mod:`virtualrig.cores`): it writes its files, a failure comes
 back with the child's own error, an error in the caller's block stops the child, and without fork the work runs
-first, with the same files."""
+first, with the same files.  A child stopped by its caller unwinds (no temporary file left), or is killed when it
+cannot."""
 
 from __future__ import annotations
 
@@ -8,11 +9,14 @@ import multiprocessing
 import os
 import signal
 import time
+from pathlib import Path
 
 import pytest
 
+from virtualrig import cores
 from virtualrig.cores import FORK, Beside
 from virtualrig.errors import SideProcessError, VirtualrigError
+from virtualrig.io import write_file_atomic
 
 needs_fork = pytest.mark.skipif(not FORK, reason="this platform cannot fork")
 
@@ -49,8 +53,67 @@ def test_an_error_in_the_block_stops_the_side_process(tmp_path):
     side = Beside(slow)
     with pytest.raises(KeyError), side:
         raise KeyError("identification failed")
-    assert side._process.exitcode == -signal.SIGTERM  # stopped, not waited for
+    assert side._process.exitcode == 1  # stopped (it unwound), not waited for
     assert not target.exists()
+
+
+@needs_fork
+def test_a_side_process_stopped_while_writing_leaves_no_temporary_file(tmp_path):
+    """Stopped by SIGTERM in the middle of an atomic write, the child unwinds and the write removes its
+    temporary file (a child killed outright would leave ``.NAME.*.tmp`` behind)."""
+    started = tmp_path / "started"
+
+    def slow_write(tmp):
+        Path(tmp).write_text("half")
+        started.touch()
+        time.sleep(30)
+
+    side = Beside(lambda: write_file_atomic(tmp_path / "figure.png", slow_write))
+    with pytest.raises(KeyError), side:
+        while not started.exists():
+            time.sleep(0.01)
+        raise KeyError("identification failed")
+    assert side._process.exitcode == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["started"]
+
+
+@needs_fork
+def test_a_side_process_that_does_not_unwind_is_killed_after_the_grace(monkeypatch):
+    """A child stuck where SIGTERM cannot reach it (here: ignoring it) is killed after ``STOP_GRACE_S``."""
+    monkeypatch.setattr(cores, "STOP_GRACE_S", 0.5)
+
+    def stuck():
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        time.sleep(60)
+
+    side = Beside(stuck)
+    with pytest.raises(KeyError), side:
+        time.sleep(0.2)
+        raise KeyError("identification failed")
+    assert side._process.exitcode == -signal.SIGKILL
+
+
+@needs_fork
+def test_an_interrupt_while_waiting_for_the_side_process_stops_it():
+    """An interrupt that reaches the caller while it waits at the end of the block (a Ctrl-C, a SIGTERM) stops
+    the child before it goes on: the child never outlives its caller."""
+
+    class Interrupted(Exception):
+        pass
+
+    def interrupt(signum, frame):
+        raise Interrupted
+
+    previous = signal.signal(signal.SIGALRM, interrupt)
+    side = Beside(lambda: time.sleep(60))
+    try:
+        with pytest.raises(Interrupted):
+            with side:
+                signal.setitimer(signal.ITIMER_REAL, 0.3)  # fires while __exit__ waits for the child
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+    assert side._process.exitcode == 1  # stopped and joined, not left running
 
 
 def _in_a_daemon(folder: str) -> None:

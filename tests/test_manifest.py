@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import shutil
 import signal
 import subprocess
 import sys
@@ -11,7 +10,7 @@ import time
 
 import pytest
 
-from conftest import cli_process
+from conftest import cli_process, ended
 from scenario_files import DELETE, edited, scenario_file, shipped
 from virtualrig.description.scenario import load_scenario
 from virtualrig.errors import InputError
@@ -89,19 +88,37 @@ def test_the_scenario_hash_follows_the_document_and_the_hull_files(tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize(("signum", "status"), [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
-def test_a_run_stopped_by_a_signal_says_so_in_one_line_and_leaves_no_manifest(tmp_path, signum, status):
+@pytest.mark.parametrize(("signum", "status", "moment"), [
+    (signal.SIGINT, 130, "survey: swept sine"),  # the survey, its pieces on MuJoCo's threads
+    (signal.SIGTERM, 143, "dwell, stop and free decay"),  # the dwells, two on threads of their own
+    (signal.SIGTERM, 143, "identification of"),  # identification, with figures and exports in a forked process
+    (signal.SIGINT, 130, "identification of"),
+])
+def test_a_run_stopped_by_a_signal_says_so_in_one_line_and_leaves_no_manifest(tmp_path, signum, status, moment):
+    """A signal at each stage that runs work beside the main thread: the program ends with one error line and
+    no traceback, the folder has no manifest and no temporary file, and no process of the run is left."""
+    psutil = pytest.importorskip("psutil")
     path = scenario_file(tmp_path, edited(shipped("cort-model-air"), {"sequence": {"dwell": {"modes": [1, 2]}}}))
     out = tmp_path / "out"
-    shutil.rmtree(out, ignore_errors=True)
-    process = cli_process("run", str(path), "--out", str(out), "--quiet", stderr=subprocess.PIPE, text=True)
-    time.sleep(12)  # well inside the survey (model build and survey take longer than that)
+    process = cli_process("run", str(path), "--out", str(out), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                          text=True, bufsize=1)
+    before = []
+    for line in process.stderr:  # the progress lines say where the run is
+        before.append(line)
+        if moment in line:
+            break
+    assert before and moment in before[-1], "".join(before)
+    family = psutil.Process(process.pid).children(recursive=True)
     process.send_signal(signum)
-    _, err = process.communicate(timeout=120)
-    assert process.returncode == status, err
-    assert err.strip().startswith("error: ") and err.strip().count("\n") == 0 and "Traceback" not in err
+    _, err = ended(process, 120)
+    assert process.returncode == status, "".join(before) + err
+    assert "Traceback" not in err
+    errors = [line for line in err.splitlines() if line.startswith("error: ")]
+    assert len(errors) == 1 and err.strip().endswith(errors[0]), err
     assert not (out / MANIFEST).exists()
-    assert not list(out.glob(".*.tmp")) if out.exists() else True
+    for folder in (out, out / "figures"):
+        assert not list(folder.glob(".*.tmp")) if folder.exists() else True
+    assert not [child for child in family if child.is_running() and child.status() != psutil.STATUS_ZOMBIE]
 
 
 def test_a_sigint_after_the_command_ended_keeps_its_status():
@@ -118,6 +135,32 @@ def test_a_sigint_after_the_command_ended_keeps_its_status():
                              preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     assert process.returncode == 0, process.stderr
     assert process.stdout.strip()  # the version, flushed before the exit
+
+
+def test_a_program_that_does_not_stop_after_a_signal_ends_by_force_saying_where_it_was_stuck():
+    """An interrupted program whose unwinding hangs (here a command's cleanup that sleeps) ends
+    ``STOP_DEADLINE_S`` after the signal with its status, one line that says so and every thread's stack."""
+    code = ("import sys, time\n"
+            "import virtualrig.cli as cli\n"
+            "cli.STOP_DEADLINE_S = 1.0\n"
+            "def stuck(args):\n"
+            "    try:\n"
+            "        print('started', flush=True)\n"
+            "        time.sleep(60)\n"
+            "    finally:\n"
+            "        time.sleep(60)  # a cleanup that never ends\n"
+            "cli._COMMANDS['scenarios'] = stuck\n"
+            "sys.argv = ['virtualrig', 'scenarios']\n"
+            "sys.exit(cli.main())\n")
+    process = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True)
+    assert process.stdout.readline().strip() == "started"
+    process.send_signal(signal.SIGTERM)
+    _, err = ended(process, 30)
+    assert process.returncode == 143, err
+    first, *stacks = err.strip().splitlines()
+    assert first.startswith("error: terminated (SIGTERM), and the program had not ended 1 s later; ended by force")
+    assert any("in stuck" in line for line in stacks), err  # where it was stuck
 
 
 @pytest.mark.slow

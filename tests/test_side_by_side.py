@@ -155,3 +155,31 @@ def test_the_default_runs_truth_and_identified_damping_move_less_than_issue_13s_
                 assert b["frequency_hz"] == pytest.approx(a["frequency_hz"], rel=1e-4)
     for a, b in zip(one["survey"]["modes"], two["survey"]["modes"], strict=True):
         assert b["frequency_hz"] == pytest.approx(a["frequency_hz"], rel=1e-4)
+
+
+@pytest.mark.slow
+def test_when_one_dwell_fails_the_others_stop_within_a_chunk():
+    """A dwell that fails on its thread (here its first progress report raises, as an interrupt would) ends the
+    run with its own error, and the dwells beside it stop at their next report instead of running to their
+    end; no dwell thread is left."""
+    import threading
+
+    from virtualrig.rig import experiment
+
+    reports: dict[str, list[tuple[int, int]]] = {}
+
+    def progress(label, done, total):
+        reports.setdefault(label, []).append((done, total))
+        if label == "mode 1":
+            raise KeyboardInterrupt
+
+    exp = experiment.setup_experiment(scenario_from_dict(DWELLS, source="dwells.toml", base_dir=scenarios_dir()))
+    assert experiment.side_by_side(exp, [1, 2, 3])
+    threads = threading.active_count()
+    with pytest.raises(KeyboardInterrupt):
+        experiment.run_sequence(exp, progress)
+    assert threading.active_count() == threads
+    assert reports["mode 1"] == [reports["mode 1"][0]]
+    for label in ("mode 2", "mode 3"):  # mode 2 beside it, mode 3 next in the queue
+        assert all(done < total for done, total in reports.get(label, [])), (label, reports.get(label))
+    assert [p.name for p in exp.phases] == ["survey"]  # nothing of the stopped dwells was kept

@@ -9,12 +9,14 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import faulthandler
 import json
 import logging
 import os
 import re
 import signal
 import sys
+import threading
 from pathlib import Path
 
 from virtualrig.constants import DEFAULT_SEGMENTS, MAX_SEGMENTS, MIN_SEGMENTS
@@ -805,13 +807,51 @@ class _Terminated(Exception):
     """SIGTERM, raised where the process is, so that it unwinds like an interrupt."""
 
 
-def _on_sigterm(signum, frame):
-    raise _Terminated
+STOP_DEADLINE_S = 30.0
+"""Seconds an interrupted program has to unwind (dwells on threads stop within a chunk of steps, a side process
+within :data:`virtualrig.cores.STOP_GRACE_S`) before it ends by force, saying where it was stuck."""
+
+
+def _stop_deadline(what: str, status: int) -> None:
+    """From an interrupt on, the program ends within :data:`STOP_DEADLINE_S` whatever holds it: past the deadline,
+    one line, every thread's stack (where it was stuck, for a bug report) and exit ``status``."""
+
+    def force() -> None:
+        print(f"error: {what}, and the program had not ended {STOP_DEADLINE_S:g} s later; ended by force (where it "
+              "was stuck follows)", file=sys.stderr, flush=True)
+        faulthandler.dump_traceback(file=sys.stderr, all_threads=True)
+        _exit_with(status)(None, None)
+
+    timer = threading.Timer(STOP_DEADLINE_S, force)
+    timer.daemon = True
+    timer.start()
+
+
+def _interrupt_handlers(deadline: bool) -> dict:
+    """The SIGTERM handler (raises :class:`_Terminated`) and, where Python's own is in place (not where SIGINT is
+    ignored, as in a shell's background job), a SIGINT handler (raises KeyboardInterrupt), each arming
+    :func:`_stop_deadline` first when ``deadline`` (the program, not a caller of :func:`main` in its process)."""
+
+    def on_sigterm(signum, frame):
+        if deadline:
+            _stop_deadline("terminated (SIGTERM)", 143)
+        raise _Terminated
+
+    def on_sigint(signum, frame):
+        if deadline:
+            _stop_deadline("interrupted (SIGINT)", 130)
+        raise KeyboardInterrupt
+
+    handlers = {signal.SIGTERM: on_sigterm}
+    if deadline and signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+        handlers[signal.SIGINT] = on_sigint
+    return handlers
 
 
 def _exit_with(status: int):
-    """A SIGINT handler for after the command ended: the outcome is settled, so the process ends at once with it
-    (the interpreter's default would turn a Ctrl-C during its shutdown into death by SIGINT, status −2)."""
+    """A SIGINT or SIGTERM handler for after the command ended: the outcome is settled, so the process ends at
+    once with it (the interpreter's default would turn a signal during its shutdown into death by that signal,
+    status −2 or −15, after a complete run)."""
 
     def handler(signum, frame):
         for stream in (sys.stdout, sys.stderr):
@@ -827,11 +867,14 @@ def _exit_with(status: int):
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status (2 for a virtualrig error, 130 after SIGINT, 143 after
     SIGTERM: one line, no traceback; every file is written whole or not at all, and a run folder stopped
-    before its end has no manifest, so it is visibly incomplete).  Run as the program (``argv`` None), a SIGINT
-    after the command ended exits with the command's status."""
+    before its end has no manifest, so it is visibly incomplete).  Run as the program (``argv`` None), an
+    interrupted command ends within :data:`STOP_DEADLINE_S` whatever holds it, and a SIGINT or SIGTERM after the
+    command ended exits with the command's status."""
     status = _main(argv)
     if argv is None:
-        signal.signal(signal.SIGINT, _exit_with(status))
+        for signum in (signal.SIGINT, signal.SIGTERM):
+            if signal.getsignal(signum) is not signal.SIG_IGN:
+                signal.signal(signum, _exit_with(status))
     return status
 
 
@@ -843,7 +886,7 @@ def _main(argv: list[str] | None) -> int:
     except KeyboardInterrupt:  # a SIGINT this early (a loaded machine) is still one line, not a traceback
         print("error: interrupted (SIGINT) before the command started; nothing was written", file=sys.stderr)
         return 130
-    previous = signal.signal(signal.SIGTERM, _on_sigterm)
+    previous = {signum: signal.signal(signum, handler) for signum, handler in _interrupt_handlers(argv is None).items()}
     try:
         _check_options(args)
         with _logging(args):
@@ -865,7 +908,8 @@ def _main(argv: list[str] | None) -> int:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
 
 
 if __name__ == "__main__":

@@ -5,13 +5,15 @@ matplotlib and netCDF writing hold Python's global interpreter lock, so a thread
 nothing (measured); a forked child shares the run's arrays without copying them.  Where ``fork`` is not
 offered (Windows) or a side process is not wanted, the work runs in the caller's process first, with the same
 files.  A child that fails passes its error back: the caller raises it, the folder stays without its manifest
-(visibly incomplete).
+(visibly incomplete).  A caller that fails or is interrupted (Ctrl-C, SIGTERM), in its block or while it waits
+for the child, stops the child before the error goes on: the child never outlives it.
 """
 
 from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 import traceback
 from collections.abc import Callable
 
@@ -51,36 +53,83 @@ class Beside:
         context = multiprocessing.get_context("fork")
         self._reader, writer = context.Pipe(duplex=False)
         self._process = context.Process(target=_child, args=(self.work, writer), daemon=True)
-        self._process.start()
-        writer.close()
+        # The child's own handlers (see _child) are in place before a stop can reach it: until then both
+        # processes hold SIGINT and SIGTERM back (one that reaches the caller meanwhile is delivered after).
+        blocked = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
+        try:
+            try:
+                self._process.start()
+            finally:
+                writer.close()
+                signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+        except BaseException:  # a signal held back above is raised here: the block never runs, the child stops
+            if self._process.pid is not None:
+                self._stop()
+            raise
         return self
 
     def __exit__(self, kind, value, tb) -> bool:
         if self._process is None:
             return False
         if kind is not None:
-            self._process.terminate()
-            self._process.join()
-            self._reader.close()
+            self._stop()
             return False
         try:
-            outcome = self._reader.recv()
-        except EOFError:
-            outcome = None
-        self._process.join()
+            try:
+                outcome = self._reader.recv()
+            except EOFError:
+                outcome = None
+            self._process.join()
+        except BaseException:  # interrupted while waiting (SIGINT, SIGTERM): the child must not outlive the caller
+            self._stop()
+            raise
         self._reader.close()
         if outcome != "" or self._process.exitcode != 0:
             detail = outcome or f"the side process ended with exit code {self._process.exitcode} and no message"
             raise SideProcessError(f"the figures and exports written beside identification failed:\n{detail}")
         return False
 
+    def _stop(self) -> None:
+        """End the child: SIGTERM (it unwinds, its half-written files removed), then SIGKILL after
+        :data:`STOP_GRACE_S` if it has not ended (a file it was writing may then stay behind as ``.NAME.*.tmp``,
+        which the next run into the folder removes)."""
+        self._process.terminate()
+        self._process.join(STOP_GRACE_S)
+        if self._process.exitcode is None:
+            self._process.kill()
+            self._process.join()
+        self._reader.close()
+
+
+_STOP_SIGNALS = {signal.SIGINT, signal.SIGTERM}
+
+STOP_GRACE_S = 10.0
+"""Seconds a stopped side process has to unwind before it is killed."""
+
+
+class _Stopped(Exception):
+    """The side process was stopped by its parent (SIGTERM)."""
+
+
+def _on_stop(signum, frame):
+    raise _Stopped
+
 
 def _child(work: Callable[[], object], writer) -> None:
+    # The parent decides when the child ends: a Ctrl-C at a terminal reaches the whole process group, so the
+    # child ignores SIGINT (the parent's interrupt stops it), and a SIGTERM unwinds it whatever handler the parent
+    # had (the command line's, a library caller's default), so that its atomic writes remove their temporary files.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _on_stop)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOP_SIGNALS)
     try:
         work()
+        message = ""
     except BaseException:  # everything, KeyboardInterrupt included, goes back to the parent
-        writer.send(traceback.format_exc())
-        writer.close()
-        os._exit(1)
-    writer.send("")
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+        message = traceback.format_exc()
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # nothing is half-written from here: a stop ends it at once
+    writer.send(message)
     writer.close()
+    if message:
+        os._exit(1)

@@ -26,6 +26,7 @@ from __future__ import annotations
 import contextlib
 import copy
 import logging
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import replace
@@ -148,6 +149,24 @@ def _private_view(exp: Experiment, mode: int) -> Experiment:
     return replace(exp, main=own, phases=list(exp.phases), warnings=[], plans={})
 
 
+class _Stopped(Exception):
+    """A dwell beside others stopped because the run ended by an error or an interrupt elsewhere."""
+
+
+def _stoppable(progress, stop: threading.Event):
+    """A progress callable (``progress`` may be None) that ends its run with :class:`_Stopped` once ``stop`` is
+    set: the simulation calls it after every chunk of steps, so a dwell on a thread ends within one chunk of the
+    main thread's interrupt instead of running to its end (a full-scale ship's dwell lasts minutes)."""
+
+    def report(done: int, total: int) -> None:
+        if stop.is_set():
+            raise _Stopped
+        if progress is not None:
+            progress(done, total)
+
+    return report
+
+
 def run_experiment(scenario: Scenario, progress=None, observer: RunObserver | None = None) -> Experiment:
     """Run the whole sequence of a scenario: survey, then dwell and decay on each mode.
 
@@ -201,19 +220,27 @@ def run_sequence(exp: Experiment, progress=None, observer: RunObserver | None = 
         except ModelError as exc:
             raise SimulationError(f"{scenario.source}: dwell mode {mode} is not in the model: {exc}") from None
 
-    def dwell_and_decay(view: Experiment, index: int, mode: int) -> Experiment:
+    def dwell_and_decay(view: Experiment, index: int, mode: int, shown=None) -> Experiment:
         phase_started = time.perf_counter()
         LOG.info(f"mode {mode} ({view.modal_driven.label(view.modal_driven.flexible_index(mode))}): dwell, stop and "
                  "free decay")
-        run_dwell_and_decay(view, mode, index, reporter(f"mode {mode}"))
+        run_dwell_and_decay(view, mode, index, shown or reporter(f"mode {mode}"))
         timed(f"mode {mode} dwell and decay", phase_started)
         return view
 
     if len(modes) > 1 and side_by_side(exp, modes):
         for mode in modes:  # every own model built here, before the threads (a no-op where the set-up built them)
             prepare_mode_model(exp, mode)
-        with ThreadPoolExecutor(DWELL_THREADS) as pool:
-            views = list(pool.map(lambda job: dwell_and_decay(_private_view(exp, job[1]), *job), enumerate(modes)))
+        stop = threading.Event()
+        jobs = [(index, mode, _stoppable(reporter(f"mode {mode}"), stop)) for index, mode in enumerate(modes)]
+        pool = ThreadPoolExecutor(DWELL_THREADS)
+        try:
+            views = list(pool.map(lambda job: dwell_and_decay(_private_view(exp, job[1]), *job), jobs))
+        except BaseException:  # an interrupt (Ctrl-C, SIGTERM) or a failed dwell: the others stop at their next chunk
+            stop.set()
+            raise
+        finally:
+            pool.shutdown(cancel_futures=True)
         before = len(exp.phases)
         for view in views:  # in the sequence's order, as one after the other would have left them
             exp.phases += view.phases[before:]
