@@ -165,3 +165,9 @@ def test_one_record_h1_is_scipys_welch_and_csd():
     band = (frequency > F_START) & (frequency < F_STOP)
     np.testing.assert_allclose(frf.h1[band], (s_fy / s_ff[:, None])[band], rtol=1e-9)
     np.testing.assert_allclose(frf.coherence[band], 1.0, atol=1e-9)
+    # Up to a top frequency, on two threads: scipy's lines up to it, the same as the whole spectrum's to the bit.
+    top = h1_one_record(force, acc, SAMPLE_RATE, f_max_hz=1.5 * F_STOP, workers=2)
+    kept = frequency <= 1.5 * F_STOP
+    assert 0 < kept.sum() < len(frequency)
+    for field in ("frequency", "h1", "coherence", "force_psd"):
+        np.testing.assert_array_equal(getattr(top, field), getattr(frf, field)[kept], err_msg=field)

@@ -66,24 +66,33 @@ def h1_estimate(force: np.ndarray, responses: np.ndarray, sample_rate: float, *,
 
 
 def h1_one_record(force: np.ndarray, responses: np.ndarray, sample_rate: float, *,
-                  oversample: int = 8) -> FrequencyResponse:
+                  oversample: int = 8, f_max_hz: float | None = None, workers: int = 1) -> FrequencyResponse:
     """:func:`h1_estimate` of one whole record (``segments=1``: boxcar, mean removed) straight from two real
     FFTs, equal to it within 10⁻¹² and at about a third of the cost: identification reads the survey with it,
-    and the survey bootstrap runs it forty times per survey.  Parameters as :func:`h1_estimate`."""
+    and the survey bootstrap runs it forty times per survey.  Parameters as :func:`h1_estimate`, and
+
+    Parameters
+    ----------
+    f_max_hz
+        The spectrum up to this frequency (Hz; None: Nyquist): the same lines, with the work past it saved.
+    workers
+        Threads the channels' FFTs are shared among (each channel's transform is the same on any number).
+    """
     nfft = int(2 ** np.ceil(np.log2(len(force) * oversample)))
-    spectrum_f = scipy.fft.rfft(force - force.mean(), nfft)
+    frequency = np.fft.rfftfreq(nfft, 1.0 / sample_rate)
+    lines = len(frequency) if f_max_hz is None else int(np.searchsorted(frequency, f_max_hz, side="right"))
+    spectrum_f = scipy.fft.rfft(force - force.mean(), nfft)[:lines]
     channels = np.ascontiguousarray((responses - responses.mean(axis=0)).T)  # one FFT per row: faster
-    spectrum_y = scipy.fft.rfft(channels, nfft, axis=1).T
+    spectrum_y = scipy.fft.rfft(channels, nfft, axis=1, workers=workers)[:, :lines].T
     power_f = spectrum_f.real**2 + spectrum_f.imag**2
-    one_sided = np.full(len(power_f), 2.0)
+    one_sided = np.full(lines, 2.0)
     one_sided[0] = 1.0
-    if nfft % 2 == 0:
+    if nfft % 2 == 0 and lines == nfft // 2 + 1:
         one_sided[-1] = 1.0
     with np.errstate(divide="ignore", invalid="ignore"):
         h1 = spectrum_y / spectrum_f[:, None]  # S_fy/S_ff = conj(F)·Y/|F|² = Y/F for one record
     coherence = ((power_f > 0)[:, None] & (spectrum_y != 0)).astype(float)
-    return FrequencyResponse(np.fft.rfftfreq(nfft, 1.0 / sample_rate), h1, coherence,
-                             one_sided * power_f / (sample_rate * len(force)))
+    return FrequencyResponse(frequency[:lines], h1, coherence, one_sided * power_f / (sample_rate * len(force)))
 
 
 def mobility_from_accelerance(frf: FrequencyResponse) -> np.ndarray:

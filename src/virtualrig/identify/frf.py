@@ -9,7 +9,7 @@ import scipy.stats
 
 from virtualrig.identify.data import RunData
 from virtualrig.identify.methods import CONFIDENCE, Estimate, half_power, pole_fit
-from virtualrig.spectral import FrequencyResponse, h1_estimate, h1_one_record, mobility_from_accelerance
+from virtualrig.spectral import h1_estimate, h1_one_record, mobility_from_accelerance
 
 WINDOW_SHARE_LIMIT = 0.5
 """Above this share of a mode's ζ added by the survey's exponential window, the FRF methods are biased by more
@@ -56,15 +56,13 @@ def survey_frequency(data: RunData, flexible: int, fallback: float) -> float:
 
 
 def windowed_h1(force: np.ndarray, acc: np.ndarray, time: np.ndarray, sample_rate: float, sigma: float,
-                f_max_hz: float | None = None):
+                f_max_hz: float | None = None, workers: int = 1):
     """The H1 accelerance (:class:`virtualrig.spectral.FrequencyResponse`, m/s²/N) and mobility (m/s/N) of a
     survey record, force (N) and accelerations (samples × channels, m/s²) at ``time`` (s), both under the
-    exponential window exp(−σt) (σ in 1/s); up to ``f_max_hz`` (Hz; None: Nyquist)."""
+    exponential window exp(−σt) (σ in 1/s); up to ``f_max_hz`` (Hz; None: Nyquist), the FFTs on ``workers``
+    threads."""
     window = np.exp(-sigma * time)
-    frf = h1_one_record(force * window, acc * window[:, None], sample_rate)
-    if f_max_hz is not None:
-        keep = frf.frequency <= f_max_hz
-        frf = FrequencyResponse(frf.frequency[keep], frf.h1[keep], frf.coherence[keep], frf.force_psd[keep])
+    frf = h1_one_record(force * window, acc * window[:, None], sample_rate, f_max_hz=f_max_hz, workers=workers)
     return frf, mobility_from_accelerance(frf)
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import time
 from pathlib import Path
@@ -9,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from virtualrig.constants import DEFAULT_SHAPE_UNCERTAINTY
+from virtualrig.cores import Beside
 from virtualrig.errors import InputError
 from virtualrig.identify.bending import bending_moment_method
 from virtualrig.identify.data import RunData, load_run
@@ -350,10 +352,11 @@ def identify_and_write(folder, shape_uncertainty: float | None = None, out=None,
     LOG.debug(f"identification: {time.perf_counter() - started:.1f} s")
     traces = ident.pop("_decay_traces")
     target = folder if out is None else Path(out)
-    if ident["modes"] or ident["rigid_body"]:
-        damping_figure(ident, target / "figures" / "damping.png")
-    if traces:
-        decay_fit_figure(traces, target / "figures" / "decay_fits.png")
+    # The two figures at once, the decay fits in a forked process (each takes about a second of matplotlib).
+    with Beside(lambda: decay_fit_figure(traces, target / "figures" / "decay_fits.png")) if traces else \
+            contextlib.nullcontext():
+        if ident["modes"] or ident["rigid_body"]:
+            damping_figure(ident, target / "figures" / "damping.png")
     if out is not None or kind == "measured":
         write_json_atomic(target / "identification.json", {"source": str(folder), "identification": ident})
         return ident, traces

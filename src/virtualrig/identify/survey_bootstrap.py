@@ -178,10 +178,16 @@ CHAIN_TOP = 1.5
 below it (the pole fit's band ends at 1.15 times, a half-power point at 1.05 times plus its bandwidth)."""
 
 
+FFT_WORKERS = 2
+"""Threads each replicate's channel FFTs are shared among (the same transforms on any number): a run's
+identification has the second core to itself once the side process's figures are written."""
+
+
 def _chain(force, acc, time, sample_rate, sigma, targets, stations):
     """Half power and the pole fit (their ζ) exactly as the pipeline runs them on a survey record, half power
     at the station the pipeline reads (``stations``: per target) alone."""
-    frf, mobility = windowed_h1(force, acc, time, sample_rate, sigma, f_max_hz=CHAIN_TOP * max(targets))
+    frf, mobility = windowed_h1(force, acc, time, sample_rate, sigma, f_max_hz=CHAIN_TOP * max(targets),
+                                workers=FFT_WORKERS)
     half = [half_power(frf.frequency, np.abs(mobility[:, station]), f, sigma).zeta
             for station, f in zip(stations, targets, strict=True)]
     poles = [e.zeta for e in pole_fits(None, (frf.frequency, mobility, sigma), targets, interval=False)]
