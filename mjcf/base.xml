@@ -6,8 +6,10 @@
   defaults, worldbody.  The water plane is at z = 0, which is also the hull girder's neutral axis at rest.
 -->
 <mujoco model="virtualrig_base">
-  <!-- Radians everywhere: MuJoCo 4 reads angles as degrees unless told otherwise. -->
-  <compiler angle="radian" autolimits="true"/>
+  <!-- Radians everywhere: MuJoCo 4 reads angles as degrees unless told otherwise.  fusestatic: a body welded to
+       its parent (a weight carrying added mass in air, an exciter's frame) is merged into it when the model is
+       compiled, inertia combined, sites and geoms kept: fewer bodies for MuJoCo's kinematics, same dynamics. -->
+  <compiler angle="radian" autolimits="true" fusestatic="true"/>
   <!-- RK4 keeps 99.99 % of an undamped hull's energy over 10 s (TOOLCHAIN.md); the discrete integrator is
        dissipative and would bias every identified damping value.  The builder sets the time step. -->
   <option integrator="RK4" gravity="0 0 -9.80665" timestep="0.001">

@@ -1,7 +1,9 @@
 <mujoco model="virtualrig_cort">
   <!-- virtualrig cort: 20 segments, written from the MjSpec at 6 significant digits; load key 'rest' for the rest
        state of this file. -->
-  <!-- Radians everywhere: MuJoCo 4 reads angles as degrees unless told otherwise. -->
+  <!-- Radians everywhere: MuJoCo 4 reads angles as degrees unless told otherwise.  fusestatic: a body welded to
+       its parent (a weight carrying added mass in air, an exciter's frame) is merged into it when the model is
+       compiled, inertia combined, sites and geoms kept: fewer bodies for MuJoCo's kinematics, same dynamics. -->
   <compiler angle="radian"/>
 
   <option timestep="0.008" gravity="0 0 -9.80665" integrator="RK4">
