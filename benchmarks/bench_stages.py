@@ -15,7 +15,8 @@ run's observer: side by side they overlap, so their sum exceeds the simulation's
 then the writing, figures and identification, a recording's own cost (the same run recorded to a file, its
 wall time less the unrecorded run's: noisy, the machine's spread is ±10 %; a recorded run keeps its dwells in
 order).  The reference workload is 100 000 steps of bare ``mujoco.rollout`` of the 20-segment CORT hull with
-its three exciters, zero control: its wall time is one unit.
+its three exciters, zero control, from a model file frozen in ``benchmarks/reference_cort20.xml``: its wall
+time is one unit.
 """
 
 from __future__ import annotations
@@ -33,18 +34,17 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-from bench_rig import bare_rollout, best_of
+import mujoco
+import numpy as np
+from bench_rig import best_of
+from mujoco import rollout
 
 from virtualrig.api import load_scenario
 from virtualrig.cores import Beside
-from virtualrig.description.exciters import seed_exciter
-from virtualrig.description.hull_file import load_hull
 from virtualrig.identify.pipeline import identify_and_write
-from virtualrig.model.assembly import build
 from virtualrig.output.figures import write_figures
 from virtualrig.output.recording import Recording
 from virtualrig.output.results import write_run
-from virtualrig.paths import hull_file
 from virtualrig.rig import experiment, survey
 from virtualrig.rig.experiment import run_sequence, setup_experiment
 from virtualrig.rig.observer import RunObserver
@@ -53,12 +53,21 @@ from virtualrig.studies import program
 REFERENCE_STEPS = 100_000
 
 
+REFERENCE_MODEL = Path(__file__).with_name("reference_cort20.xml")
+"""The reference workload's model, frozen (the 20-segment CORT with three exciters and five stations as the builder
+made it on 2026-12-18): a model built by the current builder would make the unit shrink with every cheaper model
+(it went 6.85 → 5.61 → 5.50 s over issue 13's last changes), so that units could not be compared across commits."""
+
+
 def reference_seconds() -> float:
-    """Wall time of the reference workload: :data:`REFERENCE_STEPS` bare rollout steps of the 20-segment CORT."""
-    hull = load_hull(hull_file("cort"))
-    exciters = [seed_exciter(x * hull.length) for x in (0.02, 0.5, 0.98)]
-    hm = build(hull, 20, exciters=exciters, stations=[f * hull.length for f in (0.1, 0.3, 0.5, 0.7, 0.9)])
-    return best_of(bare_rollout(hm, REFERENCE_STEPS))
+    """Wall time of the reference workload: :data:`REFERENCE_STEPS` bare rollout steps of
+    :data:`REFERENCE_MODEL` from its compiled rest pose, zero control."""
+    model = mujoco.MjModel.from_xml_path(str(REFERENCE_MODEL))
+    data = mujoco.MjData(model)
+    state = np.zeros(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_FULLPHYSICS))
+    mujoco.mj_getState(model, data, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    zeros = np.zeros((1, REFERENCE_STEPS, model.nu))
+    return best_of(lambda: rollout.rollout(model, data, state[None, :], zeros, nstep=REFERENCE_STEPS))
 
 
 BETWEEN = "between phases"
