@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import cli_process
+from conftest import cli_process, ended
 from scenario_files import DELETE, edited, scenario_file, shipped, toml_text
 from virtualrig.cli import main
 from virtualrig.manifest import MANIFEST, read_manifest
@@ -51,7 +51,7 @@ def run_seconds(tmp_path_factory):
     path = scenario_file(tmp, edited(shipped("cort-model-air"), TINY))
     started = time.perf_counter()
     process = _command("run", str(path), "--out", str(tmp / "out"), "--quiet")
-    _, err = process.communicate(timeout=600)
+    _, err = ended(process, 600)
     assert process.returncode == 0, err
     return time.perf_counter() - started
 
@@ -65,7 +65,7 @@ def test_a_killed_run_leaves_a_complete_or_visibly_incomplete_folder_and_a_rerun
     process = _command("run", str(path), "--out", str(out), "--quiet")
     time.sleep(share * run_seconds)
     process.send_signal(signum)
-    _, err = process.communicate(timeout=120)
+    _, err = ended(process, 120)
     state = _complete_or_visibly_incomplete(out)
     if process.returncode == 0:
         assert state == "complete"
@@ -102,14 +102,14 @@ def test_a_programme_killed_after_its_first_condition_resumes_with_only_the_rest
         time.sleep(0.2)
     assert (first / MANIFEST).exists(), "the first condition did not finish"
     process.send_signal(signum)
-    process.communicate(timeout=120)
+    ended(process, 120)
     assert process.returncode != 0
     assert _complete_or_visibly_incomplete(first) == "complete"
     assert _complete_or_visibly_incomplete(second) in ("absent", "incomplete")
     assert not (out / "program.json").exists() or json.loads((out / "program.json").read_text())
     run_id = json.loads((first / MANIFEST).read_text())["run_id"]
     resumed = _command("program", str(path), "--out", str(out), "--reuse")
-    _, err = resumed.communicate(timeout=600)
+    _, err = ended(resumed, 600)
     assert resumed.returncode == 0, err
     assert "condition first: reusing" in err and "1 condition(s) to run" in err
     assert "condition second: mode 1: 100 %" in err  # the worker's phases, named by their condition

@@ -832,19 +832,17 @@ def _interrupt_handlers(deadline: bool) -> dict:
     ignored, as in a shell's background job), a SIGINT handler (raises KeyboardInterrupt), each arming
     :func:`_stop_deadline` first when ``deadline`` (the program, not a caller of :func:`main` in its process)."""
 
-    def on_sigterm(signum, frame):
-        if deadline:
-            _stop_deadline("terminated (SIGTERM)", 143)
-        raise _Terminated
+    def raising(what: str, status: int, error: type[BaseException]):
+        def handler(signum, frame):
+            if deadline:
+                _stop_deadline(what, status)
+            raise error
 
-    def on_sigint(signum, frame):
-        if deadline:
-            _stop_deadline("interrupted (SIGINT)", 130)
-        raise KeyboardInterrupt
+        return handler
 
-    handlers = {signal.SIGTERM: on_sigterm}
+    handlers = {signal.SIGTERM: raising("terminated (SIGTERM)", 143, _Terminated)}
     if deadline and signal.getsignal(signal.SIGINT) is signal.default_int_handler:
-        handlers[signal.SIGINT] = on_sigint
+        handlers[signal.SIGINT] = raising("interrupted (SIGINT)", 130, KeyboardInterrupt)
     return handlers
 
 

@@ -123,12 +123,13 @@ def _child(work: Callable[[], object], writer) -> None:
     signal.signal(signal.SIGTERM, _on_stop)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOP_SIGNALS)
     try:
-        work()
+        try:
+            work()
+        finally:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)  # nothing is half-written from here: a stop ends it at once
         message = ""
     except BaseException:  # everything, KeyboardInterrupt included, goes back to the parent
-        signal.signal(signal.SIGTERM, signal.SIG_DFL)
         message = traceback.format_exc()
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # nothing is half-written from here: a stop ends it at once
     writer.send(message)
     writer.close()
     if message:

@@ -220,11 +220,11 @@ def run_sequence(exp: Experiment, progress=None, observer: RunObserver | None = 
         except ModelError as exc:
             raise SimulationError(f"{scenario.source}: dwell mode {mode} is not in the model: {exc}") from None
 
-    def dwell_and_decay(view: Experiment, index: int, mode: int, shown=None) -> Experiment:
+    def dwell_and_decay(view: Experiment, index: int, mode: int, shown) -> Experiment:
         phase_started = time.perf_counter()
         LOG.info(f"mode {mode} ({view.modal_driven.label(view.modal_driven.flexible_index(mode))}): dwell, stop and "
                  "free decay")
-        run_dwell_and_decay(view, mode, index, shown or reporter(f"mode {mode}"))
+        run_dwell_and_decay(view, mode, index, shown)
         timed(f"mode {mode} dwell and decay", phase_started)
         return view
 
@@ -248,6 +248,6 @@ def run_sequence(exp: Experiment, progress=None, observer: RunObserver | None = 
             exp.plans.update(view.plans)
     else:
         for index, mode in enumerate(modes):
-            dwell_and_decay(exp, index, mode)
+            dwell_and_decay(exp, index, mode, reporter(f"mode {mode}"))
     exp.water_j_check = per_mode_j_check(scenario, exp.bem)
     return exp
