@@ -85,3 +85,39 @@ def test_ground_mechanisms_at_one_point_share_an_actuator_and_keep_their_damping
     np.testing.assert_allclose(ground, expected, atol=1e-6 * np.abs(expected).max())
     np.testing.assert_allclose(sum(by_mechanism[k] for k in names.GROUND_KINDS[1:]), expected,
                                atol=1e-9 * np.abs(expected).max())
+
+
+def test_the_hull_held_in_x_at_midship_moves_as_one_free_in_surge(cort):
+    """The chain has no surge freedom: its root segment is held in x, where a free hull would move at second
+    order in its deflection (bending shortens it; a free hull's centre of mass stays put).  Hung from its middle
+    segment, the 20-segment CORT in free vibration in its 2- and 3-node modes (peak deflection 10⁻³ of its
+    length, 2 s) keeps the heights of its hinges within 3 × 10⁻⁶ of their largest of those of the same model with
+    a free surge slide on its root (measured; bound 3 × 10⁻⁵).  Hung from its aft end, as before, it was
+    7.2 × 10⁻⁴ off."""
+    hull_model = build(cort, 20)
+    modal_model = modal.modal_analysis(hull_model)
+    two, three = modal_model.flexible_index(1), modal_model.flexible_index(2)
+    deflection = modal_model.deflection_at(np.linspace(0, cort.length, 50))[:, [two, three]].sum(axis=1)
+    shape = (modal_model.shapes[:, two] + modal_model.shapes[:, three]) * 1e-3 * cort.length / np.max(np.abs(deflection))
+    model = hull_model.model
+    start = {model.joint(j).name: shape[model.jnt_dofadr[j]] for j in range(model.njnt)}
+
+    def hinge_heights(free_surge: bool) -> np.ndarray:
+        spec = hull_model.spec.copy()
+        if free_surge:
+            spec.joint(names.HEAVE_JOINT).parent.add_joint(name="surge", type=mujoco.mjtJoint.mjJNT_SLIDE,
+                                                           axis=[1, 0, 0])
+        variant = spec.compile()
+        data = mujoco.MjData(variant)
+        for name, q in start.items():
+            data.qpos[variant.jnt_qposadr[variant.joint(name).id]] = q
+        sites = [variant.site(names.joint_site(j)).id for j in range(hull_model.n_segments - 1)]
+        heights = []
+        for _ in range(int(2.0 / variant.opt.timestep)):
+            mujoco.mj_step(variant, data)
+            assert data.nefc == 0  # no stroke limit touched: the difference is the surge freedom alone
+            heights.append(data.site_xpos[sites, 2].copy())
+        return np.array(heights)
+
+    held, free = hinge_heights(False), hinge_heights(True)
+    assert np.max(np.abs(held - free)) < 3e-5 * np.max(np.abs(free))

@@ -43,59 +43,155 @@
 
   <worldbody>
     <site name="ground_reference" class="spring_site"/>
-    <body name="segment_0" pos="4.7625 0 0">
-      <inertial pos="0.374606 0 0" mass="619601" diaginertia="8.7353e+06 4.59753e+06 4.59753e+06"/>
+    <body name="segment_10" pos="100.012 0 0">
+      <inertial pos="-0.0400663 0 0" mass="2.24552e+06" diaginertia="3.22498e+07 1.69736e+07 1.69736e+07"/>
       <joint name="root_heave" type="slide"/>
-      <joint name="root_pitch" pos="90.4875 0 0" axis="0 1 0"/>
-      <geom name="segment_0_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-      <site name="segment_0_centre" class="instrument"/>
-      <site name="buoyancy_0_aft_site" class="spring_site" pos="-2.58287 0 0"/>
-      <site name="hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-      <site name="buoyancy_0_fwd_site" class="spring_site" pos="2.90684 0 0"/>
-      <site name="hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-      <body name="segment_1" pos="9.525 0 0">
-        <inertial pos="0.254497 0 0" mass="912019" diaginertia="1.29888e+07 6.83622e+06 6.83622e+06"/>
-        <joint name="bend_0" class="bend" stiffness="1.21701e+12" damping="9.06674e+08" pos="-4.7625 0 0"/>
-        <geom name="segment_1_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-        <site name="segment_1_centre" class="instrument"/>
-        <site name="joint_0" class="instrument" pos="-4.7625 0 0"/>
-        <site name="buoyancy_1_aft_site" class="spring_site" pos="-2.6118 0 0"/>
-        <site name="hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-        <site name="buoyancy_1_fwd_site" class="spring_site" pos="2.88087 0 0"/>
-        <site name="hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-        <body name="segment_2" pos="9.525 0 0">
-          <inertial pos="0.168869 0 0" mass="1.1842e+06" diaginertia="1.69467e+07 8.9193e+06 8.9193e+06"/>
-          <joint name="bend_1" class="bend" stiffness="1.5407e+12" damping="1.14782e+09" pos="-4.7625 0 0"/>
-          <geom name="segment_2_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-          <site name="segment_2_centre" class="instrument"/>
-          <site name="joint_1" class="instrument" pos="-4.7625 0 0"/>
-          <site name="buoyancy_2_aft_site" class="spring_site" pos="-2.68696 0 0"/>
-          <site name="hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-          <site name="buoyancy_2_fwd_site" class="spring_site" pos="2.81091 0 0"/>
-          <site name="hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-          <body name="segment_3" pos="9.525 0 0">
-            <inertial pos="0.139245 0 0" mass="1.43613e+06" diaginertia="2.0577e+07 1.083e+07 1.083e+07"/>
-            <joint name="bend_2" class="bend" stiffness="1.86386e+12" damping="1.38858e+09" pos="-4.7625 0 0"/>
-            <geom name="segment_3_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-            <site name="segment_3_centre" class="instrument"/>
-            <site name="joint_2" class="instrument" pos="-4.7625 0 0"/>
-            <site name="buoyancy_3_aft_site" class="spring_site" pos="-2.69154 0 0"/>
-            <site name="hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-            <site name="buoyancy_3_fwd_site" class="spring_site" pos="2.80652 0 0"/>
-            <site name="hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-            <body name="segment_4" pos="9.525 0 0">
-              <inertial pos="0.109918 0 0" mass="1.6783e+06" diaginertia="2.40701e+07 1.26685e+07 1.26685e+07"/>
-              <joint name="bend_3" class="bend" stiffness="2.17196e+12" damping="1.61811e+09" pos="-4.7625 0 0"/>
-              <geom name="segment_4_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-              <site name="segment_4_centre" class="instrument"/>
-              <site name="joint_3" class="instrument" pos="-4.7625 0 0"/>
-              <site name="buoyancy_4_aft_site" class="spring_site" pos="-2.72432 0 0"/>
-              <site name="hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-              <site name="buoyancy_4_fwd_site" class="spring_site" pos="2.77471 0 0"/>
-              <site name="hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-              <body name="segment_5" pos="9.525 0 0">
+      <joint name="root_pitch" pos="-4.7625 0 0" axis="0 1 0"/>
+      <geom name="segment_10_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+      <site name="segment_10_centre" class="instrument"/>
+      <site name="joint_9" class="instrument" pos="-4.7625 0 0"/>
+      <site name="buoyancy_10_aft_site" class="spring_site" pos="-2.7616 0 0"/>
+      <site name="hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+      <site name="buoyancy_10_fwd_site" class="spring_site" pos="2.73761 0 0"/>
+      <site name="hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+      <body name="segment_11" pos="9.525 0 0">
+        <inertial pos="-0.0421962 0 0" mass="2.13217e+06" diaginertia="3.06212e+07 1.61164e+07 1.61164e+07"/>
+        <joint name="bend_10" class="bend" stiffness="2.57718e+12" damping="1.92e+09" pos="-4.7625 0 0"/>
+        <geom name="segment_11_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+        <site name="segment_11_centre" class="instrument"/>
+        <site name="joint_10" class="instrument" pos="-4.7625 0 0"/>
+        <site name="buoyancy_11_aft_site" class="spring_site" pos="-2.76178 0 0"/>
+        <site name="hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+        <site name="buoyancy_11_fwd_site" class="spring_site" pos="2.73742 0 0"/>
+        <site name="hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+        <body name="segment_12" pos="9.525 0 0">
+          <inertial pos="-0.101544 0 0" mass="1.95072e+06" diaginertia="2.79837e+07 1.47282e+07 1.47282e+07"/>
+          <joint name="bend_11" class="bend" stiffness="2.56908e+12" damping="1.91396e+09" pos="-4.7625 0 0"/>
+          <geom name="segment_12_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+          <site name="segment_12_centre" class="instrument"/>
+          <site name="joint_11" class="instrument" pos="-4.7625 0 0"/>
+          <site name="buoyancy_12_aft_site" class="spring_site" pos="-2.79556 0 0"/>
+          <site name="hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+          <site name="buoyancy_12_fwd_site" class="spring_site" pos="2.70292 0 0"/>
+          <site name="hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+          <body name="segment_13" pos="9.525 0 0">
+            <inertial pos="-0.11644 0 0" mass="1.70116e+06" diaginertia="2.43932e+07 1.28385e+07 1.28385e+07"/>
+            <joint name="bend_12" class="bend" stiffness="2.51256e+12" damping="1.87186e+09" pos="-4.7625 0 0"/>
+            <geom name="segment_13_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+            <site name="segment_13_centre" class="instrument"/>
+            <site name="joint_12" class="instrument" pos="-4.7625 0 0"/>
+            <site name="buoyancy_13_aft_site" class="spring_site" pos="-2.79838 0 0"/>
+            <site name="hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+            <site name="buoyancy_13_fwd_site" class="spring_site" pos="2.7 0 0"/>
+            <site name="hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+            <body name="segment_14" pos="9.525 0 0">
+              <inertial pos="-0.112201 0 0" mass="1.47233e+06" diaginertia="2.11146e+07 1.11129e+07 1.11129e+07"/>
+              <joint name="bend_13" class="bend" stiffness="2.43152e+12" damping="1.81148e+09" pos="-4.7625 0 0"/>
+              <geom name="segment_14_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+              <site name="segment_14_centre" class="instrument"/>
+              <site name="joint_13" class="instrument" pos="-4.7625 0 0"/>
+              <site name="buoyancy_14_aft_site" class="spring_site" pos="-2.83589 0 0"/>
+              <site name="hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+              <site name="buoyancy_14_fwd_site" class="spring_site" pos="2.66058 0 0"/>
+              <site name="hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+              <body name="segment_15" pos="9.525 0 0">
+                <inertial pos="-0.130672 0 0" mass="1.26421e+06" diaginertia="1.81192e+07 9.5364e+06 9.5364e+06"/>
+                <joint name="bend_14" class="bend" stiffness="2.2536e+12" damping="1.67893e+09" pos="-4.7625 0 0"/>
+                <geom name="segment_15_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                <site name="segment_15_centre" class="instrument"/>
+                <site name="joint_14" class="instrument" pos="-4.7625 0 0"/>
+                <site name="buoyancy_15_aft_site" class="spring_site" pos="-2.8464 0 0"/>
+                <site name="hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                <site name="buoyancy_15_fwd_site" class="spring_site" pos="2.64933 0 0"/>
+                <site name="hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                <body name="segment_16" pos="9.525 0 0">
+                  <inertial pos="-0.133911 0 0" mass="1.0699e+06" diaginertia="1.53325e+07 8.06973e+06 8.06973e+06"/>
+                  <joint name="bend_15" class="bend" stiffness="2.04285e+12" damping="1.52192e+09" pos="-4.7625 0 0"/>
+                  <geom name="segment_16_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                  <site name="segment_16_centre" class="instrument"/>
+                  <site name="joint_15" class="instrument" pos="-4.7625 0 0"/>
+                  <site name="buoyancy_16_aft_site" class="spring_site" pos="-2.92576 0 0"/>
+                  <site name="hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                  <site name="buoyancy_16_fwd_site" class="spring_site" pos="2.56142 0 0"/>
+                  <site name="hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                  <body name="segment_17" pos="9.525 0 0">
+                    <inertial pos="-0.161088 0 0" mass="889397" diaginertia="1.27322e+07 6.70118e+06 6.70118e+06"/>
+                    <joint name="bend_16" class="bend" stiffness="1.73466e+12" damping="1.29232e+09" pos="-4.7625 0 0"/>
+                    <geom name="segment_17_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                    <site name="segment_17_centre" class="instrument"/>
+                    <site name="joint_16" class="instrument" pos="-4.7625 0 0"/>
+                    <site name="buoyancy_17_aft_site" class="spring_site" pos="-2.97588 0 0"/>
+                    <site name="hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                    <site name="buoyancy_17_fwd_site" class="spring_site" pos="2.50301 0 0"/>
+                    <site name="hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                    <body name="segment_18" pos="9.525 0 0">
+                      <inertial pos="-0.305093 0 0" mass="670322" diaginertia="9.51055e+06 5.00555e+06 5.00555e+06"/>
+                      <joint name="bend_17" class="bend" stiffness="1.41141e+12" damping="1.0515e+09" pos="-4.7625 0 0"/>
+                      <geom name="segment_18_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                      <site name="segment_18_centre" class="instrument"/>
+                      <site name="joint_17" class="instrument" pos="-4.7625 0 0"/>
+                      <site name="buoyancy_18_aft_site" class="spring_site" pos="-3.2274 0 0"/>
+                      <site name="hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                      <site name="buoyancy_18_fwd_site" class="spring_site" pos="2.16906 0 0"/>
+                      <site name="hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                      <body name="segment_19" pos="9.525 0 0">
+                        <inertial pos="-0.495578 0 0" mass="412671" diaginertia="5.7354e+06 3.01863e+06 3.01863e+06"/>
+                        <joint name="bend_18" class="bend" stiffness="1.0874e+12" damping="8.10115e+08" pos="-4.7625 0 0"/>
+                        <geom name="segment_19_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                        <site name="segment_19_centre" class="instrument"/>
+                        <site name="joint_18" class="instrument" pos="-4.7625 0 0"/>
+                        <site name="buoyancy_19_aft_site" class="spring_site" pos="-3.83256 0 0"/>
+                        <site name="hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                        <site name="buoyancy_19_fwd_site" class="spring_site" pos="0.657564 0 0"/>
+                        <site name="hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="segment_9" pos="-9.525 0 0">
+        <inertial pos="0 0 0" mass="2.30219e+06" diaginertia="3.30707e+07 1.74057e+07 1.74057e+07"/>
+        <joint name="bend_9" class="bend" stiffness="2.57718e+12" damping="1.92e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+        <geom name="segment_9_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+        <site name="segment_9_centre" class="instrument"/>
+        <site name="joint_8" class="instrument" pos="-4.7625 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+        <body name="segment_8" pos="-9.525 0 0">
+          <inertial pos="0 0 0" mass="2.30219e+06" diaginertia="3.30707e+07 1.74057e+07 1.74057e+07"/>
+          <joint name="bend_8" class="bend" stiffness="2.57718e+12" damping="1.92e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+          <geom name="segment_8_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+          <site name="segment_8_centre" class="instrument"/>
+          <site name="joint_7" class="instrument" pos="-4.7625 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+          <body name="segment_7" pos="-9.525 0 0">
+            <inertial pos="0.0489165 0 0" mass="2.23337e+06" diaginertia="3.2072e+07 1.688e+07 1.688e+07"/>
+            <joint name="bend_7" class="bend" stiffness="2.57718e+12" damping="1.92e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+            <geom name="segment_7_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+            <site name="segment_7_centre" class="instrument"/>
+            <site name="joint_6" class="instrument" pos="-4.7625 0 0"/>
+            <site name="buoyancy_7_aft_site" class="spring_site" pos="-2.74565 0 0"/>
+            <site name="hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+            <site name="buoyancy_7_fwd_site" class="spring_site" pos="2.75361 0 0"/>
+            <site name="hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+            <body name="segment_6" pos="-9.525 0 0">
+              <inertial pos="0.052129 0 0" mass="2.09574e+06" diaginertia="3.00942e+07 1.58391e+07 1.58391e+07"/>
+              <joint name="bend_6" class="bend" stiffness="2.57718e+12" damping="1.92e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+              <geom name="segment_6_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+              <site name="segment_6_centre" class="instrument"/>
+              <site name="joint_5" class="instrument" pos="-4.7625 0 0"/>
+              <site name="buoyancy_6_aft_site" class="spring_site" pos="-2.74563 0 0"/>
+              <site name="hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+              <site name="buoyancy_6_fwd_site" class="spring_site" pos="2.75363 0 0"/>
+              <site name="hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+              <body name="segment_5" pos="-9.525 0 0">
                 <inertial pos="0.0965479 0 0" mass="1.91071e+06" diaginertia="2.74134e+07 1.44281e+07 1.44281e+07"/>
-                <joint name="bend_4" class="bend" stiffness="2.38263e+12" damping="1.77506e+09" pos="-4.7625 0 0"/>
+                <joint name="bend_5" class="bend" stiffness="2.55264e+12" damping="1.90171e+09" pos="4.7625 0 0" axis="0 -1 0"/>
                 <geom name="segment_5_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
                 <site name="segment_5_centre" class="instrument"/>
                 <site name="joint_4" class="instrument" pos="-4.7625 0 0"/>
@@ -103,151 +199,55 @@
                 <site name="hydrodynamic_viscous_5_aft_site" class="spring_site" pos="-2.74963 0 0"/>
                 <site name="buoyancy_5_fwd_site" class="spring_site" pos="2.77395 0 0"/>
                 <site name="hydrodynamic_viscous_5_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                <body name="segment_6" pos="9.525 0 0">
-                  <inertial pos="0.052129 0 0" mass="2.09574e+06" diaginertia="3.00942e+07 1.58391e+07 1.58391e+07"/>
-                  <joint name="bend_5" class="bend" stiffness="2.55264e+12" damping="1.90171e+09" pos="-4.7625 0 0"/>
-                  <geom name="segment_6_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                  <site name="segment_6_centre" class="instrument"/>
-                  <site name="joint_5" class="instrument" pos="-4.7625 0 0"/>
-                  <site name="buoyancy_6_aft_site" class="spring_site" pos="-2.74563 0 0"/>
-                  <site name="hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                  <site name="buoyancy_6_fwd_site" class="spring_site" pos="2.75363 0 0"/>
-                  <site name="hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                  <body name="segment_7" pos="9.525 0 0">
-                    <inertial pos="0.0489165 0 0" mass="2.23337e+06" diaginertia="3.2072e+07 1.688e+07 1.688e+07"/>
-                    <joint name="bend_6" class="bend" stiffness="2.57718e+12" damping="1.92e+09" pos="-4.7625 0 0"/>
-                    <geom name="segment_7_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                    <site name="segment_7_centre" class="instrument"/>
-                    <site name="joint_6" class="instrument" pos="-4.7625 0 0"/>
-                    <site name="buoyancy_7_aft_site" class="spring_site" pos="-2.74565 0 0"/>
-                    <site name="hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                    <site name="buoyancy_7_fwd_site" class="spring_site" pos="2.75361 0 0"/>
-                    <site name="hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                    <body name="segment_8" pos="9.525 0 0">
-                      <inertial pos="0 0 0" mass="2.30219e+06" diaginertia="3.30707e+07 1.74057e+07 1.74057e+07"/>
-                      <joint name="bend_7" class="bend" stiffness="2.57718e+12" damping="1.92e+09" pos="-4.7625 0 0"/>
-                      <geom name="segment_8_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                      <site name="segment_8_centre" class="instrument"/>
-                      <site name="joint_7" class="instrument" pos="-4.7625 0 0"/>
-                      <site name="buoyancy+hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                      <site name="buoyancy+hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                      <body name="segment_9" pos="9.525 0 0">
-                        <inertial pos="0 0 0" mass="2.30219e+06" diaginertia="3.30707e+07 1.74057e+07 1.74057e+07"/>
-                        <joint name="bend_8" class="bend" stiffness="2.57718e+12" damping="1.92e+09" pos="-4.7625 0 0"/>
-                        <geom name="segment_9_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                        <site name="segment_9_centre" class="instrument"/>
-                        <site name="joint_8" class="instrument" pos="-4.7625 0 0"/>
-                        <site name="buoyancy+hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                        <site name="buoyancy+hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                        <body name="segment_10" pos="9.525 0 0">
-                          <inertial pos="-0.0400663 0 0" mass="2.24552e+06" diaginertia="3.22498e+07 1.69736e+07 1.69736e+07"/>
-                          <joint name="bend_9" class="bend" stiffness="2.57718e+12" damping="1.92e+09" pos="-4.7625 0 0"/>
-                          <geom name="segment_10_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                          <site name="segment_10_centre" class="instrument"/>
-                          <site name="joint_9" class="instrument" pos="-4.7625 0 0"/>
-                          <site name="buoyancy_10_aft_site" class="spring_site" pos="-2.7616 0 0"/>
-                          <site name="hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                          <site name="buoyancy_10_fwd_site" class="spring_site" pos="2.73761 0 0"/>
-                          <site name="hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                          <body name="segment_11" pos="9.525 0 0">
-                            <inertial pos="-0.0421962 0 0" mass="2.13217e+06" diaginertia="3.06212e+07 1.61164e+07 1.61164e+07"/>
-                            <joint name="bend_10" class="bend" stiffness="2.57718e+12" damping="1.92e+09" pos="-4.7625 0 0"/>
-                            <geom name="segment_11_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                            <site name="segment_11_centre" class="instrument"/>
-                            <site name="joint_10" class="instrument" pos="-4.7625 0 0"/>
-                            <site name="buoyancy_11_aft_site" class="spring_site" pos="-2.76178 0 0"/>
-                            <site name="hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                            <site name="buoyancy_11_fwd_site" class="spring_site" pos="2.73742 0 0"/>
-                            <site name="hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                            <body name="segment_12" pos="9.525 0 0">
-                              <inertial pos="-0.101544 0 0" mass="1.95072e+06" diaginertia="2.79837e+07 1.47282e+07 1.47282e+07"/>
-                              <joint name="bend_11" class="bend" stiffness="2.56908e+12" damping="1.91396e+09" pos="-4.7625 0 0"/>
-                              <geom name="segment_12_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                              <site name="segment_12_centre" class="instrument"/>
-                              <site name="joint_11" class="instrument" pos="-4.7625 0 0"/>
-                              <site name="buoyancy_12_aft_site" class="spring_site" pos="-2.79556 0 0"/>
-                              <site name="hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                              <site name="buoyancy_12_fwd_site" class="spring_site" pos="2.70292 0 0"/>
-                              <site name="hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                              <body name="segment_13" pos="9.525 0 0">
-                                <inertial pos="-0.11644 0 0" mass="1.70116e+06" diaginertia="2.43932e+07 1.28385e+07 1.28385e+07"/>
-                                <joint name="bend_12" class="bend" stiffness="2.51256e+12" damping="1.87186e+09" pos="-4.7625 0 0"/>
-                                <geom name="segment_13_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                <site name="segment_13_centre" class="instrument"/>
-                                <site name="joint_12" class="instrument" pos="-4.7625 0 0"/>
-                                <site name="buoyancy_13_aft_site" class="spring_site" pos="-2.79838 0 0"/>
-                                <site name="hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                <site name="buoyancy_13_fwd_site" class="spring_site" pos="2.7 0 0"/>
-                                <site name="hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                <body name="segment_14" pos="9.525 0 0">
-                                  <inertial pos="-0.112201 0 0" mass="1.47233e+06" diaginertia="2.11146e+07 1.11129e+07 1.11129e+07"/>
-                                  <joint name="bend_13" class="bend" stiffness="2.43152e+12" damping="1.81148e+09" pos="-4.7625 0 0"/>
-                                  <geom name="segment_14_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                  <site name="segment_14_centre" class="instrument"/>
-                                  <site name="joint_13" class="instrument" pos="-4.7625 0 0"/>
-                                  <site name="buoyancy_14_aft_site" class="spring_site" pos="-2.83589 0 0"/>
-                                  <site name="hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                  <site name="buoyancy_14_fwd_site" class="spring_site" pos="2.66058 0 0"/>
-                                  <site name="hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                  <body name="segment_15" pos="9.525 0 0">
-                                    <inertial pos="-0.130672 0 0" mass="1.26421e+06" diaginertia="1.81192e+07 9.5364e+06 9.5364e+06"/>
-                                    <joint name="bend_14" class="bend" stiffness="2.2536e+12" damping="1.67893e+09" pos="-4.7625 0 0"/>
-                                    <geom name="segment_15_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                    <site name="segment_15_centre" class="instrument"/>
-                                    <site name="joint_14" class="instrument" pos="-4.7625 0 0"/>
-                                    <site name="buoyancy_15_aft_site" class="spring_site" pos="-2.8464 0 0"/>
-                                    <site name="hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                    <site name="buoyancy_15_fwd_site" class="spring_site" pos="2.64933 0 0"/>
-                                    <site name="hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                    <body name="segment_16" pos="9.525 0 0">
-                                      <inertial pos="-0.133911 0 0" mass="1.0699e+06" diaginertia="1.53325e+07 8.06973e+06 8.06973e+06"/>
-                                      <joint name="bend_15" class="bend" stiffness="2.04285e+12" damping="1.52192e+09" pos="-4.7625 0 0"/>
-                                      <geom name="segment_16_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                      <site name="segment_16_centre" class="instrument"/>
-                                      <site name="joint_15" class="instrument" pos="-4.7625 0 0"/>
-                                      <site name="buoyancy_16_aft_site" class="spring_site" pos="-2.92576 0 0"/>
-                                      <site name="hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                      <site name="buoyancy_16_fwd_site" class="spring_site" pos="2.56142 0 0"/>
-                                      <site name="hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                      <body name="segment_17" pos="9.525 0 0">
-                                        <inertial pos="-0.161088 0 0" mass="889397" diaginertia="1.27322e+07 6.70118e+06 6.70118e+06"/>
-                                        <joint name="bend_16" class="bend" stiffness="1.73466e+12" damping="1.29232e+09" pos="-4.7625 0 0"/>
-                                        <geom name="segment_17_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                        <site name="segment_17_centre" class="instrument"/>
-                                        <site name="joint_16" class="instrument" pos="-4.7625 0 0"/>
-                                        <site name="buoyancy_17_aft_site" class="spring_site" pos="-2.97588 0 0"/>
-                                        <site name="hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                        <site name="buoyancy_17_fwd_site" class="spring_site" pos="2.50301 0 0"/>
-                                        <site name="hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                        <body name="segment_18" pos="9.525 0 0">
-                                          <inertial pos="-0.305093 0 0" mass="670322" diaginertia="9.51055e+06 5.00555e+06 5.00555e+06"/>
-                                          <joint name="bend_17" class="bend" stiffness="1.41141e+12" damping="1.0515e+09" pos="-4.7625 0 0"/>
-                                          <geom name="segment_18_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                          <site name="segment_18_centre" class="instrument"/>
-                                          <site name="joint_17" class="instrument" pos="-4.7625 0 0"/>
-                                          <site name="buoyancy_18_aft_site" class="spring_site" pos="-3.2274 0 0"/>
-                                          <site name="hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                          <site name="buoyancy_18_fwd_site" class="spring_site" pos="2.16906 0 0"/>
-                                          <site name="hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                          <body name="segment_19" pos="9.525 0 0">
-                                            <inertial pos="-0.495578 0 0" mass="412671" diaginertia="5.7354e+06 3.01863e+06 3.01863e+06"/>
-                                            <joint name="bend_18" class="bend" stiffness="1.0874e+12" damping="8.10115e+08" pos="-4.7625 0 0"/>
-                                            <geom name="segment_19_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                            <site name="segment_19_centre" class="instrument"/>
-                                            <site name="joint_18" class="instrument" pos="-4.7625 0 0"/>
-                                            <site name="buoyancy_19_aft_site" class="spring_site" pos="-3.83256 0 0"/>
-                                            <site name="hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                            <site name="buoyancy_19_fwd_site" class="spring_site" pos="0.657564 0 0"/>
-                                            <site name="hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                          </body>
-                                        </body>
-                                      </body>
-                                    </body>
-                                  </body>
-                                </body>
-                              </body>
-                            </body>
-                          </body>
+                <body name="segment_4" pos="-9.525 0 0">
+                  <inertial pos="0.109918 0 0" mass="1.6783e+06" diaginertia="2.40701e+07 1.26685e+07 1.26685e+07"/>
+                  <joint name="bend_4" class="bend" stiffness="2.38263e+12" damping="1.77506e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+                  <geom name="segment_4_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                  <site name="segment_4_centre" class="instrument"/>
+                  <site name="joint_3" class="instrument" pos="-4.7625 0 0"/>
+                  <site name="buoyancy_4_aft_site" class="spring_site" pos="-2.72432 0 0"/>
+                  <site name="hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                  <site name="buoyancy_4_fwd_site" class="spring_site" pos="2.77471 0 0"/>
+                  <site name="hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                  <body name="segment_3" pos="-9.525 0 0">
+                    <inertial pos="0.139245 0 0" mass="1.43613e+06" diaginertia="2.0577e+07 1.083e+07 1.083e+07"/>
+                    <joint name="bend_3" class="bend" stiffness="2.17196e+12" damping="1.61811e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+                    <geom name="segment_3_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                    <site name="segment_3_centre" class="instrument"/>
+                    <site name="joint_2" class="instrument" pos="-4.7625 0 0"/>
+                    <site name="buoyancy_3_aft_site" class="spring_site" pos="-2.69154 0 0"/>
+                    <site name="hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                    <site name="buoyancy_3_fwd_site" class="spring_site" pos="2.80652 0 0"/>
+                    <site name="hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                    <body name="segment_2" pos="-9.525 0 0">
+                      <inertial pos="0.168869 0 0" mass="1.1842e+06" diaginertia="1.69467e+07 8.9193e+06 8.9193e+06"/>
+                      <joint name="bend_2" class="bend" stiffness="1.86386e+12" damping="1.38858e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+                      <geom name="segment_2_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                      <site name="segment_2_centre" class="instrument"/>
+                      <site name="joint_1" class="instrument" pos="-4.7625 0 0"/>
+                      <site name="buoyancy_2_aft_site" class="spring_site" pos="-2.68696 0 0"/>
+                      <site name="hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                      <site name="buoyancy_2_fwd_site" class="spring_site" pos="2.81091 0 0"/>
+                      <site name="hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                      <body name="segment_1" pos="-9.525 0 0">
+                        <inertial pos="0.254497 0 0" mass="912019" diaginertia="1.29888e+07 6.83622e+06 6.83622e+06"/>
+                        <joint name="bend_1" class="bend" stiffness="1.5407e+12" damping="1.14782e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+                        <geom name="segment_1_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                        <site name="segment_1_centre" class="instrument"/>
+                        <site name="joint_0" class="instrument" pos="-4.7625 0 0"/>
+                        <site name="buoyancy_1_aft_site" class="spring_site" pos="-2.6118 0 0"/>
+                        <site name="hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                        <site name="buoyancy_1_fwd_site" class="spring_site" pos="2.88087 0 0"/>
+                        <site name="hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                        <body name="segment_0" pos="-9.525 0 0">
+                          <inertial pos="0.374606 0 0" mass="619601" diaginertia="8.7353e+06 4.59753e+06 4.59753e+06"/>
+                          <joint name="bend_0" class="bend" stiffness="1.21701e+12" damping="9.06674e+08" pos="4.7625 0 0" axis="0 -1 0"/>
+                          <geom name="segment_0_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                          <site name="segment_0_centre" class="instrument"/>
+                          <site name="buoyancy_0_aft_site" class="spring_site" pos="-2.58287 0 0"/>
+                          <site name="hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                          <site name="buoyancy_0_fwd_site" class="spring_site" pos="2.90684 0 0"/>
+                          <site name="hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="2.74963 0 0"/>
                         </body>
                       </body>
                     </body>
@@ -381,6 +381,6 @@
     <jointvel joint="bend_18" name="bend_18_rate"/>
   </sensor>
   <keyframe>
-    <key name="rest" qpos="2.5106298643595584e-06 7.17428415650605e-08 4.856901570472755e-11 1.7358640706600446e-10 4.770959258266826e-10 8.451113640166508e-10 1.0580232329755216e-09 1.148369763314129e-09 1.2718268683809338e-09 1.286125310572055e-09 1.2825724027471344e-09 1.2030378516120918e-09 1.1643845469892911e-09 1.032196384916972e-09 8.5479225235112e-10 5.772801627810386e-10 2.4657393094232575e-10 3.453855500831483e-11 -2.317341535878718e-11 -7.846397269761153e-12 -1.7515781042126616e-12"/>
+    <key name="rest" qpos="2.245929569677584e-06 8.053716003247937e-08 1.1643845329477615e-09 1.0321963714934746e-09 8.547922437347899e-10 5.772801574764522e-10 2.4657392773506367e-10 3.453855310695907e-11 -2.3173416332904043e-11 -7.846397593725272e-12 -1.751578115350668e-12 1.203037831413015e-09 1.282572394351867e-09 1.2861252978655536e-09 1.2718268643201282e-09 1.1483697556147551e-09 1.0580232278291846e-09 8.451113609740066e-10 4.770959226998306e-10 1.735864018745967e-10 4.856901097293028e-11"/>
   </keyframe>
 </mujoco>

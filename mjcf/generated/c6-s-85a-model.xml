@@ -43,175 +43,175 @@
 
   <worldbody>
     <site name="ground_reference" class="spring_site"/>
-    <body name="segment_0" pos="0.047625 0 0">
+    <body name="segment_10" pos="1.00012 0 0">
       <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
       <joint name="root_heave" type="slide"/>
-      <joint name="root_pitch" pos="0.904875 0 0" axis="0 1 0"/>
-      <geom name="segment_0_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-      <site name="segment_0_centre" class="instrument"/>
-      <site name="buoyancy+structural_viscous_0_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-      <site name="buoyancy+structural_viscous_0_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-      <body name="segment_1" pos="0.09525 0 0">
+      <joint name="root_pitch" pos="-0.047625 0 0" axis="0 1 0"/>
+      <geom name="segment_10_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+      <site name="segment_10_centre" class="instrument"/>
+      <site name="joint_9" class="instrument" pos="-0.047625 0 0"/>
+      <site name="buoyancy+structural_viscous_10_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+      <site name="buoyancy+structural_viscous_10_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+      <body name="segment_11" pos="0.09525 0 0">
         <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-        <joint name="bend_0" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-        <geom name="segment_1_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-        <site name="segment_1_centre" class="instrument"/>
-        <site name="joint_0" class="instrument" pos="-0.047625 0 0"/>
-        <site name="buoyancy+structural_viscous_1_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-        <site name="buoyancy+structural_viscous_1_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-        <body name="segment_2" pos="0.09525 0 0">
-          <inertial pos="5.55112e-17 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-          <joint name="bend_1" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-          <geom name="segment_2_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-          <site name="segment_2_centre" class="instrument"/>
-          <site name="joint_1" class="instrument" pos="-0.047625 0 0"/>
-          <site name="buoyancy+structural_viscous_2_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-          <site name="buoyancy+structural_viscous_2_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-          <body name="segment_3" pos="0.09525 0 0">
+        <joint name="bend_10" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
+        <geom name="segment_11_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+        <site name="segment_11_centre" class="instrument"/>
+        <site name="joint_10" class="instrument" pos="-0.047625 0 0"/>
+        <site name="buoyancy+structural_viscous_11_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+        <site name="buoyancy+structural_viscous_11_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+        <body name="segment_12" pos="0.09525 0 0">
+          <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
+          <joint name="bend_11" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
+          <geom name="segment_12_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+          <site name="segment_12_centre" class="instrument"/>
+          <site name="joint_11" class="instrument" pos="-0.047625 0 0"/>
+          <site name="buoyancy+structural_viscous_12_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+          <site name="buoyancy+structural_viscous_12_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+          <body name="segment_13" pos="0.09525 0 0">
             <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-            <joint name="bend_2" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-            <geom name="segment_3_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-            <site name="segment_3_centre" class="instrument"/>
-            <site name="joint_2" class="instrument" pos="-0.047625 0 0"/>
-            <site name="buoyancy+structural_viscous_3_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-            <site name="buoyancy+structural_viscous_3_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-            <body name="segment_4" pos="0.09525 0 0">
+            <joint name="bend_12" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
+            <geom name="segment_13_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+            <site name="segment_13_centre" class="instrument"/>
+            <site name="joint_12" class="instrument" pos="-0.047625 0 0"/>
+            <site name="buoyancy+structural_viscous_13_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+            <site name="buoyancy+structural_viscous_13_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+            <body name="segment_14" pos="0.09525 0 0">
+              <inertial pos="-2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
+              <joint name="bend_13" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
+              <geom name="segment_14_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+              <site name="segment_14_centre" class="instrument"/>
+              <site name="joint_13" class="instrument" pos="-0.047625 0 0"/>
+              <site name="buoyancy+structural_viscous_14_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+              <site name="buoyancy+structural_viscous_14_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+              <body name="segment_15" pos="0.09525 0 0">
+                <inertial pos="2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
+                <joint name="bend_14" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
+                <geom name="segment_15_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+                <site name="segment_15_centre" class="instrument"/>
+                <site name="joint_14" class="instrument" pos="-0.047625 0 0"/>
+                <site name="buoyancy+structural_viscous_15_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                <site name="buoyancy+structural_viscous_15_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                <body name="segment_16" pos="0.09525 0 0">
+                  <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
+                  <joint name="bend_15" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
+                  <geom name="segment_16_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+                  <site name="segment_16_centre" class="instrument"/>
+                  <site name="joint_15" class="instrument" pos="-0.047625 0 0"/>
+                  <site name="buoyancy+structural_viscous_16_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                  <site name="buoyancy+structural_viscous_16_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                  <body name="segment_17" pos="0.09525 0 0">
+                    <inertial pos="-2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
+                    <joint name="bend_16" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
+                    <geom name="segment_17_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+                    <site name="segment_17_centre" class="instrument"/>
+                    <site name="joint_16" class="instrument" pos="-0.047625 0 0"/>
+                    <site name="buoyancy+structural_viscous_17_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                    <site name="buoyancy+structural_viscous_17_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                    <body name="segment_18" pos="0.09525 0 0">
+                      <inertial pos="-2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
+                      <joint name="bend_17" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
+                      <geom name="segment_18_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+                      <site name="segment_18_centre" class="instrument"/>
+                      <site name="joint_17" class="instrument" pos="-0.047625 0 0"/>
+                      <site name="buoyancy+structural_viscous_18_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                      <site name="buoyancy+structural_viscous_18_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                      <body name="segment_19" pos="0.09525 0 0">
+                        <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
+                        <joint name="bend_18" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
+                        <geom name="segment_19_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+                        <site name="segment_19_centre" class="instrument"/>
+                        <site name="joint_18" class="instrument" pos="-0.047625 0 0"/>
+                        <site name="buoyancy+structural_viscous_19_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                        <site name="buoyancy+structural_viscous_19_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="segment_9" pos="-0.09525 0 0">
+        <inertial pos="1.11022e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
+        <joint name="bend_9" class="bend" stiffness="42952.3" damping="2.31513" pos="0.047625 0 0" axis="0 -1 0"/>
+        <geom name="segment_9_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+        <site name="segment_9_centre" class="instrument"/>
+        <site name="joint_8" class="instrument" pos="-0.047625 0 0"/>
+        <site name="buoyancy+structural_viscous_9_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+        <site name="buoyancy+structural_viscous_9_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+        <body name="segment_8" pos="-0.09525 0 0">
+          <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
+          <joint name="bend_8" class="bend" stiffness="42952.3" damping="2.31513" pos="0.047625 0 0" axis="0 -1 0"/>
+          <geom name="segment_8_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+          <site name="segment_8_centre" class="instrument"/>
+          <site name="joint_7" class="instrument" pos="-0.047625 0 0"/>
+          <site name="buoyancy+structural_viscous_8_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+          <site name="buoyancy+structural_viscous_8_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+          <body name="segment_7" pos="-0.09525 0 0">
+            <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
+            <joint name="bend_7" class="bend" stiffness="42952.3" damping="2.31513" pos="0.047625 0 0" axis="0 -1 0"/>
+            <geom name="segment_7_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+            <site name="segment_7_centre" class="instrument"/>
+            <site name="joint_6" class="instrument" pos="-0.047625 0 0"/>
+            <site name="buoyancy+structural_viscous_7_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+            <site name="buoyancy+structural_viscous_7_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+            <body name="segment_6" pos="-0.09525 0 0">
               <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-              <joint name="bend_3" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-              <geom name="segment_4_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-              <site name="segment_4_centre" class="instrument"/>
-              <site name="joint_3" class="instrument" pos="-0.047625 0 0"/>
-              <site name="buoyancy+structural_viscous_4_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-              <site name="buoyancy+structural_viscous_4_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-              <body name="segment_5" pos="0.09525 0 0">
+              <joint name="bend_6" class="bend" stiffness="42952.3" damping="2.31513" pos="0.047625 0 0" axis="0 -1 0"/>
+              <geom name="segment_6_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+              <site name="segment_6_centre" class="instrument"/>
+              <site name="joint_5" class="instrument" pos="-0.047625 0 0"/>
+              <site name="buoyancy+structural_viscous_6_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+              <site name="buoyancy+structural_viscous_6_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+              <body name="segment_5" pos="-0.09525 0 0">
                 <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                <joint name="bend_4" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
+                <joint name="bend_5" class="bend" stiffness="42952.3" damping="2.31513" pos="0.047625 0 0" axis="0 -1 0"/>
                 <geom name="segment_5_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
                 <site name="segment_5_centre" class="instrument"/>
                 <site name="joint_4" class="instrument" pos="-0.047625 0 0"/>
                 <site name="buoyancy+structural_viscous_5_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
                 <site name="buoyancy+structural_viscous_5_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                <body name="segment_6" pos="0.09525 0 0">
+                <body name="segment_4" pos="-0.09525 0 0">
                   <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                  <joint name="bend_5" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                  <geom name="segment_6_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                  <site name="segment_6_centre" class="instrument"/>
-                  <site name="joint_5" class="instrument" pos="-0.047625 0 0"/>
-                  <site name="buoyancy+structural_viscous_6_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                  <site name="buoyancy+structural_viscous_6_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                  <body name="segment_7" pos="0.09525 0 0">
+                  <joint name="bend_4" class="bend" stiffness="42952.3" damping="2.31513" pos="0.047625 0 0" axis="0 -1 0"/>
+                  <geom name="segment_4_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+                  <site name="segment_4_centre" class="instrument"/>
+                  <site name="joint_3" class="instrument" pos="-0.047625 0 0"/>
+                  <site name="buoyancy+structural_viscous_4_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                  <site name="buoyancy+structural_viscous_4_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                  <body name="segment_3" pos="-0.09525 0 0">
                     <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                    <joint name="bend_6" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                    <geom name="segment_7_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                    <site name="segment_7_centre" class="instrument"/>
-                    <site name="joint_6" class="instrument" pos="-0.047625 0 0"/>
-                    <site name="buoyancy+structural_viscous_7_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                    <site name="buoyancy+structural_viscous_7_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                    <body name="segment_8" pos="0.09525 0 0">
-                      <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                      <joint name="bend_7" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                      <geom name="segment_8_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                      <site name="segment_8_centre" class="instrument"/>
-                      <site name="joint_7" class="instrument" pos="-0.047625 0 0"/>
-                      <site name="buoyancy+structural_viscous_8_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                      <site name="buoyancy+structural_viscous_8_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                      <body name="segment_9" pos="0.09525 0 0">
-                        <inertial pos="1.11022e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                        <joint name="bend_8" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                        <geom name="segment_9_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                        <site name="segment_9_centre" class="instrument"/>
-                        <site name="joint_8" class="instrument" pos="-0.047625 0 0"/>
-                        <site name="buoyancy+structural_viscous_9_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                        <site name="buoyancy+structural_viscous_9_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                        <body name="segment_10" pos="0.09525 0 0">
+                    <joint name="bend_3" class="bend" stiffness="42952.3" damping="2.31513" pos="0.047625 0 0" axis="0 -1 0"/>
+                    <geom name="segment_3_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+                    <site name="segment_3_centre" class="instrument"/>
+                    <site name="joint_2" class="instrument" pos="-0.047625 0 0"/>
+                    <site name="buoyancy+structural_viscous_3_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                    <site name="buoyancy+structural_viscous_3_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                    <body name="segment_2" pos="-0.09525 0 0">
+                      <inertial pos="5.55112e-17 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
+                      <joint name="bend_2" class="bend" stiffness="42952.3" damping="2.31513" pos="0.047625 0 0" axis="0 -1 0"/>
+                      <geom name="segment_2_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+                      <site name="segment_2_centre" class="instrument"/>
+                      <site name="joint_1" class="instrument" pos="-0.047625 0 0"/>
+                      <site name="buoyancy+structural_viscous_2_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                      <site name="buoyancy+structural_viscous_2_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                      <body name="segment_1" pos="-0.09525 0 0">
+                        <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
+                        <joint name="bend_1" class="bend" stiffness="42952.3" damping="2.31513" pos="0.047625 0 0" axis="0 -1 0"/>
+                        <geom name="segment_1_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+                        <site name="segment_1_centre" class="instrument"/>
+                        <site name="joint_0" class="instrument" pos="-0.047625 0 0"/>
+                        <site name="buoyancy+structural_viscous_1_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                        <site name="buoyancy+structural_viscous_1_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
+                        <body name="segment_0" pos="-0.09525 0 0">
                           <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                          <joint name="bend_9" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                          <geom name="segment_10_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                          <site name="segment_10_centre" class="instrument"/>
-                          <site name="joint_9" class="instrument" pos="-0.047625 0 0"/>
-                          <site name="buoyancy+structural_viscous_10_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                          <site name="buoyancy+structural_viscous_10_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                          <body name="segment_11" pos="0.09525 0 0">
-                            <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                            <joint name="bend_10" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                            <geom name="segment_11_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                            <site name="segment_11_centre" class="instrument"/>
-                            <site name="joint_10" class="instrument" pos="-0.047625 0 0"/>
-                            <site name="buoyancy+structural_viscous_11_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                            <site name="buoyancy+structural_viscous_11_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                            <body name="segment_12" pos="0.09525 0 0">
-                              <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                              <joint name="bend_11" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                              <geom name="segment_12_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                              <site name="segment_12_centre" class="instrument"/>
-                              <site name="joint_11" class="instrument" pos="-0.047625 0 0"/>
-                              <site name="buoyancy+structural_viscous_12_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                              <site name="buoyancy+structural_viscous_12_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                              <body name="segment_13" pos="0.09525 0 0">
-                                <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                <joint name="bend_12" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                                <geom name="segment_13_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                                <site name="segment_13_centre" class="instrument"/>
-                                <site name="joint_12" class="instrument" pos="-0.047625 0 0"/>
-                                <site name="buoyancy+structural_viscous_13_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                <site name="buoyancy+structural_viscous_13_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                <body name="segment_14" pos="0.09525 0 0">
-                                  <inertial pos="-2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                  <joint name="bend_13" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                                  <geom name="segment_14_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                                  <site name="segment_14_centre" class="instrument"/>
-                                  <site name="joint_13" class="instrument" pos="-0.047625 0 0"/>
-                                  <site name="buoyancy+structural_viscous_14_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                  <site name="buoyancy+structural_viscous_14_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                  <body name="segment_15" pos="0.09525 0 0">
-                                    <inertial pos="2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                    <joint name="bend_14" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                                    <geom name="segment_15_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                                    <site name="segment_15_centre" class="instrument"/>
-                                    <site name="joint_14" class="instrument" pos="-0.047625 0 0"/>
-                                    <site name="buoyancy+structural_viscous_15_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                    <site name="buoyancy+structural_viscous_15_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                    <body name="segment_16" pos="0.09525 0 0">
-                                      <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                      <joint name="bend_15" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                                      <geom name="segment_16_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                                      <site name="segment_16_centre" class="instrument"/>
-                                      <site name="joint_15" class="instrument" pos="-0.047625 0 0"/>
-                                      <site name="buoyancy+structural_viscous_16_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                      <site name="buoyancy+structural_viscous_16_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                      <body name="segment_17" pos="0.09525 0 0">
-                                        <inertial pos="-2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                        <joint name="bend_16" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                                        <geom name="segment_17_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                                        <site name="segment_17_centre" class="instrument"/>
-                                        <site name="joint_16" class="instrument" pos="-0.047625 0 0"/>
-                                        <site name="buoyancy+structural_viscous_17_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                        <site name="buoyancy+structural_viscous_17_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                        <body name="segment_18" pos="0.09525 0 0">
-                                          <inertial pos="-2.22045e-16 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                          <joint name="bend_17" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                                          <geom name="segment_18_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                                          <site name="segment_18_centre" class="instrument"/>
-                                          <site name="joint_17" class="instrument" pos="-0.047625 0 0"/>
-                                          <site name="buoyancy+structural_viscous_18_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                          <site name="buoyancy+structural_viscous_18_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                          <body name="segment_19" pos="0.09525 0 0">
-                                            <inertial pos="0 0 0" mass="5.10787" diaginertia="0.00733739 0.00386179 0.00386179"/>
-                                            <joint name="bend_18" class="bend" stiffness="42952.3" damping="2.31513" pos="-0.047625 0 0"/>
-                                            <geom name="segment_19_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
-                                            <site name="segment_19_centre" class="instrument"/>
-                                            <site name="joint_18" class="instrument" pos="-0.047625 0 0"/>
-                                            <site name="buoyancy+structural_viscous_19_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
-                                            <site name="buoyancy+structural_viscous_19_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
-                                          </body>
-                                        </body>
-                                      </body>
-                                    </body>
-                                  </body>
-                                </body>
-                              </body>
-                            </body>
-                          </body>
+                          <joint name="bend_0" class="bend" stiffness="42952.3" damping="2.31513" pos="0.047625 0 0" axis="0 -1 0"/>
+                          <geom name="segment_0_visual" class="visual" size="0.0466725 0.13716 0.080772" pos="0 0 -0.019812"/>
+                          <site name="segment_0_centre" class="instrument"/>
+                          <site name="buoyancy+structural_viscous_0_aft_site" class="spring_site" pos="-0.0274963 0 0"/>
+                          <site name="buoyancy+structural_viscous_0_fwd_site" class="spring_site" pos="0.0274963 0 0"/>
                         </body>
                       </body>
                     </body>
@@ -309,6 +309,6 @@
     <jointvel joint="bend_18" name="bend_18_rate"/>
   </sensor>
   <keyframe>
-    <key name="rest" qpos="-3.654569019561369e-07 2.826330511987434e-17 -1.0956777225562635e-17 -1.1832454156110669e-17 -7.783675632258954e-18 -5.836899971463328e-18 -5.5349007272622605e-18 -4.049864162372119e-18 -3.1135895951629332e-18 -2.0874573997595363e-18 -3.1600210463517634e-18 -1.8123802778929373e-18 -1.2373739202492113e-18 -1.4335071174607854e-18 -6.426617180020709e-19 -5.174633658971492e-19 -4.170874872485935e-19 -2.0296850713930595e-19 4.3911111549800496e-20 -8.262695377352321e-20 -1.0026272551312273e-20"/>
+    <key name="rest" qpos="-3.654569014182921e-07 2.2449971900982008e-17 1.1829475934230617e-17 8.073137472800836e-18 5.914494361946108e-18 4.689576047221943e-18 3.2152415838953347e-18 1.9563522664852023e-18 1.3234537878682718e-18 4.919287434582683e-19 1.2244241394369297e-19 1.0244160509501036e-17 8.749998548464704e-18 8.526395304945916e-18 7.486139287666203e-18 4.9672705616668835e-18 3.2790919096426484e-18 2.2552466041038827e-18 1.498344579243286e-18 6.590094161935434e-19 1.3172170883393718e-19"/>
   </keyframe>
 </mujoco>

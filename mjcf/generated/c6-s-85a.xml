@@ -43,175 +43,175 @@
 
   <worldbody>
     <site name="ground_reference" class="spring_site"/>
-    <body name="segment_0" pos="4.7625 0 0">
-      <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+    <body name="segment_10" pos="100.012 0 0">
+      <inertial pos="-1.42109e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
       <joint name="root_heave" type="slide"/>
-      <joint name="root_pitch" pos="90.4875 0 0" axis="0 1 0"/>
-      <geom name="segment_0_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-      <site name="segment_0_centre" class="instrument"/>
-      <site name="buoyancy+hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-      <site name="buoyancy+hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-      <body name="segment_1" pos="9.525 0 0">
-        <inertial pos="1.77636e-15 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-        <joint name="bend_0" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-        <geom name="segment_1_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-        <site name="segment_1_centre" class="instrument"/>
-        <site name="joint_0" class="instrument" pos="-4.7625 0 0"/>
-        <site name="buoyancy+hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-        <site name="buoyancy+hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-        <body name="segment_2" pos="9.525 0 0">
-          <inertial pos="3.55271e-15 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-          <joint name="bend_1" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-          <geom name="segment_2_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-          <site name="segment_2_centre" class="instrument"/>
-          <site name="joint_1" class="instrument" pos="-4.7625 0 0"/>
-          <site name="buoyancy+hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-          <site name="buoyancy+hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-          <body name="segment_3" pos="9.525 0 0">
-            <inertial pos="7.10543e-15 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-            <joint name="bend_2" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-            <geom name="segment_3_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-            <site name="segment_3_centre" class="instrument"/>
-            <site name="joint_2" class="instrument" pos="-4.7625 0 0"/>
-            <site name="buoyancy+hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-            <site name="buoyancy+hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-            <body name="segment_4" pos="9.525 0 0">
+      <joint name="root_pitch" pos="-4.7625 0 0" axis="0 1 0"/>
+      <geom name="segment_10_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+      <site name="segment_10_centre" class="instrument"/>
+      <site name="joint_9" class="instrument" pos="-4.7625 0 0"/>
+      <site name="buoyancy+hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+      <site name="buoyancy+hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+      <body name="segment_11" pos="9.525 0 0">
+        <inertial pos="-2.84217e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+        <joint name="bend_10" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
+        <geom name="segment_11_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+        <site name="segment_11_centre" class="instrument"/>
+        <site name="joint_10" class="instrument" pos="-4.7625 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+        <body name="segment_12" pos="9.525 0 0">
+          <inertial pos="-1.42109e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+          <joint name="bend_11" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
+          <geom name="segment_12_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+          <site name="segment_12_centre" class="instrument"/>
+          <site name="joint_11" class="instrument" pos="-4.7625 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+          <body name="segment_13" pos="9.525 0 0">
+            <inertial pos="-2.84217e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+            <joint name="bend_12" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
+            <geom name="segment_13_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+            <site name="segment_13_centre" class="instrument"/>
+            <site name="joint_12" class="instrument" pos="-4.7625 0 0"/>
+            <site name="buoyancy+hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+            <site name="buoyancy+hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+            <body name="segment_14" pos="9.525 0 0">
               <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-              <joint name="bend_3" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-              <geom name="segment_4_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-              <site name="segment_4_centre" class="instrument"/>
-              <site name="joint_3" class="instrument" pos="-4.7625 0 0"/>
-              <site name="buoyancy+hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-              <site name="buoyancy+hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-              <body name="segment_5" pos="9.525 0 0">
+              <joint name="bend_13" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
+              <geom name="segment_14_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+              <site name="segment_14_centre" class="instrument"/>
+              <site name="joint_13" class="instrument" pos="-4.7625 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+              <body name="segment_15" pos="9.525 0 0">
+                <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+                <joint name="bend_14" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
+                <geom name="segment_15_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                <site name="segment_15_centre" class="instrument"/>
+                <site name="joint_14" class="instrument" pos="-4.7625 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                <body name="segment_16" pos="9.525 0 0">
+                  <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+                  <joint name="bend_15" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
+                  <geom name="segment_16_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                  <site name="segment_16_centre" class="instrument"/>
+                  <site name="joint_15" class="instrument" pos="-4.7625 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                  <body name="segment_17" pos="9.525 0 0">
+                    <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+                    <joint name="bend_16" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
+                    <geom name="segment_17_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                    <site name="segment_17_centre" class="instrument"/>
+                    <site name="joint_16" class="instrument" pos="-4.7625 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                    <body name="segment_18" pos="9.525 0 0">
+                      <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+                      <joint name="bend_17" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
+                      <geom name="segment_18_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                      <site name="segment_18_centre" class="instrument"/>
+                      <site name="joint_17" class="instrument" pos="-4.7625 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                      <body name="segment_19" pos="9.525 0 0">
+                        <inertial pos="-2.84217e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+                        <joint name="bend_18" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
+                        <geom name="segment_19_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                        <site name="segment_19_centre" class="instrument"/>
+                        <site name="joint_18" class="instrument" pos="-4.7625 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="segment_9" pos="-9.525 0 0">
+        <inertial pos="-1.42109e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+        <joint name="bend_9" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+        <geom name="segment_9_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+        <site name="segment_9_centre" class="instrument"/>
+        <site name="joint_8" class="instrument" pos="-4.7625 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+        <body name="segment_8" pos="-9.525 0 0">
+          <inertial pos="-1.42109e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+          <joint name="bend_8" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+          <geom name="segment_8_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+          <site name="segment_8_centre" class="instrument"/>
+          <site name="joint_7" class="instrument" pos="-4.7625 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+          <body name="segment_7" pos="-9.525 0 0">
+            <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+            <joint name="bend_7" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+            <geom name="segment_7_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+            <site name="segment_7_centre" class="instrument"/>
+            <site name="joint_6" class="instrument" pos="-4.7625 0 0"/>
+            <site name="buoyancy+hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+            <site name="buoyancy+hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+            <body name="segment_6" pos="-9.525 0 0">
+              <inertial pos="-7.10543e-15 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+              <joint name="bend_6" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+              <geom name="segment_6_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+              <site name="segment_6_centre" class="instrument"/>
+              <site name="joint_5" class="instrument" pos="-4.7625 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+              <body name="segment_5" pos="-9.525 0 0">
                 <inertial pos="7.10543e-15 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                <joint name="bend_4" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
+                <joint name="bend_5" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="4.7625 0 0" axis="0 -1 0"/>
                 <geom name="segment_5_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
                 <site name="segment_5_centre" class="instrument"/>
                 <site name="joint_4" class="instrument" pos="-4.7625 0 0"/>
                 <site name="buoyancy+hydrodynamic_viscous_5_aft_site" class="spring_site" pos="-2.74963 0 0"/>
                 <site name="buoyancy+hydrodynamic_viscous_5_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                <body name="segment_6" pos="9.525 0 0">
-                  <inertial pos="-7.10543e-15 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                  <joint name="bend_5" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                  <geom name="segment_6_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                  <site name="segment_6_centre" class="instrument"/>
-                  <site name="joint_5" class="instrument" pos="-4.7625 0 0"/>
-                  <site name="buoyancy+hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                  <site name="buoyancy+hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                  <body name="segment_7" pos="9.525 0 0">
-                    <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                    <joint name="bend_6" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                    <geom name="segment_7_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                    <site name="segment_7_centre" class="instrument"/>
-                    <site name="joint_6" class="instrument" pos="-4.7625 0 0"/>
-                    <site name="buoyancy+hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                    <site name="buoyancy+hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                    <body name="segment_8" pos="9.525 0 0">
-                      <inertial pos="-1.42109e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                      <joint name="bend_7" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                      <geom name="segment_8_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                      <site name="segment_8_centre" class="instrument"/>
-                      <site name="joint_7" class="instrument" pos="-4.7625 0 0"/>
-                      <site name="buoyancy+hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                      <site name="buoyancy+hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                      <body name="segment_9" pos="9.525 0 0">
-                        <inertial pos="-1.42109e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                        <joint name="bend_8" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                        <geom name="segment_9_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                        <site name="segment_9_centre" class="instrument"/>
-                        <site name="joint_8" class="instrument" pos="-4.7625 0 0"/>
-                        <site name="buoyancy+hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                        <site name="buoyancy+hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                        <body name="segment_10" pos="9.525 0 0">
-                          <inertial pos="-1.42109e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                          <joint name="bend_9" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                          <geom name="segment_10_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                          <site name="segment_10_centre" class="instrument"/>
-                          <site name="joint_9" class="instrument" pos="-4.7625 0 0"/>
-                          <site name="buoyancy+hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                          <site name="buoyancy+hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                          <body name="segment_11" pos="9.525 0 0">
-                            <inertial pos="-2.84217e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                            <joint name="bend_10" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                            <geom name="segment_11_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                            <site name="segment_11_centre" class="instrument"/>
-                            <site name="joint_10" class="instrument" pos="-4.7625 0 0"/>
-                            <site name="buoyancy+hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                            <site name="buoyancy+hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                            <body name="segment_12" pos="9.525 0 0">
-                              <inertial pos="-1.42109e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                              <joint name="bend_11" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                              <geom name="segment_12_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                              <site name="segment_12_centre" class="instrument"/>
-                              <site name="joint_11" class="instrument" pos="-4.7625 0 0"/>
-                              <site name="buoyancy+hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                              <site name="buoyancy+hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                              <body name="segment_13" pos="9.525 0 0">
-                                <inertial pos="-2.84217e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                                <joint name="bend_12" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                                <geom name="segment_13_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                <site name="segment_13_centre" class="instrument"/>
-                                <site name="joint_12" class="instrument" pos="-4.7625 0 0"/>
-                                <site name="buoyancy+hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                <site name="buoyancy+hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                <body name="segment_14" pos="9.525 0 0">
-                                  <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                                  <joint name="bend_13" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                                  <geom name="segment_14_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                  <site name="segment_14_centre" class="instrument"/>
-                                  <site name="joint_13" class="instrument" pos="-4.7625 0 0"/>
-                                  <site name="buoyancy+hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                  <site name="buoyancy+hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                  <body name="segment_15" pos="9.525 0 0">
-                                    <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                                    <joint name="bend_14" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                                    <geom name="segment_15_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                    <site name="segment_15_centre" class="instrument"/>
-                                    <site name="joint_14" class="instrument" pos="-4.7625 0 0"/>
-                                    <site name="buoyancy+hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                    <site name="buoyancy+hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                    <body name="segment_16" pos="9.525 0 0">
-                                      <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                                      <joint name="bend_15" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                                      <geom name="segment_16_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                      <site name="segment_16_centre" class="instrument"/>
-                                      <site name="joint_15" class="instrument" pos="-4.7625 0 0"/>
-                                      <site name="buoyancy+hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                      <site name="buoyancy+hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                      <body name="segment_17" pos="9.525 0 0">
-                                        <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                                        <joint name="bend_16" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                                        <geom name="segment_17_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                        <site name="segment_17_centre" class="instrument"/>
-                                        <site name="joint_16" class="instrument" pos="-4.7625 0 0"/>
-                                        <site name="buoyancy+hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                        <site name="buoyancy+hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                        <body name="segment_18" pos="9.525 0 0">
-                                          <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                                          <joint name="bend_17" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                                          <geom name="segment_18_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                          <site name="segment_18_centre" class="instrument"/>
-                                          <site name="joint_17" class="instrument" pos="-4.7625 0 0"/>
-                                          <site name="buoyancy+hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                          <site name="buoyancy+hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                          <body name="segment_19" pos="9.525 0 0">
-                                            <inertial pos="-2.84217e-14 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
-                                            <joint name="bend_18" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="-4.7625 0 0"/>
-                                            <geom name="segment_19_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
-                                            <site name="segment_19_centre" class="instrument"/>
-                                            <site name="joint_18" class="instrument" pos="-4.7625 0 0"/>
-                                            <site name="buoyancy+hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-2.74963 0 0"/>
-                                            <site name="buoyancy+hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="2.74963 0 0"/>
-                                          </body>
-                                        </body>
-                                      </body>
-                                    </body>
-                                  </body>
-                                </body>
-                              </body>
-                            </body>
-                          </body>
+                <body name="segment_4" pos="-9.525 0 0">
+                  <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+                  <joint name="bend_4" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+                  <geom name="segment_4_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                  <site name="segment_4_centre" class="instrument"/>
+                  <site name="joint_3" class="instrument" pos="-4.7625 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                  <body name="segment_3" pos="-9.525 0 0">
+                    <inertial pos="7.10543e-15 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+                    <joint name="bend_3" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+                    <geom name="segment_3_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                    <site name="segment_3_centre" class="instrument"/>
+                    <site name="joint_2" class="instrument" pos="-4.7625 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                    <body name="segment_2" pos="-9.525 0 0">
+                      <inertial pos="3.55271e-15 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+                      <joint name="bend_2" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+                      <geom name="segment_2_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                      <site name="segment_2_centre" class="instrument"/>
+                      <site name="joint_1" class="instrument" pos="-4.7625 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                      <body name="segment_1" pos="-9.525 0 0">
+                        <inertial pos="1.77636e-15 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+                        <joint name="bend_1" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+                        <geom name="segment_1_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                        <site name="segment_1_centre" class="instrument"/>
+                        <site name="joint_0" class="instrument" pos="-4.7625 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="2.74963 0 0"/>
+                        <body name="segment_0" pos="-9.525 0 0">
+                          <inertial pos="0 0 0" mass="5.10787e+06" diaginertia="7.33739e+07 3.86179e+07 3.86179e+07"/>
+                          <joint name="bend_0" class="bend" stiffness="2.57718e+12" damping="2.47409e+09" pos="4.7625 0 0" axis="0 -1 0"/>
+                          <geom name="segment_0_visual" class="visual" size="4.66725 13.716 8.0772" pos="0 0 -1.9812"/>
+                          <site name="segment_0_centre" class="instrument"/>
+                          <site name="buoyancy+hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-2.74963 0 0"/>
+                          <site name="buoyancy+hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="2.74963 0 0"/>
                         </body>
                       </body>
                     </body>
@@ -309,6 +309,6 @@
     <jointvel joint="bend_18" name="bend_18_rate"/>
   </sensor>
   <keyframe>
-    <key name="rest" qpos="-3.6545690193988574e-05 -1.891696322641475e-17 -2.429881592871829e-18 -4.791470502386616e-18 4.387725076844986e-18 -7.15991806818369e-18 -6.8743042383651155e-18 -2.8202449497070306e-18 -7.39168972541507e-18 -5.231598540576556e-18 -1.857678902211716e-18 -8.993396734955943e-19 -1.6767779172333133e-18 -1.0236350824735352e-18 -4.1448522439510523e-19 7.262251299208091e-19 -4.881112660064847e-19 -7.058292939364337e-19 3.897121201197983e-19 4.911322691738533e-20 4.782916382267827e-20"/>
+    <key name="rest" qpos="-3.654569198657992e-05 3.077420991238262e-15 -6.204933565079278e-16 -4.739560599891924e-16 -3.1899398295401475e-16 -2.9324416774651346e-16 -1.9252293826493925e-16 -1.5348595111467598e-16 -7.361021299982576e-17 -3.016934002579266e-17 -7.498235970614008e-18 -8.29781938409508e-16 -7.222897668707804e-16 -3.3430858624839433e-16 -2.0711194217799533e-16 -7.052338594309457e-17 5.341280789435903e-18 -1.1132313057079427e-16 -6.597545613694358e-17 -1.8358004830197674e-17 -4.334599960804875e-18"/>
   </keyframe>
 </mujoco>

@@ -43,191 +43,191 @@
 
   <worldbody>
     <site name="ground_reference" class="spring_site"/>
-    <body name="segment_0" pos="7.53237 0 0">
-      <inertial pos="0.46169 0 0" mass="2.35537e+06" diaginertia="8.36821e+07 4.40432e+07 4.40432e+07"/>
+    <body name="segment_10" pos="158.18 0 0">
+      <inertial pos="-2.84217e-14 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
       <joint name="root_heave" type="slide"/>
-      <joint name="root_pitch" pos="143.115 0 0" axis="0 1 0"/>
-      <geom name="segment_0_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-      <site name="segment_0_centre" class="instrument"/>
-      <site name="buoyancy_0_aft_site" class="spring_site" pos="-4.25535 0 0"/>
-      <site name="hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-      <site name="buoyancy_0_fwd_site" class="spring_site" pos="4.44031 0 0"/>
-      <site name="hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-      <body name="segment_1" pos="15.0647 0 0">
-        <inertial pos="0.337551 0 0" mass="3.22159e+06" diaginertia="1.15065e+08 6.05604e+07 6.05604e+07"/>
-        <joint name="bend_0" class="bend" stiffness="9.33489e+11" damping="2.33372e+09" pos="-7.53237 0 0"/>
-        <geom name="segment_1_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-        <site name="segment_1_centre" class="instrument"/>
-        <site name="joint_0" class="instrument" pos="-7.53237 0 0"/>
-        <site name="buoyancy_1_aft_site" class="spring_site" pos="-4.26183 0 0"/>
-        <site name="hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-        <site name="buoyancy_1_fwd_site" class="spring_site" pos="4.4341 0 0"/>
-        <site name="hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-        <body name="segment_2" pos="15.0647 0 0">
-          <inertial pos="0.0601054 0 0" mass="3.74434e+06" diaginertia="1.3452e+08 7.08002e+07 7.08002e+07"/>
-          <joint name="bend_1" class="bend" stiffness="1.18172e+12" damping="2.9543e+09" pos="-7.53237 0 0"/>
-          <geom name="segment_2_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-          <site name="segment_2_centre" class="instrument"/>
-          <site name="joint_1" class="instrument" pos="-7.53237 0 0"/>
-          <site name="buoyancy_2_aft_site" class="spring_site" pos="-4.33606 0 0"/>
-          <site name="hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-          <site name="buoyancy_2_fwd_site" class="spring_site" pos="4.36153 0 0"/>
-          <site name="hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-          <body name="segment_3" pos="15.0647 0 0">
-            <inertial pos="0.0573592 0 0" mass="3.92361e+06" diaginertia="1.40963e+08 7.41912e+07 7.41912e+07"/>
-            <joint name="bend_2" class="bend" stiffness="1.42955e+12" damping="3.57388e+09" pos="-7.53237 0 0"/>
-            <geom name="segment_3_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-            <site name="segment_3_centre" class="instrument"/>
-            <site name="joint_2" class="instrument" pos="-7.53237 0 0"/>
-            <site name="buoyancy_3_aft_site" class="spring_site" pos="-4.33619 0 0"/>
-            <site name="hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-            <site name="buoyancy_3_fwd_site" class="spring_site" pos="4.3614 0 0"/>
-            <site name="hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-            <body name="segment_4" pos="15.0647 0 0">
-              <inertial pos="0.00258917 0 0" mass="4.01739e+06" diaginertia="1.44358e+08 7.59776e+07 7.59776e+07"/>
-              <joint name="bend_3" class="bend" stiffness="1.66583e+12" damping="4.16459e+09" pos="-7.53237 0 0"/>
-              <geom name="segment_4_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-              <site name="segment_4_centre" class="instrument"/>
-              <site name="joint_3" class="instrument" pos="-7.53237 0 0"/>
-              <site name="buoyancy+hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-              <site name="buoyancy+hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-              <body name="segment_5" pos="15.0647 0 0">
+      <joint name="root_pitch" pos="-7.53237 0 0" axis="0 1 0"/>
+      <geom name="segment_10_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+      <site name="segment_10_centre" class="instrument"/>
+      <site name="joint_9" class="instrument" pos="-7.53237 0 0"/>
+      <site name="buoyancy+hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+      <site name="buoyancy+hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+      <body name="segment_11" pos="15.0647 0 0">
+        <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
+        <joint name="bend_10" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="-7.53237 0 0"/>
+        <geom name="segment_11_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+        <site name="segment_11_centre" class="instrument"/>
+        <site name="joint_10" class="instrument" pos="-7.53237 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+        <body name="segment_12" pos="15.0647 0 0">
+          <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
+          <joint name="bend_11" class="bend" stiffness="1.97049e+12" damping="4.92623e+09" pos="-7.53237 0 0"/>
+          <geom name="segment_12_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+          <site name="segment_12_centre" class="instrument"/>
+          <site name="joint_11" class="instrument" pos="-7.53237 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+          <body name="segment_13" pos="15.0647 0 0">
+            <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
+            <joint name="bend_12" class="bend" stiffness="1.92718e+12" damping="4.81794e+09" pos="-7.53237 0 0"/>
+            <geom name="segment_13_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+            <site name="segment_13_centre" class="instrument"/>
+            <site name="joint_12" class="instrument" pos="-7.53237 0 0"/>
+            <site name="buoyancy+hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+            <site name="buoyancy+hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+            <body name="segment_14" pos="15.0647 0 0">
+              <inertial pos="-0.00258384 0 0" mass="4.02568e+06" diaginertia="1.44655e+08 7.61343e+07 7.61343e+07"/>
+              <joint name="bend_13" class="bend" stiffness="1.86504e+12" damping="4.66261e+09" pos="-7.53237 0 0"/>
+              <geom name="segment_14_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+              <site name="segment_14_centre" class="instrument"/>
+              <site name="joint_13" class="instrument" pos="-7.53237 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+              <body name="segment_15" pos="15.0647 0 0">
+                <inertial pos="-0.00258917 0 0" mass="4.01739e+06" diaginertia="1.44358e+08 7.59776e+07 7.59776e+07"/>
+                <joint name="bend_14" class="bend" stiffness="1.72855e+12" damping="4.32138e+09" pos="-7.53237 0 0"/>
+                <geom name="segment_15_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                <site name="segment_15_centre" class="instrument"/>
+                <site name="joint_14" class="instrument" pos="-7.53237 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                <body name="segment_16" pos="15.0647 0 0">
+                  <inertial pos="-0.0465583 0 0" mass="3.94018e+06" diaginertia="1.41567e+08 7.4509e+07 7.4509e+07"/>
+                  <joint name="bend_15" class="bend" stiffness="1.56687e+12" damping="3.91718e+09" pos="-7.53237 0 0"/>
+                  <geom name="segment_16_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                  <site name="segment_16_centre" class="instrument"/>
+                  <site name="joint_15" class="instrument" pos="-7.53237 0 0"/>
+                  <site name="buoyancy_16_aft_site" class="spring_site" pos="-4.36776 0 0"/>
+                  <site name="hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                  <site name="buoyancy_16_fwd_site" class="spring_site" pos="4.32979 0 0"/>
+                  <site name="hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                  <body name="segment_17" pos="15.0647 0 0">
+                    <inertial pos="-0.0483515 0 0" mass="3.79405e+06" diaginertia="1.36316e+08 7.1745e+07 7.1745e+07"/>
+                    <joint name="bend_16" class="bend" stiffness="1.33045e+12" damping="3.32613e+09" pos="-7.53237 0 0"/>
+                    <geom name="segment_17_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                    <site name="segment_17_centre" class="instrument"/>
+                    <site name="joint_16" class="instrument" pos="-7.53237 0 0"/>
+                    <site name="buoyancy_17_aft_site" class="spring_site" pos="-4.36805 0 0"/>
+                    <site name="hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                    <site name="buoyancy_17_fwd_site" class="spring_site" pos="4.3295 0 0"/>
+                    <site name="hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                    <body name="segment_18" pos="15.0647 0 0">
+                      <inertial pos="-0.293167 0 0" mass="3.33194e+06" diaginertia="1.19183e+08 6.2728e+07 6.2728e+07"/>
+                      <joint name="bend_17" class="bend" stiffness="1.08249e+12" damping="2.70622e+09" pos="-7.53237 0 0"/>
+                      <geom name="segment_18_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                      <site name="segment_18_centre" class="instrument"/>
+                      <site name="joint_17" class="instrument" pos="-7.53237 0 0"/>
+                      <site name="buoyancy_18_aft_site" class="spring_site" pos="-4.59063 0 0"/>
+                      <site name="hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                      <site name="buoyancy_18_fwd_site" class="spring_site" pos="4.09273 0 0"/>
+                      <site name="hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                      <body name="segment_19" pos="15.0647 0 0">
+                        <inertial pos="-0.382487 0 0" mass="2.55385e+06" diaginertia="9.10581e+07 4.79253e+07 4.79253e+07"/>
+                        <joint name="bend_18" class="bend" stiffness="8.34006e+11" damping="2.08502e+09" pos="-7.53237 0 0"/>
+                        <geom name="segment_19_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                        <site name="segment_19_centre" class="instrument"/>
+                        <site name="joint_18" class="instrument" pos="-7.53237 0 0"/>
+                        <site name="buoyancy_19_aft_site" class="spring_site" pos="-4.64824 0 0"/>
+                        <site name="hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                        <site name="buoyancy_19_fwd_site" class="spring_site" pos="4.02718 0 0"/>
+                        <site name="hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="segment_9" pos="-15.0647 0 0">
+        <inertial pos="-2.84217e-14 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
+        <joint name="bend_9" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+        <geom name="segment_9_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+        <site name="segment_9_centre" class="instrument"/>
+        <site name="joint_8" class="instrument" pos="-7.53237 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+        <body name="segment_8" pos="-15.0647 0 0">
+          <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
+          <joint name="bend_8" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+          <geom name="segment_8_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+          <site name="segment_8_centre" class="instrument"/>
+          <site name="joint_7" class="instrument" pos="-7.53237 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+          <body name="segment_7" pos="-15.0647 0 0">
+            <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
+            <joint name="bend_7" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+            <geom name="segment_7_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+            <site name="segment_7_centre" class="instrument"/>
+            <site name="joint_6" class="instrument" pos="-7.53237 0 0"/>
+            <site name="buoyancy+hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+            <site name="buoyancy+hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+            <body name="segment_6" pos="-15.0647 0 0">
+              <inertial pos="1.42109e-14 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
+              <joint name="bend_6" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+              <geom name="segment_6_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+              <site name="segment_6_centre" class="instrument"/>
+              <site name="joint_5" class="instrument" pos="-7.53237 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+              <body name="segment_5" pos="-15.0647 0 0">
                 <inertial pos="0.00258384 0 0" mass="4.02568e+06" diaginertia="1.44655e+08 7.61343e+07 7.61343e+07"/>
-                <joint name="bend_4" class="bend" stiffness="1.82745e+12" damping="4.56862e+09" pos="-7.53237 0 0"/>
+                <joint name="bend_5" class="bend" stiffness="1.95787e+12" damping="4.89468e+09" pos="7.53237 0 0" axis="0 -1 0"/>
                 <geom name="segment_5_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                 <site name="segment_5_centre" class="instrument"/>
                 <site name="joint_4" class="instrument" pos="-7.53237 0 0"/>
                 <site name="buoyancy+hydrodynamic_viscous_5_aft_site" class="spring_site" pos="-4.34882 0 0"/>
                 <site name="buoyancy+hydrodynamic_viscous_5_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                <body name="segment_6" pos="15.0647 0 0">
-                  <inertial pos="1.42109e-14 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
-                  <joint name="bend_5" class="bend" stiffness="1.95787e+12" damping="4.89468e+09" pos="-7.53237 0 0"/>
-                  <geom name="segment_6_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                  <site name="segment_6_centre" class="instrument"/>
-                  <site name="joint_5" class="instrument" pos="-7.53237 0 0"/>
-                  <site name="buoyancy+hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                  <site name="buoyancy+hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                  <body name="segment_7" pos="15.0647 0 0">
-                    <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
-                    <joint name="bend_6" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="-7.53237 0 0"/>
-                    <geom name="segment_7_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                    <site name="segment_7_centre" class="instrument"/>
-                    <site name="joint_6" class="instrument" pos="-7.53237 0 0"/>
-                    <site name="buoyancy+hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                    <site name="buoyancy+hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                    <body name="segment_8" pos="15.0647 0 0">
-                      <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
-                      <joint name="bend_7" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="-7.53237 0 0"/>
-                      <geom name="segment_8_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                      <site name="segment_8_centre" class="instrument"/>
-                      <site name="joint_7" class="instrument" pos="-7.53237 0 0"/>
-                      <site name="buoyancy+hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                      <site name="buoyancy+hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                      <body name="segment_9" pos="15.0647 0 0">
-                        <inertial pos="-2.84217e-14 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
-                        <joint name="bend_8" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="-7.53237 0 0"/>
-                        <geom name="segment_9_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                        <site name="segment_9_centre" class="instrument"/>
-                        <site name="joint_8" class="instrument" pos="-7.53237 0 0"/>
-                        <site name="buoyancy+hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                        <site name="buoyancy+hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                        <body name="segment_10" pos="15.0647 0 0">
-                          <inertial pos="-2.84217e-14 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
-                          <joint name="bend_9" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="-7.53237 0 0"/>
-                          <geom name="segment_10_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                          <site name="segment_10_centre" class="instrument"/>
-                          <site name="joint_9" class="instrument" pos="-7.53237 0 0"/>
-                          <site name="buoyancy+hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                          <site name="buoyancy+hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                          <body name="segment_11" pos="15.0647 0 0">
-                            <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
-                            <joint name="bend_10" class="bend" stiffness="1.9767e+12" damping="4.94175e+09" pos="-7.53237 0 0"/>
-                            <geom name="segment_11_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                            <site name="segment_11_centre" class="instrument"/>
-                            <site name="joint_10" class="instrument" pos="-7.53237 0 0"/>
-                            <site name="buoyancy+hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                            <site name="buoyancy+hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                            <body name="segment_12" pos="15.0647 0 0">
-                              <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
-                              <joint name="bend_11" class="bend" stiffness="1.97049e+12" damping="4.92623e+09" pos="-7.53237 0 0"/>
-                              <geom name="segment_12_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                              <site name="segment_12_centre" class="instrument"/>
-                              <site name="joint_11" class="instrument" pos="-7.53237 0 0"/>
-                              <site name="buoyancy+hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                              <site name="buoyancy+hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                              <body name="segment_13" pos="15.0647 0 0">
-                                <inertial pos="0 0 0" mass="4.02982e+06" diaginertia="1.44804e+08 7.62127e+07 7.62127e+07"/>
-                                <joint name="bend_12" class="bend" stiffness="1.92718e+12" damping="4.81794e+09" pos="-7.53237 0 0"/>
-                                <geom name="segment_13_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                <site name="segment_13_centre" class="instrument"/>
-                                <site name="joint_12" class="instrument" pos="-7.53237 0 0"/>
-                                <site name="buoyancy+hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                <site name="buoyancy+hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                <body name="segment_14" pos="15.0647 0 0">
-                                  <inertial pos="-0.00258384 0 0" mass="4.02568e+06" diaginertia="1.44655e+08 7.61343e+07 7.61343e+07"/>
-                                  <joint name="bend_13" class="bend" stiffness="1.86504e+12" damping="4.66261e+09" pos="-7.53237 0 0"/>
-                                  <geom name="segment_14_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                  <site name="segment_14_centre" class="instrument"/>
-                                  <site name="joint_13" class="instrument" pos="-7.53237 0 0"/>
-                                  <site name="buoyancy+hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                  <site name="buoyancy+hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                  <body name="segment_15" pos="15.0647 0 0">
-                                    <inertial pos="-0.00258917 0 0" mass="4.01739e+06" diaginertia="1.44358e+08 7.59776e+07 7.59776e+07"/>
-                                    <joint name="bend_14" class="bend" stiffness="1.72855e+12" damping="4.32138e+09" pos="-7.53237 0 0"/>
-                                    <geom name="segment_15_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                    <site name="segment_15_centre" class="instrument"/>
-                                    <site name="joint_14" class="instrument" pos="-7.53237 0 0"/>
-                                    <site name="buoyancy+hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                    <site name="buoyancy+hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                    <body name="segment_16" pos="15.0647 0 0">
-                                      <inertial pos="-0.0465583 0 0" mass="3.94018e+06" diaginertia="1.41567e+08 7.4509e+07 7.4509e+07"/>
-                                      <joint name="bend_15" class="bend" stiffness="1.56687e+12" damping="3.91718e+09" pos="-7.53237 0 0"/>
-                                      <geom name="segment_16_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                      <site name="segment_16_centre" class="instrument"/>
-                                      <site name="joint_15" class="instrument" pos="-7.53237 0 0"/>
-                                      <site name="buoyancy_16_aft_site" class="spring_site" pos="-4.36776 0 0"/>
-                                      <site name="hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                      <site name="buoyancy_16_fwd_site" class="spring_site" pos="4.32979 0 0"/>
-                                      <site name="hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                      <body name="segment_17" pos="15.0647 0 0">
-                                        <inertial pos="-0.0483515 0 0" mass="3.79405e+06" diaginertia="1.36316e+08 7.1745e+07 7.1745e+07"/>
-                                        <joint name="bend_16" class="bend" stiffness="1.33045e+12" damping="3.32613e+09" pos="-7.53237 0 0"/>
-                                        <geom name="segment_17_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                        <site name="segment_17_centre" class="instrument"/>
-                                        <site name="joint_16" class="instrument" pos="-7.53237 0 0"/>
-                                        <site name="buoyancy_17_aft_site" class="spring_site" pos="-4.36805 0 0"/>
-                                        <site name="hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                        <site name="buoyancy_17_fwd_site" class="spring_site" pos="4.3295 0 0"/>
-                                        <site name="hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                        <body name="segment_18" pos="15.0647 0 0">
-                                          <inertial pos="-0.293167 0 0" mass="3.33194e+06" diaginertia="1.19183e+08 6.2728e+07 6.2728e+07"/>
-                                          <joint name="bend_17" class="bend" stiffness="1.08249e+12" damping="2.70622e+09" pos="-7.53237 0 0"/>
-                                          <geom name="segment_18_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                          <site name="segment_18_centre" class="instrument"/>
-                                          <site name="joint_17" class="instrument" pos="-7.53237 0 0"/>
-                                          <site name="buoyancy_18_aft_site" class="spring_site" pos="-4.59063 0 0"/>
-                                          <site name="hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                          <site name="buoyancy_18_fwd_site" class="spring_site" pos="4.09273 0 0"/>
-                                          <site name="hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                          <body name="segment_19" pos="15.0647 0 0">
-                                            <inertial pos="-0.382487 0 0" mass="2.55385e+06" diaginertia="9.10581e+07 4.79253e+07 4.79253e+07"/>
-                                            <joint name="bend_18" class="bend" stiffness="8.34006e+11" damping="2.08502e+09" pos="-7.53237 0 0"/>
-                                            <geom name="segment_19_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                            <site name="segment_19_centre" class="instrument"/>
-                                            <site name="joint_18" class="instrument" pos="-7.53237 0 0"/>
-                                            <site name="buoyancy_19_aft_site" class="spring_site" pos="-4.64824 0 0"/>
-                                            <site name="hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                            <site name="buoyancy_19_fwd_site" class="spring_site" pos="4.02718 0 0"/>
-                                            <site name="hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                          </body>
-                                        </body>
-                                      </body>
-                                    </body>
-                                  </body>
-                                </body>
-                              </body>
-                            </body>
-                          </body>
+                <body name="segment_4" pos="-15.0647 0 0">
+                  <inertial pos="0.00258917 0 0" mass="4.01739e+06" diaginertia="1.44358e+08 7.59776e+07 7.59776e+07"/>
+                  <joint name="bend_4" class="bend" stiffness="1.82745e+12" damping="4.56862e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+                  <geom name="segment_4_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                  <site name="segment_4_centre" class="instrument"/>
+                  <site name="joint_3" class="instrument" pos="-7.53237 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                  <body name="segment_3" pos="-15.0647 0 0">
+                    <inertial pos="0.0573592 0 0" mass="3.92361e+06" diaginertia="1.40963e+08 7.41912e+07 7.41912e+07"/>
+                    <joint name="bend_3" class="bend" stiffness="1.66583e+12" damping="4.16459e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+                    <geom name="segment_3_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                    <site name="segment_3_centre" class="instrument"/>
+                    <site name="joint_2" class="instrument" pos="-7.53237 0 0"/>
+                    <site name="buoyancy_3_aft_site" class="spring_site" pos="-4.33619 0 0"/>
+                    <site name="hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                    <site name="buoyancy_3_fwd_site" class="spring_site" pos="4.3614 0 0"/>
+                    <site name="hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                    <body name="segment_2" pos="-15.0647 0 0">
+                      <inertial pos="0.0601054 0 0" mass="3.74434e+06" diaginertia="1.3452e+08 7.08002e+07 7.08002e+07"/>
+                      <joint name="bend_2" class="bend" stiffness="1.42955e+12" damping="3.57388e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+                      <geom name="segment_2_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                      <site name="segment_2_centre" class="instrument"/>
+                      <site name="joint_1" class="instrument" pos="-7.53237 0 0"/>
+                      <site name="buoyancy_2_aft_site" class="spring_site" pos="-4.33606 0 0"/>
+                      <site name="hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                      <site name="buoyancy_2_fwd_site" class="spring_site" pos="4.36153 0 0"/>
+                      <site name="hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                      <body name="segment_1" pos="-15.0647 0 0">
+                        <inertial pos="0.337551 0 0" mass="3.22159e+06" diaginertia="1.15065e+08 6.05604e+07 6.05604e+07"/>
+                        <joint name="bend_1" class="bend" stiffness="1.18172e+12" damping="2.9543e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+                        <geom name="segment_1_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                        <site name="segment_1_centre" class="instrument"/>
+                        <site name="joint_0" class="instrument" pos="-7.53237 0 0"/>
+                        <site name="buoyancy_1_aft_site" class="spring_site" pos="-4.26183 0 0"/>
+                        <site name="hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                        <site name="buoyancy_1_fwd_site" class="spring_site" pos="4.4341 0 0"/>
+                        <site name="hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                        <body name="segment_0" pos="-15.0647 0 0">
+                          <inertial pos="0.46169 0 0" mass="2.35537e+06" diaginertia="8.36821e+07 4.40432e+07 4.40432e+07"/>
+                          <joint name="bend_0" class="bend" stiffness="9.33489e+11" damping="2.33372e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+                          <geom name="segment_0_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                          <site name="segment_0_centre" class="instrument"/>
+                          <site name="buoyancy_0_aft_site" class="spring_site" pos="-4.25535 0 0"/>
+                          <site name="hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                          <site name="buoyancy_0_fwd_site" class="spring_site" pos="4.44031 0 0"/>
+                          <site name="hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                         </body>
                       </body>
                     </body>
@@ -341,6 +341,6 @@
     <jointvel joint="bend_18" name="bend_18_rate"/>
   </sensor>
   <keyframe>
-    <key name="rest" qpos="-4.718697176841249e-06 -8.845435491807972e-10 -8.676538455323819e-11 -6.691047214867e-10 -9.248281651380816e-10 -1.5727125193749907e-09 -2.0058180596833057e-09 -2.519933782224101e-09 -2.9161538872963195e-09 -3.235331711283767e-09 -3.4471716751403824e-09 -3.543643156546354e-09 -3.5148618162893954e-09 -3.3595928141390313e-09 -3.1104157063176444e-09 -2.702395132605059e-09 -2.0110862803445318e-09 -1.2250607151068108e-09 -1.8048007375843398e-10 4.0339284720322565e-10 3.522210999761675e-10"/>
+    <key name="rest" qpos="-3.8024788116119583e-06 -2.180601153516274e-08 -3.5148613961941197e-09 -3.35959249659858e-09 -3.1104154491541477e-09 -2.7023949211442574e-09 -2.0110861070455877e-09 -1.2250606080796912e-09 -1.8047999477754462e-10 4.033928880666249e-10 3.5222111237673524e-10 -3.543642755568669e-09 -3.4471716974048498e-09 -3.2353320623100474e-09 -2.916154566961044e-09 -2.519934792474453e-09 -2.0058195068282108e-09 -1.5727145408085616e-09 -9.248291222477007e-10 -6.691062572842609e-10 -8.676672715456045e-11"/>
   </keyframe>
 </mujoco>

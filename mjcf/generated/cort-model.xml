@@ -43,175 +43,175 @@
 
   <worldbody>
     <site name="ground_reference" class="spring_site"/>
-    <body name="segment_0" pos="0.0753237 0 0">
-      <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+    <body name="segment_10" pos="1.5818 0 0">
+      <inertial pos="-2.22045e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
       <joint name="root_heave" type="slide"/>
-      <joint name="root_pitch" pos="1.43115 0 0" axis="0 1 0"/>
-      <geom name="segment_0_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-      <site name="segment_0_centre" class="instrument"/>
-      <site name="buoyancy+structural_viscous+hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-      <site name="buoyancy+structural_viscous+hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-      <body name="segment_1" pos="0.150647 0 0">
-        <inertial pos="-2.77556e-17 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-        <joint name="bend_0" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-        <geom name="segment_1_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-        <site name="segment_1_centre" class="instrument"/>
-        <site name="joint_0" class="instrument" pos="-0.0753237 0 0"/>
-        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-        <body name="segment_2" pos="0.150647 0 0">
-          <inertial pos="-5.55112e-17 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-          <joint name="bend_1" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-          <geom name="segment_2_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-          <site name="segment_2_centre" class="instrument"/>
-          <site name="joint_1" class="instrument" pos="-0.0753237 0 0"/>
-          <site name="buoyancy+structural_viscous+hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-          <site name="buoyancy+structural_viscous+hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-          <body name="segment_3" pos="0.150647 0 0">
-            <inertial pos="-1.11022e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-            <joint name="bend_2" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-            <geom name="segment_3_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-            <site name="segment_3_centre" class="instrument"/>
-            <site name="joint_2" class="instrument" pos="-0.0753237 0 0"/>
-            <site name="buoyancy+structural_viscous+hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-            <site name="buoyancy+structural_viscous+hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-            <body name="segment_4" pos="0.150647 0 0">
+      <joint name="root_pitch" pos="-0.0753237 0 0" axis="0 1 0"/>
+      <geom name="segment_10_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+      <site name="segment_10_centre" class="instrument"/>
+      <site name="joint_9" class="instrument" pos="-0.0753237 0 0"/>
+      <site name="buoyancy+structural_viscous+hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+      <site name="buoyancy+structural_viscous+hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+      <body name="segment_11" pos="0.150647 0 0">
+        <inertial pos="-2.22045e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+        <joint name="bend_10" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
+        <geom name="segment_11_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+        <site name="segment_11_centre" class="instrument"/>
+        <site name="joint_10" class="instrument" pos="-0.0753237 0 0"/>
+        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+        <body name="segment_12" pos="0.150647 0 0">
+          <inertial pos="-4.44089e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+          <joint name="bend_11" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
+          <geom name="segment_12_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+          <site name="segment_12_centre" class="instrument"/>
+          <site name="joint_11" class="instrument" pos="-0.0753237 0 0"/>
+          <site name="buoyancy+structural_viscous+hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+          <site name="buoyancy+structural_viscous+hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+          <body name="segment_13" pos="0.150647 0 0">
+            <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+            <joint name="bend_12" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
+            <geom name="segment_13_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+            <site name="segment_13_centre" class="instrument"/>
+            <site name="joint_12" class="instrument" pos="-0.0753237 0 0"/>
+            <site name="buoyancy+structural_viscous+hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+            <site name="buoyancy+structural_viscous+hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+            <body name="segment_14" pos="0.150647 0 0">
               <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-              <joint name="bend_3" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-              <geom name="segment_4_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-              <site name="segment_4_centre" class="instrument"/>
-              <site name="joint_3" class="instrument" pos="-0.0753237 0 0"/>
-              <site name="buoyancy+structural_viscous+hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-              <site name="buoyancy+structural_viscous+hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-              <body name="segment_5" pos="0.150647 0 0">
+              <joint name="bend_13" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
+              <geom name="segment_14_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+              <site name="segment_14_centre" class="instrument"/>
+              <site name="joint_13" class="instrument" pos="-0.0753237 0 0"/>
+              <site name="buoyancy+structural_viscous+hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+              <site name="buoyancy+structural_viscous+hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+              <body name="segment_15" pos="0.150647 0 0">
+                <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+                <joint name="bend_14" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
+                <geom name="segment_15_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+                <site name="segment_15_centre" class="instrument"/>
+                <site name="joint_14" class="instrument" pos="-0.0753237 0 0"/>
+                <site name="buoyancy+structural_viscous+hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                <site name="buoyancy+structural_viscous+hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                <body name="segment_16" pos="0.150647 0 0">
+                  <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+                  <joint name="bend_15" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
+                  <geom name="segment_16_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+                  <site name="segment_16_centre" class="instrument"/>
+                  <site name="joint_15" class="instrument" pos="-0.0753237 0 0"/>
+                  <site name="buoyancy+structural_viscous+hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                  <site name="buoyancy+structural_viscous+hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                  <body name="segment_17" pos="0.150647 0 0">
+                    <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+                    <joint name="bend_16" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
+                    <geom name="segment_17_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+                    <site name="segment_17_centre" class="instrument"/>
+                    <site name="joint_16" class="instrument" pos="-0.0753237 0 0"/>
+                    <site name="buoyancy+structural_viscous+hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                    <site name="buoyancy+structural_viscous+hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                    <body name="segment_18" pos="0.150647 0 0">
+                      <inertial pos="-4.44089e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+                      <joint name="bend_17" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
+                      <geom name="segment_18_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+                      <site name="segment_18_centre" class="instrument"/>
+                      <site name="joint_17" class="instrument" pos="-0.0753237 0 0"/>
+                      <site name="buoyancy+structural_viscous+hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                      <site name="buoyancy+structural_viscous+hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                      <body name="segment_19" pos="0.150647 0 0">
+                        <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+                        <joint name="bend_18" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
+                        <geom name="segment_19_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+                        <site name="segment_19_centre" class="instrument"/>
+                        <site name="joint_18" class="instrument" pos="-0.0753237 0 0"/>
+                        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="segment_9" pos="-0.150647 0 0">
+        <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+        <joint name="bend_9" class="bend" stiffness="32944.5" damping="4.48046" pos="0.0753237 0 0" axis="0 -1 0"/>
+        <geom name="segment_9_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+        <site name="segment_9_centre" class="instrument"/>
+        <site name="joint_8" class="instrument" pos="-0.0753237 0 0"/>
+        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+        <body name="segment_8" pos="-0.150647 0 0">
+          <inertial pos="-2.22045e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+          <joint name="bend_8" class="bend" stiffness="32944.5" damping="4.48046" pos="0.0753237 0 0" axis="0 -1 0"/>
+          <geom name="segment_8_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+          <site name="segment_8_centre" class="instrument"/>
+          <site name="joint_7" class="instrument" pos="-0.0753237 0 0"/>
+          <site name="buoyancy+structural_viscous+hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+          <site name="buoyancy+structural_viscous+hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+          <body name="segment_7" pos="-0.150647 0 0">
+            <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+            <joint name="bend_7" class="bend" stiffness="32944.5" damping="4.48046" pos="0.0753237 0 0" axis="0 -1 0"/>
+            <geom name="segment_7_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+            <site name="segment_7_centre" class="instrument"/>
+            <site name="joint_6" class="instrument" pos="-0.0753237 0 0"/>
+            <site name="buoyancy+structural_viscous+hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+            <site name="buoyancy+structural_viscous+hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+            <body name="segment_6" pos="-0.150647 0 0">
+              <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+              <joint name="bend_6" class="bend" stiffness="32944.5" damping="4.48046" pos="0.0753237 0 0" axis="0 -1 0"/>
+              <geom name="segment_6_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+              <site name="segment_6_centre" class="instrument"/>
+              <site name="joint_5" class="instrument" pos="-0.0753237 0 0"/>
+              <site name="buoyancy+structural_viscous+hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+              <site name="buoyancy+structural_viscous+hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+              <body name="segment_5" pos="-0.150647 0 0">
                 <inertial pos="-1.11022e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                <joint name="bend_4" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
+                <joint name="bend_5" class="bend" stiffness="32944.5" damping="4.48046" pos="0.0753237 0 0" axis="0 -1 0"/>
                 <geom name="segment_5_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
                 <site name="segment_5_centre" class="instrument"/>
                 <site name="joint_4" class="instrument" pos="-0.0753237 0 0"/>
                 <site name="buoyancy+structural_viscous+hydrodynamic_viscous_5_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
                 <site name="buoyancy+structural_viscous+hydrodynamic_viscous_5_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                <body name="segment_6" pos="0.150647 0 0">
+                <body name="segment_4" pos="-0.150647 0 0">
                   <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                  <joint name="bend_5" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                  <geom name="segment_6_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                  <site name="segment_6_centre" class="instrument"/>
-                  <site name="joint_5" class="instrument" pos="-0.0753237 0 0"/>
-                  <site name="buoyancy+structural_viscous+hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                  <site name="buoyancy+structural_viscous+hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                  <body name="segment_7" pos="0.150647 0 0">
-                    <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                    <joint name="bend_6" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                    <geom name="segment_7_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                    <site name="segment_7_centre" class="instrument"/>
-                    <site name="joint_6" class="instrument" pos="-0.0753237 0 0"/>
-                    <site name="buoyancy+structural_viscous+hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                    <site name="buoyancy+structural_viscous+hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                    <body name="segment_8" pos="0.150647 0 0">
-                      <inertial pos="-2.22045e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                      <joint name="bend_7" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                      <geom name="segment_8_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                      <site name="segment_8_centre" class="instrument"/>
-                      <site name="joint_7" class="instrument" pos="-0.0753237 0 0"/>
-                      <site name="buoyancy+structural_viscous+hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                      <site name="buoyancy+structural_viscous+hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                      <body name="segment_9" pos="0.150647 0 0">
-                        <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                        <joint name="bend_8" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                        <geom name="segment_9_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                        <site name="segment_9_centre" class="instrument"/>
-                        <site name="joint_8" class="instrument" pos="-0.0753237 0 0"/>
-                        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                        <body name="segment_10" pos="0.150647 0 0">
-                          <inertial pos="-2.22045e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                          <joint name="bend_9" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                          <geom name="segment_10_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                          <site name="segment_10_centre" class="instrument"/>
-                          <site name="joint_9" class="instrument" pos="-0.0753237 0 0"/>
-                          <site name="buoyancy+structural_viscous+hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                          <site name="buoyancy+structural_viscous+hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                          <body name="segment_11" pos="0.150647 0 0">
-                            <inertial pos="-2.22045e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                            <joint name="bend_10" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                            <geom name="segment_11_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                            <site name="segment_11_centre" class="instrument"/>
-                            <site name="joint_10" class="instrument" pos="-0.0753237 0 0"/>
-                            <site name="buoyancy+structural_viscous+hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                            <site name="buoyancy+structural_viscous+hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                            <body name="segment_12" pos="0.150647 0 0">
-                              <inertial pos="-4.44089e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                              <joint name="bend_11" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                              <geom name="segment_12_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                              <site name="segment_12_centre" class="instrument"/>
-                              <site name="joint_11" class="instrument" pos="-0.0753237 0 0"/>
-                              <site name="buoyancy+structural_viscous+hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                              <site name="buoyancy+structural_viscous+hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                              <body name="segment_13" pos="0.150647 0 0">
-                                <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                <joint name="bend_12" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                                <geom name="segment_13_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                                <site name="segment_13_centre" class="instrument"/>
-                                <site name="joint_12" class="instrument" pos="-0.0753237 0 0"/>
-                                <site name="buoyancy+structural_viscous+hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                                <site name="buoyancy+structural_viscous+hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                                <body name="segment_14" pos="0.150647 0 0">
-                                  <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                  <joint name="bend_13" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                                  <geom name="segment_14_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                                  <site name="segment_14_centre" class="instrument"/>
-                                  <site name="joint_13" class="instrument" pos="-0.0753237 0 0"/>
-                                  <site name="buoyancy+structural_viscous+hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                                  <site name="buoyancy+structural_viscous+hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                                  <body name="segment_15" pos="0.150647 0 0">
-                                    <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                    <joint name="bend_14" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                                    <geom name="segment_15_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                                    <site name="segment_15_centre" class="instrument"/>
-                                    <site name="joint_14" class="instrument" pos="-0.0753237 0 0"/>
-                                    <site name="buoyancy+structural_viscous+hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                                    <site name="buoyancy+structural_viscous+hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                                    <body name="segment_16" pos="0.150647 0 0">
-                                      <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                      <joint name="bend_15" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                                      <geom name="segment_16_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                                      <site name="segment_16_centre" class="instrument"/>
-                                      <site name="joint_15" class="instrument" pos="-0.0753237 0 0"/>
-                                      <site name="buoyancy+structural_viscous+hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                                      <site name="buoyancy+structural_viscous+hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                                      <body name="segment_17" pos="0.150647 0 0">
-                                        <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                        <joint name="bend_16" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                                        <geom name="segment_17_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                                        <site name="segment_17_centre" class="instrument"/>
-                                        <site name="joint_16" class="instrument" pos="-0.0753237 0 0"/>
-                                        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                                        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                                        <body name="segment_18" pos="0.150647 0 0">
-                                          <inertial pos="-4.44089e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                          <joint name="bend_17" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                                          <geom name="segment_18_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                                          <site name="segment_18_centre" class="instrument"/>
-                                          <site name="joint_17" class="instrument" pos="-0.0753237 0 0"/>
-                                          <site name="buoyancy+structural_viscous+hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                                          <site name="buoyancy+structural_viscous+hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                                          <body name="segment_19" pos="0.150647 0 0">
-                                            <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
-                                            <joint name="bend_18" class="bend" stiffness="32944.5" damping="4.48046" pos="-0.0753237 0 0"/>
-                                            <geom name="segment_19_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
-                                            <site name="segment_19_centre" class="instrument"/>
-                                            <site name="joint_18" class="instrument" pos="-0.0753237 0 0"/>
-                                            <site name="buoyancy+structural_viscous+hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
-                                            <site name="buoyancy+structural_viscous+hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
-                                          </body>
-                                        </body>
-                                      </body>
-                                    </body>
-                                  </body>
-                                </body>
-                              </body>
-                            </body>
-                          </body>
+                  <joint name="bend_4" class="bend" stiffness="32944.5" damping="4.48046" pos="0.0753237 0 0" axis="0 -1 0"/>
+                  <geom name="segment_4_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+                  <site name="segment_4_centre" class="instrument"/>
+                  <site name="joint_3" class="instrument" pos="-0.0753237 0 0"/>
+                  <site name="buoyancy+structural_viscous+hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                  <site name="buoyancy+structural_viscous+hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                  <body name="segment_3" pos="-0.150647 0 0">
+                    <inertial pos="-1.11022e-16 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+                    <joint name="bend_3" class="bend" stiffness="32944.5" damping="4.48046" pos="0.0753237 0 0" axis="0 -1 0"/>
+                    <geom name="segment_3_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+                    <site name="segment_3_centre" class="instrument"/>
+                    <site name="joint_2" class="instrument" pos="-0.0753237 0 0"/>
+                    <site name="buoyancy+structural_viscous+hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                    <site name="buoyancy+structural_viscous+hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                    <body name="segment_2" pos="-0.150647 0 0">
+                      <inertial pos="-5.55112e-17 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+                      <joint name="bend_2" class="bend" stiffness="32944.5" damping="4.48046" pos="0.0753237 0 0" axis="0 -1 0"/>
+                      <geom name="segment_2_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+                      <site name="segment_2_centre" class="instrument"/>
+                      <site name="joint_1" class="instrument" pos="-0.0753237 0 0"/>
+                      <site name="buoyancy+structural_viscous+hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                      <site name="buoyancy+structural_viscous+hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                      <body name="segment_1" pos="-0.150647 0 0">
+                        <inertial pos="-2.77556e-17 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+                        <joint name="bend_1" class="bend" stiffness="32944.5" damping="4.48046" pos="0.0753237 0 0" axis="0 -1 0"/>
+                        <geom name="segment_1_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+                        <site name="segment_1_centre" class="instrument"/>
+                        <site name="joint_0" class="instrument" pos="-0.0753237 0 0"/>
+                        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                        <site name="buoyancy+structural_viscous+hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
+                        <body name="segment_0" pos="-0.150647 0 0">
+                          <inertial pos="0 0 0" mass="10.0498" diaginertia="0.0361121 0.0190063 0.0190063"/>
+                          <joint name="bend_0" class="bend" stiffness="32944.5" damping="4.48046" pos="0.0753237 0 0" axis="0 -1 0"/>
+                          <geom name="segment_0_visual" class="visual" size="0.0738172 0.15941 0.074676" pos="0 0 -0.0101498"/>
+                          <site name="segment_0_centre" class="instrument"/>
+                          <site name="buoyancy+structural_viscous+hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-0.0434882 0 0"/>
+                          <site name="buoyancy+structural_viscous+hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="0.0434882 0 0"/>
                         </body>
                       </body>
                     </body>
@@ -309,6 +309,6 @@
     <jointvel joint="bend_18" name="bend_18_rate"/>
   </sensor>
   <keyframe>
-    <key name="rest" qpos="-5.888855096551056e-07 -6.729656409724468e-16 1.0918887499991844e-16 1.0636150325427934e-16 8.93634273672532e-17 9.821654390258452e-17 1.1348314707288364e-16 8.003371907999764e-17 7.345526847223242e-17 2.5522192680883084e-17 3.4586939265698374e-17 5.743629582503502e-18 3.406561044386269e-17 3.115142746322734e-17 2.419376971897939e-17 7.97606832270145e-18 5.456473133545707e-18 3.8352946285670985e-18 4.051574283966142e-20 7.944066354386369e-19 -1.2620778065325425e-19"/>
+    <key name="rest" qpos="-5.888855102294742e-07 -2.565806959403905e-16 4.333209746738855e-17 5.706617145883487e-17 4.33189181357226e-17 2.418765549621778e-17 1.926398759750977e-17 1.2376489881436217e-17 5.704337355270089e-18 3.4537278148985816e-18 3.344715654804629e-19 -4.704454358190703e-18 1.1342433212948969e-17 2.843845626959023e-17 1.9467691979896263e-17 8.110539019259643e-18 6.0592786541803505e-18 3.483302363978736e-18 -9.905441853621761e-19 4.1790767173302005e-19 4.9772236261378005e-19"/>
   </keyframe>
 </mujoco>

@@ -43,175 +43,175 @@
 
   <worldbody>
     <site name="ground_reference" class="spring_site"/>
-    <body name="segment_0" pos="7.53237 0 0">
-      <inertial pos="-8.88178e-16 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+    <body name="segment_10" pos="158.18 0 0">
+      <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
       <joint name="root_heave" type="slide"/>
-      <joint name="root_pitch" pos="143.115 0 0" axis="0 1 0"/>
-      <geom name="segment_0_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-      <site name="segment_0_centre" class="instrument"/>
-      <site name="buoyancy+hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-      <site name="buoyancy+hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-      <body name="segment_1" pos="15.0647 0 0">
-        <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-        <joint name="bend_0" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-        <geom name="segment_1_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-        <site name="segment_1_centre" class="instrument"/>
-        <site name="joint_0" class="instrument" pos="-7.53237 0 0"/>
-        <site name="buoyancy+hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-        <site name="buoyancy+hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-        <body name="segment_2" pos="15.0647 0 0">
-          <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-          <joint name="bend_1" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-          <geom name="segment_2_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-          <site name="segment_2_centre" class="instrument"/>
-          <site name="joint_1" class="instrument" pos="-7.53237 0 0"/>
-          <site name="buoyancy+hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-          <site name="buoyancy+hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-          <body name="segment_3" pos="15.0647 0 0">
-            <inertial pos="-7.10543e-15 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-            <joint name="bend_2" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-            <geom name="segment_3_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-            <site name="segment_3_centre" class="instrument"/>
-            <site name="joint_2" class="instrument" pos="-7.53237 0 0"/>
-            <site name="buoyancy+hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-            <site name="buoyancy+hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-            <body name="segment_4" pos="15.0647 0 0">
-              <inertial pos="1.42109e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-              <joint name="bend_3" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-              <geom name="segment_4_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-              <site name="segment_4_centre" class="instrument"/>
-              <site name="joint_3" class="instrument" pos="-7.53237 0 0"/>
-              <site name="buoyancy+hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-              <site name="buoyancy+hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-              <body name="segment_5" pos="15.0647 0 0">
+      <joint name="root_pitch" pos="-7.53237 0 0" axis="0 1 0"/>
+      <geom name="segment_10_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+      <site name="segment_10_centre" class="instrument"/>
+      <site name="joint_9" class="instrument" pos="-7.53237 0 0"/>
+      <site name="buoyancy+hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+      <site name="buoyancy+hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+      <body name="segment_11" pos="15.0647 0 0">
+        <inertial pos="-2.84217e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+        <joint name="bend_10" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
+        <geom name="segment_11_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+        <site name="segment_11_centre" class="instrument"/>
+        <site name="joint_10" class="instrument" pos="-7.53237 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+        <body name="segment_12" pos="15.0647 0 0">
+          <inertial pos="-2.84217e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+          <joint name="bend_11" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
+          <geom name="segment_12_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+          <site name="segment_12_centre" class="instrument"/>
+          <site name="joint_11" class="instrument" pos="-7.53237 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+          <body name="segment_13" pos="15.0647 0 0">
+            <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+            <joint name="bend_12" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
+            <geom name="segment_13_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+            <site name="segment_13_centre" class="instrument"/>
+            <site name="joint_12" class="instrument" pos="-7.53237 0 0"/>
+            <site name="buoyancy+hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+            <site name="buoyancy+hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+            <body name="segment_14" pos="15.0647 0 0">
+              <inertial pos="2.84217e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+              <joint name="bend_13" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
+              <geom name="segment_14_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+              <site name="segment_14_centre" class="instrument"/>
+              <site name="joint_13" class="instrument" pos="-7.53237 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+              <body name="segment_15" pos="15.0647 0 0">
                 <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                <joint name="bend_4" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
+                <joint name="bend_14" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
+                <geom name="segment_15_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                <site name="segment_15_centre" class="instrument"/>
+                <site name="joint_14" class="instrument" pos="-7.53237 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                <body name="segment_16" pos="15.0647 0 0">
+                  <inertial pos="-2.84217e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+                  <joint name="bend_15" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
+                  <geom name="segment_16_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                  <site name="segment_16_centre" class="instrument"/>
+                  <site name="joint_15" class="instrument" pos="-7.53237 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                  <body name="segment_17" pos="15.0647 0 0">
+                    <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+                    <joint name="bend_16" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
+                    <geom name="segment_17_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                    <site name="segment_17_centre" class="instrument"/>
+                    <site name="joint_16" class="instrument" pos="-7.53237 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                    <body name="segment_18" pos="15.0647 0 0">
+                      <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+                      <joint name="bend_17" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
+                      <geom name="segment_18_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                      <site name="segment_18_centre" class="instrument"/>
+                      <site name="joint_17" class="instrument" pos="-7.53237 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                      <body name="segment_19" pos="15.0647 0 0">
+                        <inertial pos="5.68434e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+                        <joint name="bend_18" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
+                        <geom name="segment_19_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                        <site name="segment_19_centre" class="instrument"/>
+                        <site name="joint_18" class="instrument" pos="-7.53237 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="segment_9" pos="-15.0647 0 0">
+        <inertial pos="-2.84217e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+        <joint name="bend_9" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+        <geom name="segment_9_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+        <site name="segment_9_centre" class="instrument"/>
+        <site name="joint_8" class="instrument" pos="-7.53237 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+        <site name="buoyancy+hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+        <body name="segment_8" pos="-15.0647 0 0">
+          <inertial pos="2.84217e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+          <joint name="bend_8" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+          <geom name="segment_8_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+          <site name="segment_8_centre" class="instrument"/>
+          <site name="joint_7" class="instrument" pos="-7.53237 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+          <site name="buoyancy+hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+          <body name="segment_7" pos="-15.0647 0 0">
+            <inertial pos="-1.42109e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+            <joint name="bend_7" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+            <geom name="segment_7_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+            <site name="segment_7_centre" class="instrument"/>
+            <site name="joint_6" class="instrument" pos="-7.53237 0 0"/>
+            <site name="buoyancy+hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+            <site name="buoyancy+hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+            <body name="segment_6" pos="-15.0647 0 0">
+              <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+              <joint name="bend_6" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+              <geom name="segment_6_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+              <site name="segment_6_centre" class="instrument"/>
+              <site name="joint_5" class="instrument" pos="-7.53237 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+              <body name="segment_5" pos="-15.0647 0 0">
+                <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+                <joint name="bend_5" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="7.53237 0 0" axis="0 -1 0"/>
                 <geom name="segment_5_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                 <site name="segment_5_centre" class="instrument"/>
                 <site name="joint_4" class="instrument" pos="-7.53237 0 0"/>
                 <site name="buoyancy+hydrodynamic_viscous_5_aft_site" class="spring_site" pos="-4.34882 0 0"/>
                 <site name="buoyancy+hydrodynamic_viscous_5_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                <body name="segment_6" pos="15.0647 0 0">
-                  <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                  <joint name="bend_5" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                  <geom name="segment_6_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                  <site name="segment_6_centre" class="instrument"/>
-                  <site name="joint_5" class="instrument" pos="-7.53237 0 0"/>
-                  <site name="buoyancy+hydrodynamic_viscous_6_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                  <site name="buoyancy+hydrodynamic_viscous_6_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                  <body name="segment_7" pos="15.0647 0 0">
-                    <inertial pos="-1.42109e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                    <joint name="bend_6" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                    <geom name="segment_7_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                    <site name="segment_7_centre" class="instrument"/>
-                    <site name="joint_6" class="instrument" pos="-7.53237 0 0"/>
-                    <site name="buoyancy+hydrodynamic_viscous_7_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                    <site name="buoyancy+hydrodynamic_viscous_7_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                    <body name="segment_8" pos="15.0647 0 0">
-                      <inertial pos="2.84217e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                      <joint name="bend_7" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                      <geom name="segment_8_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                      <site name="segment_8_centre" class="instrument"/>
-                      <site name="joint_7" class="instrument" pos="-7.53237 0 0"/>
-                      <site name="buoyancy+hydrodynamic_viscous_8_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                      <site name="buoyancy+hydrodynamic_viscous_8_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                      <body name="segment_9" pos="15.0647 0 0">
-                        <inertial pos="-2.84217e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                        <joint name="bend_8" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                        <geom name="segment_9_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                        <site name="segment_9_centre" class="instrument"/>
-                        <site name="joint_8" class="instrument" pos="-7.53237 0 0"/>
-                        <site name="buoyancy+hydrodynamic_viscous_9_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                        <site name="buoyancy+hydrodynamic_viscous_9_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                        <body name="segment_10" pos="15.0647 0 0">
-                          <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                          <joint name="bend_9" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                          <geom name="segment_10_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                          <site name="segment_10_centre" class="instrument"/>
-                          <site name="joint_9" class="instrument" pos="-7.53237 0 0"/>
-                          <site name="buoyancy+hydrodynamic_viscous_10_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                          <site name="buoyancy+hydrodynamic_viscous_10_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                          <body name="segment_11" pos="15.0647 0 0">
-                            <inertial pos="-2.84217e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                            <joint name="bend_10" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                            <geom name="segment_11_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                            <site name="segment_11_centre" class="instrument"/>
-                            <site name="joint_10" class="instrument" pos="-7.53237 0 0"/>
-                            <site name="buoyancy+hydrodynamic_viscous_11_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                            <site name="buoyancy+hydrodynamic_viscous_11_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                            <body name="segment_12" pos="15.0647 0 0">
-                              <inertial pos="-2.84217e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                              <joint name="bend_11" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                              <geom name="segment_12_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                              <site name="segment_12_centre" class="instrument"/>
-                              <site name="joint_11" class="instrument" pos="-7.53237 0 0"/>
-                              <site name="buoyancy+hydrodynamic_viscous_12_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                              <site name="buoyancy+hydrodynamic_viscous_12_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                              <body name="segment_13" pos="15.0647 0 0">
-                                <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                                <joint name="bend_12" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                                <geom name="segment_13_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                <site name="segment_13_centre" class="instrument"/>
-                                <site name="joint_12" class="instrument" pos="-7.53237 0 0"/>
-                                <site name="buoyancy+hydrodynamic_viscous_13_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                <site name="buoyancy+hydrodynamic_viscous_13_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                <body name="segment_14" pos="15.0647 0 0">
-                                  <inertial pos="2.84217e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                                  <joint name="bend_13" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                                  <geom name="segment_14_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                  <site name="segment_14_centre" class="instrument"/>
-                                  <site name="joint_13" class="instrument" pos="-7.53237 0 0"/>
-                                  <site name="buoyancy+hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                  <site name="buoyancy+hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                  <body name="segment_15" pos="15.0647 0 0">
-                                    <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                                    <joint name="bend_14" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                                    <geom name="segment_15_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                    <site name="segment_15_centre" class="instrument"/>
-                                    <site name="joint_14" class="instrument" pos="-7.53237 0 0"/>
-                                    <site name="buoyancy+hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                    <site name="buoyancy+hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                    <body name="segment_16" pos="15.0647 0 0">
-                                      <inertial pos="-2.84217e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                                      <joint name="bend_15" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                                      <geom name="segment_16_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                      <site name="segment_16_centre" class="instrument"/>
-                                      <site name="joint_15" class="instrument" pos="-7.53237 0 0"/>
-                                      <site name="buoyancy+hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                      <site name="buoyancy+hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                      <body name="segment_17" pos="15.0647 0 0">
-                                        <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                                        <joint name="bend_16" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                                        <geom name="segment_17_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                        <site name="segment_17_centre" class="instrument"/>
-                                        <site name="joint_16" class="instrument" pos="-7.53237 0 0"/>
-                                        <site name="buoyancy+hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                        <site name="buoyancy+hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                        <body name="segment_18" pos="15.0647 0 0">
-                                          <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                                          <joint name="bend_17" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                                          <geom name="segment_18_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                          <site name="segment_18_centre" class="instrument"/>
-                                          <site name="joint_17" class="instrument" pos="-7.53237 0 0"/>
-                                          <site name="buoyancy+hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                          <site name="buoyancy+hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                          <body name="segment_19" pos="15.0647 0 0">
-                                            <inertial pos="5.68434e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
-                                            <joint name="bend_18" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="-7.53237 0 0"/>
-                                            <geom name="segment_19_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
-                                            <site name="segment_19_centre" class="instrument"/>
-                                            <site name="joint_18" class="instrument" pos="-7.53237 0 0"/>
-                                            <site name="buoyancy+hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                                            <site name="buoyancy+hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="4.34882 0 0"/>
-                                          </body>
-                                        </body>
-                                      </body>
-                                    </body>
-                                  </body>
-                                </body>
-                              </body>
-                            </body>
-                          </body>
+                <body name="segment_4" pos="-15.0647 0 0">
+                  <inertial pos="1.42109e-14 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+                  <joint name="bend_4" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+                  <geom name="segment_4_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                  <site name="segment_4_centre" class="instrument"/>
+                  <site name="joint_3" class="instrument" pos="-7.53237 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                  <body name="segment_3" pos="-15.0647 0 0">
+                    <inertial pos="-7.10543e-15 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+                    <joint name="bend_3" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+                    <geom name="segment_3_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                    <site name="segment_3_centre" class="instrument"/>
+                    <site name="joint_2" class="instrument" pos="-7.53237 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                    <body name="segment_2" pos="-15.0647 0 0">
+                      <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+                      <joint name="bend_2" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+                      <geom name="segment_2_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                      <site name="segment_2_centre" class="instrument"/>
+                      <site name="joint_1" class="instrument" pos="-7.53237 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                      <body name="segment_1" pos="-15.0647 0 0">
+                        <inertial pos="0 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+                        <joint name="bend_1" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+                        <geom name="segment_1_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                        <site name="segment_1_centre" class="instrument"/>
+                        <site name="joint_0" class="instrument" pos="-7.53237 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                        <body name="segment_0" pos="-15.0647 0 0">
+                          <inertial pos="-8.88178e-16 0 0" mass="1.00498e+07" diaginertia="3.61121e+08 1.90063e+08 1.90063e+08"/>
+                          <joint name="bend_0" class="bend" stiffness="1.9767e+12" damping="4.60571e+09" pos="7.53237 0 0" axis="0 -1 0"/>
+                          <geom name="segment_0_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
+                          <site name="segment_0_centre" class="instrument"/>
+                          <site name="buoyancy+hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                          <site name="buoyancy+hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                         </body>
                       </body>
                     </body>
@@ -309,6 +309,6 @@
     <jointvel joint="bend_18" name="bend_18_rate"/>
   </sensor>
   <keyframe>
-    <key name="rest" qpos="-5.8888551075421525e-05 3.3148967166809554e-17 2.5658289633941738e-17 1.7882560823178464e-17 -1.7211378108958302e-17 1.1169190723976198e-17 -1.1865121154087751e-17 -7.420299359506846e-18 -7.27149538585193e-18 -5.510019606638021e-18 -9.736578668391611e-18 -3.7799750470053014e-18 -2.213116215790772e-18 -9.803153481160055e-18 1.3611177755395319e-18 2.0878834493735763e-18 5.887221728213881e-18 5.676731825188386e-18 2.18657206786512e-18 3.3678650231030078e-18 1.134949834653733e-18"/>
+    <key name="rest" qpos="-5.888855107149003e-05 5.677323941493869e-17 1.3313720435095773e-18 -3.3871343583215725e-18 3.1281732903743815e-18 3.2472295540181867e-18 4.66551011292638e-18 6.067816152057709e-18 2.8542380769472905e-18 3.19347469332729e-18 1.1477298119015834e-18 -3.505167840346557e-18 5.170652646162835e-18 7.585698077418747e-18 7.615919633690721e-18 4.430288448863494e-18 8.439385517400366e-19 1.9047408463264894e-19 -3.941717179554748e-19 8.653499627348038e-19 4.5495825434349e-19"/>
   </keyframe>
 </mujoco>

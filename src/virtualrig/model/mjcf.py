@@ -2,9 +2,14 @@
 
 The model is a chain of N rigid segments along x in the vertical (x–z) plane:
 
-* segment 0 carries the root freedoms, heave (slide along z) and pitch (hinge about y at midship);
-* each later segment hangs on a bending hinge at its aft end, with the joint's bending spring and
-  Kelvin–Voigt damper, and optionally a shear slide (Timoshenko girder);
+* the middle segment (``N // 2``, :func:`chain_order`) carries the root freedoms, heave (slide along z) and
+  pitch (hinge about y at midship), and the chain hangs from it in two branches, forward and aft;
+* each other segment hangs on a bending hinge at its end towards midship, with the joint's bending spring and
+  Kelvin–Voigt damper, and optionally a shear slide (Timoshenko girder).  Bend angle j is the rotation of
+  segment j + 1 against segment j in both branches (the aft branch's axes are reversed).  Rooted at midship,
+  each body's Jacobian runs over about half as many joints as on a chain hung from the aft end, and the
+  hull, which has no surge freedom, is held in x near its middle, where a free hull's centre of mass stays
+  (docs/design.md);
 * each segment rests on two buoyancy springs to ground at x̄ ± d, which carry its heave stiffness, static
   moment and waterplane pitch stiffness (:func:`virtualrig.description.lines.two_point_equivalent`).  They are
   site-attached ``general`` actuators with an affine bias F₀ − k z − c ż: an exactly vertical spring that
@@ -240,6 +245,19 @@ class HullModel:
         self.model.actuator_biasprm[exciter.actuator, :3] = bias
 
 
+def chain_order(n_segments: int) -> list[int]:
+    """The segments in the order the model's tree holds them: the root segment (``n_segments // 2``, the one at
+    or just forward of midship) first, then the forward branch outwards, then the aft branch outwards."""
+    root = n_segments // 2
+    return [root, *range(root + 1, n_segments), *range(root - 1, -1, -1)]
+
+
+def chain_parent(i: int, n_segments: int) -> int | None:
+    """The segment that segment ``i`` hangs on (its neighbour towards midship), None for the root."""
+    root = n_segments // 2
+    return None if i == root else (i - 1 if i > root else i + 1)
+
+
 def build_mjcf(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = False,
           added_mass_as: AddedMassAs = "inertia",
           exciters: tuple[MovingMassExciter | RotatingExciter, ...] | list = (),
@@ -287,12 +305,18 @@ def build_mjcf(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = 
     beam, depth, draught = hull.working_dimensions
     carried: list[list[tuple[float, float]]] = [[] for _ in range(n)]
 
-    parent = spec.worldbody
     visual = spec.find_default("visual")
     instrument = spec.find_default("instrument")
-    for i in range(n):
-        pos = [centres[i], 0.0, 0.0] if i == 0 else [centres[i] - centres[i - 1], 0.0, 0.0]
-        body = parent.add_body(name=names.segment(i), pos=pos)
+    root = n // 2
+    bodies = {}
+    for i in chain_order(n):
+        parent_index = chain_parent(i, n)
+        if parent_index is None:
+            body = spec.worldbody.add_body(name=names.segment(i), pos=[centres[i], 0.0, 0.0])
+        else:
+            body = bodies[parent_index].add_body(name=names.segment(i),
+                                                 pos=[centres[i] - centres[parent_index], 0.0, 0.0])
+        bodies[i] = body
         m_inertia = seg.structural_mass[i]
         x_cg = seg.structural_cg[i]
         j_pitch = seg.pitch_inertia_structural[i]
@@ -302,18 +326,24 @@ def build_mjcf(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = 
                 (seg.added_mass[i], seg.added_cg[i], seg.pitch_inertia_added[i]))
         _set_inertia(body, m_inertia, x_cg - centres[i], j_pitch, beam, depth)
         carried[i].append((m_inertia, x_cg))
-        if i == 0:
+        if i == root:
             body.add_joint(name=names.HEAVE_JOINT, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
             body.add_joint(name=names.PITCH_JOINT, type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 1, 0],
-                           pos=[0.5 * hull.length - centres[0], 0, 0])
+                           pos=[0.5 * hull.length - centres[i], 0, 0])
         elif not rigid:
-            j = i - 1
+            # the hinge between segments j and j + 1 sits on the one farther from the root, at their common end;
+            # aft of the root its axis is reversed, so that every bend angle is θ(j + 1) − θ(j) and every shear
+            # slide w(j + 1) − w(j) in both branches
+            fwd = i > root
+            j = i - 1 if fwd else i
+            end = -0.5 * lengths[i] if fwd else 0.5 * lengths[i]
+            sign = 1.0 if fwd else -1.0
             if seg.shear_stiffness is not None:
                 shear = body.add_joint(name=names.shear_joint(j), default=spec.find_default("shear"),
-                                       pos=[-0.5 * lengths[i], 0, 0])
+                                       pos=[end, 0, 0], axis=[0, 0, sign])
                 shear.stiffness[0] = seg.shear_stiffness[j]
             bend = body.add_joint(name=names.bend_joint(j), default=spec.find_default("bend"),
-                                  pos=[-0.5 * lengths[i], 0, 0])
+                                  pos=[end, 0, 0], axis=[0, sign, 0])
             bend.stiffness[0] = seg.joint_stiffness[j]
             bend.damping[0] = seg.joint_damping[j]
         body.add_geom(name=names.segment_visual(i), default=visual,
@@ -330,7 +360,6 @@ def build_mjcf(hull: Hull, n_segments: int = DEFAULT_SEGMENTS, *, rigid: bool = 
                             size=[0.25 * lengths[i], 0.5 * side, 0.5 * side],
                             pos=[seg.added_cg[i] - centres[i], 0, depth - draught + 0.5 * side])
             carried[i].append((seg.added_mass[i], seg.added_cg[i]))
-        parent = body
 
     shares = _add_cargo(spec, seg, cargo, carried, beam, depth, draught)
     installed = [_add_exciter(spec, seg, k, exciter, carried, depth - draught) for k, exciter in enumerate(exciters)]
