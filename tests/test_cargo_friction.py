@@ -187,3 +187,26 @@ def _two_node(lin):
     flexible = np.nonzero(w2 > 1e-6 * w2.max())[0]
     k = flexible[2] if len(flexible) > 2 else flexible[0]
     return float(np.sqrt(w2[k])), vecs[:, k]
+
+
+def test_models_share_one_compiled_callback_and_each_runs_on_its_own_numbers():
+    """The callbacks are compiled once per process and read the installed model's numbers through a parameter
+    slot: two models with different friction share the functions, and each, run in either order, gives the same
+    trajectory as when run first, while the two differ (a slot left pointing at the other model would not)."""
+    weak, strong = _ore_model(friction=0.2 * FRICTION), _ore_model(friction=5 * FRICTION)
+    assert weak.cargo_friction._friction_force is strong.cargo_friction._friction_force
+    assert weak.cargo_friction._anchor_rate is strong.cargo_friction._anchor_rate
+
+    def ringing(hm):
+        model = hm.model
+        state = initial_state(hm)
+        state[1 + model.nq + int(model.jnt_dofadr[model.joint("root_heave").id])] = 0.3  # heave velocity, m/s
+        with hm.cargo_friction.installed():
+            states, _ = rollout.rollout(model, mujoco.MjData(model), state[None, :], np.zeros((1, 2000, model.nu)),
+                                        nstep=2000)
+        return states[0]
+
+    weak_first, strong_second = ringing(weak), ringing(strong)
+    strong_first, weak_second = ringing(strong), ringing(weak)
+    assert np.array_equal(weak_first, weak_second) and np.array_equal(strong_first, strong_second)
+    assert not np.allclose(weak_first, strong_first, rtol=0, atol=1e-9)

@@ -28,7 +28,9 @@ X = F_c/k on, where the cargo first slips.
 
 State: the anchors are the model's actuator activations (``act``), integrated by MuJoCo with the rest of
 the state (``dyntype="user"``, ``biastype="user"``, gain 0), so the rollout state carries them.  The callbacks
-are process-global: :meth:`CargoFriction.installed` sets them only while a rollout of the model runs.
+are process-global: :meth:`CargoFriction.installed` sets them only while a rollout of the model runs.  They are
+compiled once per process and read the installed model's numbers through a parameter slot
+(:class:`~virtualrig.model.compiled_callbacks.ParameterSlot`).
 Without them (linearisation, ``mj_forward`` outside a run) the elements exert no force and the anchors stay:
 the linear model is the frictionless one, as the modal truth defines it.
 """
@@ -42,7 +44,7 @@ import numpy as np
 
 from virtualrig.errors import ModelError
 from virtualrig.model import names
-from virtualrig.model.compiled_callbacks import data_offsets, installed_exclusively, pointer_intrinsic
+from virtualrig.model.compiled_callbacks import ParameterSlot, data_offsets, installed_exclusively, pointer_intrinsic
 
 STICK_STIFFNESS_RATIO = 100.0
 """σ₀/k: the friction element's stick stiffness over the cargo's bed stiffness.  The stuck cargo moves by at
@@ -128,8 +130,91 @@ def friction_stiffness(hull_model) -> tuple[np.ndarray, np.ndarray]:
 _LOCK = threading.Lock()
 
 
+_SLOT = ParameterSlot()
+_COMPILED: tuple | None = None
+_COMPILE_LOCK = threading.Lock()
+_HEADER = 5
+"""Parameter layout: nu, nq, nv, na, the anchor's rate 1/τ (1/s), then per actuator its cargo joint's qpos and
+qvel addresses, its act address (−1: not a friction element), σ₀ (N/m), z_s (m) and σ₁ (N·s/m), six arrays of
+nu."""
+
+
+def _compiled_callbacks() -> tuple:
+    """The ``mjcb_act_dyn`` and ``mjcb_act_bias`` cfuncs, compiled once per process: they read the installed
+    model's numbers through :data:`_SLOT`."""
+    global _COMPILED
+    with _COMPILE_LOCK:
+        if _COMPILED is not None:
+            return _COMPILED
+        from numba import carray, cfunc, njit, types
+
+        offsets = data_offsets()
+        off_qpos, off_qvel, off_act = offsets["qpos"], offsets["qvel"], offsets["act"]
+        header_len = max(off_qpos, off_qvel, off_act) + 1
+        slot_address = _SLOT.address
+        as_pointer = pointer_intrinsic()
+
+        @njit(inline="always")
+        def parameters():  # pragma: no cover - compiled into the callbacks
+            """The installed model's parameter array, or an empty one while none is installed."""
+            base = carray(as_pointer(np.uint64(slot_address)), (1,), dtype=np.uint64)[0]
+            if base == 0:
+                return np.empty(0)
+            nu = int(carray(as_pointer(base), (1,), dtype=np.float64)[0])
+            return carray(as_pointer(base), (_HEADER + 6 * nu,), dtype=np.float64)
+
+        @njit(inline="always")
+        def deflection_and_rate(p, d, i):  # pragma: no cover - compiled into the callbacks
+            """e = q − a of element i, and its cargo's velocity q̇."""
+            nu, nq, nv, na = int(p[0]), int(p[1]), int(p[2]), int(p[3])
+            header = carray(d, (header_len,), dtype=np.uint64)
+            qpos = carray(as_pointer(header[off_qpos]), (nq,), dtype=np.float64)
+            qvel = carray(as_pointer(header[off_qvel]), (nv,), dtype=np.float64)
+            act = carray(as_pointer(header[off_act]), (na,), dtype=np.float64)
+            qadr, vadr, aadr = int(p[_HEADER + i]), int(p[_HEADER + nu + i]), int(p[_HEADER + 2 * nu + i])
+            return qpos[qadr] - act[aadr], qvel[vadr]
+
+        @cfunc(types.float64(types.voidptr, types.voidptr, types.intc), nopython=True, cache=False)
+        def anchor_rate(m, d, i):  # pragma: no cover - runs in C
+            p = parameters()
+            if p.size == 0:
+                return 0.0
+            nu = int(p[0])
+            if i < 0 or i >= nu or p[_HEADER + 2 * nu + i] < 0:
+                return 0.0
+            rate, slip = p[4], p[_HEADER + 4 * nu + i]
+            e, _ = deflection_and_rate(p, d, i)
+            if e > slip:
+                return (e - slip) * rate
+            if e < -slip:
+                return (e + slip) * rate
+            return 0.0
+
+        @cfunc(types.float64(types.voidptr, types.voidptr, types.intc), nopython=True, cache=False)
+        def friction_force(m, d, i):  # pragma: no cover - runs in C
+            p = parameters()
+            if p.size == 0:
+                return 0.0
+            nu = int(p[0])
+            if i < 0 or i >= nu or p[_HEADER + 2 * nu + i] < 0:
+                return 0.0
+            sigma, slip, damp = p[_HEADER + 3 * nu + i], p[_HEADER + 4 * nu + i], p[_HEADER + 5 * nu + i]
+            e, v = deflection_and_rate(p, d, i)
+            if e >= slip:
+                return -sigma * slip
+            if e <= -slip:
+                return sigma * slip
+            return -sigma * e - damp * v
+
+        _COMPILED = (anchor_rate, friction_force)
+        return _COMPILED
+
+
 class CargoFriction:
     """The compiled ``mjcb_act_dyn`` (anchor rate) and ``mjcb_act_bias`` (friction force) of a built model.
+
+    The callbacks are compiled once per process (:func:`_compiled_callbacks`); this object holds the model's
+    numbers, which they read while it is installed.
 
     Parameters
     ----------
@@ -140,17 +225,11 @@ class CargoFriction:
     """
 
     def __init__(self, model: mujoco.MjModel, elements: list[FrictionElement]):
-        from numba import carray, cfunc, njit, types
-
         if not elements:
             raise ModelError("cargo friction: no friction elements in the model")
         nu = model.nu
-        qadr = np.full(nu, -1, dtype=np.int64)
-        vadr = np.full(nu, -1, dtype=np.int64)
-        aadr = np.full(nu, -1, dtype=np.int64)
-        sigma = np.zeros(nu)
-        slip = np.zeros(nu)
-        damp = np.zeros(nu)
+        qadr, vadr, aadr = np.full(nu, -1.0), np.full(nu, -1.0), np.full(nu, -1.0)
+        sigma, slip, damp = np.zeros(nu), np.zeros(nu), np.zeros(nu)
         for element in elements:
             aid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, element.actuator)
             jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, element.joint)
@@ -160,47 +239,13 @@ class CargoFriction:
             aadr[aid] = model.actuator_actadr[aid]
             sigma[aid], slip[aid], damp[aid] = element.stick_stiffness, element.slip_deflection, element.stick_damping
         rate = 1.0 / (SLIP_TIME_STEPS * model.opt.timestep)
-        offsets = data_offsets()
-        off_qpos, off_qvel, off_act = offsets["qpos"], offsets["qvel"], offsets["act"]
-        header_len = max(off_qpos, off_qvel, off_act) + 1
-        nq, nv, na = model.nq, model.nv, model.na
-        as_pointer = pointer_intrinsic()
-
-        @njit(inline="always")
-        def deflection_and_rate(d, i):  # pragma: no cover - compiled into the callbacks
-            """e = q − a of element i, and its cargo's velocity q̇."""
-            header = carray(d, (header_len,), dtype=np.uint64)
-            qpos = carray(as_pointer(header[off_qpos]), (nq,), dtype=np.float64)
-            qvel = carray(as_pointer(header[off_qvel]), (nv,), dtype=np.float64)
-            act = carray(as_pointer(header[off_act]), (na,), dtype=np.float64)
-            return qpos[qadr[i]] - act[aadr[i]], qvel[vadr[i]]
-
-        @cfunc(types.float64(types.voidptr, types.voidptr, types.intc), nopython=True, cache=False)
-        def anchor_rate(m, d, i):  # pragma: no cover - runs in C
-            if i < 0 or i >= nu or aadr[i] < 0:
-                return 0.0
-            e, _ = deflection_and_rate(d, i)
-            if e > slip[i]:
-                return (e - slip[i]) * rate
-            if e < -slip[i]:
-                return (e + slip[i]) * rate
-            return 0.0
-
-        @cfunc(types.float64(types.voidptr, types.voidptr, types.intc), nopython=True, cache=False)
-        def friction_force(m, d, i):  # pragma: no cover - runs in C
-            if i < 0 or i >= nu or aadr[i] < 0:
-                return 0.0
-            e, v = deflection_and_rate(d, i)
-            if e >= slip[i]:
-                return -sigma[i] * slip[i]
-            if e <= -slip[i]:
-                return sigma[i] * slip[i]
-            return -sigma[i] * e - damp[i] * v
-
-        self._anchor_rate, self._friction_force = anchor_rate, friction_force
+        self._parameters = np.concatenate([[nu, model.nq, model.nv, model.na, rate], qadr, vadr, aadr, sigma, slip,
+                                           damp])
+        self._anchor_rate, self._friction_force = _compiled_callbacks()
         self.elements = list(elements)
 
     def installed(self):
         """Install the callbacks for the duration of a ``with`` block (one model at a time per process)."""
         return installed_exclusively(_LOCK, "cargo friction", {mujoco.set_mjcb_act_dyn: self._anchor_rate,
-                                                               mujoco.set_mjcb_act_bias: self._friction_force})
+                                                               mujoco.set_mjcb_act_bias: self._friction_force},
+                                     _SLOT, self._parameters)

@@ -103,18 +103,55 @@ def pointer_intrinsic():
     return as_pointer
 
 
+class ParameterSlot:
+    """One word of memory that a compiled callback reads, at run time, to find the parameters of the model it
+    runs for: the address of a float64 array (0 while none is installed).
+
+    numba freezes the global arrays and numbers a function uses into its machine code, so a callback that
+    closes over one model's numbers must be compiled again for every model built (0.2 to 0.4 s each; a water
+    condition builds a model a dozen times or more on its way to its frequency fixed point, and a bulk-cargo
+    condition of the full-scale CORT spent 12 s of its 15 s of set-up compiling).  The slot's own address is the
+    only number frozen into the code, so one compilation serves every model.  Callbacks are process-global and
+    one model of a kind is installed at a time (:func:`installed_exclusively`), so one slot per kind is enough.
+    """
+
+    def __init__(self):
+        self._word = np.zeros(1, dtype=np.uint64)
+        self._held: np.ndarray | None = None
+        self.address = int(self._word.ctypes.data)
+        """Where the word is: a constant of the compiled code."""
+
+    @contextlib.contextmanager
+    def pointing_at(self, parameters: np.ndarray):
+        """Point the slot at ``parameters`` (contiguous float64, kept alive here) for a ``with`` block."""
+        if parameters.dtype != np.float64 or not parameters.flags.c_contiguous:
+            raise ModelError("compiled callback parameters must be a contiguous float64 array")
+        self._held = parameters
+        self._word[0] = parameters.ctypes.data
+        try:
+            yield
+        finally:
+            self._word[0] = 0
+            self._held = None
+
+
 @contextlib.contextmanager
-def installed_exclusively(lock: threading.Lock, what: str, callbacks: dict):
+def installed_exclusively(lock: threading.Lock, what: str, callbacks: dict, slot: ParameterSlot | None = None,
+                          parameters: np.ndarray | None = None):
     """Set each ``setter: cfunc`` of ``callbacks`` (for example ``mujoco.set_mjcb_passive``) for a ``with``
-    block and unset it after.  MuJoCo's callbacks are process-global, so ``lock`` (one per kind) refuses a
-    second model of the same kind while one is installed."""
+    block and unset it after, with ``slot`` (if any) pointing at the model's ``parameters`` all the while.
+    MuJoCo's callbacks are process-global, so ``lock`` (one per kind) refuses a second model of the same kind
+    while one is installed."""
     if not lock.acquire(blocking=False):
         raise ModelError(f"{what}: another model's callbacks are already installed in this process")
     try:
-        for setter, function in callbacks.items():
-            setter(function.ctypes)
-        yield
+        with contextlib.nullcontext() if slot is None else slot.pointing_at(parameters):
+            try:
+                for setter, function in callbacks.items():
+                    setter(function.ctypes)
+                yield
+            finally:
+                for setter in callbacks:
+                    setter(None)
     finally:
-        for setter in callbacks:
-            setter(None)
         lock.release()
