@@ -1,6 +1,8 @@
 """A dwell started in the linear model's steady forced response (issue 13) measures what a dwell driven up from
 rest measures: the same steady amplitudes, and decays with the same damping and frequency; it simulates a
-fraction of the time and still reports the tank time a real test needs."""
+fraction of the time and still reports the tank time a real test needs.  The same holds on a model with bulk
+cargo friction whose cargo stays stuck (the ore of the CORT programme), which starts in its stuck model's
+steady state; one whose cargo would slip starts from rest."""
 
 from __future__ import annotations
 
@@ -15,21 +17,28 @@ SHORT = {"hull": {"segments": 10}, "instruments": {"snr_db": DELETE},
                       "decay": {"cycles": 20}}}
 
 
-def _run(tmp_path, start: str):
+ORE = [{"kind": "bulk", "start": 0.12, "end": 0.85, "mass": "50000 t", "frequency": "6 Hz", "friction": "1500 kN"}]
+"""The CORT programme's iron ore: 1500 kN of Coulomb friction, which holds it stuck through the dwells."""
+CASES = {"air": ("cort-model-air", SHORT),
+         "ore": ("cort-full-scale", SHORT | {"cargo": ORE, "sequence": SHORT["sequence"] | {"survey": {"duration": "60 s"}}})}
+
+
+def _run(tmp_path, case: str, start: str, overrides: dict | None = None):
     from virtualrig.description.scenario import load_scenario
     from virtualrig.rig.experiment import run_experiment
 
-    doc = edited(shipped("cort-model-air"), SHORT | {"sequence": SHORT["sequence"] | {
-        "dwell": SHORT["sequence"]["dwell"] | {"start": start}}})
-    folder = tmp_path / start
+    name, short = CASES[case]
+    doc = edited(edited(shipped(name), short | {"sequence": short["sequence"] | {
+        "dwell": short["sequence"]["dwell"] | {"start": start}}}), overrides or {})
+    folder = tmp_path / f"{case}-{start}"
     folder.mkdir()
     return run_experiment(load_scenario(scenario_file(folder, doc)))
 
 
-@pytest.fixture(scope="module")
-def both(tmp_path_factory):
+@pytest.fixture(scope="module", params=list(CASES))
+def both(request, tmp_path_factory):
     tmp = tmp_path_factory.mktemp("steady")
-    return {start: _run(tmp, start) for start in ("rest", "steady_state")}
+    return {start: _run(tmp, request.param, start) for start in ("rest", "steady_state")}
 
 
 def _decay_fit(exp, mode):
@@ -100,3 +109,13 @@ def test_a_bad_start_is_refused_with_its_key(tmp_path):
     doc = edited(shipped("cort-model-air"), {"sequence": {"dwell": {"start": "warm"}}})
     with pytest.raises(InputError, match=r"sequence\.dwell\.start.*'warm'|'warm'.*sequence\.dwell\.start"):
         load_scenario(scenario_file(tmp_path, doc))
+
+
+@pytest.mark.slow
+def test_a_cargo_that_would_slip_starts_from_rest_and_says_why(tmp_path):
+    """The same ore with a tenth of its friction would slip in the dwell: asked to start steady, it starts from
+    rest with a warning naming the share of the slip deflection its stuck steady state would reach."""
+    weak = [ORE[0] | {"friction": "150 kN"}]
+    exp = _run(tmp_path, "ore", "steady_state", {"cargo": weak, "sequence": {"dwell": {"modes": [1]}}})
+    assert exp.phase("dwell_1").info.start == "rest"
+    assert any("the cargo would slip" in w and "slip deflection" in w for w in exp.warnings)

@@ -67,7 +67,7 @@ Schema version 1::
     tolerance = 0.002                         # steady when less than this share of the build-up remains
     max_duration = "600 s"
     record_cycles = 10
-    start = "auto"                            # "steady_state", "rest", or auto: steady where the model is linear
+    start = "auto"                            # "steady_state", "rest", or auto: steady where that is linear
     [sequence.decay]
     cycles = 30
 
@@ -192,7 +192,8 @@ class Sequence:
     dwell_start: str = "auto"
     """Where a dwell starts: ``rest`` (driven up from rest, as in a tank), ``steady_state`` (from the linear
     model's steady forced response, recording at once; the tank time from rest is still reported) or ``auto``
-    (steady state where the model is linear, rest where it is not)."""
+    (steady state where the model is linear, or where its bulk cargo stays stuck in that state; rest where it
+    is not: :func:`virtualrig.rig.dwell.steady_start`)."""
     decay_cycles: float = 30.0
     decay_max_duration: float | None = None
 

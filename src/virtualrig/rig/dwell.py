@@ -12,6 +12,7 @@ from virtualrig.excitation.placement import optimise_stations
 from virtualrig.excitation.plan import make_plan
 from virtualrig.model.condition_model import ModeModel, evaluated_condition
 from virtualrig.model.modal import linearise, mode_index
+from virtualrig.model.timestep import stuck
 from virtualrig.rig.instruments import SensorChain
 from virtualrig.rig.observer import PhaseStart
 from virtualrig.rig.recorder import PhaseRecorder, make_phase
@@ -20,6 +21,7 @@ from virtualrig.rig.simulate import (
     SineCommand,
     Trajectory,
     initial_state,
+    steady_amplitude,
     steady_state,
     tracking_coefficients,
 )
@@ -115,10 +117,14 @@ def _dwell_and_decay(exp: Experiment, bench: ModeModel, mode: int, index: int, f
     omega = plan.omega
     period = 2 * np.pi / omega
     dt = hm.model.opt.timestep
-    steady = starts_steady(exp, bench, mode)
+    coefficients = tracking_coefficients(hm, lin, plan.forces, omega)
+    start_state = steady_start(exp, bench, mode, lin, SineCommand(omega, np.asarray(plan.forces), 0.0,
+                                                                 coefficients=coefficients))
+    steady = start_state is not None
     command = SineCommand(omega, np.asarray(plan.forces), 0.0 if steady else DWELL_RAMP_CYCLES * period,
-                          coefficients=tracking_coefficients(hm, lin, plan.forces, omega))
-    start_state = steady_state(hm, lin, command) if steady else initial_state(hm)
+                          coefficients=coefficients)
+    if not steady:
+        start_state = initial_state(hm)
     recorder = PhaseRecorder(exp, bench)
     label = f"mode {mode} ({bench.modal_driven.label(plan.mode_index)}), {f_survey:.4g} Hz"
     expected = _dwell_timing(exp, bench, plan, command, steady)[1] + sc.sequence.dwell_record_cycles * period
@@ -173,18 +179,39 @@ DWELL_RAMP_CYCLES = 10
 """Periods of the raised-cosine ramp of a dwell driven up from rest."""
 
 
-def starts_steady(exp: Experiment, bench: ModeModel, mode: int) -> bool:
-    """Whether mode ``mode``'s dwell starts in the linear model's steady forced response (``sequence.dwell.start``:
-    ``steady_state``, or ``auto`` on a linear model) rather than from rest.  A model with cargo friction (its
-    elements' anchors are actuator states: ``model.na`` > 0) is not linear; asked to start steady, it starts from
-    rest with a warning."""
+STUCK_SHARE = 0.9
+"""Largest share of its slip deflection z_s = F_c/σ₀ that a friction element's bristle may reach in the stuck model's
+steady state for a dwell to start there (:func:`steady_start`)."""
+
+
+def steady_start(exp: Experiment, bench: ModeModel, mode: int, lin, command: SineCommand) -> np.ndarray | None:
+    """The state mode ``mode``'s dwell starts in, or None where it starts from rest (``sequence.dwell.start``:
+    ``rest``; ``steady_state``, or ``auto``, where a steady state of the model's own is known).
+
+    On a linear model that is the steady forced response (:func:`~virtualrig.rig.simulate.steady_state` of
+    ``lin``).  A model with bulk cargo friction is linear while its cargo is stuck: each friction element is
+    then a spring σ₀ and a damper σ₁ on its cargo's guide, exactly (:mod:`virtualrig.model.cargo_friction`), and
+    the model is ``lin`` with them (:func:`~virtualrig.model.timestep.stuck`).  Where that stuck model's steady
+    response keeps every element's bristle within :data:`STUCK_SHARE` of its slip deflection, the cargo never
+    slips in the dwell and it starts there, its anchors at rest.  Otherwise the dwell starts from rest (with a
+    warning where ``steady_state`` was asked for): a slipping cargo has no linear steady state."""
     asked = exp.scenario.sequence.dwell_start
-    linear = bench.hull_model.is_linear
-    if asked == "steady_state" and not linear:
+    hm = bench.hull_model
+    if asked == "rest":
+        return None
+    if hm.is_linear:
+        return steady_state(hm, lin, command)
+    stuck_lin = stuck(hm, lin)
+    amplitude = steady_amplitude(hm, stuck_lin, command)
+    share = max(abs(amplitude[hm.dof(e.joint)]) / e.slip_deflection for e in hm.friction_elements)
+    if share <= STUCK_SHARE:
+        return steady_state(hm, stuck_lin, command)
+    if asked == "steady_state":
         exp.warnings.append(f"mode {mode}: the dwell starts from rest although sequence.dwell.start asks for the "
-                            "steady state: the model is not linear (cargo friction), so no linear steady state "
-                            "is its own")
-    return asked != "rest" and linear
+                            f"steady state: the cargo would slip (its stuck steady state bends a friction element "
+                            f"to {share:.2f} of its slip deflection), and a slipping cargo has no linear steady "
+                            "state")
+    return None
 
 
 def _planned_zeta(bench: ModeModel, plan) -> float:

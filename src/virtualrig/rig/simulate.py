@@ -324,14 +324,20 @@ def steady_state(hull_model: HullModel, lin: Linearisation, command: SineCommand
     (:func:`virtualrig.model.modal.control_influence`) and U each control's complex amplitude (u = a sin ωτ +
     b cos ωτ = Re((b − ia) e^(iωτ))).  Exact for a linear model; a dwell started here is steady from its first
     cycle, where one driven up from rest needs ln(1/tolerance)/(ζω) to get there."""
-    omega = command.omega
-    at = command.start + np.array([0.0, 0.5 * np.pi / omega])  # u = b at τ = 0 and a at a quarter period
-    u = SineCommand(omega, command.forces, 0.0, command.start, command.coefficients).controls(hull_model, at)
-    amplitude = np.linalg.solve(lin.dynamic_stiffness(omega), control_influence(hull_model) @ (u[0] - 1j * u[1]))
+    amplitude = steady_amplitude(hull_model, lin, command)
     model = hull_model.model
     qpos = model.qpos0.copy()
     mujoco.mj_integratePos(model, qpos, np.ascontiguousarray(amplitude.real), 1.0)
-    return initial_state(hull_model, qpos=qpos, qvel=-omega * amplitude.imag)
+    return initial_state(hull_model, qpos=qpos, qvel=-command.omega * amplitude.imag)
+
+
+def steady_amplitude(hull_model: HullModel, lin: Linearisation, command: SineCommand) -> np.ndarray:
+    """X = D(ω)⁻¹ B U of :func:`steady_state`: each DOF's complex amplitude (m or rad) of the linear model's steady
+    forced response to the command's sinusoid, q = Re(X e^(iωτ))."""
+    omega = command.omega
+    at = command.start + np.array([0.0, 0.5 * np.pi / omega])  # u = b at τ = 0 and a at a quarter period
+    u = SineCommand(omega, command.forces, 0.0, command.start, command.coefficients).controls(hull_model, at)
+    return np.linalg.solve(lin.dynamic_stiffness(omega), control_influence(hull_model) @ (u[0] - 1j * u[1]))
 
 
 def sine_coefficients(exciter: InstalledExciter, force: float, omega: float) -> tuple[float, float]:
