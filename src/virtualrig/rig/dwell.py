@@ -4,6 +4,7 @@ rigid-body decays of a rigid hull (section 3.3.4)."""
 
 from __future__ import annotations
 
+import logging
 from dataclasses import replace
 
 import numpy as np
@@ -26,6 +27,8 @@ from virtualrig.rig.simulate import (
     tracking_coefficients,
 )
 from virtualrig.rig.survey import survey_frequency
+
+LOG = logging.getLogger(__name__)
 
 STEADY_CYCLES = 3
 """Fewest cycles of a build-up examined by the steady-state test (:func:`steady_remaining`)."""
@@ -206,11 +209,13 @@ def steady_start(exp: Experiment, bench: ModeModel, mode: int, lin, command: Sin
     share = max(abs(amplitude[hm.dof(e.joint)]) / e.slip_deflection for e in hm.friction_elements)
     if share <= STUCK_SHARE:
         return steady_state(hm, stuck_lin, command)
+    why = (f"the cargo would slip (its stuck steady state bends a friction element to {share:.2f} of its slip "
+           "deflection), and a slipping cargo has no linear steady state")
     if asked == "steady_state":
         exp.warnings.append(f"mode {mode}: the dwell starts from rest although sequence.dwell.start asks for the "
-                            f"steady state: the cargo would slip (its stuck steady state bends a friction element "
-                            f"to {share:.2f} of its slip deflection), and a slipping cargo has no linear steady "
-                            "state")
+                            f"steady state: {why}")
+    else:
+        LOG.info(f"mode {mode}: the dwell starts from rest: {why}")
     return None
 
 
