@@ -204,13 +204,16 @@ def steady_start(exp: Experiment, bench: ModeModel, mode: int, lin, command: Sin
         return None
     if hm.is_linear:
         return steady_state(hm, lin, command)
-    stuck_lin = stuck(hm, lin)
-    amplitude = steady_amplitude(hm, stuck_lin, command)
-    share = max(abs(amplitude[hm.dof(e.joint)]) / e.slip_deflection for e in hm.friction_elements)
-    if share <= STUCK_SHARE:
-        return steady_state(hm, stuck_lin, command)
-    why = (f"the cargo would slip (its stuck steady state bends a friction element to {share:.2f} of its slip "
-           "deflection), and a slipping cargo has no linear steady state")
+    if hm.friction_elements:
+        stuck_lin = stuck(hm, lin)
+        amplitude = steady_amplitude(hm, stuck_lin, command)
+        share = max(abs(amplitude[hm.dof(e.joint)]) / e.slip_deflection for e in hm.friction_elements)
+        if share <= STUCK_SHARE:
+            return steady_state(hm, stuck_lin, command)
+        why = (f"the cargo would slip (its stuck steady state bends a friction element to {share:.2f} of its slip "
+               "deflection), and a slipping cargo has no linear steady state")
+    else:
+        why = "the model is not linear (it has actuator states), so no linear steady state is its own"
     if asked == "steady_state":
         exp.warnings.append(f"mode {mode}: the dwell starts from rest although sequence.dwell.start asks for the "
                             f"steady state: {why}")
