@@ -131,89 +131,82 @@ _LOCK = threading.Lock()
 
 
 _SLOT = ParameterSlot()
-_COMPILED: tuple | None = None
-_COMPILE_LOCK = threading.Lock()
 _HEADER = 5
 """Parameter layout: nu, nq, nv, na, the anchor's rate 1/τ (1/s), then per actuator its cargo joint's qpos and
 qvel addresses, its act address (−1: not a friction element), σ₀ (N/m), z_s (m) and σ₁ (N·s/m), six arrays of
 nu."""
 
 
-def _compiled_callbacks() -> tuple:
-    """The ``mjcb_act_dyn`` and ``mjcb_act_bias`` cfuncs, compiled once per process: they read the installed
-    model's numbers through :data:`_SLOT`."""
-    global _COMPILED
-    with _COMPILE_LOCK:
-        if _COMPILED is not None:
-            return _COMPILED
-        from numba import carray, cfunc, njit, types
+def _compile_callbacks(slot_address: int) -> tuple:
+    """The ``mjcb_act_dyn`` and ``mjcb_act_bias`` cfuncs, compiled once per process (:data:`_SLOT`'s
+    :meth:`~virtualrig.model.compiled_callbacks.ParameterSlot.compiled`): they read the installed model's numbers
+    through the slot at ``slot_address``."""
+    from numba import carray, cfunc, njit, types
 
-        offsets = data_offsets()
-        off_qpos, off_qvel, off_act = offsets["qpos"], offsets["qvel"], offsets["act"]
-        header_len = max(off_qpos, off_qvel, off_act) + 1
-        slot_address = _SLOT.address
-        as_pointer = pointer_intrinsic()
+    offsets = data_offsets()
+    off_qpos, off_qvel, off_act = offsets["qpos"], offsets["qvel"], offsets["act"]
+    header_len = max(off_qpos, off_qvel, off_act) + 1
+    as_pointer = pointer_intrinsic()
 
-        @njit(inline="always")
-        def parameters():  # pragma: no cover - compiled into the callbacks
-            """The installed model's parameter array, or an empty one while none is installed."""
-            base = carray(as_pointer(np.uint64(slot_address)), (1,), dtype=np.uint64)[0]
-            if base == 0:
-                return np.empty(0)
-            nu = int(carray(as_pointer(base), (1,), dtype=np.float64)[0])
-            return carray(as_pointer(base), (_HEADER + 6 * nu,), dtype=np.float64)
+    @njit(inline="always")
+    def parameters():  # pragma: no cover - compiled into the callbacks
+        """The installed model's parameter array, or an empty one while none is installed."""
+        base = carray(as_pointer(np.uint64(slot_address)), (1,), dtype=np.uint64)[0]
+        if base == 0:
+            return np.empty(0)
+        nu = int(carray(as_pointer(base), (1,), dtype=np.float64)[0])
+        return carray(as_pointer(base), (_HEADER + 6 * nu,), dtype=np.float64)
 
-        @njit(inline="always")
-        def deflection_and_rate(p, d, i):  # pragma: no cover - compiled into the callbacks
-            """e = q − a of element i, and its cargo's velocity q̇."""
-            nu, nq, nv, na = int(p[0]), int(p[1]), int(p[2]), int(p[3])
-            header = carray(d, (header_len,), dtype=np.uint64)
-            qpos = carray(as_pointer(header[off_qpos]), (nq,), dtype=np.float64)
-            qvel = carray(as_pointer(header[off_qvel]), (nv,), dtype=np.float64)
-            act = carray(as_pointer(header[off_act]), (na,), dtype=np.float64)
-            qadr, vadr, aadr = int(p[_HEADER + i]), int(p[_HEADER + nu + i]), int(p[_HEADER + 2 * nu + i])
-            return qpos[qadr] - act[aadr], qvel[vadr]
+    @njit(inline="always")
+    def deflection_and_rate(p, d, i):  # pragma: no cover - compiled into the callbacks
+        """e = q − a of element i, and its cargo's velocity q̇."""
+        nu, nq, nv, na = int(p[0]), int(p[1]), int(p[2]), int(p[3])
+        header = carray(d, (header_len,), dtype=np.uint64)
+        qpos = carray(as_pointer(header[off_qpos]), (nq,), dtype=np.float64)
+        qvel = carray(as_pointer(header[off_qvel]), (nv,), dtype=np.float64)
+        act = carray(as_pointer(header[off_act]), (na,), dtype=np.float64)
+        qadr, vadr, aadr = int(p[_HEADER + i]), int(p[_HEADER + nu + i]), int(p[_HEADER + 2 * nu + i])
+        return qpos[qadr] - act[aadr], qvel[vadr]
 
-        @cfunc(types.float64(types.voidptr, types.voidptr, types.intc), nopython=True, cache=False)
-        def anchor_rate(m, d, i):  # pragma: no cover - runs in C
-            p = parameters()
-            if p.size == 0:
-                return 0.0
-            nu = int(p[0])
-            if i < 0 or i >= nu or p[_HEADER + 2 * nu + i] < 0:
-                return 0.0
-            rate, slip = p[4], p[_HEADER + 4 * nu + i]
-            e, _ = deflection_and_rate(p, d, i)
-            if e > slip:
-                return (e - slip) * rate
-            if e < -slip:
-                return (e + slip) * rate
+    @cfunc(types.float64(types.voidptr, types.voidptr, types.intc), nopython=True, cache=False)
+    def anchor_rate(m, d, i):  # pragma: no cover - runs in C
+        p = parameters()
+        if p.size == 0:
             return 0.0
+        nu = int(p[0])
+        if i < 0 or i >= nu or p[_HEADER + 2 * nu + i] < 0:
+            return 0.0
+        rate, slip = p[4], p[_HEADER + 4 * nu + i]
+        e, _ = deflection_and_rate(p, d, i)
+        if e > slip:
+            return (e - slip) * rate
+        if e < -slip:
+            return (e + slip) * rate
+        return 0.0
 
-        @cfunc(types.float64(types.voidptr, types.voidptr, types.intc), nopython=True, cache=False)
-        def friction_force(m, d, i):  # pragma: no cover - runs in C
-            p = parameters()
-            if p.size == 0:
-                return 0.0
-            nu = int(p[0])
-            if i < 0 or i >= nu or p[_HEADER + 2 * nu + i] < 0:
-                return 0.0
-            sigma, slip, damp = p[_HEADER + 3 * nu + i], p[_HEADER + 4 * nu + i], p[_HEADER + 5 * nu + i]
-            e, v = deflection_and_rate(p, d, i)
-            if e >= slip:
-                return -sigma * slip
-            if e <= -slip:
-                return sigma * slip
-            return -sigma * e - damp * v
+    @cfunc(types.float64(types.voidptr, types.voidptr, types.intc), nopython=True, cache=False)
+    def friction_force(m, d, i):  # pragma: no cover - runs in C
+        p = parameters()
+        if p.size == 0:
+            return 0.0
+        nu = int(p[0])
+        if i < 0 or i >= nu or p[_HEADER + 2 * nu + i] < 0:
+            return 0.0
+        sigma, slip, damp = p[_HEADER + 3 * nu + i], p[_HEADER + 4 * nu + i], p[_HEADER + 5 * nu + i]
+        e, v = deflection_and_rate(p, d, i)
+        if e >= slip:
+            return -sigma * slip
+        if e <= -slip:
+            return sigma * slip
+        return -sigma * e - damp * v
 
-        _COMPILED = (anchor_rate, friction_force)
-        return _COMPILED
+    return anchor_rate, friction_force
 
 
 class CargoFriction:
     """The compiled ``mjcb_act_dyn`` (anchor rate) and ``mjcb_act_bias`` (friction force) of a built model.
 
-    The callbacks are compiled once per process (:func:`_compiled_callbacks`); this object holds the model's
+    The callbacks are compiled once per process (:func:`_compile_callbacks`); this object holds the model's
     numbers, which they read while it is installed.
 
     Parameters
@@ -241,7 +234,7 @@ class CargoFriction:
         rate = 1.0 / (SLIP_TIME_STEPS * model.opt.timestep)
         self._parameters = np.concatenate([[nu, model.nq, model.nv, model.na, rate], qadr, vadr, aadr, sigma, slip,
                                            damp])
-        self._anchor_rate, self._friction_force = _compiled_callbacks()
+        self._anchor_rate, self._friction_force = _SLOT.compiled(_compile_callbacks)
         self.elements = list(elements)
 
     def installed(self):

@@ -120,6 +120,16 @@ class ParameterSlot:
         self._held: np.ndarray | None = None
         self.address = int(self._word.ctypes.data)
         """Where the word is: a constant of the compiled code."""
+        self._compiled = None
+        self._compile_lock = threading.Lock()
+
+    def compiled(self, compile_callbacks):
+        """What ``compile_callbacks(address)`` returns (the kind's cfuncs, reading this slot at ``address``),
+        compiled on the first call in this process and the same object on every later one."""
+        with self._compile_lock:
+            if self._compiled is None:
+                self._compiled = compile_callbacks(self.address)
+            return self._compiled
 
     @contextlib.contextmanager
     def pointing_at(self, parameters: np.ndarray):

@@ -47,56 +47,49 @@ def speed_matrices(hull_model, speed: float) -> tuple[np.ndarray, np.ndarray]:
 
 _LOCK = threading.Lock()
 _SLOT = ParameterSlot()
-_COMPILED = None
-_COMPILE_LOCK = threading.Lock()
 _HEADER = 3
 """Parameter layout: n (the DOFs the speed forces act on), nq, nv, then their qpos addresses (n), their DOF
 addresses (n), q₀ (n), C_U (n × n, row-major) and K_U (n × n)."""
 
 
-def _compiled_callback():
-    """The ``mjcb_passive`` cfunc, compiled once per process: it reads the installed model's numbers through
-    :data:`_SLOT` (:class:`~virtualrig.model.compiled_callbacks.ParameterSlot`)."""
-    global _COMPILED
-    with _COMPILE_LOCK:
-        if _COMPILED is not None:
-            return _COMPILED
-        from numba import carray, cfunc, types
+def _compile_callback(slot_address: int):
+    """The ``mjcb_passive`` cfunc, compiled once per process (:data:`_SLOT`'s
+    :meth:`~virtualrig.model.compiled_callbacks.ParameterSlot.compiled`): it reads the installed model's numbers
+    through the slot at ``slot_address``."""
+    from numba import carray, cfunc, types
 
-        offsets = data_offsets()
-        off_qpos, off_qvel, off_frc = offsets["qpos"], offsets["qvel"], offsets["qfrc_passive"]
-        header_len = max(off_qpos, off_qvel, off_frc) + 1
-        slot_address = _SLOT.address
-        as_pointer = pointer_intrinsic()
+    offsets = data_offsets()
+    off_qpos, off_qvel, off_frc = offsets["qpos"], offsets["qvel"], offsets["qfrc_passive"]
+    header_len = max(off_qpos, off_qvel, off_frc) + 1
+    as_pointer = pointer_intrinsic()
 
-        @cfunc(types.void(types.voidptr, types.voidptr), nopython=True, cache=False)
-        def callback(m, d):  # pragma: no cover - runs in C
-            base = carray(as_pointer(np.uint64(slot_address)), (1,), dtype=np.uint64)[0]
-            if base == 0:
-                return
-            head = carray(as_pointer(base), (_HEADER,), dtype=np.float64)
-            n, nq, nv = int(head[0]), int(head[1]), int(head[2])
-            p = carray(as_pointer(base), (_HEADER + 3 * n + 2 * n * n,), dtype=np.float64)
-            dof_q, dof_v, q0 = _HEADER, _HEADER + n, _HEADER + 2 * n
-            c, k = _HEADER + 3 * n, _HEADER + 3 * n + n * n
-            header = carray(d, (header_len,), dtype=np.uint64)
-            qpos = carray(as_pointer(header[off_qpos]), (nq,), dtype=np.float64)
-            qvel = carray(as_pointer(header[off_qvel]), (nv,), dtype=np.float64)
-            frc = carray(as_pointer(header[off_frc]), (nv,), dtype=np.float64)
-            for i in range(n):
-                acc = 0.0
-                for j in range(n):
-                    acc += p[c + i * n + j] * qvel[int(p[dof_v + j])] + p[k + i * n + j] * (
-                        qpos[int(p[dof_q + j])] - p[q0 + j])
-                frc[int(p[dof_v + i])] += acc
+    @cfunc(types.void(types.voidptr, types.voidptr), nopython=True, cache=False)
+    def callback(m, d):  # pragma: no cover - runs in C
+        base = carray(as_pointer(np.uint64(slot_address)), (1,), dtype=np.uint64)[0]
+        if base == 0:
+            return
+        head = carray(as_pointer(base), (_HEADER,), dtype=np.float64)
+        n, nq, nv = int(head[0]), int(head[1]), int(head[2])
+        p = carray(as_pointer(base), (_HEADER + 3 * n + 2 * n * n,), dtype=np.float64)
+        dof_q, dof_v, q0 = _HEADER, _HEADER + n, _HEADER + 2 * n
+        c, k = _HEADER + 3 * n, _HEADER + 3 * n + n * n
+        header = carray(d, (header_len,), dtype=np.uint64)
+        qpos = carray(as_pointer(header[off_qpos]), (nq,), dtype=np.float64)
+        qvel = carray(as_pointer(header[off_qvel]), (nv,), dtype=np.float64)
+        frc = carray(as_pointer(header[off_frc]), (nv,), dtype=np.float64)
+        for i in range(n):
+            acc = 0.0
+            for j in range(n):
+                acc += p[c + i * n + j] * qvel[int(p[dof_v + j])] + p[k + i * n + j] * (
+                    qpos[int(p[dof_q + j])] - p[q0 + j])
+            frc[int(p[dof_v + i])] += acc
 
-        _COMPILED = callback
-        return _COMPILED
+    return callback
 
 
 class SpeedForces:
     """Q_U = C_U q̇ + K_U (q − q₀) added to ``qfrc_passive`` by a numba-compiled ``mjcb_passive`` (compiled once per
-    process, :func:`_compiled_callback`; this object holds the model's numbers, which it reads while installed).
+    process, :func:`_compile_callback`; this object holds the model's numbers, which it reads while installed).
 
     Parameters
     ----------
@@ -117,7 +110,7 @@ class SpeedForces:
         k = stiffness[np.ix_(rows, rows)]
         self._parameters = np.concatenate([[len(rows), model.nq, model.nv], dof_q, rows.astype(float), q0,
                                            c.ravel(), k.ravel()])
-        self._callback = _compiled_callback()
+        self._callback = _SLOT.compiled(_compile_callback)
         self.damping, self.stiffness = damping, stiffness
 
     def installed(self):
