@@ -132,3 +132,56 @@ def test_a_daemonic_process_does_the_side_work_itself(tmp_path):
     worker.join()
     assert worker.exitcode == 0
     assert (tmp_path / "side.txt").read_text() == (tmp_path / "main.txt").read_text()
+
+
+@pytest.mark.parametrize("fork", [pytest.param(True, marks=needs_fork), False])
+def test_a_held_side_process_prepares_at_once_and_works_on_what_its_release_gives(tmp_path, fork):
+    """Forked early and held: ``prepare`` runs at once, the work waits for the release and takes its argument,
+    and reads what was written in between (what a run's exports do, issue 13)."""
+    prepared, records = tmp_path / "prepared.txt", tmp_path / "records.txt"
+
+    def work(folder):
+        (folder / "exports.txt").write_text(f"from {(folder / 'records.txt').read_text()}")
+
+    with Beside(work, fork=fork, prepare=lambda: prepared.write_text("imports done"), held=True) as side:
+        if fork:  # the child prepares without waiting for the release
+            deadline = time.monotonic() + 30
+            while not prepared.exists() and time.monotonic() < deadline:
+                time.sleep(0.01)
+            assert prepared.read_text() == "imports done"
+        assert not (tmp_path / "exports.txt").exists()
+        records.write_text("the records")
+        side.release(tmp_path)
+        side.wait()
+        assert (tmp_path / "exports.txt").read_text() == "from the records"
+    with pytest.raises(RuntimeError, match="once"):
+        side.release(tmp_path)
+
+
+@needs_fork
+def test_a_held_side_process_never_released_ends_without_its_work(tmp_path):
+    with Beside(lambda folder: (folder / "work.txt").write_text("done"), held=True) as side:
+        pass
+    assert side._process.exitcode == 0
+    assert not (tmp_path / "work.txt").exists()
+
+
+@needs_fork
+def test_a_held_side_process_that_fails_after_its_release_raises_in_the_caller():
+    def fail(argument):
+        raise ValueError(f"exports of {argument}: must be a run folder, got nothing")
+
+    side = Beside(fail, prepare=lambda: None, held=True)
+    with pytest.raises(SideProcessError, match="must be a run folder"), side:
+        side.release("out/run")
+        side.wait()
+
+
+@needs_fork
+def test_an_error_before_the_release_stops_the_held_side_process():
+    side = Beside(lambda folder: None, prepare=lambda: time.sleep(30), held=True)
+    started = time.monotonic()
+    with pytest.raises(KeyError), side:
+        raise KeyError("the simulation failed")
+    assert side._process.exitcode is not None
+    assert time.monotonic() - started < cores.STOP_GRACE_S + 5

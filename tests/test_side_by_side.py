@@ -45,6 +45,51 @@ def test_the_linear_states_are_mujocos_rk4_on_a_linear_model():
         np.testing.assert_allclose(state, expected, atol=1e-10 * scale)
 
 
+def test_pieces_of_unequal_length_record_what_each_records_alone(monkeypatch):
+    """A run in three pieces whose lengths differ by a step (all stepped in one call per chunk, the shorter
+    dropping its extra steps): every piece's records and sensor readings are bit for bit those of the same piece
+    run alone from its start, and each piece's end state is the one the run returns for the last."""
+    import contextlib
+
+    from virtualrig.rig import simulate
+
+    xml = ('<mujoco><option integrator="RK4" timestep="0.01" gravity="0 0 0"/><worldbody>'
+           '<body><joint name="a" type="slide" stiffness="40" damping="0.3"/><geom size=".1" mass="1.3"/>'
+           '<body><joint name="b" type="slide" stiffness="90" damping="0.7"/><geom size=".1" mass="0.6"/>'
+           '</body></body></worldbody><actuator><motor joint="b" gear="2"/></actuator>'
+           '<sensor><jointpos joint="a"/><jointvel joint="b"/></sensor></mujoco>')
+    model = mujoco.MjModel.from_xml_string(xml)
+    article = SimpleNamespace(model=model, callbacks_installed=contextlib.nullcontext)
+    controls = np.random.default_rng(5).normal(size=(800, 1))
+
+    def control(steps):
+        return controls[np.clip(steps, 0, len(controls) - 1)]
+
+    monkeypatch.setattr(simulate, "CHUNK_STEPS", 64)  # several chunks, the last of unequal lengths
+    rng = np.random.default_rng(6)
+    starts = [0, 267, 534]  # lengths 267, 267, 266: the last piece a step short
+    states = [simulate.initial_state(article, qpos=rng.normal(size=2), qvel=rng.normal(size=2)) for _ in starts]
+    states = [np.concatenate(([step * model.opt.timestep], state[1:])) for step, state in zip(starts, states)]
+    sensed = []
+    together, end = simulate.run(article, control, 800, start=states[0], record_every=3,
+                                 pieces=list(zip(starts[1:], states[1:], strict=True)),
+                                 sensor_sink=lambda times, readings, ctrl, read: sensed.append(readings))
+    bounds = [*starts, 800]
+    alone, alone_sensed = [], []
+    for k, (first, last) in enumerate(zip(bounds[:-1], bounds[1:], strict=True)):
+        shifted = lambda steps, first=first: control(steps + first)  # noqa: E731
+        pieces_sensed = []
+        trajectory, piece_end = simulate.run(article, shifted, last - first, start=states[k], record_every=3,
+                                             record_offset=first, sensor_sink=lambda t, r, c, s: pieces_sensed.append(r))
+        alone.append(trajectory)
+        alone_sensed.append(np.concatenate(pieces_sensed))
+    for field in ("times", "qpos", "qvel", "ctrl"):
+        np.testing.assert_array_equal(getattr(together, field),
+                                      np.concatenate([getattr(t, field) for t in alone]), err_msg=field)
+    np.testing.assert_array_equal(np.concatenate(sensed), np.concatenate(alone_sensed))
+    np.testing.assert_array_equal(end, piece_end)
+
+
 def _survey(doc: dict, pieces: int, monkeypatch):
     from virtualrig.rig import survey
     from virtualrig.rig.experiment import setup_experiment

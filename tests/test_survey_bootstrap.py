@@ -171,3 +171,36 @@ def test_one_record_h1_is_scipys_welch_and_csd():
     assert 0 < kept.sum() < len(frequency)
     for field in ("frequency", "h1", "coherence", "force_psd"):
         np.testing.assert_array_equal(getattr(top, field), getattr(frf, field)[kept], err_msg=field)
+
+
+def test_a_replicates_spectra_are_its_models_plus_its_noises_to_well_below_the_noise():
+    """The bootstrap takes the fitted model's spectra once and adds each replicate's noise spectra, transformed
+    in single precision: against the replicate's record transformed whole in double precision, the H1 it reads
+    agrees within 1e-5 of the noise's own share, far below the noise itself."""
+    from virtualrig.spectral import h1_one_record, record_spectra
+
+    clean_force, clean_acc, time = _record(noise_acc=0.0, noise_force=0.0)
+    rng = np.random.default_rng(7)
+    force_noise = 1e-3 * clean_force.std() * rng.standard_normal(len(clean_force))
+    acc_noise = 1e-3 * clean_acc.std(axis=0) * rng.standard_normal(clean_acc.shape)
+    window = np.exp(-SIGMA * time)
+    top = 1.5 * F_STOP
+    whole = h1_one_record((clean_force + force_noise) * window, (clean_acc + acc_noise) * window[:, None], SAMPLE_RATE,
+                          f_max_hz=top)
+    summed = (record_spectra(clean_force * window, clean_acc * window[:, None], SAMPLE_RATE, f_max_hz=top)
+              + record_spectra(force_noise * window, acc_noise * window[:, None], SAMPLE_RATE, f_max_hz=top,
+                               single=True)).h1()
+    np.testing.assert_array_equal(summed.frequency, whole.frequency)
+    band = (whole.frequency > F_START) & (whole.frequency < F_STOP)
+    noise_only = h1_one_record(clean_force * window, acc_noise * window[:, None], SAMPLE_RATE, f_max_hz=top)
+    noise_share = np.abs(noise_only.h1[band])  # what the noise puts into the H1, line by line
+    error = np.abs(summed.h1[band] - whole.h1[band])
+    assert np.max(error / np.abs(whole.h1[band])) < 1e-6
+    assert np.median(error / noise_share) < 1e-5
+    # Double precision throughout: the same H1 within rounding.
+    double = (record_spectra(clean_force * window, clean_acc * window[:, None], SAMPLE_RATE, f_max_hz=top)
+              + record_spectra(force_noise * window, acc_noise * window[:, None], SAMPLE_RATE, f_max_hz=top)).h1()
+    np.testing.assert_allclose(double.h1[band], whole.h1[band], rtol=1e-10)
+    with pytest.raises(ValueError, match="different grids"):
+        record_spectra(clean_force, clean_acc, SAMPLE_RATE) + record_spectra(clean_force, clean_acc, SAMPLE_RATE,
+                                                                              f_max_hz=top)

@@ -584,19 +584,24 @@ def _instrument_stations(hull, segments: int, mode: int, doc: dict, count: int) 
 
 
 def _cmd_run(args) -> int:
-    from virtualrig.api import load_scenario
-    from virtualrig.progress import PhaseProgress
-    from virtualrig.studies.program import run_and_write
+    from virtualrig.output.early_exports import exports_beside
 
-    scenario = load_scenario(args.scenario if args.scenario is not None else DEFAULT_SCENARIO)
-    out = args.out or Path("out") / scenario.name
-    shown = PhaseProgress(not args.quiet and not args.json)
-    try:
-        doc, ident = run_and_write(scenario, out, shown, rrd=args.rrd, spawn=args.spawn,
-                                   identify=not args.no_identify, save_mjcf=args.save_mjcf,
-                                   recording=args.recording_id, connect=_viewer_url(args.connect))
-    finally:
-        shown.close()
+    # Forked before the imports below, so that it imports what the exports need on the core they leave idle.
+    with exports_beside() as exports:
+        from virtualrig.api import load_scenario
+        from virtualrig.progress import PhaseProgress
+        from virtualrig.studies.program import run_and_write
+
+        scenario = load_scenario(args.scenario if args.scenario is not None else DEFAULT_SCENARIO)
+        out = args.out or Path("out") / scenario.name
+        shown = PhaseProgress(not args.quiet and not args.json)
+        try:
+            doc, ident = run_and_write(scenario, out, shown, rrd=args.rrd, spawn=args.spawn,
+                                       identify=not args.no_identify, save_mjcf=args.save_mjcf,
+                                       recording=args.recording_id, connect=_viewer_url(args.connect),
+                                       exports=exports)
+        finally:
+            shown.close()
     for line in doc["warnings"]:
         LOG.warning(line)
     for event in doc["limits"]:

@@ -7,6 +7,11 @@ offered (Windows) or a side process is not wanted, the work runs in the caller's
 files.  A child that fails passes its error back: the caller raises it, the folder stays without its manifest
 (visibly incomplete).  A caller that fails or is interrupted (Ctrl-C, SIGTERM), in its block or while it waits
 for the child, stops the child before the error goes on: the child never outlives it.
+
+A side process can also be forked early and held (``held=True``): it runs its ``prepare`` (the imports its work
+needs) at once, while a core is idle at the start of a run, then waits for :meth:`Beside.release`, whose
+argument (a folder, say) its work is called with; what the work needs beyond it, it reads from files written in
+the meantime.
 """
 
 from __future__ import annotations
@@ -37,43 +42,48 @@ class Beside:
         The side work, a callable of no arguments.
     fork
         Whether to fork (default: where the platform can).
+    prepare
+        Run in the child at once, before it waits (a callable of no arguments; without a child, before the work).
+    held
+        Whether the work waits for :meth:`release` and takes its argument (without a child, it runs in the caller
+        there and then); a block left without a release leaves the work undone.
     """
 
-    def __init__(self, work: Callable[[], object], fork: bool = FORK):
+    def __init__(self, work: Callable[..., object], fork: bool = FORK, *, prepare: Callable[[], object] | None = None,
+                 held: bool = False):
         self.work = work
+        self.prepare = prepare
+        self.held = held
         # a daemonic process (a Dask worker's, say) may not have children: there the work runs first
         self.fork = fork and FORK and not multiprocessing.current_process().daemon
         self._process = None
         self._reader = None
+        self._gate = None
+        self._released = False
+        self._waited = False
 
-    def __enter__(self) -> Beside:
-        if not self.fork:
-            self.work()
-            return self
-        context = multiprocessing.get_context("fork")
-        self._reader, writer = context.Pipe(duplex=False)
-        self._process = context.Process(target=_child, args=(self.work, writer), daemon=True)
-        # The child's own handlers (see _child) are in place before a stop can reach it: until then both
-        # processes hold SIGINT and SIGTERM back (one that reaches the caller meanwhile is delivered after).
-        blocked = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
-        try:
-            try:
-                self._process.start()
-            finally:
-                writer.close()
-                signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
-        except BaseException:  # a signal held back above is raised here: the block never runs, the child stops
-            if self._process.pid is not None:
-                self._stop()
-            raise
-        return self
-
-    def __exit__(self, kind, value, tb) -> bool:
+    def release(self, argument: object = None) -> None:
+        """Let a held side process start its work, called with ``argument`` (picklable); without a child, do the
+        work here, now."""
+        if not self.held or self._released:
+            raise RuntimeError("release: only a held side process, and once")
+        self._released = True
         if self._process is None:
-            return False
-        if kind is not None:
-            self._stop()
-            return False
+            self.work(argument)
+            return
+        self._gate.send((_GO, argument))
+        self._gate.close()
+
+    def wait(self) -> None:
+        """Wait for the side process to end (what leaving the block does; after this, leaving it does nothing
+        more); raises :class:`SideProcessError` if it failed.  A held process not released ends without its
+        work."""
+        if self._process is None or self._waited:
+            return
+        self._waited = True
+        if self.held and not self._released:
+            self._gate.send((_SKIP, None))
+            self._gate.close()
         try:
             try:
                 outcome = self._reader.recv()
@@ -87,6 +97,45 @@ class Beside:
         if outcome != "" or self._process.exitcode != 0:
             detail = outcome or f"the side process ended with exit code {self._process.exitcode} and no message"
             raise SideProcessError(f"the figures and exports written beside identification failed:\n{detail}")
+
+    def __enter__(self) -> Beside:
+        if not self.fork:
+            if self.prepare is not None:
+                self.prepare()
+            if not self.held:
+                self.work()
+            return self
+        context = multiprocessing.get_context("fork")
+        self._reader, writer = context.Pipe(duplex=False)
+        gate = None
+        if self.held:
+            gate, self._gate = context.Pipe(duplex=False)
+        self._process = context.Process(target=_child, args=(self.work, writer, self.prepare, gate, self._gate),
+                                        daemon=True)
+        # The child's own handlers (see _child) are in place before a stop can reach it: until then both
+        # processes hold SIGINT and SIGTERM back (one that reaches the caller meanwhile is delivered after).
+        blocked = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
+        try:
+            try:
+                self._process.start()
+            finally:
+                writer.close()
+                if gate is not None:
+                    gate.close()
+                signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+        except BaseException:  # a signal held back above is raised here: the block never runs, the child stops
+            if self._process.pid is not None:
+                self._stop()
+            raise
+        return self
+
+    def __exit__(self, kind, value, tb) -> bool:
+        if self._process is None or self._waited:
+            return False
+        if kind is not None:
+            self._stop()
+            return False
+        self.wait()
         return False
 
     def _stop(self) -> None:
@@ -99,6 +148,8 @@ class Beside:
             self._process.kill()
             self._process.join()
         self._reader.close()
+        if self._gate is not None:
+            self._gate.close()
 
 
 _STOP_SIGNALS = {signal.SIGINT, signal.SIGTERM}
@@ -115,16 +166,26 @@ def _on_stop(signum, frame):
     raise _Stopped
 
 
-def _child(work: Callable[[], object], writer) -> None:
+def _child(work: Callable[..., object], writer, prepare: Callable[[], object] | None = None, gate=None,
+           parents_gate=None) -> None:
     # The parent decides when the child ends: a Ctrl-C at a terminal reaches the whole process group, so the
     # child ignores SIGINT (the parent's interrupt stops it), and a SIGTERM unwinds it whatever handler the parent
     # had (the command line's, a library caller's default), so that its atomic writes remove their temporary files.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _on_stop)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOP_SIGNALS)
+    if parents_gate is not None:
+        parents_gate.close()  # this process's copy of the parent's end: the gate ends when the parent's does
     try:
         try:
-            work()
+            if prepare is not None:
+                prepare()
+            if gate is None:
+                work()
+            else:
+                word, argument = _word(gate)
+                if word == _GO:
+                    work(argument)
         finally:
             signal.signal(signal.SIGTERM, signal.SIG_DFL)  # nothing is half-written from here: a stop ends it at once
         message = ""
@@ -134,3 +195,17 @@ def _child(work: Callable[[], object], writer) -> None:
     writer.close()
     if message:
         os._exit(1)
+
+
+_GO, _SKIP = "go", "skip"
+
+
+def _word(gate) -> tuple[str, object]:
+    """Wait for the parent's word on ``gate``: (:data:`_GO`, the work's argument) when it released the work,
+    (:data:`_SKIP`, None) when it ended its block without, or its end of the gate closed."""
+    try:
+        return gate.recv()
+    except EOFError:
+        return _SKIP, None
+    finally:
+        gate.close()

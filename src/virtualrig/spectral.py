@@ -78,21 +78,77 @@ def h1_one_record(force: np.ndarray, responses: np.ndarray, sample_rate: float, 
     workers
         Threads the channels' FFTs are shared among (each channel's transform is the same on any number).
     """
+    return record_spectra(force, responses, sample_rate, oversample=oversample, f_max_hz=f_max_hz,
+                          workers=workers).h1()
+
+
+@dataclass(frozen=True, eq=False)
+class RecordSpectra:
+    """The zero-padded FFTs of one record with its mean removed, as :func:`h1_one_record` reads them.  They are
+    linear in the record: the spectra of a sum of records (on one grid) are the sum of their spectra.
+
+    Parameters
+    ----------
+    frequency
+        The lines kept, in Hz.
+    force
+        The force's spectrum (lines), in N (times samples: an unscaled FFT).
+    responses
+        The responses' spectra (lines × channels), in their units (times samples).
+    nfft
+        The transform's length.
+    samples
+        The record's length.
+    sample_rate
+        In Hz.
+    """
+
+    frequency: np.ndarray
+    force: np.ndarray
+    responses: np.ndarray
+    nfft: int
+    samples: int
+    sample_rate: float
+
+    def __add__(self, other: RecordSpectra) -> RecordSpectra:
+        if (other.nfft, other.samples, other.sample_rate, len(other.frequency)) != (
+                self.nfft, self.samples, self.sample_rate, len(self.frequency)):
+            raise ValueError("spectra of records on different grids cannot be added")
+        return RecordSpectra(self.frequency, self.force + other.force, self.responses + other.responses, self.nfft,
+                             self.samples, self.sample_rate)
+
+    def h1(self) -> FrequencyResponse:
+        """The H1 estimate of the record: Y/F, as :func:`h1_estimate` with one segment."""
+        lines = len(self.frequency)
+        power_f = self.force.real**2 + self.force.imag**2
+        one_sided = np.full(lines, 2.0)
+        one_sided[0] = 1.0
+        if self.nfft % 2 == 0 and lines == self.nfft // 2 + 1:
+            one_sided[-1] = 1.0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            h1 = self.responses / self.force[:, None]  # S_fy/S_ff = conj(F)·Y/|F|² = Y/F for one record
+        coherence = ((power_f > 0)[:, None] & (self.responses != 0)).astype(float)
+        return FrequencyResponse(self.frequency, h1, coherence,
+                                 one_sided * power_f / (self.sample_rate * self.samples))
+
+
+def record_spectra(force: np.ndarray, responses: np.ndarray, sample_rate: float, *, oversample: int = 8,
+                   f_max_hz: float | None = None, workers: int = 1, single: bool = False) -> RecordSpectra:
+    """The :class:`RecordSpectra` of a record: force (N) and responses (samples × channels), parameters as
+    :func:`h1_one_record`.
+
+    ``single``: the transforms in single precision (rounding about 10⁻⁷ of the record's largest line; returned
+    in double), 2.5 times faster: for a part of a record far below the rest, such as the survey bootstrap's
+    noise (:mod:`virtualrig.identify.survey_bootstrap`), whose rounding is then 10⁻⁷ of the noise alone."""
     nfft = int(2 ** np.ceil(np.log2(len(force) * oversample)))
     frequency = np.fft.rfftfreq(nfft, 1.0 / sample_rate)
     lines = len(frequency) if f_max_hz is None else int(np.searchsorted(frequency, f_max_hz, side="right"))
-    spectrum_f = scipy.fft.rfft(force - force.mean(), nfft)[:lines]
-    channels = np.ascontiguousarray((responses - responses.mean(axis=0)).T)  # one FFT per row: faster
+    dtype = np.float32 if single else float
+    spectrum_f = scipy.fft.rfft((force - force.mean()).astype(dtype, copy=False), nfft)[:lines]
+    channels = np.ascontiguousarray((responses - responses.mean(axis=0)).T, dtype=dtype)  # one FFT per row: faster
     spectrum_y = scipy.fft.rfft(channels, nfft, axis=1, workers=workers)[:, :lines].T
-    power_f = spectrum_f.real**2 + spectrum_f.imag**2
-    one_sided = np.full(lines, 2.0)
-    one_sided[0] = 1.0
-    if nfft % 2 == 0 and lines == nfft // 2 + 1:
-        one_sided[-1] = 1.0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        h1 = spectrum_y / spectrum_f[:, None]  # S_fy/S_ff = conj(F)·Y/|F|² = Y/F for one record
-    coherence = ((power_f > 0)[:, None] & (spectrum_y != 0)).astype(float)
-    return FrequencyResponse(frequency[:lines], h1, coherence, one_sided * power_f / (sample_rate * len(force)))
+    return RecordSpectra(frequency[:lines], spectrum_f.astype(complex, copy=False),
+                         spectrum_y.astype(complex, copy=False), nfft, len(force), float(sample_rate))
 
 
 def mobility_from_accelerance(frf: FrequencyResponse) -> np.ndarray:

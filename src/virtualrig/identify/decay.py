@@ -258,6 +258,14 @@ def decaying_cosine_fit(times: np.ndarray, signal: np.ndarray, omega: float, zet
         amp, sigma, wd, phase, offset = p
         return amp * np.exp(-sigma * t) * np.cos(wd * t + phase) + offset
 
+    ones = np.ones_like(t)
+
+    def jacobian(p):  # exact: the finite differences it replaces cost five more model evaluations a step
+        amp, sigma, wd, phase, _ = p
+        envelope = np.exp(-sigma * t)
+        cosine, sine = envelope * np.cos(wd * t + phase), envelope * np.sin(wd * t + phase)
+        return np.column_stack([cosine, -amp * t * cosine, -amp * t * sine, -amp * sine, ones])
+
     if initial is not None:
         starts = [[initial[k] for k in FIT_PARAMETERS]]
     else:
@@ -266,7 +274,8 @@ def decaying_cosine_fit(times: np.ndarray, signal: np.ndarray, omega: float, zet
     best = None
     with np.errstate(over="ignore", invalid="ignore"):  # a start that diverges is just not the best
         for start in starts:
-            fit = scipy.optimize.least_squares(lambda p: model(p) - signal, start, x_scale="jac", method="lm")
+            fit = scipy.optimize.least_squares(lambda p: model(p) - signal, start, jac=jacobian, x_scale="jac",
+                                                method="lm")
             if np.isfinite(fit.cost) and (best is None or fit.cost < best.cost):
                 best = fit
     if best is None:

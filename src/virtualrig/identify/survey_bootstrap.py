@@ -46,7 +46,7 @@ import scipy.stats
 from virtualrig.constants import SURVEY_MODES
 from virtualrig.identify.frf import fit_band, half_power_estimate, half_power_station, pole_fits, windowed_h1
 from virtualrig.identify.methods import CONFIDENCE, Estimate, half_power
-from virtualrig.spectral import survey_peaks
+from virtualrig.spectral import RecordSpectra, mobility_from_accelerance, record_spectra, survey_peaks
 
 REPLICATES = 40
 """Bootstrap records per survey: the interval's half-width is known to about 1/√(2B) = 11 %."""
@@ -178,16 +178,12 @@ CHAIN_TOP = 1.5
 below it (the pole fit's band ends at 1.15 times, a half-power point at 1.05 times plus its bandwidth)."""
 
 
-FFT_WORKERS = 2
-"""Threads each replicate's channel FFTs are shared among (the same transforms on any number): a run's
-identification has the second core to itself once the side process's figures are written."""
-
-
-def _chain(force, acc, time, sample_rate, sigma, targets, stations):
-    """Half power and the pole fit (their ζ) exactly as the pipeline runs them on a survey record, half power
-    at the station the pipeline reads (``stations``: per target) alone."""
-    frf, mobility = windowed_h1(force, acc, time, sample_rate, sigma, f_max_hz=CHAIN_TOP * max(targets),
-                                workers=FFT_WORKERS)
+def _chain(spectra: RecordSpectra, sigma, targets, stations):
+    """Half power and the pole fit (their ζ) exactly as the pipeline runs them on a survey record (given by its
+    windowed :class:`~virtualrig.spectral.RecordSpectra`), half power at the station the pipeline reads
+    (``stations``: per target) alone."""
+    frf = spectra.h1()
+    mobility = mobility_from_accelerance(frf)
     half = [half_power(frf.frequency, np.abs(mobility[:, station]), f, sigma).zeta
             for station, f in zip(stations, targets, strict=True)]
     poles = [e.zeta for e in pole_fits(None, (frf.frequency, mobility, sigma), targets, interval=False)]
@@ -250,11 +246,19 @@ def bootstrap_survey_methods(force: np.ndarray, acc: np.ndarray, time: np.ndarra
         source = f"white floor above {above:.4g} Hz (1.3 times the sweep's top)"
     rng = np.random.default_rng(record_seed(force, acc))
     stations = [half_power_station(shape) for shape in shapes]
+    # Each replicate is the fitted model's response plus fresh noise, through the window and the FFTs; these are
+    # linear, so the response's spectra are taken once and each replicate adds its noise's, in single precision
+    # (its rounding, 1e-7 of the noise's own lines, is far below the noise).
+    window = np.exp(-sigma * time)
+    top = CHAIN_TOP * max(targets)
+    response = record_spectra(force * window, clean * window[:, None], sample_rate, f_max_hz=top)
     half_reps, pole_reps = [], []
     for _ in range(replicates):
-        noisy_force = force + force_noise[0] * rng.standard_normal(len(force))
-        noisy_acc = clean + acc_noise * rng.standard_normal(acc.shape)
-        h, p = _chain(noisy_force, noisy_acc, time, sample_rate, sigma, targets, stations)
+        force_draw = force_noise[0] * rng.standard_normal(len(force))
+        acc_draw = acc_noise * rng.standard_normal(acc.shape)
+        noise = record_spectra(force_draw * window, acc_draw * window[:, None], sample_rate, f_max_hz=top,
+                               single=True)
+        h, p = _chain(response + noise, sigma, targets, stations)
         half_reps.append(h)
         pole_reps.append(p)
     summary = {"replicates": replicates, "noise_floor_source": source,

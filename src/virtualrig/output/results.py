@@ -7,6 +7,7 @@ README); :func:`validate_results` checks a document against it.
 from __future__ import annotations
 
 import dataclasses
+import importlib
 import io
 import platform
 from importlib import metadata
@@ -15,12 +16,12 @@ from pathlib import Path
 import numpy as np
 
 from virtualrig.errors import InputError, ModelError
-from virtualrig.identify.data import RunData
+from virtualrig.identify.data import load_run
 from virtualrig.identify.measured import FILE_NAME as MEASURED_FILE
 from virtualrig.identify.measured import write_measured
 from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
 from virtualrig.identify.model_file import write_model
-from virtualrig.io import write_bytes_atomic, write_json_atomic
+from virtualrig.io import NETCDF_ENGINE, write_bytes_atomic, write_json_atomic
 from virtualrig.model.modal import mode_index
 from virtualrig.model.timestep import modal_rk4_error
 from virtualrig.output.export import FRF_FILE, write_frf
@@ -68,6 +69,13 @@ def _versions() -> dict[str, str]:
         except metadata.PackageNotFoundError:
             out[key] = "not installed"
     return out
+
+
+def _version_of(package: str) -> str:
+    try:
+        return metadata.version(package)
+    except metadata.PackageNotFoundError:
+        return "not installed"
 
 
 def dwell_amplitudes(exp: Experiment, phase: Phase) -> list[dict]:
@@ -402,23 +410,38 @@ def write_run_records(exp: Experiment, out_dir: str | Path) -> dict:
 
 
 def write_exports(exp: Experiment, doc: dict, out_dir: str | Path) -> None:
-    """Write truth.npz, and the measured test as a real test would have it and the model as an analyst would
-    (``measured.nc``, ``frf.nc``, ``model.json``: no truth in any of them)."""
+    """Write truth.npz (:func:`write_truth`) and the exports of the records (:func:`write_record_exports`), once
+    the records are written (:func:`write_run_records`)."""
+    write_truth(exp, out_dir)
+    write_record_exports(out_dir)
+
+
+def write_truth(exp: Experiment, out_dir: str | Path) -> Path:
+    """Write truth.npz (:func:`truth_arrays`)."""
+    return write_bytes_atomic(Path(out_dir) / "truth.npz", _npz_bytes(truth_arrays(exp)))
+
+
+def export_imports() -> None:
+    """Import what :func:`write_record_exports` needs (xarray, pandas, the netCDF engine, jsonschema: about a
+    second), so that a process forked early can do it while a core is idle (:class:`virtualrig.cores.Beside`)."""
+    import jsonschema  # noqa: F401
+    import xarray
+
+    importlib.import_module({"netcdf4": "netCDF4"}.get(NETCDF_ENGINE, NETCDF_ENGINE))
+    xarray.backends.list_engines()
+
+
+def write_record_exports(out_dir: str | Path) -> None:
+    """Write the measured test as a real test would have it and the model as an analyst would (``measured.nc``,
+    ``frf.nc``, ``model.json``: no truth in any of them), read back from the run's records (``results.json``,
+    ``timeseries.npz``) as identification reads them, so that a process forked before the run can write them
+    (:mod:`virtualrig.output.early_exports`)."""
     out = Path(out_dir)
-    write_bytes_atomic(out / "truth.npz", _npz_bytes(truth_arrays(exp)))
-    measured = measured_data(exp, doc)
+    data = load_run(out)
+    results = data.results
+    measured = dataclasses.replace(data, results={k: v for k, v in results.items() if k != "ground_truth"})
     write_measured(measured, out / MEASURED_FILE)
     write_frf(measured, out / FRF_FILE)  # the survey's FRFs and coherence, as exported
-    write_model(doc["modal_model"], out / MODEL_FILE, source=f"virtualrig {doc['software']['virtualrig']} model of "
-                                                             f"scenario {exp.scenario.name} ({exp.scenario.source})")
-
-
-def measured_data(exp: Experiment, doc: dict) -> RunData:
-    """The run's measured channels and test log as identification reads them (what ``load_run`` would read
-    back from the files ``write_run`` writes)."""
-    phases = {p.name: {"time": p.times, **{c.name: column for c, column in zip(exp.channels, p.values.T, strict=True)}}
-              for p in exp.phases}
-    return RunData(results={k: v for k, v in doc.items() if k != "ground_truth"}, channels=[c.name for c in exp.channels],
-                   units=[c.unit for c in exp.channels],
-                   x=np.array([np.nan if c.x is None else c.x for c in exp.channels]), sample_rate=exp.sample_rate,
-                   phases=phases)
+    scenario = results["scenario"]
+    write_model(results["modal_model"], out / MODEL_FILE, source=f"virtualrig {results['software']['virtualrig']} "
+                f"model of scenario {scenario['name']} ({scenario['source']})")

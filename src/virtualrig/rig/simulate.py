@@ -182,35 +182,40 @@ def run(hull_model: HullModel, control, nstep: int, *, start: np.ndarray | None 
     done = 0
     while done < lengths.max():
         steps = np.minimum(CHUNK_STEPS, lengths - done)
-        for n in np.unique(steps[steps > 0]):
-            group = [j for j in range(len(states)) if steps[j] == n]
-            arounds = [np.asarray(control(np.arange(starts[j] + done - 2, starts[j] + done + n + 2)), dtype=float
-                                  ).reshape(n + 4, model.nu) for j in group]
-            with hull_model.callbacks_installed():
-                outs, sensors = rollout.rollout(model, [datas[j] for j in group], np.stack([states[j] for j in group]),
-                                                np.stack([a[2:-2] for a in arounds]), nstep=int(n))
-            for j, around, out, sensed in zip(group, arounds, outs, sensors, strict=True):
-                # Two steps either side: a command is a function of time, so before a run's first step it gives
-                # what came before (the same dwell's previous chunk; zero before a command's start).
-                ctrl = around[2:-2]
-                if not np.all(np.isfinite(out[-1])) or not np.all(np.isfinite(out[:, qs])):
-                    bad = int(np.argmax(~np.all(np.isfinite(out), axis=1)))
-                    when = t0 + (starts[j] + done + bad + 1) * model.opt.timestep
-                    raise SimulationError(f"the simulation diverged (NaN) at t = {when:.4g} s; the time step "
-                                          f"{model.opt.timestep:g} s may be too coarse for the model's highest mode")
-                taken = record_offset + starts[j] + done
-                keep = slice(record_every - 1 - (taken % record_every) if taken % record_every else record_every - 1,
-                             n, record_every)
-                kept = (out[keep, 0], out[keep, qs], out[keep, vs], staircase_reading(around[1:])[keep])
-                for store, part in zip(records[j], kept, strict=True):
-                    store.append(part)
-                sinks = (np.concatenate(([states[j][0]], out[:-1, 0])), sensed, ctrl,
-                         staircase_reading(around[:-1]))  # at each step's start, where the sensors read
-                if j == 0:
-                    _to_sinks(sensor_sink, state_sink, sinks, kept)
-                else:
-                    later_chunks[j].append((sinks, kept))
-                states[j] = out[-1].copy()
+        # Every piece still running steps the chunk's longest length in one call, side by side: a shorter one
+        # (a piece a step shorter than the others, at its end) keeps its own steps and drops the rest, which
+        # are the same steps of the same piece (a call per length left one core idle for the last chunk).
+        group = [j for j in range(len(states)) if steps[j] > 0]
+        n = int(steps[group].max())
+        arounds = [np.asarray(control(np.arange(starts[j] + done - 2, starts[j] + done + n + 2)), dtype=float
+                              ).reshape(n + 4, model.nu) for j in group]
+        with hull_model.callbacks_installed():
+            outs, sensors = rollout.rollout(model, [datas[j] for j in group], np.stack([states[j] for j in group]),
+                                            np.stack([a[2:-2] for a in arounds]), nstep=n)
+        for j, around, out, sensed in zip(group, arounds, outs, sensors, strict=True):
+            own = int(steps[j])
+            around, out, sensed = around[:own + 4], out[:own], sensed[:own]
+            # Two steps either side: a command is a function of time, so before a run's first step it gives
+            # what came before (the same dwell's previous chunk; zero before a command's start).
+            ctrl = around[2:-2]
+            if not np.all(np.isfinite(out[-1])) or not np.all(np.isfinite(out[:, qs])):
+                bad = int(np.argmax(~np.all(np.isfinite(out), axis=1)))
+                when = t0 + (starts[j] + done + bad + 1) * model.opt.timestep
+                raise SimulationError(f"the simulation diverged (NaN) at t = {when:.4g} s; the time step "
+                                      f"{model.opt.timestep:g} s may be too coarse for the model's highest mode")
+            taken = record_offset + starts[j] + done
+            keep = slice(record_every - 1 - (taken % record_every) if taken % record_every else record_every - 1,
+                         own, record_every)
+            kept = (out[keep, 0], out[keep, qs], out[keep, vs], staircase_reading(around[1:])[keep])
+            for store, part in zip(records[j], kept, strict=True):
+                store.append(part)
+            sinks = (np.concatenate(([states[j][0]], out[:-1, 0])), sensed, ctrl,
+                     staircase_reading(around[:-1]))  # at each step's start, where the sensors read
+            if j == 0:
+                _to_sinks(sensor_sink, state_sink, sinks, kept)
+            else:
+                later_chunks[j].append((sinks, kept))
+            states[j] = out[-1].copy()
         done += int(steps.max())
         if progress is not None:
             progress(int(np.minimum(lengths, done).sum()), nstep)

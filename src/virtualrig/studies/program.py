@@ -37,9 +37,10 @@ from virtualrig.identify.pipeline import identify_and_write
 from virtualrig.io import write_json_atomic, write_text_atomic
 from virtualrig.manifest import MJCF_FOLDER, begin_run_folder, read_manifest, run_key, write_manifest
 from virtualrig.model.mjcf_export import write_model_files
+from virtualrig.output.early_exports import exports_beside
 from virtualrig.output.figures import write_figures
 from virtualrig.output.program_figures import components_figure, damping_frequency_figure
-from virtualrig.output.results import write_exports, write_run_records
+from virtualrig.output.results import write_run_records, write_truth
 from virtualrig.progress import PhaseProgress
 from virtualrig.rig.experiment import run_sequence, setup_experiment
 from virtualrig.rig.records import Experiment
@@ -66,19 +67,24 @@ LOG = logging.getLogger(__name__)
 
 def run_and_write(scenario, out: Path, progress=None, rrd: Path | None = None, spawn: bool = False,
                   identify: bool = True, save_mjcf: bool = False, recording: str | None = None,
-                  connect: str | None = None) -> tuple[dict, dict | None]:
+                  connect: str | None = None, exports: Beside | None = None) -> tuple[dict, dict | None]:
     """Run one scenario, write its folder (results, time series, truth, figures, optional recording and MJCF)
     and identify it.  Returns the results document and the identification (None when skipped).
 
     With ``rrd`` (a file), ``spawn`` (rerun's viewer) or ``connect`` (a viewer's or server's url or port), the run
     is recorded as it runs (:func:`open_recording`).  ``recording`` is the recording's id (default: one of its
-    own)."""
+    own).  ``exports``: the held, entered side process that writes the exports
+    (:func:`virtualrig.output.early_exports.exports_beside`; None: one forked here)."""
+    if exports is None:
+        with exports_beside() as exports:
+            return run_and_write(scenario, out, progress, rrd, spawn, identify, save_mjcf, recording, connect,
+                                 exports)
     live = open_recording(scenario, out, rrd=rrd, spawn=spawn, connect=connect, recording=recording)
     exp = setup_experiment(scenario)  # the checks first: bad input writes nothing
     begin_run_folder(out)  # the folder is visibly incomplete (no manifest) from here until the end
     with recorded(live):
         run_sequence(exp, progress, observer=live)
-        return write_and_identify(exp, out, identify=identify, save_mjcf=save_mjcf, recording=live)
+        return write_and_identify(exp, out, identify=identify, save_mjcf=save_mjcf, recording=live, exports=exports)
 
 
 def open_recording(scenario, out: Path | None, *, rrd: Path | None = None, spawn: bool = False,
@@ -109,24 +115,33 @@ def recorded(live):
 
 
 def write_and_identify(exp: Experiment, out: Path, *, identify: bool = True, save_mjcf: bool = False,
-                       recording=None) -> tuple[dict, dict | None]:
+                       recording=None, exports: Beside | None = None) -> tuple[dict, dict | None]:
     """Write a finished run's folder (results, time series, truth, figures, optional MJCF) and identify it from
     the files.  Returns the results document and the identification (None when skipped); ``recording`` (the
-    run's live :class:`virtualrig.output.recording.Recording`, if any) gets the identification and is closed."""
+    run's live :class:`virtualrig.output.recording.Recording`, if any) gets the identification and is closed;
+    ``exports``: as :func:`run_and_write`'s."""
+    if exports is None:
+        with exports_beside() as exports:
+            return write_and_identify(exp, out, identify=identify, save_mjcf=save_mjcf, recording=recording,
+                                      exports=exports)
     scenario = exp.scenario
     begin_run_folder(out)  # the folder is visibly incomplete (no manifest) until the end
     doc = write_run_records(exp, out)
+    write_truth(exp, out)
+    exports.release(out)  # measured.nc, frf.nc and model.json, from the records just written
 
-    def side_work():
-        write_exports(exp, doc, out)
+    def figures():
         write_figures(exp, out)
         if save_mjcf:
             write_run_models(exp, out / MJCF_FOLDER)
 
     ident, traces = None, []
-    with Beside(side_work):  # on a second core while identification runs here
+    # The exports and the figures in side processes while identification runs here: three streams of work,
+    # which the system keeps both cores busy with.
+    with Beside(figures):
         if identify:
             ident, traces = identify_and_write(out)
+    exports.wait()
     if recording is not None:
         recording.finish(exp, ident, out / "figures", decays=traces)
     write_manifest(out, scenario)
