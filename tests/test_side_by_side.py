@@ -69,7 +69,7 @@ def test_pieces_of_unequal_length_record_what_each_records_alone(monkeypatch):
     rng = np.random.default_rng(6)
     starts = [0, 267, 534]  # lengths 267, 267, 266: the last piece a step short
     states = [simulate.initial_state(article, qpos=rng.normal(size=2), qvel=rng.normal(size=2)) for _ in starts]
-    states = [np.concatenate(([step * model.opt.timestep], state[1:])) for step, state in zip(starts, states)]
+    states = [np.concatenate(([step * model.opt.timestep], state[1:])) for step, state in zip(starts, states, strict=True)]
     sensed = []
     together, end = simulate.run(article, control, 800, start=states[0], record_every=3,
                                  pieces=list(zip(starts[1:], states[1:], strict=True)),
@@ -78,11 +78,12 @@ def test_pieces_of_unequal_length_record_what_each_records_alone(monkeypatch):
     alone, alone_sensed = [], []
     for k, (first, last) in enumerate(zip(bounds[:-1], bounds[1:], strict=True)):
         shifted = lambda steps, first=first: control(steps + first)  # noqa: E731
-        pieces_sensed = []
+        readings = []
         trajectory, piece_end = simulate.run(article, shifted, last - first, start=states[k], record_every=3,
-                                             record_offset=first, sensor_sink=lambda t, r, c, s: pieces_sensed.append(r))
+                                             record_offset=first,
+                                             sensor_sink=lambda t, r, c, s, readings=readings: readings.append(r))
         alone.append(trajectory)
-        alone_sensed.append(np.concatenate(pieces_sensed))
+        alone_sensed.append(np.concatenate(readings))
     for field in ("times", "qpos", "qvel", "ctrl"):
         np.testing.assert_array_equal(getattr(together, field),
                                       np.concatenate([getattr(t, field) for t in alone]), err_msg=field)

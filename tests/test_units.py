@@ -1,5 +1,6 @@
 """Units at the edges: pint strings, gravitational units, and dimension errors."""
 
+import numpy as np
 import pytest
 
 from virtualrig.errors import InputError
@@ -71,3 +72,30 @@ def test_results_files_are_strict_json(tmp_path):
     text = path.read_text()
     assert "NaN" not in text and "Infinity" not in text
     assert json.loads(text) == {"a": None, "b": [1.0, None], "c": [2.0, None]}
+
+
+def test_the_registry_reads_its_cached_definitions_and_parses_them_where_the_cache_fails(tmp_path, monkeypatch):
+    """Pint's parsed definitions are cached (0.22 s a start saved); a damaged cache or a folder that cannot be
+    made costs only that time: the conversions are the same."""
+    from virtualrig import units
+    from virtualrig.paths import CACHE_ENV
+
+    def fresh():
+        units.registry.cache_clear()
+        return units.to_si("1.9286e6 long_ton/ft**2", "pressure"), units.to_si("988.5 ft", "length")
+
+    expected = (1.9286e6 * 1016.0469088 * 9.80665 / 0.3048**2, 988.5 * 0.3048)
+    monkeypatch.setenv(CACHE_ENV, str(tmp_path / "cache"))
+    try:
+        np.testing.assert_allclose(fresh(), expected, rtol=1e-12)  # parses and writes the cache
+        cached = list((tmp_path / "cache" / "pint").glob("*.pickle"))
+        assert cached
+        np.testing.assert_allclose(fresh(), expected, rtol=1e-12)  # reads it
+        for path in cached:
+            path.write_bytes(path.read_bytes()[:40])  # half written, as by a process beside
+        np.testing.assert_allclose(fresh(), expected, rtol=1e-12)
+        (tmp_path / "blocked").write_text("a file where the cache folder would be")
+        monkeypatch.setenv(CACHE_ENV, str(tmp_path / "blocked"))
+        np.testing.assert_allclose(fresh(), expected, rtol=1e-12)
+    finally:
+        units.registry.cache_clear()

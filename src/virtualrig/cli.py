@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import faulthandler
+import gc
 import json
 import logging
 import os
@@ -878,6 +879,10 @@ def main(argv: list[str] | None = None) -> int:
         for signum in (signal.SIGINT, signal.SIGTERM):
             if signal.getsignal(signum) is not signal.SIG_IGN:
                 signal.signal(signum, _exit_with(status))
+        # The interpreter's last garbage collection walks every object the command made, 0.2 to 0.3 s of the
+        # default run (measured); every file is written and closed by now, so the objects are frozen out of it
+        # and left to the process's end (exit handlers still run, the standard streams are still flushed).
+        gc.freeze()
     return status
 
 

@@ -5,6 +5,7 @@ Descriptors (SSC-306 eq. 1-1): C/μω = δ/π = 2ζ = 1/Q = η for light damping
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -239,8 +240,8 @@ class LscfNormalEquations:
 
     def __init__(self, frequency: np.ndarray, frf: np.ndarray, max_order: int):
         self.dt = 1.0 / (2.0 * frequency[-1])
-        basis = np.exp(-1j * np.outer(2 * np.pi * frequency * self.dt, np.arange(max_order + 1)))
-        self.r = np.real(basis.conj().T @ basis)
+        band = _lscf_band(np.ascontiguousarray(frequency, dtype=float).tobytes(), max_order)
+        basis, self.r, self._r_inverses = band.basis, band.r, band.r_inverses
         # Per output o, with Y = −H_o·basis: s = Re(basisᴴ Y), t = Re(Yᴴ Y).
         self.s = np.array([-np.real(basis.conj().T @ (frf[:, o][:, None] * basis)) for o in range(frf.shape[1])])
         self.t = np.array([np.real(basis.conj().T @ ((np.abs(frf[:, o]) ** 2)[:, None] * basis))
@@ -250,7 +251,9 @@ class LscfNormalEquations:
         """Natural frequencies (rad/s) and ζ of the stable, positive-frequency poles at ``order``, from every
         output or all but ``without_output``."""
         k = order + 1
-        r_inv = np.linalg.pinv(self.r[:k, :k])
+        r_inv = self._r_inverses.get(k)
+        if r_inv is None:
+            r_inv = self._r_inverses[k] = np.linalg.pinv(self.r[:k, :k])
         outputs = [o for o in range(len(self.s)) if o != without_output]
         m = np.zeros((k, k))
         for o in outputs:
@@ -261,6 +264,29 @@ class LscfNormalEquations:
         poles = -np.log(roots.astype(complex)) / self.dt
         poles = poles[(poles.imag > 0) & (poles.real < 0)]
         return np.abs(poles), -poles.real / np.abs(poles)
+
+
+@dataclass(frozen=True, eq=False)
+class _LscfBand:
+    """What the normal equations of one band share whatever its FRF: the z-domain basis (lines × orders + 1),
+    r = Re(basisᴴ basis) and r's leading blocks' pseudo-inverses by size (filled as orders are asked for)."""
+
+    basis: np.ndarray
+    r: np.ndarray
+    r_inverses: dict
+
+
+@functools.lru_cache(maxsize=16)
+def _lscf_band(frequency_bytes: bytes, max_order: int) -> _LscfBand:
+    """The :class:`_LscfBand` of a band (its frequencies' bytes, Hz): the survey bootstrap fits the same band
+    forty times, with other FRFs."""
+    frequency = np.frombuffer(frequency_bytes, dtype=float)
+    dt = 1.0 / (2.0 * frequency[-1])
+    basis = np.exp(-1j * np.outer(2 * np.pi * frequency * dt, np.arange(max_order + 1)))
+    basis.setflags(write=False)
+    r = np.real(basis.conj().T @ basis)
+    r.setflags(write=False)
+    return _LscfBand(basis, r, {})
 
 
 def pole_fit(frequency: np.ndarray, frf: np.ndarray, targets_hz: list[float], *, max_order: int = 40,
