@@ -6,7 +6,9 @@ same run, so that the figures mean the same on any machine.
 The scenario (default: the default run's, ``cort-model-air``) runs on one core as before issue 13's
 side-by-side work (the survey in one piece, the dwells one after the other, writing, figures and identification
 one after the other, each timed) and as the rig runs it (the survey in two pieces on two threads, the dwells
-two at a time, exports and figures in a side process beside identification), each ``--repeats`` times
+two at a time, exports and figures in side processes beside identification; the exports' process forked when
+the records are written, where the command forks it before its imports, so the command's figure is the one to
+compare), each ``--repeats`` times
 interleaved, the best of each stage kept; with ``--rest`` also with the dwells driven up from rest, with
 ``--step S`` also at the time step S (s; the step before issue 13's rule was 0.32 ms on the default run), both
 on one core.  For the default scenario the whole command (``virtualrig run``, imports included) is timed as
