@@ -76,7 +76,8 @@ def test_results_files_are_strict_json(tmp_path):
 
 def test_the_registry_reads_its_cached_definitions_and_parses_them_where_the_cache_fails(tmp_path, monkeypatch):
     """Pint's parsed definitions are cached (0.22 s a start saved); a damaged cache or a folder that cannot be
-    made costs only that time: the conversions are the same."""
+    made costs only that time (a damaged one is removed and written again by the next start): the conversions are
+    the same."""
     from virtualrig import units
     from virtualrig.paths import CACHE_ENV
 
@@ -94,6 +95,9 @@ def test_the_registry_reads_its_cached_definitions_and_parses_them_where_the_cac
         for path in cached:
             path.write_bytes(path.read_bytes()[:40])  # half written, as by a process beside
         np.testing.assert_allclose(fresh(), expected, rtol=1e-12)
+        assert not (tmp_path / "cache" / "pint").exists()  # removed, so that the next start writes it again
+        np.testing.assert_allclose(fresh(), expected, rtol=1e-12)
+        assert list((tmp_path / "cache" / "pint").glob("*.pickle"))
         (tmp_path / "blocked").write_text("a file where the cache folder would be")
         monkeypatch.setenv(CACHE_ENV, str(tmp_path / "blocked"))
         np.testing.assert_allclose(fresh(), expected, rtol=1e-12)

@@ -15,6 +15,7 @@ s²/m), the mass unit is read as its weight under standard gravity g₀ = 9.8066
 from __future__ import annotations
 
 import re
+import shutil
 from functools import lru_cache
 
 import numpy as np
@@ -62,11 +63,13 @@ def registry() -> pint.UnitRegistry:
 
     Pint keeps its parsed unit definitions under :func:`virtualrig.paths.cache_dir` ``("pint")``: parsing them
     took 0.22 s of every command's start, reading them back 0.02 s.  The cache is only a saving: where it cannot
-    be used (a folder that cannot be written, a file another process is still writing), the definitions are
-    parsed as before."""
+    be used (a folder that cannot be written, a file damaged or still being written by another process), the
+    definitions are parsed as before and the cache's folder is removed, for the next process to write again."""
+    folder = cache_dir("pint")
     try:
-        return pint.UnitRegistry(cache_folder=cache_dir("pint"))
+        return pint.UnitRegistry(cache_folder=folder)
     except Exception:  # noqa: BLE001  (whatever the cache's trouble, the parsed definitions are the same)
+        shutil.rmtree(folder, ignore_errors=True)
         return pint.UnitRegistry()
 
 
