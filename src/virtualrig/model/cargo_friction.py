@@ -168,14 +168,24 @@ def _compile_callbacks(slot_address: int) -> tuple:
         qadr, vadr, aadr = int(p[_HEADER + i]), int(p[_HEADER + nu + i]), int(p[_HEADER + 2 * nu + i])
         return qpos[qadr] - act[aadr], qvel[vadr]
 
+    @njit(inline="always")
+    def element_parameters(i):  # pragma: no cover - compiled into the callbacks
+        """The installed model's parameter array where actuator ``i`` is one of its friction elements, else an
+        empty one (no model installed, or another actuator)."""
+        p = parameters()
+        if p.size == 0:
+            return p
+        nu = int(p[0])
+        if i < 0 or i >= nu or p[_HEADER + 2 * nu + i] < 0:
+            return np.empty(0)
+        return p
+
     @cfunc(types.float64(types.voidptr, types.voidptr, types.intc), nopython=True, cache=False)
     def anchor_rate(m, d, i):  # pragma: no cover - runs in C
-        p = parameters()
+        p = element_parameters(i)
         if p.size == 0:
             return 0.0
         nu = int(p[0])
-        if i < 0 or i >= nu or p[_HEADER + 2 * nu + i] < 0:
-            return 0.0
         rate, slip = p[4], p[_HEADER + 4 * nu + i]
         e, _ = deflection_and_rate(p, d, i)
         if e > slip:
@@ -186,12 +196,10 @@ def _compile_callbacks(slot_address: int) -> tuple:
 
     @cfunc(types.float64(types.voidptr, types.voidptr, types.intc), nopython=True, cache=False)
     def friction_force(m, d, i):  # pragma: no cover - runs in C
-        p = parameters()
+        p = element_parameters(i)
         if p.size == 0:
             return 0.0
         nu = int(p[0])
-        if i < 0 or i >= nu or p[_HEADER + 2 * nu + i] < 0:
-            return 0.0
         sigma, slip, damp = p[_HEADER + 3 * nu + i], p[_HEADER + 4 * nu + i], p[_HEADER + 5 * nu + i]
         e, v = deflection_and_rate(p, d, i)
         if e >= slip:
