@@ -71,13 +71,6 @@ def _versions() -> dict[str, str]:
     return out
 
 
-def _version_of(package: str) -> str:
-    try:
-        return metadata.version(package)
-    except metadata.PackageNotFoundError:
-        return "not installed"
-
-
 def dwell_amplitudes(exp: Experiment, phase: Phase) -> list[dict]:
     """Amplitude and phase of every channel over a dwell's record window, phase relative to exciter 0's force."""
     w = (phase.times >= phase.info.record_start_s) & (phase.times < phase.info.stop_s)
@@ -392,10 +385,11 @@ def truth_arrays(exp: Experiment) -> dict[str, np.ndarray]:
 
 
 def write_run(exp: Experiment, out_dir: str | Path) -> dict:
-    """Write results.json, timeseries.npz and truth.npz and the exports (:func:`write_exports`); returns the
-    results document."""
+    """Write results.json, timeseries.npz and truth.npz, then the exports read back from them
+    (:func:`write_record_exports`); returns the results document."""
     doc = write_run_records(exp, out_dir)
-    write_exports(exp, doc, out_dir)
+    write_truth(exp, out_dir)
+    write_record_exports(out_dir)
     return doc
 
 
@@ -407,13 +401,6 @@ def write_run_records(exp: Experiment, out_dir: str | Path) -> dict:
     write_bytes_atomic(out / "timeseries.npz", _npz_bytes(timeseries_arrays(exp)))
     write_json_atomic(out / "results.json", doc)
     return doc
-
-
-def write_exports(exp: Experiment, doc: dict, out_dir: str | Path) -> None:
-    """Write truth.npz (:func:`write_truth`) and the exports of the records (:func:`write_record_exports`), once
-    the records are written (:func:`write_run_records`)."""
-    write_truth(exp, out_dir)
-    write_record_exports(out_dir)
 
 
 def write_truth(exp: Experiment, out_dir: str | Path) -> Path:
