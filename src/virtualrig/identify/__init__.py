@@ -6,10 +6,25 @@ real test data written in the same format.  :func:`identify_run` applies every m
 each against the ground truth when it is there; :func:`decay` analyses one free decay on its own.
 """
 
-from virtualrig.identify.data import RunData, load_run
-from virtualrig.identify.decay import decay, decaying_cosine_fit, log_decrement
-from virtualrig.identify.methods import Estimate, descriptors, half_power, modal_filter
-from virtualrig.identify.pipeline import identify_run
+import importlib
 
-__all__ = ["Estimate", "RunData", "decay", "decaying_cosine_fit", "descriptors", "half_power", "identify_run",
-           "load_run", "log_decrement", "modal_filter"]
+_HOMES = {"RunData": "data", "load_run": "data", "decay": "decay", "decaying_cosine_fit": "decay",
+          "log_decrement": "decay", "Estimate": "methods", "descriptors": "methods", "half_power": "methods",
+          "modal_filter": "methods", "identify_run": "pipeline"}
+"""Where each name of :data:`__all__` lives: imported on first use (PEP 562), so that a process that needs
+one light module (reading a run folder, say) does not import the whole of identification (scipy.optimize,
+scipy.stats, matplotlib: about a second)."""
+
+__all__ = sorted(_HOMES)
+
+
+def __getattr__(name: str):
+    if name not in _HOMES:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{_HOMES[name]}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

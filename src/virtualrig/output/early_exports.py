@@ -1,6 +1,6 @@
 """A run's exports (``measured.nc``, ``frf.nc``, ``model.json``) from a process forked before the run.
 
-The exports read back the run's records (:func:`virtualrig.output.results.write_record_exports`), so the process
+The exports read back the run's records (:func:`virtualrig.output.export.write_record_exports`), so the process
 that writes them need not share the run's memory: it can be forked at the start of ``virtualrig run``, before
 the simulation's own imports, and import xarray, pandas and the netCDF engine (about a second) on the core that
 is idle while the command starts up.  It then waits, held, until the records are written
@@ -24,12 +24,12 @@ def exports_beside(fork: bool | None = None) -> Beside:
 
 
 def _prepare() -> None:
-    from virtualrig.output.results import export_imports
+    from virtualrig.output.export import export_imports
 
     export_imports()
 
 
 def _write(folder: Path) -> None:
-    from virtualrig.output.results import write_record_exports
+    from virtualrig.output.export import write_record_exports
 
     write_record_exports(folder)

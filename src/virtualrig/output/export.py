@@ -10,7 +10,9 @@ parameters where the folder has an identification.  Node numbers (as in the meas
 from __future__ import annotations
 
 import csv
+import dataclasses
 import gc
+import importlib
 import io
 import warnings
 from pathlib import Path
@@ -18,9 +20,12 @@ from pathlib import Path
 import numpy as np
 
 from virtualrig.errors import InputError
-from virtualrig.identify.data import RunData
+from virtualrig.identify.data import RunData, load_run
 from virtualrig.identify.frf import survey_frf
+from virtualrig.identify.measured import FILE_NAME as MEASURED_FILE
 from virtualrig.identify.measured import channel_kind, channel_nodes, phase_table, write_measured
+from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
+from virtualrig.identify.model_file import write_model
 from virtualrig.io import NETCDF_ENGINE, write_bytes_atomic, write_file_atomic, write_json_atomic, write_text_atomic
 from virtualrig.version import VERSION
 
@@ -169,16 +174,40 @@ def write_frf(data: RunData, path: Path) -> Path | None:
     return write_file_atomic(path, lambda tmp: ds.to_netcdf(tmp, engine=NETCDF_ENGINE))
 
 
+def export_imports() -> None:
+    """Import what :func:`write_record_exports` needs (xarray, pandas, the netCDF engine, jsonschema: about a
+    second), so that a process forked early can do it while a core is idle (:class:`virtualrig.cores.Beside`)."""
+    import jsonschema  # noqa: F401
+    import xarray
+
+    importlib.import_module({"netcdf4": "netCDF4"}.get(NETCDF_ENGINE, NETCDF_ENGINE))
+    xarray.backends.list_engines()
+
+
+def write_record_exports(out_dir: str | Path) -> None:
+    """Write the measured test as a real test would have it and the model as an analyst would (``measured.nc``,
+    ``frf.nc``, ``model.json``: no truth in any of them), read back from the run's records (``results.json``,
+    ``timeseries.npz``) as identification reads them, so that a process forked before the run can write them
+    (:mod:`virtualrig.output.early_exports`)."""
+    out = Path(out_dir)
+    data = load_run(out)
+    results = data.results
+    measured = dataclasses.replace(data, results={k: v for k, v in results.items() if k != "ground_truth"})
+    write_measured(measured, out / MEASURED_FILE)
+    write_frf(measured, out / FRF_FILE)  # the survey's FRFs and coherence, as exported
+    scenario = results["scenario"]
+    write_model(results["modal_model"], out / MODEL_FILE, source=f"virtualrig {results['software']['virtualrig']} "
+                f"model of scenario {scenario['name']} ({scenario['source']})")
+
+
 def export_netcdf(data: RunData, out: Path, ident: dict | None = None) -> list[Path]:
     """``measured.nc`` (the measured test), ``frf.nc`` (the survey's FRFs), ``model.json`` where there is a
     model, ``identification.json`` where there is an identification."""
-    from virtualrig.identify.model_file import FILE_NAME, write_model
-
     files = [write_measured(data, out / "measured.nc")]
     frf = write_frf(data, out / FRF_FILE)
     files += [frf] if frf is not None else []
     if data.has_model:
-        files.append(write_model(data.modal_model, out / FILE_NAME, source=data.modal_model.get("source", "exported")))
+        files.append(write_model(data.modal_model, out / MODEL_FILE, source=data.modal_model.get("source", "exported")))
     if ident:
         files.append(write_json_atomic(out / "identification.json", {"identification": ident}))
     return files

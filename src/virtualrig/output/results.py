@@ -7,7 +7,6 @@ README); :func:`validate_results` checks a document against it.
 from __future__ import annotations
 
 import dataclasses
-import importlib
 import io
 import platform
 from importlib import metadata
@@ -16,15 +15,10 @@ from pathlib import Path
 import numpy as np
 
 from virtualrig.errors import InputError, ModelError
-from virtualrig.identify.data import load_run
-from virtualrig.identify.measured import FILE_NAME as MEASURED_FILE
-from virtualrig.identify.measured import write_measured
-from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
-from virtualrig.identify.model_file import write_model
-from virtualrig.io import NETCDF_ENGINE, write_bytes_atomic, write_json_atomic
+from virtualrig.io import write_bytes_atomic, write_json_atomic
 from virtualrig.model.modal import mode_index
 from virtualrig.model.timestep import modal_rk4_error
-from virtualrig.output.export import FRF_FILE, write_frf
+from virtualrig.output.export import write_record_exports
 from virtualrig.output.report import flexible_mode_number
 from virtualrig.rig.records import Experiment, Phase
 from virtualrig.spectral import harmonic_amplitudes
@@ -386,7 +380,7 @@ def truth_arrays(exp: Experiment) -> dict[str, np.ndarray]:
 
 def write_run(exp: Experiment, out_dir: str | Path) -> dict:
     """Write results.json, timeseries.npz and truth.npz, then the exports read back from them
-    (:func:`write_record_exports`); returns the results document."""
+    (:func:`virtualrig.output.export.write_record_exports`); returns the results document."""
     doc = write_run_records(exp, out_dir)
     write_truth(exp, out_dir)
     write_record_exports(out_dir)
@@ -406,29 +400,3 @@ def write_run_records(exp: Experiment, out_dir: str | Path) -> dict:
 def write_truth(exp: Experiment, out_dir: str | Path) -> Path:
     """Write truth.npz (:func:`truth_arrays`)."""
     return write_bytes_atomic(Path(out_dir) / "truth.npz", _npz_bytes(truth_arrays(exp)))
-
-
-def export_imports() -> None:
-    """Import what :func:`write_record_exports` needs (xarray, pandas, the netCDF engine, jsonschema: about a
-    second), so that a process forked early can do it while a core is idle (:class:`virtualrig.cores.Beside`)."""
-    import jsonschema  # noqa: F401
-    import xarray
-
-    importlib.import_module({"netcdf4": "netCDF4"}.get(NETCDF_ENGINE, NETCDF_ENGINE))
-    xarray.backends.list_engines()
-
-
-def write_record_exports(out_dir: str | Path) -> None:
-    """Write the measured test as a real test would have it and the model as an analyst would (``measured.nc``,
-    ``frf.nc``, ``model.json``: no truth in any of them), read back from the run's records (``results.json``,
-    ``timeseries.npz``) as identification reads them, so that a process forked before the run can write them
-    (:mod:`virtualrig.output.early_exports`)."""
-    out = Path(out_dir)
-    data = load_run(out)
-    results = data.results
-    measured = dataclasses.replace(data, results={k: v for k, v in results.items() if k != "ground_truth"})
-    write_measured(measured, out / MEASURED_FILE)
-    write_frf(measured, out / FRF_FILE)  # the survey's FRFs and coherence, as exported
-    scenario = results["scenario"]
-    write_model(results["modal_model"], out / MODEL_FILE, source=f"virtualrig {results['software']['virtualrig']} "
-                f"model of scenario {scenario['name']} ({scenario['source']})")
