@@ -167,6 +167,22 @@ def test_version_without_loading_mujoco_and_the_api_on_first_use():
     assert out.strip()
 
 
+def test_identify_imports_its_names_on_first_use_whatever_was_imported_before():
+    """``virtualrig.identify`` imports its names lazily; importing the submodule ``identify.decay`` first must
+    leave the name ``decay`` the function, as an eager import did (the import system binds a submodule to its
+    package's attribute of the same name)."""
+    code = ("import sys, virtualrig.identify.decay, virtualrig.identify.data\n"
+            "assert 'virtualrig.identify.pipeline' not in sys.modules\n"
+            "from virtualrig.identify import decay, identify_run, load_run\n"
+            "assert decay is sys.modules['virtualrig.identify.decay'].decay, decay\n"
+            "import virtualrig.identify as identify\n"
+            "assert identify.decay is decay and callable(identify_run) and callable(load_run)\n"
+            "assert set(identify.__all__) <= set(dir(identify))\n"
+            "print('ok')")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.stdout.strip() == "ok", out.stderr
+
+
 def test_every_module_imports():
     """The fast lane touches every module: each imports on its own (optional capytaine aside, which
     :mod:`virtualrig.physics.bem` loads only when a BEM is asked for)."""

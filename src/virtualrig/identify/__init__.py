@@ -7,6 +7,8 @@ each against the ground truth when it is there; :func:`decay` analyses one free 
 """
 
 import importlib
+import sys
+import types
 
 _HOMES = {"RunData": "data", "load_run": "data", "decay": "decay", "decaying_cosine_fit": "decay",
           "log_decrement": "decay", "Estimate": "methods", "descriptors": "methods", "half_power": "methods",
@@ -28,3 +30,17 @@ def __getattr__(name: str):
 
 def __dir__() -> list[str]:
     return sorted(set(globals()) | set(__all__))
+
+
+class _Package(types.ModuleType):
+    """This package, with one rule added: importing a submodule binds it to its name on the package, and where
+    a name of :data:`__all__` is also a submodule's (``decay``, the function in :mod:`.decay`), the function
+    keeps the name, as it did when the package imported its names eagerly."""
+
+    def __setattr__(self, name: str, value) -> None:
+        if name in _HOMES and isinstance(value, types.ModuleType) and value.__name__ == f"{__name__}.{name}":
+            value = getattr(value, name)
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package
