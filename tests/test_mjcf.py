@@ -8,7 +8,7 @@ import pytest
 
 from conftest import HULLS_DIR, SHIPPED_HULLS
 from virtualrig.description.hull_file import load_hull
-from virtualrig.model import modal, names
+from virtualrig.model import mjcf, modal, names
 from virtualrig.model.assembly import build
 from virtualrig.model.mjcf_export import model_xml, scene_xml
 from virtualrig.paths import mjcf_dir
@@ -57,17 +57,31 @@ def test_hinge_spring_reads_the_bending_moment_alone(cort):
     assert data.qfrc_spring[dof] == pytest.approx(-hull_model.segmented.joint_stiffness[5] * 1e-4, rel=1e-12)
 
 
-def test_ground_mechanisms_at_one_point_share_an_actuator_and_keep_their_damping():
+@pytest.mark.parametrize("merged", [True, False], ids=["merged points", "one actuator per point"])
+def test_ground_mechanisms_at_one_point_share_an_actuator_and_keep_their_damping(merged, monkeypatch):
     """A non-uniform, fore-aft asymmetric hull (the illustrative bulker: buoyancy and hydrodynamic damping at
     the same points on some segments, at points of their own on others).  Mechanisms that share a point share
-    an actuator, and the ground damping MuJoCo applies (the linearised C less the joints', exciters' and
-    cargo's) equals c·JᵀJ summed over every mechanism's two points per segment, the Jacobians J of the vertical
-    velocity taken at the points of the lumped tables (mj_jac, not the actuators' sites)."""
+    an actuator; with more than three points on a segment (all of the bulker's), three merged actuators act
+    for them all.  Either way, the ground damping MuJoCo applies (the linearised C less the joints', exciters'
+    and cargo's) equals c·JᵀJ summed over every mechanism's two points per segment, the Jacobians J of the
+    vertical velocity taken at the points of the lumped tables (mj_jac, not the actuators' sites)."""
+    if not merged:
+        monkeypatch.setattr(mjcf, "MERGED_POINTS", 10**6)
     hull_model = build(load_hull(HULLS_DIR / "illustrative-bulker.toml"))
     model, seg = hull_model.model, hull_model.segmented
     actuators = [model.actuator(i).name for i in range(model.nu)]
-    shared = [a for a in actuators if "+" in a]
-    assert shared and any(re.fullmatch(names.GROUND_PATTERN, a) and "+" not in a for a in actuators[3:])
+    assert all(re.fullmatch(names.GROUND_PATTERN, a) for a in actuators)
+    points: dict[int, list[str]] = {}
+    for a in actuators:
+        points.setdefault(int(a.rsplit("_", 2)[1]), []).append(a.rsplit("_", 1)[1])
+    if merged:  # the bulker has segments of either kind
+        assert sorted(points) == list(range(seg.n_segments))
+        assert {tuple(p) for p in points.values() if "mid" in p} == {("aft", "mid", "fwd")}
+        assert any("mid" not in p for p in points.values())
+    else:
+        assert not any("mid" in p for p in points.values())
+        shared = [a for a in actuators if "+" in a]
+        assert shared and any("+" not in a for a in actuators)
     data = modal.rest_data(hull_model)
     expected = np.zeros((model.nv, model.nv))
     jacp = np.zeros((3, model.nv))
@@ -85,6 +99,32 @@ def test_ground_mechanisms_at_one_point_share_an_actuator_and_keep_their_damping
     np.testing.assert_allclose(ground, expected, atol=1e-6 * np.abs(expected).max())
     np.testing.assert_allclose(sum(by_mechanism[k] for k in names.GROUND_KINDS[1:]), expected,
                                atol=1e-9 * np.abs(expected).max())
+
+
+def test_merged_ground_points_move_the_hull_exactly_as_its_mechanisms_do(monkeypatch):
+    """The bulker's three merged ground actuators per segment (:func:`virtualrig.model.mjcf._merged_points`)
+    against one actuator per mechanism point (more than three per segment): 0.5 s of free motion from a large
+    deflection (heave 0.3 m, pitch 0.01, bends 0.002 rad, random velocities) stays within 10⁻¹² of the state's
+    largest value (the forces match as moments, exactly for any rotation; measured 1.5 × 10⁻¹⁴), the hull rests
+    at z = 0 with either, and the merged model has fewer actuators."""
+    hull = load_hull(HULLS_DIR / "illustrative-bulker.toml")
+    merged = build(hull).model
+    monkeypatch.setattr(mjcf, "MERGED_POINTS", 10**6)
+    apart = build(hull).model
+    assert merged.nu < apart.nu and merged.nv == apart.nv
+    velocities = np.random.default_rng(7).normal(0.0, 0.05, merged.nv)
+    states = []
+    for model in (merged, apart):
+        data = mujoco.MjData(model)
+        mujoco.mj_forward(model, data)
+        assert np.abs(data.qacc).max() < 1e-9, "the hull must rest undeformed at z = 0"
+        data.qpos[:] = np.concatenate(([0.3, 0.01], np.full(model.nq - 2, 0.002)))
+        data.qvel[:] = velocities
+        for _ in range(int(0.5 / model.opt.timestep)):
+            mujoco.mj_step(model, data)
+        states.append(np.concatenate((data.qpos, data.qvel)))
+    assert np.all(np.isfinite(states[0]))
+    np.testing.assert_allclose(states[0], states[1], rtol=0, atol=1e-12 * np.abs(states[1]).max())
 
 
 def test_the_hull_held_in_x_at_midship_moves_as_one_free_in_surge(cort):

@@ -92,7 +92,7 @@ def test_spring_actuators_are_hidden_from_the_viewer_and_the_exciters_are_not(tm
         else:
             kinds["hidden"] += 1
             assert group == names.HIDDEN_ACTUATOR_GROUP and not shown[group], name
-    assert kinds["exciter"] == 1 and kinds["hidden"] > 50
+    assert kinds["exciter"] == 1 and kinds["hidden"] > 40  # ground elements (three per segment where merged) and cargo
 
 
 def test_the_file_says_what_it_cannot_hold(tmp_path):

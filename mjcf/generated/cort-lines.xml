@@ -98,40 +98,36 @@
                   <geom name="segment_16_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                   <site name="segment_16_centre" class="instrument"/>
                   <site name="joint_15" class="instrument" pos="-7.53237 0 0"/>
-                  <site name="buoyancy_16_aft_site" class="spring_site" pos="-4.36776 0 0"/>
-                  <site name="hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                  <site name="buoyancy_16_fwd_site" class="spring_site" pos="4.32979 0 0"/>
-                  <site name="hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-4.36776 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_16_mid_site" class="spring_site" pos="-0.00947198 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                   <body name="segment_17" pos="15.0647 0 0">
                     <inertial pos="-0.0483515 0 0" mass="3.79405e+06" diaginertia="1.36316e+08 7.1745e+07 7.1745e+07"/>
                     <joint name="bend_16" class="bend" stiffness="1.33045e+12" damping="3.32613e+09" pos="-7.53237 0 0"/>
                     <geom name="segment_17_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                     <site name="segment_17_centre" class="instrument"/>
                     <site name="joint_16" class="instrument" pos="-7.53237 0 0"/>
-                    <site name="buoyancy_17_aft_site" class="spring_site" pos="-4.36805 0 0"/>
-                    <site name="hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                    <site name="buoyancy_17_fwd_site" class="spring_site" pos="4.3295 0 0"/>
-                    <site name="hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-4.36805 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_17_mid_site" class="spring_site" pos="-0.0096171 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                     <body name="segment_18" pos="15.0647 0 0">
                       <inertial pos="-0.293167 0 0" mass="3.33194e+06" diaginertia="1.19183e+08 6.2728e+07 6.2728e+07"/>
                       <joint name="bend_17" class="bend" stiffness="1.08249e+12" damping="2.70622e+09" pos="-7.53237 0 0"/>
                       <geom name="segment_18_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                       <site name="segment_18_centre" class="instrument"/>
                       <site name="joint_17" class="instrument" pos="-7.53237 0 0"/>
-                      <site name="buoyancy_18_aft_site" class="spring_site" pos="-4.59063 0 0"/>
-                      <site name="hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                      <site name="buoyancy_18_fwd_site" class="spring_site" pos="4.09273 0 0"/>
-                      <site name="hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-4.59063 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_18_mid_site" class="spring_site" pos="-0.12091 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                       <body name="segment_19" pos="15.0647 0 0">
                         <inertial pos="-0.382487 0 0" mass="2.55385e+06" diaginertia="9.10581e+07 4.79253e+07 4.79253e+07"/>
                         <joint name="bend_18" class="bend" stiffness="8.34006e+11" damping="2.08502e+09" pos="-7.53237 0 0"/>
                         <geom name="segment_19_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                         <site name="segment_19_centre" class="instrument"/>
                         <site name="joint_18" class="instrument" pos="-7.53237 0 0"/>
-                        <site name="buoyancy_19_aft_site" class="spring_site" pos="-4.64824 0 0"/>
-                        <site name="hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                        <site name="buoyancy_19_fwd_site" class="spring_site" pos="4.02718 0 0"/>
-                        <site name="hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-4.64824 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_19_mid_site" class="spring_site" pos="-0.149715 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="4.34882 0 0"/>
                       </body>
                     </body>
                   </body>
@@ -195,39 +191,35 @@
                     <geom name="segment_3_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                     <site name="segment_3_centre" class="instrument"/>
                     <site name="joint_2" class="instrument" pos="-7.53237 0 0"/>
-                    <site name="buoyancy_3_aft_site" class="spring_site" pos="-4.33619 0 0"/>
-                    <site name="hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                    <site name="buoyancy_3_fwd_site" class="spring_site" pos="4.3614 0 0"/>
-                    <site name="hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_3_mid_site" class="spring_site" pos="0.00629332 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="4.3614 0 0"/>
                     <body name="segment_2" pos="-15.0647 0 0">
                       <inertial pos="0.0601054 0 0" mass="3.74434e+06" diaginertia="1.3452e+08 7.08002e+07 7.08002e+07"/>
                       <joint name="bend_2" class="bend" stiffness="1.42955e+12" damping="3.57388e+09" pos="7.53237 0 0" axis="0 -1 0"/>
                       <geom name="segment_2_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                       <site name="segment_2_centre" class="instrument"/>
                       <site name="joint_1" class="instrument" pos="-7.53237 0 0"/>
-                      <site name="buoyancy_2_aft_site" class="spring_site" pos="-4.33606 0 0"/>
-                      <site name="hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                      <site name="buoyancy_2_fwd_site" class="spring_site" pos="4.36153 0 0"/>
-                      <site name="hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_2_mid_site" class="spring_site" pos="0.00635706 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="4.36153 0 0"/>
                       <body name="segment_1" pos="-15.0647 0 0">
                         <inertial pos="0.337551 0 0" mass="3.22159e+06" diaginertia="1.15065e+08 6.05604e+07 6.05604e+07"/>
                         <joint name="bend_1" class="bend" stiffness="1.18172e+12" damping="2.9543e+09" pos="7.53237 0 0" axis="0 -1 0"/>
                         <geom name="segment_1_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                         <site name="segment_1_centre" class="instrument"/>
                         <site name="joint_0" class="instrument" pos="-7.53237 0 0"/>
-                        <site name="buoyancy_1_aft_site" class="spring_site" pos="-4.26183 0 0"/>
-                        <site name="hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                        <site name="buoyancy_1_fwd_site" class="spring_site" pos="4.4341 0 0"/>
-                        <site name="hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_1_mid_site" class="spring_site" pos="0.0426402 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="4.4341 0 0"/>
                         <body name="segment_0" pos="-15.0647 0 0">
                           <inertial pos="0.46169 0 0" mass="2.35537e+06" diaginertia="8.36821e+07 4.40432e+07 4.40432e+07"/>
                           <joint name="bend_0" class="bend" stiffness="9.33489e+11" damping="2.33372e+09" pos="7.53237 0 0" axis="0 -1 0"/>
                           <geom name="segment_0_visual" class="visual" size="7.38172 15.941 7.4676" pos="0 0 -1.01498"/>
                           <site name="segment_0_centre" class="instrument"/>
-                          <site name="buoyancy_0_aft_site" class="spring_site" pos="-4.25535 0 0"/>
-                          <site name="hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-4.34882 0 0"/>
-                          <site name="buoyancy_0_fwd_site" class="spring_site" pos="4.44031 0 0"/>
-                          <site name="hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="4.34882 0 0"/>
+                          <site name="buoyancy+hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-4.34882 0 0"/>
+                          <site name="buoyancy+hydrodynamic_viscous_0_mid_site" class="spring_site" pos="0.0457475 0 0"/>
+                          <site name="buoyancy+hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="4.44031 0 0"/>
                         </body>
                       </body>
                     </body>
@@ -242,22 +234,18 @@
   </worldbody>
 
   <actuator>
-    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.05684e+07 -2.07834e+06"/>
-    <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.25299e+07 -2.07834e+06"/>
-    <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.48831e+07 -2.23144e+06"/>
-    <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.67099e+07 -2.23144e+06"/>
-    <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.81597e+07 -2.31975e+06"/>
-    <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.85597e+07 -2.31975e+06"/>
-    <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.90408e+07 -2.34328e+06"/>
-    <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.94367e+07 -2.34328e+06"/>
-    <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_0_aft" site="buoyancy+hydrodynamic_viscous_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.02337e+07 -2.01251e+06 -241561"/>
+    <general name="buoyancy+hydrodynamic_viscous_0_mid" site="buoyancy+hydrodynamic_viscous_0_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="444750 -87462.5 -10056.4"/>
+    <general name="buoyancy+hydrodynamic_viscous_0_fwd" site="buoyancy+hydrodynamic_viscous_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.24199e+07 -2.05671e+06 -236480"/>
+    <general name="buoyancy+hydrodynamic_viscous_1_aft" site="buoyancy+hydrodynamic_viscous_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.44438e+07 -2.16557e+06 -241725"/>
+    <general name="buoyancy+hydrodynamic_viscous_1_mid" site="buoyancy+hydrodynamic_viscous_1_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="583773 -87525.7 -9386.63"/>
+    <general name="buoyancy+hydrodynamic_viscous_1_fwd" site="buoyancy+hydrodynamic_viscous_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.65655e+07 -2.20978e+06 -236986"/>
+    <general name="buoyancy+hydrodynamic_viscous_2_aft" site="buoyancy+hydrodynamic_viscous_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.808e+07 -2.30957e+06 -243694"/>
+    <general name="buoyancy+hydrodynamic_viscous_2_mid" site="buoyancy+hydrodynamic_viscous_2_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="106183 -13564 -1422.83"/>
+    <general name="buoyancy+hydrodynamic_viscous_2_fwd" site="buoyancy+hydrodynamic_viscous_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.85332e+07 -2.31637e+06 -242981"/>
+    <general name="buoyancy+hydrodynamic_viscous_3_aft" site="buoyancy+hydrodynamic_viscous_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.8958e+07 -2.3331e+06 -243697"/>
+    <general name="buoyancy+hydrodynamic_viscous_3_mid" site="buoyancy+hydrodynamic_viscous_3_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="110218 -13564.2 -1408.61"/>
+    <general name="buoyancy+hydrodynamic_viscous_3_fwd" site="buoyancy+hydrodynamic_viscous_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.94092e+07 -2.33989e+06 -242992"/>
     <general name="buoyancy+hydrodynamic_viscous_4_aft" site="buoyancy+hydrodynamic_viscous_4_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.96868e+07 -2.35504e+06 -244049"/>
     <general name="buoyancy+hydrodynamic_viscous_4_fwd" site="buoyancy+hydrodynamic_viscous_4_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97103e+07 -2.35504e+06 -244049"/>
     <general name="buoyancy+hydrodynamic_viscous_5_aft" site="buoyancy+hydrodynamic_viscous_5_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97275e+07 -2.35504e+06 -244049"/>
@@ -282,22 +270,18 @@
     <general name="buoyancy+hydrodynamic_viscous_14_fwd" site="buoyancy+hydrodynamic_viscous_14_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97275e+07 -2.35504e+06 -244049"/>
     <general name="buoyancy+hydrodynamic_viscous_15_aft" site="buoyancy+hydrodynamic_viscous_15_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.97103e+07 -2.35504e+06 -244049"/>
     <general name="buoyancy+hydrodynamic_viscous_15_fwd" site="buoyancy+hydrodynamic_viscous_15_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.96868e+07 -2.35504e+06 -244049"/>
-    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.94425e+07 -2.33737e+06"/>
-    <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.91975e+07 -2.33737e+06"/>
-    <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.87279e+07 -2.30202e+06"/>
-    <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.84791e+07 -2.30202e+06"/>
-    <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.6504e+07 -2.07828e+06"/>
-    <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.61712e+07 -2.07828e+06"/>
-    <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.27301e+07 -1.66615e+06"/>
-    <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
-    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.23146e+07 -1.66615e+06"/>
-    <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -244049"/>
+    <general name="buoyancy+hydrodynamic_viscous_16_aft" site="buoyancy+hydrodynamic_viscous_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.94008e+07 -2.33229e+06 -242460"/>
+    <general name="buoyancy+hydrodynamic_viscous_16_mid" site="buoyancy+hydrodynamic_viscous_16_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="167254 -20363.8 -2116.98"/>
+    <general name="buoyancy+hydrodynamic_viscous_16_fwd" site="buoyancy+hydrodynamic_viscous_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.9072e+07 -2.32209e+06 -243521"/>
+    <general name="buoyancy+hydrodynamic_viscous_17_aft" site="buoyancy+hydrodynamic_viscous_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.86871e+07 -2.29694e+06 -242436"/>
+    <general name="buoyancy+hydrodynamic_viscous_17_mid" site="buoyancy+hydrodynamic_viscous_17_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="163462 -20363.1 -2149.27"/>
+    <general name="buoyancy+hydrodynamic_viscous_17_fwd" site="buoyancy+hydrodynamic_viscous_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.83564e+07 -2.28674e+06 -243513"/>
+    <general name="buoyancy+hydrodynamic_viscous_18_aft" site="buoyancy+hydrodynamic_viscous_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.60673e+07 -2.02216e+06 -224601"/>
+    <general name="buoyancy+hydrodynamic_viscous_18_mid" site="buoyancy+hydrodynamic_viscous_18_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.7999e+06 -231318 -25692.5"/>
+    <general name="buoyancy+hydrodynamic_viscous_18_fwd" site="buoyancy+hydrodynamic_viscous_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.4808e+07 -1.90309e+06 -237804"/>
+    <general name="buoyancy+hydrodynamic_viscous_19_aft" site="buoyancy+hydrodynamic_viscous_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.23213e+07 -1.61084e+06 -220223"/>
+    <general name="buoyancy+hydrodynamic_viscous_19_mid" site="buoyancy+hydrodynamic_viscous_19_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.69797e+06 -229732 -31407.3"/>
+    <general name="buoyancy+hydrodynamic_viscous_19_fwd" site="buoyancy+hydrodynamic_viscous_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.10254e+07 -1.49172e+06 -236467"/>
   </actuator>
 
   <sensor>
@@ -341,6 +325,6 @@
     <jointvel joint="bend_18" name="bend_18_rate"/>
   </sensor>
   <keyframe>
-    <key name="rest" qpos="-3.8024788116119583e-06 -2.180601153516274e-08 -3.5148613961941197e-09 -3.35959249659858e-09 -3.1104154491541477e-09 -2.7023949211442574e-09 -2.0110861070455877e-09 -1.2250606080796912e-09 -1.8047999477754462e-10 4.033928880666249e-10 3.5222111237673524e-10 -3.543642755568669e-09 -3.4471716974048498e-09 -3.2353320623100474e-09 -2.916154566961044e-09 -2.519934792474453e-09 -2.0058195068282108e-09 -1.5727145408085616e-09 -9.248291222477007e-10 -6.691062572842609e-10 -8.676672715456045e-11"/>
+    <key name="rest" qpos="-3.854188720573573e-06 -1.0246017032207192e-08 -3.8704218275770904e-09 -3.5315588741556953e-09 -3.1118953714179586e-09 -2.5451014555636833e-09 -1.6998690127550685e-09 -7.662171531871892e-10 2.1063702511753398e-10 4.694032039638614e-10 1.434887298053962e-10 -4.091412265067321e-09 -4.188957690153711e-09 -4.166376428511755e-09 -4.024733559574871e-09 -3.799041361322305e-09 -3.5180022045778714e-09 -3.3444112783959842e-09 -2.8721171176301517e-09 -1.8420827967785995e-09 -8.012072060301995e-10"/>
   </keyframe>
 </mujoco>

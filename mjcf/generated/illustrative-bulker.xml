@@ -86,10 +86,9 @@
               <geom name="segment_14_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
               <site name="segment_14_centre" class="instrument"/>
               <site name="joint_13" class="instrument" pos="-5 0 0"/>
-              <site name="buoyancy_14_aft_site" class="spring_site" pos="-2.91309 0 0"/>
-              <site name="hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-              <site name="buoyancy_14_fwd_site" class="spring_site" pos="2.86018 0 0"/>
-              <site name="hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_14_aft_site" class="spring_site" pos="-2.91309 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_14_mid_site" class="spring_site" pos="-0.0131669 0 0"/>
+              <site name="buoyancy+hydrodynamic_viscous_14_fwd_site" class="spring_site" pos="2.88675 0 0"/>
               <body name="segment_15" pos="10 0 0">
                 <inertial pos="-0.0645995 0 0" mass="3225000" diaginertia="5.10369e+07 2.68615e+07 2.68615e+07"/>
                 <joint name="shear_14" class="shear" stiffness="1.49944e+10" pos="-5 0 0"/>
@@ -97,10 +96,9 @@
                 <geom name="segment_15_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                 <site name="segment_15_centre" class="instrument"/>
                 <site name="joint_14" class="instrument" pos="-5 0 0"/>
-                <site name="buoyancy_15_aft_site" class="spring_site" pos="-2.91394 0 0"/>
-                <site name="hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                <site name="buoyancy_15_fwd_site" class="spring_site" pos="2.8593 0 0"/>
-                <site name="hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_15_aft_site" class="spring_site" pos="-2.91394 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_15_mid_site" class="spring_site" pos="-0.0135966 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_15_fwd_site" class="spring_site" pos="2.88675 0 0"/>
                 <body name="segment_16" pos="10 0 0">
                   <inertial pos="-0.212121 0 0" mass="2750000" diaginertia="4.33066e+07 2.27929e+07 2.27929e+07"/>
                   <joint name="shear_15" class="shear" stiffness="1.38609e+10" pos="-5 0 0"/>
@@ -108,10 +106,9 @@
                   <geom name="segment_16_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                   <site name="segment_16_centre" class="instrument"/>
                   <site name="joint_15" class="instrument" pos="-5 0 0"/>
-                  <site name="buoyancy_16_aft_site" class="spring_site" pos="-3.00334 0 0"/>
-                  <site name="hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-3.03429 0 0"/>
-                  <site name="buoyancy_16_fwd_site" class="spring_site" pos="2.76525 0 0"/>
-                  <site name="hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="2.73126 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_16_aft_site" class="spring_site" pos="-3.03429 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_16_mid_site" class="spring_site" pos="-0.13452 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_16_fwd_site" class="spring_site" pos="2.76525 0 0"/>
                   <body name="segment_17" pos="10 0 0">
                     <inertial pos="-0.284553 0 0" mass="2050000" diaginertia="3.2143e+07 1.69173e+07 1.69173e+07"/>
                     <joint name="shear_16" class="shear" stiffness="1.19722e+10" pos="-5 0 0"/>
@@ -119,10 +116,9 @@
                     <geom name="segment_17_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                     <site name="segment_17_centre" class="instrument"/>
                     <site name="joint_16" class="instrument" pos="-5 0 0"/>
-                    <site name="buoyancy_17_aft_site" class="spring_site" pos="-3.0223 0 0"/>
-                    <site name="hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-3.06599 0 0"/>
-                    <site name="buoyancy_17_fwd_site" class="spring_site" pos="2.74452 0 0"/>
-                    <site name="hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="2.69562 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_17_aft_site" class="spring_site" pos="-3.06599 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_17_mid_site" class="spring_site" pos="-0.160736 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_17_fwd_site" class="spring_site" pos="2.74452 0 0"/>
                     <body name="segment_18" pos="10 0 0">
                       <inertial pos="-0.393939 0 0" mass="1375000" diaginertia="2.13654e+07 1.12449e+07 1.12449e+07"/>
                       <joint name="shear_17" class="shear" stiffness="9.96658e+09" pos="-5 0 0"/>
@@ -130,10 +126,9 @@
                       <geom name="segment_18_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                       <site name="segment_18_centre" class="instrument"/>
                       <site name="joint_17" class="instrument" pos="-5 0 0"/>
-                      <site name="buoyancy_18_aft_site" class="spring_site" pos="-3.28333 0 0"/>
-                      <site name="hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-3.38834 0 0"/>
-                      <site name="buoyancy_18_fwd_site" class="spring_site" pos="2.42619 0 0"/>
-                      <site name="hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="2.27723 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_18_aft_site" class="spring_site" pos="-3.38834 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_18_mid_site" class="spring_site" pos="-0.481077 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_18_fwd_site" class="spring_site" pos="2.42619 0 0"/>
                       <body name="segment_19" pos="10 0 0">
                         <inertial pos="-0.747126 0 0" mass="725000" diaginertia="1.07102e+07 5.63697e+06 5.63697e+06"/>
                         <joint name="shear_18" class="shear" stiffness="7.95816e+09" pos="-5 0 0"/>
@@ -141,10 +136,9 @@
                         <geom name="segment_19_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                         <site name="segment_19_centre" class="instrument"/>
                         <site name="joint_18" class="instrument" pos="-5 0 0"/>
-                        <site name="buoyancy_19_aft_site" class="spring_site" pos="-3.63095 0 0"/>
-                        <site name="hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-4.02369 0 0"/>
-                        <site name="buoyancy_19_fwd_site" class="spring_site" pos="1.86624 0 0"/>
-                        <site name="hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="0.690356 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_19_aft_site" class="spring_site" pos="-4.02369 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_19_mid_site" class="spring_site" pos="-1.07872 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_19_fwd_site" class="spring_site" pos="1.86624 0 0"/>
                       </body>
                     </body>
                   </body>
@@ -197,10 +191,9 @@
                 <geom name="segment_5_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                 <site name="segment_5_centre" class="instrument"/>
                 <site name="joint_4" class="instrument" pos="-5 0 0"/>
-                <site name="buoyancy_5_aft_site" class="spring_site" pos="-2.8736 0 0"/>
-                <site name="hydrodynamic_viscous_5_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                <site name="buoyancy_5_fwd_site" class="spring_site" pos="2.89984 0 0"/>
-                <site name="hydrodynamic_viscous_5_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_5_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_5_mid_site" class="spring_site" pos="0.00654676 0 0"/>
+                <site name="buoyancy+hydrodynamic_viscous_5_fwd_site" class="spring_site" pos="2.89984 0 0"/>
                 <body name="segment_4" pos="-10 0 0">
                   <inertial pos="0.0118203 0 0" mass="3525000" diaginertia="5.58116e+07 2.93745e+07 2.93745e+07"/>
                   <joint name="shear_4" class="shear" stiffness="1.54987e+10" pos="5 0 0" axis="0 0 -1"/>
@@ -208,10 +201,9 @@
                   <geom name="segment_4_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                   <site name="segment_4_centre" class="instrument"/>
                   <site name="joint_3" class="instrument" pos="-5 0 0"/>
-                  <site name="buoyancy_4_aft_site" class="spring_site" pos="-2.87339 0 0"/>
-                  <site name="hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-2.88675 0 0"/>
-                  <site name="buoyancy_4_fwd_site" class="spring_site" pos="2.90005 0 0"/>
-                  <site name="hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="2.88675 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_4_aft_site" class="spring_site" pos="-2.88675 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_4_mid_site" class="spring_site" pos="0.00665127 0 0"/>
+                  <site name="buoyancy+hydrodynamic_viscous_4_fwd_site" class="spring_site" pos="2.90005 0 0"/>
                   <body name="segment_3" pos="-10 0 0">
                     <inertial pos="0.15625 0 0" mass="3200000" diaginertia="5.05182e+07 2.65885e+07 2.65885e+07"/>
                     <joint name="shear_3" class="shear" stiffness="1.4869e+10" pos="5 0 0" axis="0 0 -1"/>
@@ -219,10 +211,9 @@
                     <geom name="segment_3_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                     <site name="segment_3_centre" class="instrument"/>
                     <site name="joint_2" class="instrument" pos="-5 0 0"/>
-                    <site name="buoyancy_3_aft_site" class="spring_site" pos="-2.81587 0 0"/>
-                    <site name="hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-2.73126 0 0"/>
-                    <site name="buoyancy_3_fwd_site" class="spring_site" pos="2.95593 0 0"/>
-                    <site name="hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="3.03429 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_3_aft_site" class="spring_site" pos="-2.81587 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_3_mid_site" class="spring_site" pos="0.109207 0 0"/>
+                    <site name="buoyancy+hydrodynamic_viscous_3_fwd_site" class="spring_site" pos="3.03429 0 0"/>
                     <body name="segment_2" pos="-10 0 0">
                       <inertial pos="0.192308 0 0" mass="2600000" diaginertia="4.0984e+07 2.15705e+07 2.15705e+07"/>
                       <joint name="shear_2" class="shear" stiffness="1.34861e+10" pos="5 0 0" axis="0 0 -1"/>
@@ -230,10 +221,9 @@
                       <geom name="segment_2_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                       <site name="segment_2_centre" class="instrument"/>
                       <site name="joint_1" class="instrument" pos="-5 0 0"/>
-                      <site name="buoyancy_2_aft_site" class="spring_site" pos="-2.80929 0 0"/>
-                      <site name="hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-2.69562 0 0"/>
-                      <site name="buoyancy_2_fwd_site" class="spring_site" pos="2.96219 0 0"/>
-                      <site name="hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="3.06599 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_2_aft_site" class="spring_site" pos="-2.80929 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_2_mid_site" class="spring_site" pos="0.128352 0 0"/>
+                      <site name="buoyancy+hydrodynamic_viscous_2_fwd_site" class="spring_site" pos="3.06599 0 0"/>
                       <body name="segment_1" pos="-10 0 0">
                         <inertial pos="0.377778 0 0" mass="1875000" diaginertia="2.91791e+07 1.53574e+07 1.53574e+07"/>
                         <joint name="shear_1" class="shear" stiffness="1.19158e+10" pos="5 0 0" axis="0 0 -1"/>
@@ -241,20 +231,18 @@
                         <geom name="segment_1_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                         <site name="segment_1_centre" class="instrument"/>
                         <site name="joint_0" class="instrument" pos="-5 0 0"/>
-                        <site name="buoyancy_1_aft_site" class="spring_site" pos="-2.61583 0 0"/>
-                        <site name="hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-2.27723 0 0"/>
-                        <site name="buoyancy_1_fwd_site" class="spring_site" pos="3.13434 0 0"/>
-                        <site name="hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="3.38834 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_1_aft_site" class="spring_site" pos="-2.61583 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_1_mid_site" class="spring_site" pos="0.386259 0 0"/>
+                        <site name="buoyancy+hydrodynamic_viscous_1_fwd_site" class="spring_site" pos="3.38834 0 0"/>
                         <body name="segment_0" pos="-10 0 0">
                           <inertial pos="0.691057 0 0" mass="1025000" diaginertia="1.52991e+07 8.05217e+06 8.05217e+06"/>
                           <joint name="shear_0" class="shear" stiffness="9.96658e+09" pos="5 0 0" axis="0 0 -1"/>
                           <joint name="bend_0" class="bend" stiffness="7.19544e+11" damping="2.87818e+09" pos="5 0 0" axis="0 -1 0"/>
                           <geom name="segment_0_visual" class="visual" size="4.9 16 9" pos="0 0 -2"/>
                           <site name="segment_0_centre" class="instrument"/>
-                          <site name="buoyancy_0_aft_site" class="spring_site" pos="-2.48577 0 0"/>
-                          <site name="hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-0.690356 0 0"/>
-                          <site name="buoyancy_0_fwd_site" class="spring_site" pos="3.23846 0 0"/>
-                          <site name="hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="4.02369 0 0"/>
+                          <site name="buoyancy+hydrodynamic_viscous_0_aft_site" class="spring_site" pos="-2.48577 0 0"/>
+                          <site name="buoyancy+hydrodynamic_viscous_0_mid_site" class="spring_site" pos="0.76896 0 0"/>
+                          <site name="buoyancy+hydrodynamic_viscous_0_fwd_site" class="spring_site" pos="4.02369 0 0"/>
                         </body>
                       </body>
                     </body>
@@ -269,30 +257,24 @@
   </worldbody>
 
   <actuator>
-    <general name="buoyancy_0_aft" site="buoyancy_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="4.47327e+06 -779016"/>
-    <general name="hydrodynamic_viscous_0_aft" site="hydrodynamic_viscous_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
-    <general name="buoyancy_0_fwd" site="buoyancy_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="5.57855e+06 -779016"/>
-    <general name="hydrodynamic_viscous_0_fwd" site="hydrodynamic_viscous_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
-    <general name="buoyancy_1_aft" site="buoyancy_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.81474e+06 -1.13083e+06"/>
-    <general name="hydrodynamic_viscous_1_aft" site="hydrodynamic_viscous_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
-    <general name="buoyancy_1_fwd" site="buoyancy_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.57272e+06 -1.13083e+06"/>
-    <general name="hydrodynamic_viscous_1_fwd" site="hydrodynamic_viscous_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
-    <general name="buoyancy_2_aft" site="buoyancy_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.22368e+07 -1.36956e+06"/>
-    <general name="hydrodynamic_viscous_2_aft" site="hydrodynamic_viscous_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
-    <general name="buoyancy_2_fwd" site="buoyancy_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.32605e+07 -1.36956e+06"/>
-    <general name="hydrodynamic_viscous_2_fwd" site="hydrodynamic_viscous_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
-    <general name="buoyancy_3_aft" site="buoyancy_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.52219e+07 -1.49521e+06"/>
-    <general name="hydrodynamic_viscous_3_aft" site="hydrodynamic_viscous_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
-    <general name="buoyancy_3_fwd" site="buoyancy_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.61594e+07 -1.49521e+06"/>
-    <general name="hydrodynamic_viscous_3_fwd" site="hydrodynamic_viscous_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
-    <general name="buoyancy_4_aft" site="buoyancy_4_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72933e+07 -1.5706e+06"/>
-    <general name="hydrodynamic_viscous_4_aft" site="hydrodynamic_viscous_4_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_4_fwd" site="buoyancy_4_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72752e+07 -1.5706e+06"/>
-    <general name="hydrodynamic_viscous_4_fwd" site="hydrodynamic_viscous_4_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_5_aft" site="buoyancy_5_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.75383e+07 -1.59573e+06"/>
-    <general name="hydrodynamic_viscous_5_aft" site="hydrodynamic_viscous_5_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_5_fwd" site="buoyancy_5_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.75205e+07 -1.59573e+06"/>
-    <general name="hydrodynamic_viscous_5_fwd" site="hydrodynamic_viscous_5_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
+    <general name="buoyancy+hydrodynamic_viscous_0_aft" site="buoyancy+hydrodynamic_viscous_0_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.96268e+06 -707715 -8117.51"/>
+    <general name="buoyancy+hydrodynamic_viscous_0_mid" site="buoyancy+hydrodynamic_viscous_0_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.36704e+06 -330545 -19974.2"/>
+    <general name="buoyancy+hydrodynamic_viscous_0_fwd" site="buoyancy+hydrodynamic_viscous_0_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.72209e+06 -519771 -21908.3"/>
+    <general name="buoyancy+hydrodynamic_viscous_1_aft" site="buoyancy+hydrodynamic_viscous_1_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.44405e+06 -1.08704e+06 -62788.6"/>
+    <general name="buoyancy+hydrodynamic_viscous_1_mid" site="buoyancy+hydrodynamic_viscous_1_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.55132e+06 -183258 -15963.9"/>
+    <general name="buoyancy+hydrodynamic_viscous_1_fwd" site="buoyancy+hydrodynamic_viscous_1_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="8.3921e+06 -991362 -71247.5"/>
+    <general name="buoyancy+hydrodynamic_viscous_2_aft" site="buoyancy+hydrodynamic_viscous_2_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.20108e+07 -1.34622e+06 -106055"/>
+    <general name="buoyancy+hydrodynamic_viscous_2_mid" site="buoyancy+hydrodynamic_viscous_2_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="920541 -95074.8 -8537.49"/>
+    <general name="buoyancy+hydrodynamic_viscous_2_fwd" site="buoyancy+hydrodynamic_viscous_2_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.25659e+07 -1.29783e+06 -110408"/>
+    <general name="buoyancy+hydrodynamic_viscous_3_aft" site="buoyancy+hydrodynamic_viscous_3_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.50112e+07 -1.47572e+06 -131591"/>
+    <general name="buoyancy+hydrodynamic_viscous_3_mid" site="buoyancy+hydrodynamic_viscous_3_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="854168 -79034.9 -7840.13"/>
+    <general name="buoyancy+hydrodynamic_viscous_3_fwd" site="buoyancy+hydrodynamic_viscous_3_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.55159e+07 -1.43566e+06 -135569"/>
+    <general name="buoyancy+hydrodynamic_viscous_4_aft" site="buoyancy+hydrodynamic_viscous_4_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.71737e+07 -1.55973e+06 -149657"/>
+    <general name="buoyancy+hydrodynamic_viscous_4_mid" site="buoyancy+hydrodynamic_viscous_4_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="159380 -14475.1 -1376.09"/>
+    <general name="buoyancy+hydrodynamic_viscous_4_fwd" site="buoyancy+hydrodynamic_viscous_4_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72354e+07 -1.56699e+06 -148967"/>
+    <general name="buoyancy+hydrodynamic_viscous_5_aft" site="buoyancy+hydrodynamic_viscous_5_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.74189e+07 -1.58486e+06 -149662"/>
+    <general name="buoyancy+hydrodynamic_viscous_5_mid" site="buoyancy+hydrodynamic_viscous_5_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="159099 -14475.6 -1354.57"/>
+    <general name="buoyancy+hydrodynamic_viscous_5_fwd" site="buoyancy+hydrodynamic_viscous_5_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.74808e+07 -1.59212e+06 -148983"/>
     <general name="buoyancy+hydrodynamic_viscous_6_aft" site="buoyancy+hydrodynamic_viscous_6_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.77038e+07 -1.60829e+06 -150000"/>
     <general name="buoyancy+hydrodynamic_viscous_6_fwd" site="buoyancy+hydrodynamic_viscous_6_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.78453e+07 -1.60829e+06 -150000"/>
     <general name="buoyancy+hydrodynamic_viscous_7_aft" site="buoyancy+hydrodynamic_viscous_7_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.79489e+07 -1.60829e+06 -150000"/>
@@ -309,30 +291,24 @@
     <general name="buoyancy+hydrodynamic_viscous_12_fwd" site="buoyancy+hydrodynamic_viscous_12_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.79489e+07 -1.60829e+06 -150000"/>
     <general name="buoyancy+hydrodynamic_viscous_13_aft" site="buoyancy+hydrodynamic_viscous_13_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.78453e+07 -1.60829e+06 -150000"/>
     <general name="buoyancy+hydrodynamic_viscous_13_fwd" site="buoyancy+hydrodynamic_viscous_13_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.77038e+07 -1.60829e+06 -150000"/>
-    <general name="buoyancy_14_aft" site="buoyancy_14_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.72368e+07 -1.58316e+06"/>
-    <general name="hydrodynamic_viscous_14_aft" site="hydrodynamic_viscous_14_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_14_fwd" site="buoyancy_14_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.68413e+07 -1.58316e+06"/>
-    <general name="hydrodynamic_viscous_14_fwd" site="hydrodynamic_viscous_14_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_15_aft" site="buoyancy_15_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.60174e+07 -1.5329e+06"/>
-    <general name="hydrodynamic_viscous_15_aft" site="hydrodynamic_viscous_15_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_15_fwd" site="buoyancy_15_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.5609e+07 -1.5329e+06"/>
-    <general name="hydrodynamic_viscous_15_fwd" site="hydrodynamic_viscous_15_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -150000"/>
-    <general name="buoyancy_16_aft" site="buoyancy_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.39193e+07 -1.40725e+06"/>
-    <general name="hydrodynamic_viscous_16_aft" site="hydrodynamic_viscous_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
-    <general name="buoyancy_16_fwd" site="buoyancy_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.3049e+07 -1.40725e+06"/>
-    <general name="hydrodynamic_viscous_16_fwd" site="hydrodynamic_viscous_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -137500"/>
-    <general name="buoyancy_17_aft" site="buoyancy_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.05596e+07 -1.20622e+06"/>
-    <general name="hydrodynamic_viscous_17_aft" site="hydrodynamic_viscous_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
-    <general name="buoyancy_17_fwd" site="buoyancy_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.54402e+06 -1.20622e+06"/>
-    <general name="hydrodynamic_viscous_17_fwd" site="hydrodynamic_viscous_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -112500"/>
-    <general name="buoyancy_18_aft" site="buoyancy_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.66028e+06 -879534"/>
-    <general name="hydrodynamic_viscous_18_aft" site="hydrodynamic_viscous_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
-    <general name="buoyancy_18_fwd" site="buoyancy_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.82386e+06 -879534"/>
-    <general name="hydrodynamic_viscous_18_fwd" site="hydrodynamic_viscous_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -75000"/>
-    <general name="buoyancy_19_aft" site="buoyancy_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.38001e+06 -427202"/>
-    <general name="hydrodynamic_viscous_19_aft" site="hydrodynamic_viscous_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
-    <general name="buoyancy_19_fwd" site="buoyancy_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.72981e+06 -427202"/>
-    <general name="hydrodynamic_viscous_19_fwd" site="hydrodynamic_viscous_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="0 0 -25000"/>
+    <general name="buoyancy+hydrodynamic_viscous_14_aft" site="buoyancy+hydrodynamic_viscous_14_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.71603e+07 -1.57597e+06 -147963"/>
+    <general name="buoyancy+hydrodynamic_viscous_14_mid" site="buoyancy+hydrodynamic_viscous_14_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="307270 -28884.7 -2711.89"/>
+    <general name="buoyancy+hydrodynamic_viscous_14_fwd" site="buoyancy+hydrodynamic_viscous_14_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.66105e+07 -1.56146e+06 -149325"/>
+    <general name="buoyancy+hydrodynamic_viscous_15_aft" site="buoyancy+hydrodynamic_viscous_15_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.59443e+07 -1.52572e+06 -147897"/>
+    <general name="buoyancy+hydrodynamic_viscous_15_mid" site="buoyancy+hydrodynamic_viscous_15_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="294079 -28880.4 -2799.56"/>
+    <general name="buoyancy+hydrodynamic_viscous_15_fwd" site="buoyancy+hydrodynamic_viscous_15_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.53881e+07 -1.51121e+06 -149303"/>
+    <general name="buoyancy+hydrodynamic_viscous_16_aft" site="buoyancy+hydrodynamic_viscous_16_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.36973e+07 -1.38481e+06 -136704"/>
+    <general name="buoyancy+hydrodynamic_viscous_16_mid" site="buoyancy+hydrodynamic_viscous_16_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="295488 -29874.2 -3204.63"/>
+    <general name="buoyancy+hydrodynamic_viscous_16_fwd" site="buoyancy+hydrodynamic_viscous_16_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.29755e+07 -1.39983e+06 -135092"/>
+    <general name="buoyancy+hydrodynamic_viscous_17_aft" site="buoyancy+hydrodynamic_viscous_17_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="1.03226e+07 -1.17914e+06 -111569"/>
+    <general name="buoyancy+hydrodynamic_viscous_17_mid" site="buoyancy+hydrodynamic_viscous_17_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="315233 -36008.9 -3755.17"/>
+    <general name="buoyancy+hydrodynamic_viscous_17_fwd" site="buoyancy+hydrodynamic_viscous_17_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="9.46581e+06 -1.19728e+06 -109676"/>
+    <general name="buoyancy+hydrodynamic_viscous_18_aft" site="buoyancy+hydrodynamic_viscous_18_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.30377e+06 -832454 -73177.1"/>
+    <general name="buoyancy+hydrodynamic_viscous_18_mid" site="buoyancy+hydrodynamic_viscous_18_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="472455 -62390.8 -7488.5"/>
+    <general name="buoyancy+hydrodynamic_viscous_18_fwd" site="buoyancy+hydrodynamic_viscous_18_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="6.70792e+06 -864223 -69334.4"/>
+    <general name="buoyancy+hydrodynamic_viscous_19_aft" site="buoyancy+hydrodynamic_viscous_19_aft_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="2.73394e+06 -345544 -22001.8"/>
+    <general name="buoyancy+hydrodynamic_viscous_19_mid" site="buoyancy+hydrodynamic_viscous_19_mid_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="841401 -106345 -15978.6"/>
+    <general name="buoyancy+hydrodynamic_viscous_19_fwd" site="buoyancy+hydrodynamic_viscous_19_fwd_site" refsite="ground_reference" group="3" gear="0 0 1" biastype="affine" gainprm="0" biasprm="3.53448e+06 -402515 -12019.6"/>
   </actuator>
 
   <sensor>
@@ -376,6 +352,6 @@
     <jointvel joint="bend_18" name="bend_18_rate"/>
   </sensor>
   <keyframe>
-    <key name="rest" qpos="-1.3342614175023922e-06 6.75653162151123e-08 -1.764478669117996e-10 -6.263934780071569e-10 -3.3533479220078113e-10 -6.496772711092643e-10 1.4811674359982993e-09 -6.984166123443077e-10 1.1432068251212376e-09 -5.272350304228733e-10 8.816134598395e-10 -5.859187274568439e-10 3.191954203682479e-09 -3.713572039901556e-10 1.3348847704639462e-09 -2.758308479945306e-10 1.3479331503528321e-09 -1.549205903634266e-10 6.440795727910326e-10 -4.2310458681164765e-11 -1.5279736117253207e-10 -6.132273036282914e-10 -2.6562497099165785e-10 -5.962405739093025e-10 -5.161688752978062e-10 -5.656352452279985e-10 -3.0150223606133494e-09 -5.089126324124691e-10 -3.637442599308393e-09 -1.463674492213802e-10 -2.413961559312627e-09 1.508047116128045e-10 9.09915260761912e-10 2.9320372882568224e-10 1.781635039397929e-09 3.3129566749229524e-10 1.966219048266774e-09 9.31659633249287e-11 4.4115092149649276e-10 4.514296402339114e-11"/>
+    <key name="rest" qpos="-1.9123335631191396e-06 -9.960859011490724e-09 -6.968552192324998e-10 -3.7335344650966025e-10 -7.385310047379321e-10 -4.3666563497287245e-10 1.3502342503301107e-09 -5.048037556707831e-10 1.4415972998357728e-09 -3.192065549707823e-10 3.808449473388182e-09 -1.8586047824159314e-10 1.467551847251773e-09 1.271066417343499e-11 1.3772950829903516e-09 -8.091613523713014e-11 3.4148505059154167e-10 9.024856859799257e-12 5.916751060899363e-11 6.699634680354473e-11 -6.349193362590724e-10 -3.1602174206380033e-10 -5.5340381802635e-10 -2.6485460443634125e-10 -4.528761257530839e-10 -2.2228524272515863e-10 -2.443180749543778e-09 -1.8385633289309442e-10 -2.3939121257132434e-09 1.0906829457110324e-10 -3.541702065793447e-10 2.892780022288499e-10 2.747033788471961e-09 3.4394570296530333e-10 2.69598726469254e-09 -1.5602035708565822e-12 -4.604738806479103e-10 -8.6130890183705e-11 1.8907027514249195e-10 2.4024001366924015e-11"/>
   </keyframe>
 </mujoco>

@@ -16,8 +16,10 @@ The model is a chain of N rigid segments along x in the vertical (x–z) plane:
   writes into ``qfrc_actuator`` and so leaves each hinge's ``qfrc_spring`` equal to its bending moment
   (docs/design.md).  F₀ carries the weight of everything on the segment, so the hull rests undeformed at z = 0;
 * viscous damping to ground (structural C_v, eq. 2-25, and hydrodynamic) is built the same way, at two points
-  per segment and mechanism; mechanisms at one point share an actuator (:func:`_add_ground_elements`), and
-  the power each dissipates is read apart from its own damping matrix.
+  per segment and mechanism; mechanisms at one point share an actuator (:func:`_add_ground_elements`), a
+  segment whose mechanisms stand at more than three points (hull lines) has three actuators that act exactly
+  for them all (:func:`_merged_points`), and the power each mechanism dissipates is read apart from its own
+  damping matrix.
 
 The MjSpec is the source of exact numbers; ``to_xml`` keeps 6 significant digits, and
 :mod:`virtualrig.model.mjcf_export` writes files that rest all the same (docs/design.md).
@@ -29,6 +31,7 @@ instruments) read in the order the model is built, each in a function of its own
 from __future__ import annotations
 
 import contextlib
+import re
 from dataclasses import dataclass, field
 from typing import Literal, get_args
 
@@ -180,6 +183,20 @@ class HullModel:
         if self.rigid or self.segmented.shear_stiffness is None:
             return np.zeros(0, dtype=int)
         return np.array([self.dof(names.shear_joint(j)) for j in range(self.n_segments - 1)], dtype=int)
+
+    def ground_point_jacobian(self, data: mujoco.MjData, actuator: str, x: float, jacp: np.ndarray) -> None:
+        """The translational Jacobian (into ``jacp``, 3 × nv) at ``data``'s state of the point at ``x`` (m from
+        aft) on the axis of the segment that ground ``actuator`` acts on: its site's where the actuator stands
+        there, else the point's own (a segment's merged ground actuators act for mechanisms at other points,
+        :func:`_merged_points`)."""
+        site = self.model.actuator(actuator).trnid[0]
+        body = self.model.site_bodyid[site]
+        segment = int(re.fullmatch(names.GROUND_PATTERN, actuator).group(2))
+        local = np.array([x - self.segmented.centres[segment], 0.0, 0.0])
+        if np.allclose(self.model.site_pos[site], local, rtol=0.0, atol=1e-12 * self.hull.length):
+            mujoco.mj_jacSite(self.model, data, jacp, None, site)
+            return
+        mujoco.mj_jac(self.model, data, jacp, None, data.xpos[body] + data.xmat[body].reshape(3, 3) @ local, body)
 
     def site(self, name: str) -> int:
         """Site id by name."""
@@ -557,12 +574,13 @@ def _add_ground_elements(spec: mujoco.MjSpec, seg: SegmentedHull, carried: list[
     """Buoyancy springs and viscous dampers to ground, two points per segment, with equilibrium preloads.
 
     The mechanisms that act at the same point of a segment share one actuator (:func:`names.shared_ground`)
-    whose affine bias is their sum; a mechanism at a point of its own has its own.  Each site actuator costs
-    MuJoCo a site Jacobian in every evaluation of the forces (``mj_transmission``): on the 20-segment CORT
-    model in air it was 35 % of ``mj_forward``, with two mechanisms at every point.  The bookkeeping by
-    mechanism (stiffness, damping and point of each, the actuator it acts through) is returned as before, so
-    each mechanism's damping matrix and power stay apart
-    (:func:`virtualrig.model.modal.mechanism_damping_matrices`)."""
+    whose affine bias is their sum; a mechanism at a point of its own has its own.  A segment whose mechanisms
+    stand at more than :data:`MERGED_POINTS` points (hull lines give each its own x̄ and spread) gets three
+    actuators instead, which act for them all (:func:`_merged_points`).  Each site actuator costs MuJoCo a site
+    Jacobian in every evaluation of the forces (``mj_transmission``): on the 20-segment CORT model in air it was
+    35 % of ``mj_forward``, with two mechanisms at every point.  The bookkeeping by mechanism (stiffness,
+    damping and point of each, the actuator it acts through) is returned as before, so each mechanism's damping
+    matrix and power stay apart (:func:`virtualrig.model.modal.mechanism_damping_matrices`)."""
     gravity = -float(spec.option.gravity[2])
     spring_default = spec.find_default("spring_site")
     sources = {"buoyancy": seg.buoyancy, "structural_viscous": seg.structural_viscous,
@@ -575,8 +593,9 @@ def _add_ground_elements(spec: mujoco.MjSpec, seg: SegmentedHull, carried: list[
     for i in range(seg.n_segments):
         weight = gravity * sum(m for m, _ in carried[i])
         x_weight = sum(m * x for m, x in carried[i]) / sum(m for m, _ in carried[i])
+        sides = []  # per side, x: [(kind, preload, k, c)]
         for side, sign in zip(_SIDES, (-1.0, 1.0), strict=True):
-            points: dict[float, list[tuple[str, float, float, float]]] = {}  # x: (kind, preload, k, c)
+            points: dict[float, list[tuple[str, float, float, float]]] = {}
             for kind, table in sources.items():
                 total, xbar, spread = table[i]
                 if total <= 0:
@@ -591,6 +610,21 @@ def _add_ground_elements(spec: mujoco.MjSpec, seg: SegmentedHull, carried: list[
                 x = float(xbar + sign * spread)
                 at = next((p for p in points if abs(p - x) <= SAME_POINT * float(seg.edges[-1])), x)
                 points.setdefault(at, []).append(element)
+            sides.append((side, points))
+        if sum(len(points) for _, points in sides) > MERGED_POINTS:
+            merged = _merged_points([(x, e) for _, points in sides for x, elements in points.items() for e in elements])
+            kinds = [kind for kind in sources if any(e[0] == kind for _, points in sides
+                                                     for elements in points.values() for e in elements)]
+            for side, (x, preload, stiffness, damping) in zip(MERGED_SIDES, merged, strict=True):
+                _add_ground_actuator(spec, spring_default, names.shared_ground(i, side, kinds), names.segment(i),
+                                     x - seg.centres[i], preload, stiffness, damping)
+            middle = names.shared_ground(i, MERGED_SIDES[1], kinds)
+            for _, points in sides:
+                for x, elements in points.items():
+                    for kind, _, k, c in elements:
+                        ground[kind].append((middle, k, c, x))
+            continue
+        for side, points in sides:
             for x, elements in points.items():
                 name = names.shared_ground(i, side, [e[0] for e in elements])
                 _add_ground_actuator(spec, spring_default, name, names.segment(i), x - seg.centres[i],
@@ -599,6 +633,37 @@ def _add_ground_elements(spec: mujoco.MjSpec, seg: SegmentedHull, carried: list[
                 for kind, _, k, c in elements:
                     ground[kind].append((name, k, c, x))
     return ground
+
+
+MERGED_POINTS = 3
+"""The most actuators a segment's ground mechanisms get: where they stand at more points than this, three
+points act for them all (:func:`_merged_points`)."""
+
+MERGED_SIDES = ("aft", "mid", "fwd")
+"""The names of the three merged points of a segment (:func:`_merged_points`), aft to forward."""
+
+
+def _merged_points(elements: list[tuple[float, tuple[str, float, float, float]]]
+                   ) -> list[tuple[float, float, float, float]]:
+    """Three points that act on a segment exactly as the ground elements ``elements`` do: each element an ``(x,
+    (kind, preload, k, c))`` at x (m from aft) on the segment's axis, each point ``(x, preload, k, c)`` (N,
+    N/m, N·s/m), at the elements' aftmost and foremost points and midway.
+
+    Exact for any motion, not only small ones: a point at x on the segment's axis (its local x-axis) is at
+    height z = z₀ + x·r (r a component of the segment's rotation) and moves with the Jacobian J₀ + x·J₁, so
+    the generalised force of vertical elements, Σ (p − k z − c ż)(J₀ + x J₁), depends on their preloads,
+    stiffnesses and damping only through the moments Σq, Σq·x, Σq·x² of each.  The three points' values are
+    the solution of those three moments (a 3 × 3 Vandermonde system, solved in closed form about the
+    midpoint); the end points may carry a negative share where a mechanism's centre lies far from the others'.
+    """
+    xs = np.array([x for x, _ in elements])
+    centre, half = 0.5 * (xs.min() + xs.max()), 0.5 * (xs.max() - xs.min())
+    u = xs - centre
+    values = np.array([e[1:] for _, e in elements], dtype=float)  # preload, k, c per element
+    m0, m1, m2 = (values.T @ u**j for j in range(3))
+    ends = m2 / half**2
+    aft, fwd = 0.5 * (ends - m1 / half), 0.5 * (ends + m1 / half)
+    return [(centre - half, *aft), (centre, *(m0 - ends)), (centre + half, *fwd)]
 
 
 def _add_ground_actuator(spec: mujoco.MjSpec, site_default, name: str, body: str, local_x: float,

@@ -452,9 +452,8 @@ def mechanism_damping_matrices(hull_model: HullModel) -> dict[str, np.ndarray]:
     jacp = np.zeros((3, nv))
     for kind in names.GROUND_KINDS[1:]:
         c_kind = np.zeros((nv, nv))
-        for act_name, _, c, _ in hull_model.ground_elements.get(kind, []):
-            site = model.actuator(act_name).trnid[0]
-            mujoco.mj_jacSite(model, data, jacp, None, site)
+        for act_name, _, c, x in hull_model.ground_elements.get(kind, []):
+            hull_model.ground_point_jacobian(data, act_name, x, jacp)
             c_kind += c * np.outer(jacp[2], jacp[2])
         out[kind] = c_kind
     exc = np.zeros((nv, nv))

@@ -23,8 +23,10 @@ JOINT_SITE_PATTERN = r"joint_(\d+)"
 GROUND_KINDS = ("buoyancy", "structural_viscous", "hydrodynamic_viscous", "hydrodynamic_radiation", "support_viscous")
 _GROUND_KIND = f"(?:{'|'.join(GROUND_KINDS)})"
 #: Ground elements: buoyancy springs and viscous dampers, two points per segment (aft and forward); the
-#: mechanisms acting at one point share an actuator named by them all (``buoyancy+structural_viscous_3_aft``).
-GROUND_PATTERN = rf"({_GROUND_KIND}(?:\+{_GROUND_KIND})*)_(\d+)_(aft|fwd)"
+#: mechanisms acting at one point share an actuator named by them all (``buoyancy+structural_viscous_3_aft``),
+#: and a segment whose mechanisms stand at more than three points has three that act for them all (aft, mid,
+#: forward: ``buoyancy+hydrodynamic_viscous+hydrodynamic_radiation_3_mid``).
+GROUND_PATTERN = rf"({_GROUND_KIND}(?:\+{_GROUND_KIND})*)_(\d+)_(aft|mid|fwd)"
 
 
 def segment(i: int) -> str:
