@@ -10,7 +10,11 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import re
+import shutil
+import subprocess
+import sys
 import tomllib
 import warnings
 from pathlib import Path
@@ -90,6 +94,34 @@ def test_the_model_built_from_the_scenario_is_the_runs_model(tiny):
         if key not in ("source", "format", "format_version"):
             assert built[key] == written[key], key
 
+
+# What a run's exports process may still import after its early imports: nothing of the exports' libraries.
+EXPORT_LIBRARIES = ("xarray", "pandas", "netCDF4", "h5py", "h5netcdf", "jsonschema", "dask", "distributed", "pint")
+
+
+def test_the_early_exports_process_imports_what_it_needs_before_the_run(tiny, tmp_path):
+    """The exports' process imports while a core is idle (virtualrig.output.early_exports): once its imports
+    are done, writing a run's exports imports none of the exports' libraries (xarray looks for dask and pint on
+    its first dataset and index), and the imports leave no file behind."""
+    _, run = tiny
+    folder = tmp_path / "run"
+    shutil.copytree(run, folder)
+    script = (
+        "import sys\n"
+        "from virtualrig.output.export import export_imports, write_record_exports\n"
+        "export_imports()\n"
+        "before = set(sys.modules)\n"
+        f"write_record_exports({str(folder)!r})\n"
+        "print(' '.join(sorted(set(sys.modules) - before)))\n")
+    env_tmp = tmp_path / "tmpdir"
+    env_tmp.mkdir()
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True,
+                          env={**os.environ, "TMPDIR": str(env_tmp)})
+    late = [m for m in done.stdout.split() if m.split(".")[0] in EXPORT_LIBRARIES]
+    assert late == []
+    assert list(env_tmp.iterdir()) == []
+    for name in ("measured.nc", "frf.nc", "model.json"):
+        assert (folder / name).read_bytes() == (run / name).read_bytes(), name
 
 @pytest.mark.slow  # identifies whole runs more than once (the survey bootstrap: 40 records each)
 @pytest.mark.parametrize("fmt", ["uff58", "csv"])

@@ -176,12 +176,22 @@ def write_frf(data: RunData, path: Path) -> Path | None:
 
 def export_imports() -> None:
     """Import what :func:`write_record_exports` needs (xarray, pandas, the netCDF engine, jsonschema: about a
-    second), so that a process forked early can do it while a core is idle (:class:`virtualrig.cores.Beside`)."""
+    second), so that a process forked early can do it while a core is idle (:class:`virtualrig.cores.Beside`).
+
+    xarray imports more on its first dataset and index (it looks for the duck-array libraries installed beside
+    it: dask with distributed, and pint) and on its first write: a one-value tree written to a temporary file
+    imports those here too (about 0.6 s of the exports' 2.4 s after a run, measured on the default run's folder)."""
+    import tempfile
+
     import jsonschema  # noqa: F401
     import xarray
 
     importlib.import_module({"netcdf4": "netCDF4"}.get(NETCDF_ENGINE, NETCDF_ENGINE))
     xarray.backends.list_engines()
+    tree = xarray.DataTree(xarray.Dataset({"value": ("index", np.zeros(1), {"units": "1"})},
+                                          coords={"index": ("index", np.zeros(1))}))  # an index: pint's look
+    with tempfile.TemporaryDirectory(prefix="virtualrig-imports-") as folder:
+        tree.to_netcdf(Path(folder) / "imports.nc", engine=NETCDF_ENGINE)
 
 
 def write_record_exports(out_dir: str | Path) -> None:
