@@ -6,9 +6,9 @@ same run, so that the figures mean the same on any machine.
 The scenario (default: the default run's, ``cort-model-air``) runs on one core as before issue 13's
 side-by-side work (the survey in one piece, the dwells one after the other, writing, figures and identification
 one after the other, each timed) and as the rig runs it (the survey in two pieces on two threads, the dwells
-two at a time, exports and figures in side processes beside identification; the exports' process forked when
-the records are written, where the command forks it before its imports, so the command's figure is the one to
-compare), each ``--repeats`` times
+two at a time, exports and figures in side processes beside identification; the exports' process forked
+before the set-up, as the command forks it, though here after the simulation's imports, which the command does
+beside it), each ``--repeats`` times
 interleaved, the best of each stage kept; with ``--rest`` also with the dwells driven up from rest, with
 ``--step S`` also at the time step S (s; the step before issue 13's rule was 0.32 ms on the default run), both
 on one core.  For the default scenario the whole command (``virtualrig run``, imports included) is timed as
@@ -44,6 +44,7 @@ from mujoco import rollout
 from virtualrig.api import load_scenario
 from virtualrig.cores import Beside
 from virtualrig.identify.pipeline import identify_and_write
+from virtualrig.output.early_exports import exports_beside
 from virtualrig.output.figures import write_figures
 from virtualrig.output.recording import Recording
 from virtualrig.output.results import write_run
@@ -141,7 +142,8 @@ def staged_run(scenario, recorded: bool, separate: bool) -> dict[str, float]:
     """One run of ``scenario`` with each stage's wall time, s; ``separate``: writing, figures and identification
     one after the other, each timed (else as the run does them, exports and figures beside identification)."""
     times = {}
-    with tempfile.TemporaryDirectory() as tmp:
+    # Side by side, the exports' process is forked and imports before the set-up, as the command forks it.
+    with tempfile.TemporaryDirectory() as tmp, contextlib.nullcontext() if separate else exports_beside() as exports:
         out = Path(tmp) / "out"
         t = time.perf_counter()
         exp = setup_experiment(scenario)
@@ -158,7 +160,7 @@ def staged_run(scenario, recorded: bool, separate: bool) -> dict[str, float]:
             steps = (("write_run", lambda: write_run(exp, out)), ("figures", lambda: write_figures(exp, out)),
                      ("identification", lambda: identify_and_write(out)))
         else:
-            steps = ((POST, lambda: program.write_and_identify(exp, out, recording=live)),)
+            steps = ((POST, lambda: program.write_and_identify(exp, out, recording=live, exports=exports)),)
         for stage, step in steps:
             t = time.perf_counter()
             step()
