@@ -101,6 +101,27 @@ def test_ground_mechanisms_at_one_point_share_an_actuator_and_keep_their_damping
                                atol=1e-9 * np.abs(expected).max())
 
 
+@pytest.mark.parametrize("merged", [True, False], ids=["merged points", "one actuator per point"])
+def test_the_rigid_variants_ground_damping_by_mechanism_is_what_mujoco_applies(merged, monkeypatch):
+    """The rigid variant of the non-uniform, fore-aft asymmetric bulker (SSC-306 3.5.6: segments welded, heave and
+    pitch free) carries every ground site on its one body, whatever segment the site acts for.  The mechanisms'
+    damping matrices (taken at each mechanism's own points through ``HullModel.ground_point_jacobian``) add up to
+    the ground damping MuJoCo applies: the linearised C (finite differences of MuJoCo's forces) less the
+    exciters' and cargo's, in heave and pitch.  (With the segment's centre taken for the body's
+    frame origin, the pitch term was about 1 % of it.)"""
+    if not merged:
+        monkeypatch.setattr(mjcf, "MERGED_POINTS", 10**6)
+    hull_model = build(load_hull(HULLS_DIR / "illustrative-bulker.toml"), rigid=True)
+    model = hull_model.model
+    assert model.nv == 2
+    by_mechanism = modal.mechanism_damping_matrices(hull_model)
+    others = sum(by_mechanism[k] for k in ("kelvin_voigt", "exciters", "cargo", "forward_speed"))
+    ground = modal.linearise(hull_model).damping - others
+    assert ground[0, 0] > 0 and ground[1, 1] > 0
+    np.testing.assert_allclose(sum(by_mechanism[k] for k in names.GROUND_KINDS[1:]), ground,
+                               atol=1e-6 * np.abs(ground).max())
+
+
 def test_merged_ground_points_move_the_hull_exactly_as_its_mechanisms_do(monkeypatch):
     """The bulker's three merged ground actuators per segment (:func:`virtualrig.model.mjcf._merged_points`)
     against one actuator per mechanism point (more than three per segment): 0.5 s of free motion from a large

@@ -191,7 +191,9 @@ class HullModel:
         :func:`_merged_points`)."""
         site = self.model.actuator(actuator).trnid[0]
         body = self.model.site_bodyid[site]
-        segment = int(re.fullmatch(names.GROUND_PATTERN, actuator).group(2))
+        # The body's own segment, whose centre is its frame's origin: the rigid variant's sites all stand on its
+        # one body, whatever segment they act for.
+        segment = int(re.fullmatch(names.SEGMENT_PATTERN, self.model.body(body).name).group(1))
         local = np.array([x - self.segmented.centres[segment], 0.0, 0.0])
         if np.allclose(self.model.site_pos[site], local, rtol=0.0, atol=1e-12 * self.hull.length):
             mujoco.mj_jacSite(self.model, data, jacp, None, site)
