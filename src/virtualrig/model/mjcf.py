@@ -614,17 +614,14 @@ def _add_ground_elements(spec: mujoco.MjSpec, seg: SegmentedHull, carried: list[
                 points.setdefault(at, []).append(element)
             sides.append((side, points))
         if sum(len(points) for _, points in sides) > MERGED_POINTS:
-            merged = _merged_points([(x, e) for _, points in sides for x, elements in points.items() for e in elements])
-            kinds = [kind for kind in sources if any(e[0] == kind for _, points in sides
-                                                     for elements in points.values() for e in elements)]
-            for side, (x, preload, stiffness, damping) in zip(MERGED_SIDES, merged, strict=True):
+            placed = [(x, e) for _, points in sides for x, elements in points.items() for e in elements]
+            kinds = [kind for kind in sources if any(e[0] == kind for _, e in placed)]
+            for side, (x, preload, stiffness, damping) in zip(MERGED_SIDES, _merged_points(placed), strict=True):
                 _add_ground_actuator(spec, spring_default, names.shared_ground(i, side, kinds), names.segment(i),
                                      x - seg.centres[i], preload, stiffness, damping)
             middle = names.shared_ground(i, MERGED_SIDES[1], kinds)
-            for _, points in sides:
-                for x, elements in points.items():
-                    for kind, _, k, c in elements:
-                        ground[kind].append((middle, k, c, x))
+            for x, (kind, _, k, c) in placed:
+                ground[kind].append((middle, k, c, x))
             continue
         for side, points in sides:
             for x, elements in points.items():

@@ -203,21 +203,21 @@ def write_record_exports(out_dir: str | Path) -> None:
     data = load_run(out)
     results = data.results
     measured = dataclasses.replace(data, results={k: v for k, v in results.items() if k != "ground_truth"})
-    write_measured(measured, out / MEASURED_FILE)
-    write_frf(measured, out / FRF_FILE)  # the survey's FRFs and coherence, as exported
     scenario = results["scenario"]
-    write_model(results["modal_model"], out / MODEL_FILE, source=f"virtualrig {results['software']['virtualrig']} "
-                f"model of scenario {scenario['name']} ({scenario['source']})")
+    export_netcdf(measured, out, source=f"virtualrig {results['software']['virtualrig']} model of scenario "
+                  f"{scenario['name']} ({scenario['source']})")
 
 
-def export_netcdf(data: RunData, out: Path, ident: dict | None = None) -> list[Path]:
+def export_netcdf(data: RunData, out: Path, ident: dict | None = None, source: str | None = None) -> list[Path]:
     """``measured.nc`` (the measured test), ``frf.nc`` (the survey's FRFs), ``model.json`` where there is a
-    model, ``identification.json`` where there is an identification."""
-    files = [write_measured(data, out / "measured.nc")]
+    model (``source``: what its file says it came from; default the model's own, else "exported"),
+    ``identification.json`` where there is an identification."""
+    files = [write_measured(data, out / MEASURED_FILE)]
     frf = write_frf(data, out / FRF_FILE)
     files += [frf] if frf is not None else []
     if data.has_model:
-        files.append(write_model(data.modal_model, out / MODEL_FILE, source=data.modal_model.get("source", "exported")))
+        files.append(write_model(data.modal_model, out / MODEL_FILE,
+                                 source=source or data.modal_model.get("source", "exported")))
     if ident:
         files.append(write_json_atomic(out / "identification.json", {"identification": ident}))
     return files
