@@ -1,13 +1,15 @@
 """Work beside the caller's in a forked process (:mod:`virtualrig.cores`): it writes its files, a failure comes
 back with the child's own error, an error in the caller's block stops the child, and without fork the work runs
-first, with the same files.  A child stopped by its caller unwinds (no temporary file left), or is killed when it
-cannot."""
+first, with the same files.  A child stopped by its caller ends at once, its temporary files removed (even where a
+library's writer would deadlock if it unwound), or is killed when it cannot."""
 
 from __future__ import annotations
 
 import multiprocessing
 import os
 import signal
+import sys
+import threading
 import time
 from pathlib import Path
 
@@ -53,14 +55,14 @@ def test_an_error_in_the_block_stops_the_side_process(tmp_path):
     side = Beside(slow)
     with pytest.raises(KeyError), side:
         raise KeyError("identification failed")
-    assert side._process.exitcode == 1  # stopped (it unwound), not waited for
+    assert side._process.exitcode == cores.STOPPED_STATUS  # stopped, not waited for
     assert not target.exists()
 
 
 @needs_fork
 def test_a_side_process_stopped_while_writing_leaves_no_temporary_file(tmp_path):
-    """Stopped by SIGTERM in the middle of an atomic write, the child unwinds and the write removes its
-    temporary file (a child killed outright would leave ``.NAME.*.tmp`` behind)."""
+    """Stopped by SIGTERM in the middle of an atomic write (a slow one: it does not wait for its end), the child
+    removes its temporary file and ends (a child killed outright would leave ``.NAME.*.tmp`` behind)."""
     started = tmp_path / "started"
 
     def slow_write(tmp):
@@ -73,8 +75,129 @@ def test_a_side_process_stopped_while_writing_leaves_no_temporary_file(tmp_path)
         while not started.exists():
             time.sleep(0.01)
         raise KeyError("identification failed")
-    assert side._process.exitcode == 1
+    assert side._process.exitcode == cores.STOPPED_STATUS
     assert sorted(p.name for p in tmp_path.iterdir()) == ["started"]
+
+
+@needs_fork
+def test_a_side_process_stopped_inside_xarrays_writer_ends_without_deadlock_or_temporary_file(tmp_path):
+    """The stop arrives where xarray's netCDF writer holds a lock, at the start of the lock's ``__exit__`` (where
+    the CI's stop once fell: an exception raised there keeps the lock, and the writer's own clean-up, which closes
+    the file, waits for it forever; the child was killed after the grace, its ``.measured.nc.*.tmp`` left in the
+    run folder).  The child ends at once, the temporary file removed."""
+    xarray = pytest.importorskip("xarray")
+    import numpy as np
+
+    from virtualrig.io import NETCDF_ENGINE
+
+    def write_stopped_inside_a_lock():
+        import faulthandler
+
+        from xarray.backends import locks
+
+        faulthandler.dump_traceback_later(30, exit=True)  # a deadlock fails the test instead of hanging it
+        release = locks.CombinedLock.__exit__
+
+        def stopped_writing_data(lock, *args):
+            if sys._getframe(1).f_code.co_name == "__setitem__":  # the lock around writing a variable's data
+                os.kill(os.getpid(), signal.SIGTERM)  # what the parent's stop does, here at the worst moment
+                time.sleep(1)  # the handler runs at the next instruction: what follows runs only if it unwinds
+            return release(lock, *args)
+
+        locks.CombinedLock.__exit__ = stopped_writing_data
+        dataset = xarray.Dataset({"signal": ("time", np.arange(1000.0))})
+        write_file_atomic(tmp_path / "measured.nc", lambda tmp: dataset.to_netcdf(tmp, engine=NETCDF_ENGINE))
+
+    side = Beside(write_stopped_inside_a_lock)
+    with pytest.raises(SideProcessError, match=r"stopped \(SIGTERM\) from outside"), side:
+        pass
+    assert side._process.exitcode == cores.STOPPED_STATUS
+    assert list(tmp_path.iterdir()) == []
+
+
+class _Stop(Exception):
+    pass
+
+
+class _PythonLock:
+    """A lock whose ``__exit__`` is Python code, as xarray's are: a stop raised at its start keeps the lock."""
+
+    def __init__(self):
+        self._lock = threading.Lock()
+
+    def __enter__(self):
+        self._lock.acquire()
+
+    def __exit__(self, *args):
+        signal.raise_signal(signal.SIGTERM)  # the stop, delivered here (its handler runs before this returns)
+        self._lock.release()
+
+
+def _write_through_a_python_lock(tmp):
+    lock = _PythonLock()
+    with lock:
+        Path(tmp).write_text("whole")
+    if not lock._lock.acquire(timeout=2):  # what the writer's clean-up does: a kept lock deadlocks it
+        raise AssertionError("deadlocked: the stop was raised inside the lock's __exit__")
+    lock._lock.release()
+
+
+@pytest.fixture
+def raising_sigterm():
+    """SIGTERM raises :class:`_Stop` (as the command line's handler raises its own) during the test."""
+
+    def stop(signum, frame):
+        raise _Stop
+
+    previous = signal.signal(signal.SIGTERM, stop)
+    yield stop
+    signal.signal(signal.SIGTERM, previous)
+
+
+def test_a_stop_in_the_main_thread_waits_for_the_file_being_written(tmp_path, raising_sigterm):
+    """A stop while a file is written goes on once the file is whole, not from inside the writer, whose locks
+    are not safe against it (without the wait the writer deadlocks, as xarray's does)."""
+    target = tmp_path / "results.json"
+    with pytest.raises(_Stop):
+        write_file_atomic(target, _write_through_a_python_lock)
+    assert target.read_text() == "whole"
+    assert [p.name for p in tmp_path.iterdir()] == ["results.json"]
+    assert signal.getsignal(signal.SIGTERM) is raising_sigterm  # the handler is back
+
+
+def test_a_failed_write_still_delivers_the_stop_that_waited_for_it(tmp_path, raising_sigterm):
+    def fails(tmp):
+        Path(tmp).write_text("half")
+        signal.raise_signal(signal.SIGTERM)
+        raise OSError(28, "No space left on device")
+
+    with pytest.raises(_Stop) as caught:
+        write_file_atomic(tmp_path / "frf.nc", fails)
+    assert isinstance(caught.value.__context__, OSError)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_an_ignored_stop_stays_ignored_and_a_write_off_the_main_thread_is_not_held(tmp_path):
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        write_file_atomic(tmp_path / "a.txt", lambda tmp: (Path(tmp).write_text("a"), signal.raise_signal(signal.SIGINT)))
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    errors = []
+    thread = threading.Thread(target=lambda: _capture(errors, lambda: write_file_atomic(
+        tmp_path / "b.txt", lambda tmp: Path(tmp).write_text("b"))))
+    thread.start()
+    thread.join()
+    assert errors == []  # signal.signal() may only be called in the main thread: a thread must not try
+    assert (tmp_path / "a.txt").read_text() == "a" and (tmp_path / "b.txt").read_text() == "b"
+
+
+def _capture(errors: list, call) -> None:
+    try:
+        call()
+    except BaseException as exc:  # noqa: BLE001 - the test reads it
+        errors.append(exc)
 
 
 @needs_fork
@@ -113,7 +236,7 @@ def test_an_interrupt_while_waiting_for_the_side_process_stops_it():
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
-    assert side._process.exitcode == 1  # stopped and joined, not left running
+    assert side._process.exitcode == cores.STOPPED_STATUS  # stopped and joined, not left running
 
 
 def _in_a_daemon(folder: str) -> None:

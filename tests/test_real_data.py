@@ -13,6 +13,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tomllib
@@ -84,6 +85,39 @@ def test_every_run_writes_a_measured_test_and_a_model_that_identify_bit_for_bit(
     # No truth in the measured test, and none in its identification: no key names one.
     assert not {k for k in keys_of(ident) if "truth" in k or k == "error"}
     assert "ground_truth" not in json.dumps(data.results)
+
+
+def test_a_stop_while_a_measured_test_is_read_acts_once_the_file_is_closed(tiny, monkeypatch):
+    """xarray's reader, like its writer, can deadlock on its own lock when a signal's exception is raised inside
+    it (docs/design.md): a SIGTERM that arrives while ``measured.nc`` is open comes out of ``read_measured`` once
+    the file is read and closed."""
+    import traceback
+
+    import xarray
+
+    _, run = tiny
+    opened = xarray.open_datatree
+
+    def open_then_stop(*args, **kwargs):
+        tree = opened(*args, **kwargs)
+        signal.raise_signal(signal.SIGTERM)  # its handler would raise here, with the file open
+        return tree
+
+    class Stop(Exception):
+        pass
+
+    def stop(signum, frame):
+        raise Stop
+
+    monkeypatch.setattr(xarray, "open_datatree", open_then_stop)
+    previous = signal.signal(signal.SIGTERM, stop)
+    try:
+        with pytest.raises(Stop) as caught:
+            read_measured(run / "measured.nc")
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    raised_in = [frame.name for frame in traceback.extract_tb(caught.value.__traceback__)]
+    assert "open_then_stop" not in raised_in and raised_in[-2:] == ["stops_held", "stop"], raised_in
 
 
 def test_the_model_built_from_the_scenario_is_the_runs_model(tiny):

@@ -22,7 +22,7 @@ from pathlib import Path
 
 from virtualrig.constants import DEFAULT_SEGMENTS, MAX_SEGMENTS, MIN_SEGMENTS
 from virtualrig.errors import VirtualrigError
-from virtualrig.io import json_default
+from virtualrig.io import json_default, remove_partial_files
 
 LOG = logging.getLogger("virtualrig.cli")
 DEFAULT_HULL = "cort"
@@ -820,12 +820,14 @@ within :data:`virtualrig.cores.STOP_GRACE_S`) before it ends by force, saying wh
 
 def _stop_deadline(what: str, status: int) -> None:
     """From an interrupt on, the program ends within :data:`STOP_DEADLINE_S` whatever holds it: past the deadline,
-    one line, every thread's stack (where it was stuck, for a bug report) and exit ``status``."""
+    one line, every thread's stack (where it was stuck, for a bug report), the temporary files of the writes in
+    progress removed, and exit ``status``."""
 
     def force() -> None:
         print(f"error: {what}, and the program had not ended {STOP_DEADLINE_S:g} s later; ended by force (where it "
               "was stuck follows)", file=sys.stderr, flush=True)
         faulthandler.dump_traceback(file=sys.stderr, all_threads=True)
+        remove_partial_files()
         _exit_with(status)(None, None)
 
     timer = threading.Timer(STOP_DEADLINE_S, force)

@@ -23,6 +23,7 @@ import traceback
 from collections.abc import Callable
 
 from virtualrig.errors import SideProcessError
+from virtualrig.io import end_at_once_on_sigterm
 
 FORK = "fork" in multiprocessing.get_all_start_methods()
 """Whether this platform can fork (Linux and macOS can; Windows cannot)."""
@@ -95,7 +96,9 @@ class Beside:
             raise
         self._reader.close()
         if outcome != "" or self._process.exitcode != 0:
-            detail = outcome or f"the side process ended with exit code {self._process.exitcode} and no message"
+            code = self._process.exitcode
+            detail = outcome or ("the side process was stopped (SIGTERM) from outside" if code == STOPPED_STATUS else
+                                 f"the side process ended with exit code {code} and no message")
             raise SideProcessError(f"the figures and exports written beside identification failed:\n{detail}")
 
     def __enter__(self) -> Beside:
@@ -139,9 +142,10 @@ class Beside:
         return False
 
     def _stop(self) -> None:
-        """End the child: SIGTERM (it unwinds, its half-written files removed), then SIGKILL after
-        :data:`STOP_GRACE_S` if it has not ended (a file it was writing may then stay behind as ``.NAME.*.tmp``,
-        which the next run into the folder removes)."""
+        """End the child: SIGTERM (it ends at once, its half-written files removed:
+        :func:`virtualrig.io.end_at_once_on_sigterm`), then SIGKILL after :data:`STOP_GRACE_S` if it has not ended
+        (a file it was writing may then stay behind as ``.NAME.*.tmp``, which the next run into the folder
+        removes)."""
         self._process.terminate()
         self._process.join(STOP_GRACE_S)
         if self._process.exitcode is None:
@@ -155,24 +159,21 @@ class Beside:
 _STOP_SIGNALS = {signal.SIGINT, signal.SIGTERM}
 
 STOP_GRACE_S = 10.0
-"""Seconds a stopped side process has to unwind before it is killed."""
+"""Seconds a stopped side process has to end before it is killed."""
 
-
-class _Stopped(Exception):
-    """The side process was stopped by its parent (SIGTERM)."""
-
-
-def _on_stop(signum, frame):
-    raise _Stopped
+STOPPED_STATUS = 128 + signal.SIGTERM
+"""The exit status of a side process stopped by its parent."""
 
 
 def _child(work: Callable[..., object], writer, prepare: Callable[[], object] | None = None, gate=None,
            parents_gate=None) -> None:
     # The parent decides when the child ends: a Ctrl-C at a terminal reaches the whole process group, so the
-    # child ignores SIGINT (the parent's interrupt stops it), and a SIGTERM unwinds it whatever handler the parent
-    # had (the command line's, a library caller's default), so that its atomic writes remove their temporary files.
+    # child ignores SIGINT (the parent's interrupt stops it), and a SIGTERM ends it at once whatever handler the
+    # parent had (the command line's, a library caller's default), removing the temporary files of its writes.
+    # It does not unwind: an exception raised by a handler inside a library's writer can deadlock it (xarray's
+    # netCDF writer on one of its locks, measured), and a child only writes files, which are whole or absent.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, _on_stop)
+    end_at_once_on_sigterm(STOPPED_STATUS)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOP_SIGNALS)
     if parents_gate is not None:
         parents_gate.close()  # this process's copy of the parent's end: the gate ends when the parent's does

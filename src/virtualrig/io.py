@@ -1,11 +1,23 @@
-"""Output files, written whole or not at all (a temporary file in the same folder, then an atomic rename)."""
+"""Output files, written whole or not at all (a temporary file in the same folder, then an atomic rename).
+
+A stop (SIGINT, SIGTERM) never leaves a temporary file behind.  In the main thread a stop that arrives while a
+file is being written waits until the file is whole, then goes on as it would have: the handlers of the command
+line raise an exception, and an exception raised inside a library's writer is not safe (xarray's netCDF writer,
+interrupted inside one of its locks' ``__exit__``, keeps the lock and deadlocks on it when it closes the file, in
+about one stop in five during a write, measured).  A side process (:mod:`virtualrig.cores`) ends at once
+instead, after removing the temporary files of the writes it was in the middle of
+(:func:`end_at_once_on_sigterm`).
+"""
 
 from __future__ import annotations
 
+import contextlib
 import io
 import json
 import os
-import tempfile
+import secrets
+import signal
+import threading
 import tomllib
 from pathlib import Path
 
@@ -32,27 +44,103 @@ metadata work in Python; the files are the same netCDF-4 either way."""
 
 
 def write_file_atomic(path: str | Path, write) -> Path:
-    """Have ``write(tmp)`` write the file at the temporary path ``tmp`` (in the same folder), then rename it to
-    ``path``: whole or not at all.  For writers that want a file name rather than bytes (netCDF through
-    xarray: inside a Dask worker, xarray takes a distributed lock keyed by its target, which an in-memory
-    buffer cannot be)."""
+    """Have ``write(tmp)`` write the file at the temporary path ``tmp`` (``.NAME.*.tmp`` in the same folder),
+    then rename it to ``path``: whole or not at all.  For writers that want a file name rather than bytes
+    (netCDF through xarray: inside a Dask worker, xarray takes a distributed lock keyed by its target, which an
+    in-memory buffer cannot be).  A stop while it writes waits for the end of the write (see the module's
+    note)."""
     path = Path(path)
+    with stops_held():
+        tmp = _new_partial_file(path)
+        try:
+            write(str(tmp))
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)
+            os.replace(tmp, path)
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise
+        finally:
+            _PARTIAL_FILES.discard(tmp)
+    return path
+
+
+_PARTIAL_FILES: set[Path] = set()
+"""The temporary files of the writes in progress in this process (any thread)."""
+
+_STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+_stops_wait_for_writes = True
+"""Whether a stop in the main thread waits for the file being written; False in a process that a stop ends at
+once (:func:`end_at_once_on_sigterm`)."""
+
+
+def _new_partial_file(path: Path) -> Path:
+    """A new empty temporary file for ``path``, known to :func:`remove_partial_files` before it exists (a stop
+    that ends the process between its creation and its registration would leave it behind)."""
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-        os.close(fd)
+        while True:
+            tmp = path.parent / f".{path.name}.{secrets.token_hex(4)}.tmp"
+            _PARTIAL_FILES.add(tmp)
+            try:
+                os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
+                return tmp
+            except FileExistsError:
+                _PARTIAL_FILES.discard(tmp)
+            except BaseException:
+                _PARTIAL_FILES.discard(tmp)
+                raise
     except OSError as exc:
         raise InputError(f"cannot write there: {exc.strerror}", source=str(path)) from None
+
+
+def remove_partial_files() -> None:
+    """Remove the temporary files of the writes in progress (for a process about to end by force)."""
+    for tmp in list(_PARTIAL_FILES):
+        with contextlib.suppress(OSError):
+            tmp.unlink(missing_ok=True)
+
+
+def end_at_once_on_sigterm(status: int) -> None:
+    """From now on a SIGTERM ends this process at once with exit ``status``, removing the temporary files of
+    the writes it was in the middle of; no code of the process runs after it, so no library is left to unwind
+    from an exception where it cannot (see the module's note).  For a side process, whose parent decides when
+    it ends; call it in the process's main thread."""
+    global _stops_wait_for_writes
+
+    def end(signum, frame):
+        remove_partial_files()
+        os._exit(status)
+
+    _stops_wait_for_writes = False
+    signal.signal(signal.SIGTERM, end)
+
+
+@contextlib.contextmanager
+def stops_held():
+    """In the main thread, hold back SIGINT and SIGTERM (those with a handler of Python's, or the default
+    action) until the block ends, then deliver them: whatever they do (raise, end the process) they do after
+    the block, not from inside a library that cannot unwind from them (see the module's note).  Elsewhere, and
+    where a stop ends the process at once, nothing is held."""
+    if not _stops_wait_for_writes or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    arrived: list[int] = []
+    previous = {}
     try:
-        write(tmp)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+        for signum in _STOP_SIGNALS:
+            handler = signal.getsignal(signum)
+            if handler is signal.SIG_IGN or handler is None:  # ignored, or set outside Python: left alone
+                continue
+            previous[signum] = signal.signal(signum, lambda number, frame: arrived.append(number))
+        yield
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+        for signum in dict.fromkeys(arrived):
+            signal.raise_signal(signum)
 
 
 def write_text_atomic(path: str | Path, text: str) -> Path:

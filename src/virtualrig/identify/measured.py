@@ -39,7 +39,7 @@ import numpy as np
 
 from virtualrig.errors import InputError
 from virtualrig.identify.data import RunData
-from virtualrig.io import NETCDF_ENGINE, write_file_atomic
+from virtualrig.io import NETCDF_ENGINE, stops_held, write_file_atomic
 
 FORMAT = "virtualrig measured test"
 FORMAT_VERSION = 1
@@ -174,8 +174,14 @@ def read_measured(path: str | Path, model: dict | None = None) -> RunData:
     is given (a model file's modal model, :func:`virtualrig.identify.model_file.read_model`).
 
     Raises :class:`~virtualrig.errors.InputError` naming the file and the variable or attribute for anything
-    missing or out of range, before any identification starts.
+    missing or out of range, before any identification starts.  A stop (Ctrl-C) while it reads acts once the file
+    is closed (:func:`virtualrig.io.stops_held`: xarray's reader, like its writer, is not safe against one).
     """
+    with stops_held():
+        return _read_measured(path, model)
+
+
+def _read_measured(path: str | Path, model: dict | None) -> RunData:
     import xarray as xr
 
     path = Path(path)
