@@ -35,8 +35,8 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import io
 import logging
-import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -46,6 +46,7 @@ from virtualrig.description.hull import Hull
 from virtualrig.description.lines import LineProperty
 from virtualrig.description.water_setup import WaterSetup
 from virtualrig.errors import InputError
+from virtualrig.io import write_bytes_atomic
 from virtualrig.paths import cache_dir
 from virtualrig.physics.section_map import SectionMap
 from virtualrig.physics.water import station_sections, water_lines
@@ -268,12 +269,10 @@ def _cached_solve(mesh, hull: Hull, setup: WaterSetup, edges: np.ndarray) -> np.
         if matrix.shape == (2 * (len(edges) - 1),) * 2 and np.all(np.isfinite(matrix)):
             return matrix
     matrix = _solve(_as_mesh(mesh), hull, setup, edges)
-    with contextlib.suppress(OSError):
-        path.parent.mkdir(parents=True, exist_ok=True)
-        partial = path.with_suffix(f".{os.getpid()}.tmp")
-        with open(partial, "wb") as handle:
-            np.save(handle, matrix, allow_pickle=False)
-        os.replace(partial, path)  # whole or absent: a reader never sees half a table
+    with contextlib.suppress(OSError, InputError):  # whole or absent: a reader never sees half a table
+        table = io.BytesIO()
+        np.save(table, matrix, allow_pickle=False)
+        write_bytes_atomic(path, table.getvalue())
     return matrix
 
 
