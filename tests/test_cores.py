@@ -115,6 +115,27 @@ def test_a_side_process_stopped_inside_xarrays_writer_ends_without_deadlock_or_t
     assert list(tmp_path.iterdir()) == []
 
 
+@needs_fork
+def test_a_side_process_stopped_with_a_scratch_file_open_removes_it(tmp_path):
+    """A scratch file (the exports' import probe, written to the system's temporary folder) goes with a stop as
+    a half-written file does: the process ends at once and nothing is left."""
+    from virtualrig.io import scratch_file
+
+    def stopped_while_open():
+        with scratch_file(tmp_path, "imports.nc") as scratch:
+            Path(scratch).write_text("probe")
+            os.kill(os.getpid(), signal.SIGTERM)
+            time.sleep(30)
+
+    side = Beside(stopped_while_open)
+    with pytest.raises(SideProcessError, match=r"stopped \(SIGTERM\)"), side:
+        pass
+    assert list(tmp_path.iterdir()) == []
+    with scratch_file(tmp_path, "probe.nc") as scratch:  # and in the block's normal end
+        assert scratch.exists() and scratch.name.startswith(".probe.nc.") and scratch.suffix == ".tmp"
+    assert list(tmp_path.iterdir()) == []
+
+
 class _Stop(Exception):
     pass
 

@@ -50,20 +50,25 @@ def write_file_atomic(path: str | Path, write) -> Path:
     in-memory buffer cannot be).  A stop while it writes waits for the end of the write (see the module's
     note)."""
     path = Path(path)
-    with stops_held():
-        tmp = _new_partial_file(path)
-        try:
-            write(str(tmp))
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)
-            os.replace(tmp, path)
-        except BaseException:
-            tmp.unlink(missing_ok=True)
-            raise
-        finally:
-            _PARTIAL_FILES.discard(tmp)
+    with stops_held(), scratch_file(path.parent, path.name) as tmp:
+        write(str(tmp))
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, path)
     return path
+
+
+@contextlib.contextmanager
+def scratch_file(folder: str | Path, name: str):
+    """A new empty file ``folder/.NAME.*.tmp`` for the ``with`` block, removed at its end (unless renamed
+    away) and by a stop that ends the process at once (:func:`end_at_once_on_sigterm`)."""
+    tmp = _new_partial_file(Path(folder) / name)
+    try:
+        yield tmp
+    finally:
+        tmp.unlink(missing_ok=True)
+        _PARTIAL_FILES.discard(tmp)
 
 
 _PARTIAL_FILES: set[Path] = set()

@@ -26,7 +26,14 @@ from virtualrig.identify.measured import FILE_NAME as MEASURED_FILE
 from virtualrig.identify.measured import channel_kind, channel_nodes, phase_table, write_measured
 from virtualrig.identify.model_file import FILE_NAME as MODEL_FILE
 from virtualrig.identify.model_file import write_model
-from virtualrig.io import NETCDF_ENGINE, write_bytes_atomic, write_file_atomic, write_json_atomic, write_text_atomic
+from virtualrig.io import (
+    NETCDF_ENGINE,
+    scratch_file,
+    write_bytes_atomic,
+    write_file_atomic,
+    write_json_atomic,
+    write_text_atomic,
+)
 from virtualrig.version import VERSION
 
 FORMATS = ("uff58", "netcdf", "csv")
@@ -190,8 +197,8 @@ def export_imports() -> None:
     xarray.backends.list_engines()
     tree = xarray.DataTree(xarray.Dataset({"value": ("index", np.zeros(1), {"units": "1"})},
                                           coords={"index": ("index", np.zeros(1))}))  # an index: pint's look
-    with tempfile.TemporaryDirectory(prefix="virtualrig-imports-") as folder:
-        tree.to_netcdf(Path(folder) / "imports.nc", engine=NETCDF_ENGINE)
+    with scratch_file(tempfile.gettempdir(), "virtualrig-imports.nc") as scratch:  # removed by a stop too
+        tree.to_netcdf(scratch, engine=NETCDF_ENGINE)
 
 
 def write_record_exports(out_dir: str | Path) -> None:
