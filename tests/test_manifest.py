@@ -121,6 +121,58 @@ def test_a_run_stopped_by_a_signal_says_so_in_one_line_and_leaves_no_manifest(tm
     assert not [child for child in family if child.is_running() and child.status() != psutil.STATUS_ZOMBIE]
 
 
+STOP_LINE = "what was being written is incomplete and has no manifest"
+
+
+def test_a_sigterm_inside_a_librarys_except_exception_still_stops_the_command(monkeypatch, capsys):
+    """matplotlib's import of its 3-D axes catches ``Exception`` (and warns): a SIGTERM that fell there was
+    swallowed and the run went on to its end, exit status 0.  The stop is a BaseException, as Ctrl-C's is."""
+    from virtualrig import cli
+
+    def swallowing(args):
+        try:
+            signal.raise_signal(signal.SIGTERM)
+        except Exception:  # noqa: BLE001 - what the library does
+            pass
+        return 0
+
+    monkeypatch.setitem(cli._COMMANDS, "scenarios", swallowing)
+    assert cli.main(["scenarios"]) == 143
+    assert capsys.readouterr().err == f"error: terminated (SIGTERM); {STOP_LINE}\n"
+
+
+class _StopsWhileNamed:
+    def __init__(self, signum):
+        self.signum = signum
+
+    def __set_name__(self, owner, name):
+        signal.raise_signal(self.signum)  # a stop while a module's classes are made (during an import)
+
+
+@pytest.mark.parametrize(("signum", "status", "what"), [(signal.SIGINT, 130, "interrupted (SIGINT)"),
+                                                         (signal.SIGTERM, 143, "terminated (SIGTERM)")])
+def test_a_stop_wrapped_by_another_error_is_still_the_stop(monkeypatch, capsys, signum, status, what):
+    """Python 3.11 wraps an exception raised in ``__set_name__`` in a RuntimeError (a SIGTERM during matplotlib's
+    import was a traceback and exit status 1), and an error raised while a stop unwinds carries it as its
+    context: either way the command ends as the stop, in one line."""
+    from virtualrig import cli
+
+    def importing(args):
+        type("Made", (), {"field": _StopsWhileNamed(signum)})
+        return 0
+
+    def failing_while_stopping(args):
+        try:
+            signal.raise_signal(signum)
+        finally:
+            raise InputError("cannot write there: No space left on device", source="out/run/frf.nc")
+
+    for command in (importing, failing_while_stopping):
+        monkeypatch.setitem(cli._COMMANDS, "scenarios", command)
+        assert cli.main(["scenarios"]) == status
+        assert capsys.readouterr().err == f"error: {what}; {STOP_LINE}\n"
+
+
 def test_a_sigint_after_the_command_ended_keeps_its_status():
     """A Ctrl-C during the interpreter's shutdown killed the process by SIGINT (status −2) after a complete run;
     the program now ends with the command's own status."""

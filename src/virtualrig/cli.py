@@ -809,8 +809,28 @@ def _logging(args):
         logger.propagate = previous[1]
 
 
-class _Terminated(Exception):
-    """SIGTERM, raised where the process is, so that it unwinds like an interrupt."""
+class _Terminated(BaseException):
+    """SIGTERM, raised where the process is, so that it unwinds like an interrupt: a BaseException, as
+    KeyboardInterrupt is, which a library's ``except Exception`` does not swallow (matplotlib's import of its 3-D
+    axes does: a SIGTERM there was a warning, and the run went on to the end, exit status 0)."""
+
+
+_STOPS = ((KeyboardInterrupt, "interrupted (SIGINT)", 130), (_Terminated, "terminated (SIGTERM)", 143))
+"""The stops a signal raises: exception, what the line says, exit status."""
+
+
+def _stop_within(exc: BaseException) -> tuple[str, int] | None:
+    """What the stop is and its exit status where ``exc`` is one of :data:`_STOPS` or was raised from one or
+    while one unwound (Python 3.11 wraps an exception raised in a class's ``__set_name__``, as during an
+    import, in a RuntimeError: a SIGTERM there was a traceback and exit status 1), else None."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        seen.add(id(exc))
+        for kind, what, status in _STOPS:
+            if isinstance(exc, kind):
+                return what, status
+        exc = exc.__cause__ or exc.__context__
+    return None
 
 
 STOP_DEADLINE_S = 30.0
@@ -901,22 +921,21 @@ def _main(argv: list[str] | None) -> int:
         _check_options(args)
         with _logging(args):
             return _COMMANDS[args.command](args)
-    except VirtualrigError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print("error: interrupted (SIGINT); what was being written is incomplete and has no manifest",
-              file=sys.stderr)
-        return 130
-    except _Terminated:
-        print("error: terminated (SIGTERM); what was being written is incomplete and has no manifest",
-              file=sys.stderr)
-        return 143
-    except BrokenPipeError:
-        # The reader of stdout went away (`virtualrig identify DIR | head`): files are written whole regardless;
-        # stdout is pointed at /dev/null so that the interpreter's final flush does not fail again.
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return 141
+    except (Exception, KeyboardInterrupt, _Terminated) as exc:
+        stop = _stop_within(exc)  # first: an error raised while a stop unwinds is the stop's
+        if stop is not None:
+            what, status = stop
+            print(f"error: {what}; what was being written is incomplete and has no manifest", file=sys.stderr)
+            return status
+        if isinstance(exc, VirtualrigError):
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+        if isinstance(exc, BrokenPipeError):
+            # The reader of stdout went away (`virtualrig identify DIR | head`): files are written whole
+            # regardless; stdout is pointed at /dev/null so that the interpreter's final flush does not fail again.
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            return 141
+        raise
     finally:
         for signum, handler in previous.items():
             signal.signal(signum, handler)
