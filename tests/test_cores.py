@@ -136,6 +136,29 @@ def test_a_side_process_stopped_with_a_scratch_file_open_removes_it(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+def _slow_atomic_write(folder: str) -> None:
+    def slow(tmp):
+        Path(tmp).write_text("half")
+        (Path(folder) / "started").touch()
+        time.sleep(60)
+
+    write_file_atomic(Path(folder) / "results.json", slow)
+
+
+def test_a_pool_worker_ended_while_writing_leaves_no_temporary_file(tmp_path):
+    """A programme's worker (:func:`virtualrig.studies.pool.worker_pool`) stopped with its programme in the middle
+    of a write: it removes its temporary file as a side process does (it died at once and left it)."""
+    from virtualrig.studies.pool import worker_pool
+
+    with pytest.raises(KeyError), worker_pool(1) as pool:
+        pool.submit(_slow_atomic_write, str(tmp_path))
+        deadline = time.monotonic() + 120
+        while not (tmp_path / "started").exists() and time.monotonic() < deadline:
+            time.sleep(0.05)
+        raise KeyError("the programme was stopped")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["started"]
+
+
 class _Stop(Exception):
     pass
 

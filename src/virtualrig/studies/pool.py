@@ -11,6 +11,9 @@ import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
 
+from virtualrig.cores import STOPPED_STATUS
+from virtualrig.io import end_at_once_on_sigterm
+
 
 def _die_with_parent(parent: int, period_s: float = 1.0) -> None:
     """In a worker started by process ``parent``: end when that process is gone (killed), instead of running
@@ -37,6 +40,14 @@ def _die_with_parent(parent: int, period_s: float = 1.0) -> None:
     threading.Thread(target=watch, name="die-with-parent", daemon=True).start()
 
 
+def _start_worker(parent: int) -> None:
+    """A worker's start: it ends with its parent (:func:`_die_with_parent`), and the SIGTERM that ends it early
+    (:func:`worker_pool`) removes the temporary files of the writes it was in the middle of, as a side process's
+    does (:func:`virtualrig.io.end_at_once_on_sigterm`; by default it died at once and left them)."""
+    _die_with_parent(parent)
+    end_at_once_on_sigterm(STOPPED_STATUS)
+
+
 @contextlib.contextmanager
 def worker_pool(workers: int):
     """A pool of ``workers`` spawned processes (no fork of a process that holds MuJoCo models and threads),
@@ -45,7 +56,7 @@ def worker_pool(workers: int):
     once, instead of waiting for their runs to end: a folder a worker was writing is left without a manifest,
     visibly incomplete."""
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
-                               initializer=_die_with_parent, initargs=(os.getpid(),))
+                               initializer=_start_worker, initargs=(os.getpid(),))
     try:
         yield pool
     except BaseException:
