@@ -23,7 +23,7 @@ import traceback
 from collections.abc import Callable
 
 from virtualrig.errors import SideProcessError
-from virtualrig.io import end_at_once_on_sigterm
+from virtualrig.io import STOP_SIGNALS, STOPPED_STATUS, end_at_once_on_sigterm
 
 FORK = "fork" in multiprocessing.get_all_start_methods()
 """Whether this platform can fork (Linux and macOS can; Windows cannot)."""
@@ -117,7 +117,7 @@ class Beside:
                                         daemon=True)
         # The child's own handlers (see _child) are in place before a stop can reach it: until then both
         # processes hold SIGINT and SIGTERM back (one that reaches the caller meanwhile is delivered after).
-        blocked = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
+        blocked = signal.pthread_sigmask(signal.SIG_BLOCK, STOP_SIGNALS)
         try:
             try:
                 self._process.start()
@@ -156,13 +156,8 @@ class Beside:
             self._gate.close()
 
 
-_STOP_SIGNALS = {signal.SIGINT, signal.SIGTERM}
-
 STOP_GRACE_S = 10.0
-"""Seconds a stopped side process has to end before it is killed."""
-
-STOPPED_STATUS = 128 + signal.SIGTERM
-"""The exit status of a side process stopped by its parent."""
+"""Seconds a stopped side process has to end before it is killed (it ends with :data:`STOPPED_STATUS`)."""
 
 
 def _child(work: Callable[..., object], writer, prepare: Callable[[], object] | None = None, gate=None,
@@ -173,8 +168,8 @@ def _child(work: Callable[..., object], writer, prepare: Callable[[], object] | 
     # It does not unwind: an exception raised by a handler inside a library's writer can deadlock it (xarray's
     # netCDF writer on one of its locks, measured), and a child only writes files, which are whole or absent.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    end_at_once_on_sigterm(STOPPED_STATUS)
-    signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOP_SIGNALS)
+    end_at_once_on_sigterm()
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, STOP_SIGNALS)
     if parents_gate is not None:
         parents_gate.close()  # this process's copy of the parent's end: the gate ends when the parent's does
     try:

@@ -74,7 +74,11 @@ def scratch_file(folder: str | Path, name: str):
 _PARTIAL_FILES: set[Path] = set()
 """The temporary files of the writes in progress in this process (any thread)."""
 
-_STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+"""The signals that stop a command (Ctrl-C, a kill)."""
+
+STOPPED_STATUS = 128 + signal.SIGTERM
+"""The exit status of a process that a SIGTERM ends at once (:func:`end_at_once_on_sigterm`)."""
 
 _stops_wait_for_writes = True
 """Whether a stop in the main thread waits for the file being written; False in a process that a stop ends at
@@ -92,11 +96,10 @@ def _new_partial_file(path: Path) -> Path:
             try:
                 os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
                 return tmp
-            except FileExistsError:
+            except BaseException as exc:
                 _PARTIAL_FILES.discard(tmp)
-            except BaseException:
-                _PARTIAL_FILES.discard(tmp)
-                raise
+                if not isinstance(exc, FileExistsError):  # a name taken: draw another
+                    raise
     except OSError as exc:
         raise InputError(f"cannot write there: {exc.strerror}", source=str(path)) from None
 
@@ -108,8 +111,8 @@ def remove_partial_files() -> None:
             tmp.unlink(missing_ok=True)
 
 
-def end_at_once_on_sigterm(status: int) -> None:
-    """From now on a SIGTERM ends this process at once with exit ``status``, removing the temporary files of
+def end_at_once_on_sigterm() -> None:
+    """From now on a SIGTERM ends this process at once with exit :data:`STOPPED_STATUS`, removing the temporary files of
     the writes it was in the middle of; no code of the process runs after it, so no library is left to unwind
     from an exception where it cannot (see the module's note).  For a side process, whose parent decides when
     it ends; call it in the process's main thread."""
@@ -117,7 +120,7 @@ def end_at_once_on_sigterm(status: int) -> None:
 
     def end(signum, frame):
         remove_partial_files()
-        os._exit(status)
+        os._exit(STOPPED_STATUS)
 
     _stops_wait_for_writes = False
     signal.signal(signal.SIGTERM, end)
@@ -135,7 +138,7 @@ def stops_held():
     arrived: list[int] = []
     previous = {}
     try:
-        for signum in _STOP_SIGNALS:
+        for signum in STOP_SIGNALS:
             handler = signal.getsignal(signum)
             if handler is signal.SIG_IGN or handler is None:  # ignored, or set outside Python: left alone
                 continue

@@ -11,7 +11,6 @@ import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
 
-from virtualrig.cores import STOPPED_STATUS
 from virtualrig.io import end_at_once_on_sigterm
 
 
@@ -45,7 +44,7 @@ def _start_worker(parent: int) -> None:
     (:func:`worker_pool`) removes the temporary files of the writes it was in the middle of, as a side process's
     does (:func:`virtualrig.io.end_at_once_on_sigterm`; by default it died at once and left them)."""
     _die_with_parent(parent)
-    end_at_once_on_sigterm(STOPPED_STATUS)
+    end_at_once_on_sigterm()
 
 
 @contextlib.contextmanager
